@@ -1,0 +1,56 @@
+//! `pickarm demo`: the built-in eggplant study.
+use std::process::ExitCode;
+
+use anyhow::Result;
+use nalgebra::Vector3;
+use pickarm_core::kinematics::gripper_pose;
+use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
+use pickarm_core::model::builtin_model;
+
+use super::common::length_scale;
+use super::fk::print_pose;
+use super::ik::print_answer;
+use super::info::describe;
+
+/// Arguments of `pickarm demo`.
+#[derive(clap::Args, Debug)]
+pub struct DemoArgs {}
+
+/// Runs `pickarm demo`.
+pub fn run(_args: &DemoArgs) -> Result<ExitCode> {
+    let model = builtin_model("eggplant").expect("built-in eggplant model");
+    let (ls, lsym) = length_scale(&model);
+    println!("== pickarm demo: the eggplant picking arm of the seed paper ==\n");
+    println!("-- Structure and D-H parameters (Table 1) --");
+    print!("{}", describe(&model));
+    println!("\n-- Forward kinematics at the zero configuration (eq. 4, corrected a_y sign) --");
+    let q0 = model.zero_configuration();
+    print_pose("gripper", &gripper_pose(&model, &q0), ls, lsym);
+
+    // A fruit 600 mm from the waist axis at 30 deg azimuth, 500 mm above the floor,
+    // picked with a horizontal approach (the paper's theta4 = -(theta2 + theta3) case).
+    let (r, azimuth, z) = (0.600, 30f64.to_radians(), 0.500);
+    let position = Vector3::new(r * azimuth.cos(), r * azimuth.sin(), z);
+    println!(
+        "\n-- Inverse kinematics: fruit at [{:.1}, {:.1}, {:.1}] {lsym}, horizontal approach --",
+        position.x * ls,
+        position.y * ls,
+        position.z * ls
+    );
+    let request = IkRequest {
+        position,
+        orientation: OrientationGoal::Pitch(0.0),
+        from: q0,
+        method: Default::default(),
+        selection: Default::default(),
+        options: Default::default(),
+    };
+    match solve_ik(&model, &request) {
+        Ok(answer) => {
+            print_answer(&model, &answer, true);
+            println!("  (the paper claims 8 solution sets; there are at most 4: 2 waist x 2 elbow branches)");
+        }
+        Err(e) => println!("  no solution: {e}"),
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,1 @@
+//! The ADAMS function-expression language (work in progress).

@@ -1,0 +1,131 @@
+//! Joint-range normalisation, limit checks and the rules that pick one IK solution.
+use std::f64::consts::TAU;
+
+use crate::model::{JointKind, Model};
+
+/// The representative of revolute angle `q` (mod 2 pi) that lies in `limits` and is
+/// nearest to `reference`; when no 2 pi shift brings it into the range, the
+/// representative nearest to the range. Shifts of up to +-3 turns are considered.
+#[inline]
+pub fn normalize_into_limits(q: f64, limits: [f64; 2], reference: f64) -> f64 {
+    let base = super::super::wrap_angle(q - reference) + reference;
+    let mut best = base;
+    let mut best_key = (f64::INFINITY, f64::INFINITY);
+    for k in -3..=3 {
+        let c = base + k as f64 * TAU;
+        let excess = if c < limits[0] {
+            limits[0] - c
+        } else if c > limits[1] {
+            c - limits[1]
+        } else {
+            0.0
+        };
+        let key = (excess, (c - reference).abs());
+        if key < best_key {
+            best_key = key;
+            best = c;
+        }
+    }
+    best
+}
+
+/// A joint outside its range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitViolation {
+    /// Joint index (0-based).
+    pub joint: usize,
+    /// The joint value (rad or m).
+    pub value: f64,
+    /// Signed excess beyond the nearest limit (negative below the lower limit).
+    pub excess: f64,
+}
+
+/// Every joint of `q` outside its range.
+pub fn limit_violations(model: &Model, q: &[f64]) -> Vec<LimitViolation> {
+    model
+        .joints()
+        .iter()
+        .zip(q)
+        .enumerate()
+        .filter_map(|(joint, (j, &value))| {
+            let excess = j.limit_excess(value);
+            (excess != 0.0).then_some(LimitViolation { joint, value, excess })
+        })
+        .collect()
+}
+
+/// Default weights for [`choose_nearest`]: the paper's rule "move small joints more,
+/// large joints less". Joint i of n (from the base) weighs `n - i`: for the eggplant
+/// arm 4, 3, 2, 1 (waist, shoulder, elbow, wrist).
+pub fn default_joint_weights(model: &Model) -> Vec<f64> {
+    let n = model.dof();
+    (0..n).map(|i| (n - i) as f64).collect()
+}
+
+fn shifted_toward(model: &Model, q: &[f64], from: &[f64], out: &mut Vec<f64>) {
+    out.clear();
+    for ((j, &qi), &fi) in model.joints().iter().zip(q).zip(from) {
+        out.push(match j.kind() {
+            JointKind::Revolute => normalize_into_limits(qi, j.limits(), fi),
+            JointKind::Prismatic => qi,
+        });
+    }
+}
+
+fn within(model: &Model, q: &[f64]) -> bool {
+    model.joints().iter().zip(q).all(|(j, &v)| j.within_limits(v))
+}
+
+/// Picks, among the candidates inside the joint limits, the one with the least weighted
+/// joint travel `sum w_i |q_i - from_i|` from `from`. Revolute angles of every candidate
+/// are first shifted by whole turns to the in-range representative nearest `from`
+/// (the candidates are updated in place). Returns the index, or `None` when no
+/// candidate is within the limits.
+pub fn choose_nearest(model: &Model, candidates: &mut [Vec<f64>], from: &[f64], weights: &[f64]) -> Option<usize> {
+    let cost = |q: &[f64]| -> f64 { q.iter().zip(from).zip(weights).map(|((a, b), w)| w * (a - b).abs()).sum() };
+    pick(model, candidates, from, cost, |a, b| a < b)
+}
+
+/// Picks the candidate inside the limits that the arm reaches in the least time when
+/// every joint moves at its speed limit and all joints start and stop together:
+/// `max_i |q_i - from_i| / v_i`. Joints without a speed limit use `default_speed`
+/// (rad/s or m/s). Ties (within 1e-12 s) go to the smaller total travel.
+pub fn choose_shortest(model: &Model, candidates: &mut [Vec<f64>], from: &[f64], default_speed: f64) -> Option<usize> {
+    let cost = |q: &[f64]| -> (f64, f64) {
+        let time = model
+            .joints()
+            .iter()
+            .zip(q.iter().zip(from))
+            .map(|(j, (a, b))| (a - b).abs() / j.max_velocity().unwrap_or(default_speed))
+            .fold(0.0, f64::max);
+        let travel: f64 = q.iter().zip(from).map(|(a, b)| (a - b).abs()).sum();
+        (time, travel)
+    };
+    let better = |a: &(f64, f64), b: &(f64, f64)| {
+        if (a.0 - b.0).abs() > 1e-12 { a.0 < b.0 } else { a.1 < b.1 }
+    };
+    pick(model, candidates, from, cost, better)
+}
+
+fn pick<K>(
+    model: &Model,
+    candidates: &mut [Vec<f64>],
+    from: &[f64],
+    cost: impl Fn(&[f64]) -> K,
+    better: impl Fn(&K, &K) -> bool,
+) -> Option<usize> {
+    let mut best: Option<(usize, K)> = None;
+    let mut buf = Vec::with_capacity(model.dof());
+    for (i, c) in candidates.iter_mut().enumerate() {
+        shifted_toward(model, c, from, &mut buf);
+        c.copy_from_slice(&buf);
+        if !within(model, c) {
+            continue;
+        }
+        let k = cost(c);
+        if best.as_ref().is_none_or(|(_, b)| better(&k, b)) {
+            best = Some((i, k));
+        }
+    }
+    best.map(|(i, _)| i)
+}

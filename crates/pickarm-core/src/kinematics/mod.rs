@@ -1,0 +1,38 @@
+//! Forward kinematics, Jacobians, manipulability and inverse kinematics.
+//!
+//! Functions follow the compute / get pattern of Pinocchio: `compute_*` fills a
+//! [`KinematicsData`] for one configuration, `get_*` only reads what the last compute
+//! left there. Hot paths ([`gripper_pose`], [`compute_forward_kinematics`],
+//! [`compute_jacobian`], [`ik::solve_arm`], [`ik::solve_numeric`]) do not allocate.
+
+mod data;
+mod fk;
+pub mod ik;
+mod jacobian;
+
+pub use data::KinematicsData;
+pub use fk::{compute_forward_kinematics, get_frame, get_gripper_pose, gripper_pose};
+pub use jacobian::{
+    JacobianFrame, Manipulability, compute_jacobian, get_jacobian, manipulability, singular_values,
+};
+
+/// Wraps an angle into `(-pi, pi]`.
+#[inline]
+pub fn wrap_angle(x: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let mut y = x % TAU;
+    if y > PI {
+        y -= TAU;
+    } else if y <= -PI {
+        y += TAU;
+    }
+    y
+}
+
+/// Checks that a joint vector has one value per joint.
+pub(crate) fn check_len(model: &crate::model::Model, q: &[f64]) -> Result<(), ik::IkError> {
+    if q.len() != model.dof() {
+        return Err(ik::IkError::WrongJointCount { expected: model.dof(), got: q.len() });
+    }
+    Ok(())
+}

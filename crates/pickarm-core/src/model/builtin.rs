@@ -1,0 +1,23 @@
+//! Built-in models, shipped inside the binary (no files needed at run time).
+use super::compile::load_model_str;
+use super::robot::Model;
+
+const EGGPLANT: &str = include_str!("../../models/eggplant.toml");
+
+/// Names accepted by [`builtin_model`] and by `--model`.
+pub const BUILTIN_NAMES: &[&str] = &["eggplant"];
+
+/// The model-file text of a built-in model (what `pickarm model NAME` prints).
+pub fn builtin_source(name: &str) -> Option<&'static str> {
+    match name {
+        "eggplant" => Some(EGGPLANT),
+        _ => None,
+    }
+}
+
+/// A built-in model, compiled.
+pub fn builtin_model(name: &str) -> Option<Model> {
+    let text = builtin_source(name)?;
+    // The built-in files are tested to compile; a failure here is a build defect.
+    Some(load_model_str(text, &format!("<builtin:{name}>")).expect("built-in model compiles"))
+}

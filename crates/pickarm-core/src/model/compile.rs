@@ -1,0 +1,196 @@
+//! Spec -> Model: checking and conversion to SI.
+use std::path::Path;
+
+use toml::Spanned;
+
+use super::builtin::{BUILTIN_NAMES, builtin_source};
+use super::error::{Locator, ModelError, SourcePos};
+use super::robot::{Convention, Joint, JointKind, Model};
+use super::spec::{FrameSpec, ModelSpec};
+use super::units::{AngleUnit, DisplayUnits, LengthUnit};
+use crate::spatial::Pose;
+
+/// Parses model-file text into a spec (no checks beyond the schema).
+/// `file` names the source in error messages.
+pub fn parse_spec(text: &str, file: &str) -> Result<ModelSpec, ModelError> {
+    toml::from_str::<ModelSpec>(text).map_err(|e| {
+        let pos = SourcePos::from_offset(text, e.span().map_or(0, |s| s.start));
+        ModelError::Invalid { file: file.to_string(), pos, message: e.message().trim().to_string() }
+    })
+}
+
+/// Parses, checks and compiles model-file text.
+pub fn load_model_str(text: &str, file: &str) -> Result<Model, ModelError> {
+    let spec = parse_spec(text, file)?;
+    compile(&spec, text, file)
+}
+
+/// Reads, checks and compiles a model file.
+pub fn load_model_file(path: &Path) -> Result<Model, ModelError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| ModelError::Io { file: file.clone(), message: e.to_string() })?;
+    load_model_str(&text, &file)
+}
+
+/// A built-in model by name, else a model file by path (what `--model` takes).
+pub fn load_model(name_or_path: &str) -> Result<Model, ModelError> {
+    if let Some(text) = builtin_source(name_or_path) {
+        return load_model_str(text, &format!("<builtin:{name_or_path}>"));
+    }
+    let path = Path::new(name_or_path);
+    if path.exists() {
+        return load_model_file(path);
+    }
+    Err(ModelError::UnknownModel {
+        name: name_or_path.to_string(),
+        builtins: BUILTIN_NAMES.join(", "),
+    })
+}
+
+/// Checks a spec and converts it to an SI [`Model`]. `text` and `file` are the source
+/// the spec was parsed from, used to place errors.
+pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelError> {
+    let loc = Locator { file, text };
+    let units = spec.units.get_ref();
+    let length = LengthUnit::parse(units.length.get_ref()).ok_or_else(|| {
+        loc.at(
+            units.length.span(),
+            format!("unknown length unit `{}` (expected \"mm\" or \"m\")", units.length.get_ref()),
+        )
+    })?;
+    let angle = AngleUnit::parse(units.angle.get_ref()).ok_or_else(|| {
+        loc.at(
+            units.angle.span(),
+            format!("unknown angle unit `{}` (expected \"deg\" or \"rad\")", units.angle.get_ref()),
+        )
+    })?;
+    let (ls, as_) = (length.to_si(), angle.to_si());
+    let robot = spec.robot.get_ref();
+
+    let convention = match &robot.convention {
+        None => Convention::Standard,
+        Some(c) => match c.get_ref().as_str() {
+            "standard" => Convention::Standard,
+            "modified" => Convention::Modified,
+            other => {
+                return Err(loc.at(
+                    c.span(),
+                    format!("unknown convention `{other}` (expected \"standard\" or \"modified\")"),
+                ));
+            }
+        },
+    };
+    if spec.name.get_ref().trim().is_empty() {
+        return Err(loc.at(spec.name.span(), "model name is empty"));
+    }
+
+    let frame = |f: &Option<Spanned<FrameSpec>>, what: &str| -> Result<Pose, ModelError> {
+        let Some(f) = f else { return Ok(Pose::IDENTITY) };
+        let f = f.get_ref();
+        let xyz = finite3(&loc, f.translation.as_ref(), &format!("{what} translation"))?;
+        let rpy = finite3(&loc, f.rpy.as_ref(), &format!("{what} rpy"))?;
+        Ok(Pose::from_xyz_rpy(xyz.map(|v| v * ls), rpy.map(|v| v * as_)))
+    };
+    let world_from_base = frame(&robot.base, "base")?;
+    let last_from_gripper = frame(&robot.tool, "tool")?;
+
+    if robot.links.is_empty() {
+        return Err(loc.at(spec.robot.span(), "robot has no links: add at least one [[robot.links]]"));
+    }
+    let mut joints = Vec::with_capacity(robot.links.len());
+    for (i, link) in robot.links.iter().enumerate() {
+        let l = link.get_ref();
+        let name = l.name.get_ref().trim().to_string();
+        if name.is_empty() {
+            return Err(loc.at(l.name.span(), format!("link {} has an empty name", i + 1)));
+        }
+        if joints.iter().any(|j: &Joint| j.name == name) {
+            return Err(loc.at(l.name.span(), format!("duplicate link name `{name}`")));
+        }
+        let kind = match l.kind.as_ref().map(|k| k.get_ref().as_str()) {
+            None | Some("revolute") => JointKind::Revolute,
+            Some("prismatic") => JointKind::Prismatic,
+            Some(other) => {
+                return Err(loc.at(
+                    l.kind.as_ref().unwrap().span(),
+                    format!("link `{name}`: unknown joint type `{other}` (expected \"revolute\" or \"prismatic\")"),
+                ));
+            }
+        };
+        let num = |v: &Option<Spanned<f64>>, field: &str, scale: f64| -> Result<f64, ModelError> {
+            match v {
+                None => Ok(0.0),
+                Some(v) if v.get_ref().is_finite() => Ok(v.get_ref() * scale),
+                Some(v) => Err(loc.at(v.span(), format!("link `{name}`: {field} is {} (must be a finite number)", v.get_ref()))),
+            }
+        };
+        let a = num(&l.a, "a", ls)?;
+        let alpha = num(&l.alpha, "alpha", as_)?;
+        let d = num(&l.d, "d", ls)?;
+        let theta = num(&l.theta, "theta", as_)?;
+        let value_scale = match kind {
+            JointKind::Revolute => as_,
+            JointKind::Prismatic => ls,
+        };
+        let limits = match &l.limits {
+            None => [f64::NEG_INFINITY, f64::INFINITY],
+            Some(lim) => {
+                let [lo, hi] = *lim.get_ref();
+                if lo.is_nan() || hi.is_nan() {
+                    return Err(loc.at(lim.span(), format!("link `{name}`: limits contain NaN")));
+                }
+                if lo > hi {
+                    return Err(loc.at(
+                        lim.span(),
+                        format!("link `{name}`: limits reversed: lower {lo} > upper {hi}"),
+                    ));
+                }
+                [lo * value_scale, hi * value_scale]
+            }
+        };
+        let max_velocity = match &l.max_velocity {
+            None => None,
+            Some(v) if v.get_ref().is_finite() && *v.get_ref() > 0.0 => Some(v.get_ref() * value_scale),
+            Some(v) => {
+                return Err(loc.at(
+                    v.span(),
+                    format!("link `{name}`: max_velocity must be a positive finite number, got {}", v.get_ref()),
+                ));
+            }
+        };
+        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        // Snap the twist's sine and cosine so 90 deg gives exact zeros (keeps eq. 4 exact).
+        let snap = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
+        joints.push(Joint {
+            name,
+            kind,
+            a,
+            alpha,
+            d,
+            theta,
+            limits,
+            max_velocity,
+            cos_alpha: snap(cos_alpha),
+            sin_alpha: snap(sin_alpha),
+        });
+    }
+
+    Ok(Model {
+        name: spec.name.get_ref().clone(),
+        convention,
+        world_from_base,
+        last_from_gripper,
+        joints,
+        display: DisplayUnits { length, angle },
+    })
+}
+
+fn finite3(loc: &Locator, v: Option<&Spanned<[f64; 3]>>, what: &str) -> Result<[f64; 3], ModelError> {
+    match v {
+        None => Ok([0.0; 3]),
+        Some(v) if v.get_ref().iter().all(|x| x.is_finite()) => Ok(*v.get_ref()),
+        Some(v) => Err(loc.at(v.span(), format!("{what} must be three finite numbers, got {:?}", v.get_ref()))),
+    }
+}
+

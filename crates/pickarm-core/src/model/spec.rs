@@ -1,0 +1,104 @@
+//! The model file as written: file units, source spans, nothing checked yet.
+use serde::Deserialize;
+use toml::Spanned;
+
+/// A whole model file.
+///
+/// ```toml
+/// name = "eggplant"
+/// [units]
+/// length = "mm"
+/// angle = "deg"
+/// [robot]
+/// convention = "standard"
+/// [[robot.links]]
+/// name = "waist"
+/// alpha = 90
+/// limits = [-180, 180]
+/// ```
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSpec {
+    /// Model name.
+    pub name: Spanned<String>,
+    /// Units every number in the file is written in.
+    pub units: Spanned<UnitsSpec>,
+    /// The serial arm, as D-H rows.
+    pub robot: Spanned<RobotSpec>,
+    /// Multibody mechanism (parts, markers, joints, motions); read by the `mbd` module.
+    #[serde(default)]
+    pub mechanism: Option<Spanned<toml::Table>>,
+    /// Simulation settings; read by the `mbd` module.
+    #[serde(default)]
+    pub simulation: Option<Spanned<toml::Table>>,
+}
+
+/// `[units]`: the units numbers are written in.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitsSpec {
+    /// `"mm"` or `"m"`.
+    pub length: Spanned<String>,
+    /// `"deg"` or `"rad"`.
+    pub angle: Spanned<String>,
+}
+
+/// `[robot]`: a serial chain in Denavit-Hartenberg form.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    /// `"standard"` (default) or `"modified"` (Craig).
+    #[serde(default)]
+    pub convention: Option<Spanned<String>>,
+    /// World -> frame 0.
+    #[serde(default)]
+    pub base: Option<Spanned<FrameSpec>>,
+    /// Last D-H frame -> gripper.
+    #[serde(default)]
+    pub tool: Option<Spanned<FrameSpec>>,
+    /// D-H rows, base first.
+    #[serde(default)]
+    pub links: Vec<Spanned<LinkSpec>>,
+}
+
+/// A fixed frame: translation (length unit) and URDF roll-pitch-yaw (angle unit).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrameSpec {
+    /// `[x, y, z]`, default zero.
+    #[serde(default)]
+    pub translation: Option<Spanned<[f64; 3]>>,
+    /// `[roll, pitch, yaw]`, `R = Rz(yaw) Ry(pitch) Rx(roll)`, default zero.
+    #[serde(default)]
+    pub rpy: Option<Spanned<[f64; 3]>>,
+}
+
+/// One D-H row (and the joint it carries).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinkSpec {
+    /// Joint name (unique).
+    pub name: Spanned<String>,
+    /// `"revolute"` (default) or `"prismatic"`.
+    #[serde(default, rename = "type")]
+    pub kind: Option<Spanned<String>>,
+    /// Link length a (length unit).
+    #[serde(default)]
+    pub a: Option<Spanned<f64>>,
+    /// Link twist alpha (angle unit).
+    #[serde(default)]
+    pub alpha: Option<Spanned<f64>>,
+    /// Link offset d (length unit); for a prismatic joint, added to the joint value.
+    #[serde(default)]
+    pub d: Option<Spanned<f64>>,
+    /// Joint angle offset theta (angle unit); for a prismatic joint, the fixed angle.
+    #[serde(default)]
+    pub theta: Option<Spanned<f64>>,
+    /// Joint range `[lower, upper]` (angle unit for revolute, length unit for prismatic);
+    /// absent means unlimited.
+    #[serde(default)]
+    pub limits: Option<Spanned<[f64; 2]>>,
+    /// Speed limit (angle or length unit per second), used to time motions.
+    #[serde(default)]
+    pub max_velocity: Option<Spanned<f64>>,
+}

@@ -1,0 +1,10 @@
+//! Rigid transforms and the small numeric kernels kinematics is built on.
+//!
+//! Transforms are named `a_from_b`: `world_from_gripper.transform_point(p_gripper)`
+//! gives the point in world coordinates.
+
+mod pose;
+mod sincos;
+
+pub use pose::{Pose, rotation_from_rpy, rpy_from_rotation, skew};
+pub use sincos::sin_cos;

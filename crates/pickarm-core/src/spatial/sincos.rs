@@ -1,0 +1,82 @@
+//! A fused, branch-light `sin_cos` for the kinematic hot loops.
+//!
+//! `f64::sin_cos` calls the C library's `sin` and `cos` one after the other; a D-H
+//! chain needs one pair per joint per evaluation, which dominated forward kinematics.
+//! This version shares one Cody-Waite reduction by pi/2 between both and uses the
+//! fdlibm/musl minimax kernels on [-pi/4, pi/4] (error below 1 ulp on the kernel
+//! interval); accuracy is checked against the C library in the tests. Arguments
+//! beyond 1e5 rad, and non-finite ones, go to the standard library.
+
+const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
+// pi/2 split as in fdlibm's __rem_pio2: the first 33 bits, then the next 53.
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17e+00;
+const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
+
+const S1: f64 = -1.666_666_666_666_663_243_48e-01;
+const S2: f64 = 8.333_333_333_322_489_461_24e-03;
+const S3: f64 = -1.984_126_982_985_794_931_34e-04;
+const S4: f64 = 2.755_731_370_707_006_767_89e-06;
+const S5: f64 = -2.505_076_025_340_686_341_95e-08;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+
+const C1: f64 = 4.166_666_666_666_660_190_37e-02;
+const C2: f64 = -1.388_888_888_887_410_957_49e-03;
+const C3: f64 = 2.480_158_728_947_672_941_78e-05;
+const C4: f64 = -2.755_731_435_139_066_330_35e-07;
+const C5: f64 = 2.087_572_321_298_174_827_90e-09;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// `(sin x, cos x)`, to within about one ulp of the C library for |x| <= 1e5.
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if !(x.abs() <= 1e5) {
+        return x.sin_cos();
+    }
+    let n = (x * FRAC_2_PI).round();
+    let r = (x - n * PIO2_1) - n * PIO2_1T;
+    let z = r * r;
+    let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let c = w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+    match (n as i64) & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SplitMix64;
+
+    fn ulps(a: f64, b: f64) -> f64 {
+        let scale = f64::EPSILON * a.abs().max(b.abs()).max(1e-300);
+        (a - b).abs() / scale
+    }
+
+    #[test]
+    fn agrees_with_libm_to_two_ulp_or_tiny_absolute() {
+        let mut g = SplitMix64::new(42);
+        for k in 0..200_000 {
+            let x = if k % 2 == 0 { g.uniform(-10.0, 10.0) } else { g.uniform(-1e5, 1e5) };
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = x.sin_cos();
+            // Near zeros of sin/cos the reduction error dominates; absolute 4e-16 bound.
+            assert!(ulps(s, s0) <= 2.0 || (s - s0).abs() < 4e-16 * x.abs().max(1.0), "sin({x})");
+            assert!(ulps(c, c0) <= 2.0 || (c - c0).abs() < 4e-16 * x.abs().max(1.0), "cos({x})");
+        }
+    }
+
+    #[test]
+    fn special_values() {
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        let (s, c) = sin_cos(std::f64::consts::FRAC_PI_2);
+        assert!((s - 1.0).abs() < 1e-16 && c.abs() < 1e-16);
+        assert!(sin_cos(f64::NAN).0.is_nan());
+        let (s, c) = sin_cos(1e300);
+        assert_eq!((s, c), 1e300f64.sin_cos());
+    }
+}
