@@ -25,7 +25,7 @@ enum Command {
     Demo(demo::DemoArgs),
     /// Print a model: D-H table, limits, DOF, reach.
     Info(info::InfoArgs),
-    /// Print a built-in model as a model file, to start your own from.
+    /// Print a built-in model (eggplant, puma560, ur5) as a model file, to start your own from.
     Model(model::ModelArgs),
     /// Forward kinematics: gripper pose (and every joint frame) at given joint values.
     Fk(fk::FkArgs),

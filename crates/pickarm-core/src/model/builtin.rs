@@ -3,14 +3,19 @@ use super::compile::load_model_str;
 use super::robot::Model;
 
 const EGGPLANT: &str = include_str!("../../models/eggplant.toml");
+const PUMA560: &str = include_str!("../../models/puma560.toml");
+const UR5: &str = include_str!("../../models/ur5.toml");
 
-/// Names accepted by [`builtin_model`] and by `--model`.
-pub const BUILTIN_NAMES: &[&str] = &["eggplant"];
+/// Names accepted by [`builtin_model`] and by `--model`: the seed paper's arm, and two
+/// published 6-DOF arms for general (numeric) kinematics.
+pub const BUILTIN_NAMES: &[&str] = &["eggplant", "puma560", "ur5"];
 
 /// The model-file text of a built-in model (what `pickarm model NAME` prints).
 pub fn builtin_source(name: &str) -> Option<&'static str> {
     match name {
         "eggplant" => Some(EGGPLANT),
+        "puma560" => Some(PUMA560),
+        "ur5" => Some(UR5),
         _ => None,
     }
 }

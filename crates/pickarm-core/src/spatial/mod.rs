@@ -6,5 +6,5 @@
 mod pose;
 mod sincos;
 
-pub use pose::{Pose, rotation_from_rpy, rpy_from_rotation, skew};
+pub use pose::{Pose, rotation_from_rpy, rotation_log, rpy_from_rotation, skew};
 pub use sincos::sin_cos;

@@ -1,4 +1,4 @@
-use nalgebra::{Matrix3, Matrix4, Vector3};
+use nalgebra::{Matrix3, Matrix4, Rotation3, UnitQuaternion, Vector3};
 
 /// A rigid transform: rotation matrix plus translation (SI lengths).
 ///
@@ -135,6 +135,21 @@ pub fn rpy_from_rotation(r: &Matrix3<f64>) -> [f64; 3] {
     }
 }
 
+/// The rotation vector (axis times angle, angle in `[0, pi]`) of a rotation matrix:
+/// the SO(3) logarithm. Goes through a unit quaternion (Shepperd's method), which keeps
+/// full relative precision for small angles, where `acos((trace - 1) / 2)` loses half
+/// the digits, and stays defined near pi.
+pub fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
+    let (w, v) = (q.w, q.imag());
+    let (w, v) = if w < 0.0 { (-w, -v) } else { (w, v) };
+    let s = v.norm();
+    if s < 1e-300 {
+        return Vector3::zeros();
+    }
+    v * (2.0 * s.atan2(w) / s)
+}
+
 /// The cross-product matrix: `skew(a) * b == a.cross(&b)`.
 #[inline]
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -145,7 +160,18 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
-    use nalgebra::{Rotation3, Unit};
+    use nalgebra::Unit;
+
+    #[test]
+    fn rotation_log_small_and_large_angles() {
+        let axis = Unit::new_normalize(Vector3::new(0.3, -1.0, 0.4));
+        for angle in [1e-9, 1e-5, 0.3, 2.0, std::f64::consts::PI - 1e-7] {
+            let r = Rotation3::from_axis_angle(&axis, angle);
+            let v = rotation_log(r.matrix());
+            assert!((v - axis.into_inner() * angle).norm() < 1e-15 + 1e-12 * angle, "{angle}");
+        }
+        assert_eq!(rotation_log(&Matrix3::identity()), Vector3::zeros());
+    }
 
     #[test]
     fn rpy_matches_fixed_axis_product() {

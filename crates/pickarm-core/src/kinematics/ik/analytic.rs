@@ -246,30 +246,32 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
     };
     let theta1_front = gamma - (-geo.delta).atan2(rr);
     let theta1_back = gamma - (-geo.delta).atan2(-rr);
-    let (s1f, c1f) = theta1_front.sin_cos();
-    let x1_front = Vector3::new(c1f, s1f, 0.0);
-
-    // World approach (frame 0) and its deviation from the arm plane (normal z1).
-    let a_world = match (approach, target.orientation) {
-        (Some(a), _) => a,
-        (None, TargetOrientation::Pitch(psi)) => {
-            let (s, c) = psi.sin_cos();
-            x1_front * c + Vector3::z() * s
-        }
-        (None, TargetOrientation::Approach(_)) => unreachable!(),
-    };
-    let lateral = a_world.x * s1f - a_world.y * c1f;
-    let deviation = lateral.clamp(-1.0, 1.0).asin().abs();
-    if deviation > APPROACH_PLANE_TOLERANCE {
-        return Err(IkError::ApproachOutOfPlane { deviation });
-    }
-
     let mut out = ArmSolutions::new();
     let mut nearest_miss: Option<(UnreachableKind, f64)> = None;
+    let mut least_deviation = f64::INFINITY;
     for (waist, theta1, radial) in
         [(WaistBranch::Front, theta1_front, rr), (WaistBranch::Back, theta1_back, -rr)]
     {
         let (s1, c1) = theta1.sin_cos();
+        // Approach in frame 0: given, or from the pitch, pointing away from the waist
+        // axis in this branch's plane (along +x1 in front, -x1 behind).
+        let a_world = match (approach, target.orientation) {
+            (Some(a), _) => a,
+            (None, TargetOrientation::Pitch(psi)) => {
+                let (s, c) = psi.sin_cos();
+                let away = if radial >= 0.0 { 1.0 } else { -1.0 };
+                Vector3::new(c1, s1, 0.0) * (away * c) + Vector3::z() * s
+            }
+            (None, TargetOrientation::Approach(_)) => unreachable!("approach is Some for Approach"),
+        };
+        // The approach must lie in this branch's arm plane (normal z1 = (S1, -C1, 0)).
+        // Without a lateral offset both branches share one plane; with one they do not.
+        let lateral = a_world.x * s1 - a_world.y * c1;
+        let deviation = lateral.clamp(-1.0, 1.0).asin().abs();
+        if deviation > APPROACH_PLANE_TOLERANCE {
+            least_deviation = least_deviation.min(deviation);
+            continue;
+        }
         let along = a_world.x * c1 + a_world.y * s1;
         let psi = a_world.z.atan2(along);
         let phi = psi - geo.beta;
@@ -315,8 +317,10 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         }
     }
     if out.is_empty() {
-        let (kind, distance_outside) = nearest_miss.expect("a branch failed");
-        return Err(IkError::Unreachable { kind, distance_outside });
+        return Err(match nearest_miss {
+            Some((kind, distance_outside)) => IkError::Unreachable { kind, distance_outside },
+            None => IkError::ApproachOutOfPlane { deviation: least_deviation },
+        });
     }
     Ok(out)
 }

@@ -1,13 +1,13 @@
 //! Numeric IK for any chain: Levenberg-Marquardt (damped least squares) with joint
 //! limits, task masks and seeded random restarts.
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 use super::error::IkError;
 use crate::kinematics::data::KinematicsData;
 use crate::kinematics::{JacobianFrame, compute_jacobian, gripper_pose};
 use crate::model::{JointKind, Model};
 use crate::rng::{DEFAULT_SEED, SplitMix64};
-use crate::spatial::{Pose, skew};
+use crate::spatial::{Pose, rotation_log, skew};
 
 /// Which parts of the gripper pose the solver must match.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -117,7 +117,7 @@ fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
         }
         TaskMask::FullPose => {
             let rel = current.rotation * target.rotation.transpose();
-            let v = Rotation3::from_matrix_unchecked(rel).scaled_axis();
+            let v = rotation_log(&rel);
             r[3..6].copy_from_slice(&[w * v.x, w * v.y, w * v.z]);
             (6, v.norm())
         }

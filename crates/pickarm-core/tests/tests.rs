@@ -1,0 +1,6 @@
+//! Integration tests of pickarm-core: one binary, one module per concern.
+mod common;
+mod fk_jacobian;
+mod ik_analytic;
+mod ik_numeric;
+mod model_files;
