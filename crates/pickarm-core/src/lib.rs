@@ -11,14 +11,20 @@
 //!   inverse kinematics for the waist-shoulder-elbow-wrist family and numeric inverse
 //!   kinematics for any chain. Scratch lives in [`kinematics::KinematicsData`].
 //! * [`expr`]: the ADAMS function-expression language used to drive joints.
+//! * [`mbd`]: multibody mechanisms (parts, markers, joints, motions), model verify, kinematic simulation with driver torques.
 //! * [`spatial`]: rigid transforms, roll-pitch-yaw, a fast `sin_cos`.
+//! * [`workspace`]: reachable workspace (section area, volume, dexterity) and coverage of a crop's required zone.
+//! * [`design`]: link-length design optimization against a required zone (the paper's eq. 1, made exact).
 //!
 //! Algorithms are free functions over `(&Model, &mut Data, inputs)`, named for what
 //! they compute, after MuJoCo and Pinocchio.
 #![warn(missing_docs)]
 
+pub mod design;
 pub mod expr;
 pub mod kinematics;
+pub mod mbd;
 pub mod model;
 pub mod rng;
 pub mod spatial;
+pub mod workspace;

@@ -4,7 +4,7 @@
 //! reproducible across platforms and releases without an extra dependency.
 
 /// The default seed used where the caller gives none.
-pub const DEFAULT_SEED: u64 = 0x5EED_0F_E66_91A4;
+pub const DEFAULT_SEED: u64 = 0x0005_EED0_FE66_91A4;
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a 64-bit state, full period, passes BigCrush
 /// as used here (as a seeder and for restart guesses, never for cryptography).

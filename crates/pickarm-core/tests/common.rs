@@ -14,7 +14,9 @@ pub fn random_q(model: &Model, rng: &mut SplitMix64) -> Vec<f64> {
         .map(|j| {
             let [lo, hi] = j.limits();
             let (lo, hi) = match j.kind() {
-                JointKind::Revolute => (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI)),
+                JointKind::Revolute => {
+                    (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
+                }
                 JointKind::Prismatic => (lo.max(-1.0), hi.min(1.0)),
             };
             rng.uniform(lo, hi)

@@ -1,13 +1,13 @@
 //! Forward kinematics against the corrected eq. 4; Jacobians against finite differences.
 use approx::assert_relative_eq;
 use nalgebra::{DMatrix, Matrix3, Vector3};
-use pickarm_core::spatial::rotation_log;
 use pickarm_core::kinematics::{
-    JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian, get_frame, get_gripper_pose,
-    get_jacobian, gripper_pose, manipulability,
+    JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian, get_frame,
+    get_gripper_pose, get_jacobian, gripper_pose, manipulability,
 };
 use pickarm_core::model::{Model, builtin_model};
 use pickarm_core::rng::SplitMix64;
+use pickarm_core::spatial::rotation_log;
 
 use crate::common::{eggplant, modified_with_prismatic, random_q};
 
@@ -35,10 +35,18 @@ fn eggplant_fk_equals_corrected_eq4_at_1000_configurations() {
         let q = random_q(&model, &mut rng);
         let (p, r) = eq4(&q);
         let pose = gripper_pose(&model, &q);
-        assert!((pose.translation - p).norm() < 1e-12, "position off by {} m", (pose.translation - p).norm());
+        assert!(
+            (pose.translation - p).norm() < 1e-12,
+            "position off by {} m",
+            (pose.translation - p).norm()
+        );
         assert_relative_eq!(pose.rotation, r, epsilon = 1e-12);
         // n x o = a: a right-handed gripper frame (the paper's a_y sign breaks this).
-        assert_relative_eq!(r.column(0).cross(&r.column(1)), r.column(2).into_owned(), epsilon = 1e-12);
+        assert_relative_eq!(
+            r.column(0).cross(&r.column(1)),
+            r.column(2).into_owned(),
+            epsilon = 1e-12
+        );
         compute_forward_kinematics(&model, &mut data, &q);
         assert_eq!(*get_gripper_pose(&data), pose);
     }
@@ -47,8 +55,16 @@ fn eggplant_fk_equals_corrected_eq4_at_1000_configurations() {
 #[test]
 fn eggplant_zero_pose_is_880_0_340_mm_with_horizontal_approach() {
     let pose = gripper_pose(&eggplant(), &[0.0; 4]);
-    assert_relative_eq!(pose.translation, Vector3::new(0.88, 0.0, 0.34), epsilon = 1e-15);
-    assert_relative_eq!(pose.rotation.column(2).into_owned(), Vector3::x(), epsilon = 1e-15);
+    assert_relative_eq!(
+        pose.translation,
+        Vector3::new(0.88, 0.0, 0.34),
+        epsilon = 1e-15
+    );
+    assert_relative_eq!(
+        pose.rotation.column(2).into_owned(),
+        Vector3::x(),
+        epsilon = 1e-15
+    );
 }
 
 #[test]
@@ -57,7 +73,13 @@ fn frames_follow_the_chain() {
     let mut data = KinematicsData::new(&model);
     compute_forward_kinematics(&model, &mut data, &[0.0; 4]);
     let origins: Vec<Vector3<f64>> = (0..=4).map(|i| get_frame(&data, i).translation).collect();
-    let expected = [[0.0, 0.0, 0.34], [0.0, 0.0, 0.34], [0.35, 0.0, 0.34], [0.70, 0.0, 0.34], [0.88, 0.0, 0.34]];
+    let expected = [
+        [0.0, 0.0, 0.34],
+        [0.0, 0.0, 0.34],
+        [0.35, 0.0, 0.34],
+        [0.70, 0.0, 0.34],
+        [0.88, 0.0, 0.34],
+    ];
     for (o, e) in origins.iter().zip(expected) {
         assert_relative_eq!(*o, Vector3::from(e), epsilon = 1e-15);
     }
@@ -93,7 +115,11 @@ fn check_jacobian(model: &Model, seed: u64) {
         let fd = finite_difference_jacobian(model, &q);
         compute_jacobian(model, &mut data, &q, JacobianFrame::World);
         let jw = DMatrix::from_column_slice(6, q.len(), get_jacobian(&data).as_slice());
-        assert!((&jw - &fd).amax() < 1e-8, "world Jacobian vs finite differences: {}", (&jw - &fd).amax());
+        assert!(
+            (&jw - &fd).amax() < 1e-8,
+            "world Jacobian vs finite differences: {}",
+            (&jw - &fd).amax()
+        );
         // Gripper-frame Jacobian: both blocks rotated by R^T.
         let rt = get_gripper_pose(&data).rotation.transpose();
         compute_jacobian(model, &mut data, &q, JacobianFrame::Gripper);
@@ -129,13 +155,23 @@ fn jacobian_equals_finite_differences_modified_dh_with_prismatic() {
 fn manipulability_vanishes_at_the_stretched_out_pose() {
     let model = eggplant();
     let mut data = KinematicsData::new(&model);
-    compute_jacobian(&model, &mut data, &[0.3, 0.0, 0.0, 0.0], JacobianFrame::World);
+    compute_jacobian(
+        &model,
+        &mut data,
+        &[0.3, 0.0, 0.0, 0.0],
+        JacobianFrame::World,
+    );
     let j = DMatrix::from_column_slice(6, 4, get_jacobian(&data).as_slice());
     let m = manipulability(&j);
     assert!(m.yoshikawa < 1e-12, "w = {}", m.yoshikawa);
     assert!(m.is_singular(1e-9));
     // Position rows at a bent pose: 3 x 4, never singular for the 3 position DOF there.
-    compute_jacobian(&model, &mut data, &[0.3, 0.4, -1.0, 0.2], JacobianFrame::World);
+    compute_jacobian(
+        &model,
+        &mut data,
+        &[0.3, 0.4, -1.0, 0.2],
+        JacobianFrame::World,
+    );
     let j = DMatrix::from_column_slice(6, 4, get_jacobian(&data).as_slice());
     let m = manipulability(&j);
     assert!(m.yoshikawa > 1e-3 && !m.is_singular(1e-6) && m.condition_number.is_finite());

@@ -2,8 +2,8 @@
 use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::kinematics::ik::{
-    ArmGeometry, ElbowBranch, GripperTarget, IkError, IkRequest, OrientationGoal, TargetOrientation, UnreachableKind,
-    WaistBranch, solve_arm, solve_ik,
+    ArmGeometry, ElbowBranch, GripperTarget, IkError, IkRequest, OrientationGoal,
+    TargetOrientation, UnreachableKind, WaistBranch, solve_arm, solve_ik,
 };
 use pickarm_core::kinematics::wrap_angle;
 use pickarm_core::model::Model;
@@ -21,10 +21,18 @@ fn round_trip(model: &Model, samples: usize, seed: u64) {
         let _ = k;
         let pose = gripper_pose(model, &q);
         let approach = pose.rotation.column(2).into_owned();
-        let target = GripperTarget { position: pose.translation, orientation: TargetOrientation::Approach(approach) };
+        let target = GripperTarget {
+            position: pose.translation,
+            orientation: TargetOrientation::Approach(approach),
+        };
         let sols = solve_arm(&geo, &target).unwrap_or_else(|e| panic!("q = {q:?}: {e}"));
         assert!(sols.len() <= 4);
-        let found = sols.as_slice().iter().any(|s| s.joints.iter().zip(&q).all(|(a, b)| wrap_angle(a - b).abs() < 1e-6));
+        let found = sols.as_slice().iter().any(|s| {
+            s.joints
+                .iter()
+                .zip(&q)
+                .all(|(a, b)| wrap_angle(a - b).abs() < 1e-6)
+        });
         assert!(found, "original {q:?} not among {:?}", sols.as_slice());
         for s in sols.as_slice() {
             let p = gripper_pose(model, &s.joints);
@@ -32,7 +40,11 @@ fn round_trip(model: &Model, samples: usize, seed: u64) {
             max_pos_err = max_pos_err.max(err);
             assert!(err < 1e-9, "solution reproduces the target to {err} m");
             assert!((p.rotation.column(2) - approach).norm() < 1e-9);
-            let within = model.joints().iter().zip(&s.joints).all(|(j, &v)| j.within_limits(v));
+            let within = model
+                .joints()
+                .iter()
+                .zip(&s.joints)
+                .all(|(j, &v)| j.within_limits(v));
             assert_eq!(within, s.within_limits);
         }
     }
@@ -58,7 +70,11 @@ fn a_generic_target_has_exactly_four_solutions_one_per_branch() {
     };
     let sols = solve_arm(&geo, &target).unwrap();
     assert_eq!(sols.len(), 4);
-    let branches: Vec<_> = sols.as_slice().iter().map(|s| (s.branch.waist, s.branch.elbow)).collect();
+    let branches: Vec<_> = sols
+        .as_slice()
+        .iter()
+        .map(|s| (s.branch.waist, s.branch.elbow))
+        .collect();
     assert_eq!(
         branches,
         vec![
@@ -91,14 +107,22 @@ fn hand_derived_solution_of_a_symmetric_target() {
         orientation: TargetOrientation::Approach(Vector3::x()),
     };
     let sols = solve_arm(&geo, &target).unwrap();
-    let down = sols.as_slice().iter().find(|s| s.branch == pickarm_core::kinematics::ik::Branch {
-        waist: WaistBranch::Front,
-        elbow: ElbowBranch::Down,
+    let down = sols.as_slice().iter().find(|s| {
+        s.branch
+            == pickarm_core::kinematics::ik::Branch {
+                waist: WaistBranch::Front,
+                elbow: ElbowBranch::Down,
+            }
     });
     let q = down.unwrap().joints;
     let expected = [0.0, 0.0, 90f64.to_radians(), -90f64.to_radians()];
     for k in 0..4 {
-        assert!((q[k] - expected[k]).abs() < 1e-12, "joint {k}: {} vs {}", q[k], expected[k]);
+        assert!(
+            (q[k] - expected[k]).abs() < 1e-12,
+            "joint {k}: {} vs {}",
+            q[k],
+            expected[k]
+        );
     }
     // Elbow up: theta2 = 90 deg (upper arm up), theta3 = -90 deg, theta4 = 0.
     let up = sols.as_slice()[0].joints;
@@ -112,10 +136,19 @@ fn hand_derived_solution_of_a_symmetric_target() {
 fn unreachable_target_reports_distance_outside_the_annulus() {
     let geo = ArmGeometry::from_model(&eggplant()).unwrap();
     // Wrist point 2000 - 180 = 1820 mm from the shoulder; the arm reaches 700 mm.
-    let target = GripperTarget { position: Vector3::new(2.0, 0.0, 0.34), orientation: TargetOrientation::Pitch(0.0) };
+    let target = GripperTarget {
+        position: Vector3::new(2.0, 0.0, 0.34),
+        orientation: TargetOrientation::Pitch(0.0),
+    };
     match solve_arm(&geo, &target) {
-        Err(IkError::Unreachable { kind: UnreachableKind::TooFar, distance_outside }) => {
-            assert!((distance_outside - 1.12).abs() < 1e-12, "{distance_outside}");
+        Err(IkError::Unreachable {
+            kind: UnreachableKind::TooFar,
+            distance_outside,
+        }) => {
+            assert!(
+                (distance_outside - 1.12).abs() < 1e-12,
+                "{distance_outside}"
+            );
         }
         other => panic!("expected unreachable, got {other:?}"),
     }
@@ -135,10 +168,19 @@ fn too_close_with_unequal_links() {
     let geo = ArmGeometry::from_model(&model).unwrap();
     // Horizontal approach, gripper 100 mm beyond a wrist point 60 mm above the shoulder:
     // the wrist point is 90 mm inside the 150 mm hole.
-    let target = GripperTarget { position: Vector3::new(0.1, 0.0, 0.06), orientation: TargetOrientation::Pitch(0.0) };
+    let target = GripperTarget {
+        position: Vector3::new(0.1, 0.0, 0.06),
+        orientation: TargetOrientation::Pitch(0.0),
+    };
     match solve_arm(&geo, &target) {
-        Err(IkError::Unreachable { kind: UnreachableKind::TooClose, distance_outside }) => {
-            assert!((distance_outside - 0.09).abs() < 1e-12, "{distance_outside}");
+        Err(IkError::Unreachable {
+            kind: UnreachableKind::TooClose,
+            distance_outside,
+        }) => {
+            assert!(
+                (distance_outside - 0.09).abs() < 1e-12,
+                "{distance_outside}"
+            );
         }
         other => panic!("expected too close, got {other:?}"),
     }
@@ -184,8 +226,15 @@ fn limits_are_checked_and_angles_normalised_into_range() {
         }
         assert_eq!(s.within_limits, s.violations.is_empty());
     }
-    let back: Vec<_> = answer.solutions.iter().filter(|s| s.branch.unwrap().waist == WaistBranch::Back).collect();
-    assert!(back.iter().all(|s| !s.within_limits && s.violations.iter().any(|v| v.joint == 1)));
+    let back: Vec<_> = answer
+        .solutions
+        .iter()
+        .filter(|s| s.branch.unwrap().waist == WaistBranch::Back)
+        .collect();
+    assert!(
+        back.iter()
+            .all(|s| !s.within_limits && s.violations.iter().any(|v| v.joint == 1))
+    );
     let chosen = &answer.solutions[answer.chosen.unwrap()];
     assert!(chosen.within_limits);
     assert!((chosen.joints[0].abs() - std::f64::consts::PI).abs() < 1e-9);
@@ -195,7 +244,10 @@ fn limits_are_checked_and_angles_normalised_into_range() {
 fn nearest_prefers_moving_the_small_joints() {
     let model = eggplant();
     let geo = ArmGeometry::from_model(&model).unwrap();
-    let target = GripperTarget { position: Vector3::new(0.5, 0.1, 0.45), orientation: TargetOrientation::Pitch(0.0) };
+    let target = GripperTarget {
+        position: Vector3::new(0.5, 0.1, 0.45),
+        orientation: TargetOrientation::Pitch(0.0),
+    };
     let sols = solve_arm(&geo, &target).unwrap();
     let mut cands: Vec<Vec<f64>> = sols.as_slice().iter().map(|s| s.joints.to_vec()).collect();
     let from = vec![0.0; 4];
@@ -205,16 +257,28 @@ fn nearest_prefers_moving_the_small_joints() {
     // Independent evaluation of the weighted cost over the in-limit candidates.
     let cost = |q: &[f64]| -> f64 { q.iter().zip(&w).map(|(a, b)| a.abs() * b).sum() };
     for (k, c) in cands.iter().enumerate() {
-        let within = model.joints().iter().zip(c).all(|(j, &v)| j.within_limits(v));
+        let within = model
+            .joints()
+            .iter()
+            .zip(c)
+            .all(|(j, &v)| j.within_limits(v));
         if within {
-            assert!(cost(&cands[i]) <= cost(c) + 1e-12, "candidate {k} is cheaper");
+            assert!(
+                cost(&cands[i]) <= cost(c) + 1e-12,
+                "candidate {k} is cheaper"
+            );
         }
     }
     // Shortest with equal speeds minimises the largest joint move.
     let j = pickarm_core::kinematics::ik::choose_shortest(&model, &mut cands, &from, 1.0).unwrap();
     let tmax = |q: &[f64]| q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     for c in &cands {
-        if model.joints().iter().zip(c).all(|(jt, &v)| jt.within_limits(v)) {
+        if model
+            .joints()
+            .iter()
+            .zip(c)
+            .all(|(jt, &v)| jt.within_limits(v))
+        {
             assert!(tmax(&cands[j]) <= tmax(c) + 1e-12);
         }
     }

@@ -54,7 +54,11 @@ fn builtin_models_compile() {
         assert!(m.dof() >= 4);
     }
     let e = builtin_model("eggplant").unwrap();
-    let lim: Vec<f64> = e.joints().iter().map(|j| j.limits()[1].to_degrees()).collect();
+    let lim: Vec<f64> = e
+        .joints()
+        .iter()
+        .map(|j| j.limits()[1].to_degrees())
+        .collect();
     for (a, b) in lim.iter().zip([180.0, 90.0, 150.0, 120.0]) {
         assert!((a - b).abs() < 1e-12);
     }
@@ -64,7 +68,13 @@ fn builtin_models_compile() {
 fn unknown_unit_points_at_the_value() {
     let text = GOOD.replace("length = \"mm\"", "length = \"cm\"");
     let (pos, msg) = err_at(&text);
-    assert_eq!(pos, SourcePos { line: 3, column: 10 });
+    assert_eq!(
+        pos,
+        SourcePos {
+            line: 3,
+            column: 10
+        }
+    );
     assert!(msg.contains("unknown length unit `cm`"), "{msg}");
 }
 
@@ -72,7 +82,13 @@ fn unknown_unit_points_at_the_value() {
 fn reversed_limits_point_at_the_array() {
     let text = GOOD.replace("limits = [0, 200]", "limits = [200, 0]");
     let (pos, msg) = err_at(&text);
-    assert_eq!(pos, SourcePos { line: 15, column: 10 });
+    assert_eq!(
+        pos,
+        SourcePos {
+            line: 15,
+            column: 10
+        }
+    );
     assert!(msg.contains("limits reversed"), "{msg}");
 }
 

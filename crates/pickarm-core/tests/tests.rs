@@ -4,3 +4,5 @@ mod fk_jacobian;
 mod ik_analytic;
 mod ik_numeric;
 mod model_files;
+mod workspace;
+mod mbd;

@@ -10,6 +10,8 @@ mod fk;
 mod ik;
 mod info;
 mod model;
+mod optimize;
+mod workspace;
 
 /// pickarm: kinematic design and virtual prototyping of fruit- and vegetable-picking arms.
 #[derive(Parser, Debug)]
@@ -31,6 +33,10 @@ enum Command {
     Fk(fk::FkArgs),
     /// Inverse kinematics: joint values that put the gripper at a target.
     Ik(ik::IkArgs),
+    /// Reachable workspace: section area, volume, dexterity map, coverage of a required zone.
+    Workspace(workspace::WorkspaceArgs),
+    /// Link-length design optimization against a required zone (default: the built-in eggplant study).
+    Optimize(optimize::OptimizeArgs),
     /// Evaluate and lint an ADAMS function expression (value, first and second time derivative).
     Expr(expr::ExprArgs),
 }
@@ -45,6 +51,8 @@ pub fn main() -> ExitCode {
         Command::Fk(a) => fk::run(a),
         Command::Ik(a) => ik::run(a),
         Command::Expr(a) => expr::run(a),
+        Command::Workspace(a) => workspace::run(a),
+        Command::Optimize(a) => optimize::run(a),
     };
     match result {
         Ok(code) => code,

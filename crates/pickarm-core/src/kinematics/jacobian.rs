@@ -56,7 +56,13 @@ pub fn get_jacobian(data: &KinematicsData) -> &Matrix6xX<f64> {
 
 /// Singular values of a Jacobian (or of any block of rows of one), largest first.
 pub fn singular_values(j: &DMatrix<f64>) -> Vec<f64> {
-    let mut s: Vec<f64> = j.clone().svd(false, false).singular_values.iter().copied().collect();
+    let mut s: Vec<f64> = j
+        .clone()
+        .svd(false, false)
+        .singular_values
+        .iter()
+        .copied()
+        .collect();
     s.sort_by(|a, b| b.total_cmp(a));
     s
 }
@@ -88,6 +94,14 @@ pub fn manipulability(j: &DMatrix<f64>) -> Manipulability {
     let yoshikawa = s.iter().product();
     let sigma_min = s.last().copied().unwrap_or(0.0);
     let sigma_max = s.first().copied().unwrap_or(0.0);
-    let condition_number = if sigma_min > 0.0 { sigma_max / sigma_min } else { f64::INFINITY };
-    Manipulability { yoshikawa, condition_number, sigma_min }
+    let condition_number = if sigma_min > 0.0 {
+        sigma_max / sigma_min
+    } else {
+        f64::INFINITY
+    };
+    Manipulability {
+        yoshikawa,
+        condition_number,
+        sigma_min,
+    }
 }

@@ -16,23 +16,24 @@ pub use jacobian::{
     JacobianFrame, Manipulability, compute_jacobian, get_jacobian, manipulability, singular_values,
 };
 
-/// Wraps an angle into `(-pi, pi]`.
+/// Wraps an angle into `[-pi, pi]` (either end for odd multiples of pi), without a
+/// libm call: subtracts the nearest whole number of turns. Exact to rounding for
+/// |x| < 2^40 rad; non-finite input gives NaN.
 #[inline]
 pub fn wrap_angle(x: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let mut y = x % TAU;
-    if y > PI {
-        y -= TAU;
-    } else if y <= -PI {
-        y += TAU;
-    }
-    y
+    use std::f64::consts::TAU;
+    const TOINT: f64 = 1.5 / f64::EPSILON;
+    let turns = (x * (1.0 / TAU) + TOINT) - TOINT;
+    x - turns * TAU
 }
 
 /// Checks that a joint vector has one value per joint.
 pub(crate) fn check_len(model: &crate::model::Model, q: &[f64]) -> Result<(), ik::IkError> {
     if q.len() != model.dof() {
-        return Err(ik::IkError::WrongJointCount { expected: model.dof(), got: q.len() });
+        return Err(ik::IkError::WrongJointCount {
+            expected: model.dof(),
+            got: q.len(),
+        });
     }
     Ok(())
 }

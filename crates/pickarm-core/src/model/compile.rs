@@ -5,7 +5,7 @@ use toml::Spanned;
 
 use super::builtin::{BUILTIN_NAMES, builtin_source};
 use super::error::{Locator, ModelError, SourcePos};
-use super::robot::{Convention, Joint, JointKind, Model};
+use super::robot::{Convention, Joint, JointKind, Model, Twist};
 use super::spec::{FrameSpec, ModelSpec};
 use super::units::{AngleUnit, DisplayUnits, LengthUnit};
 use crate::spatial::Pose;
@@ -15,7 +15,11 @@ use crate::spatial::Pose;
 pub fn parse_spec(text: &str, file: &str) -> Result<ModelSpec, ModelError> {
     toml::from_str::<ModelSpec>(text).map_err(|e| {
         let pos = SourcePos::from_offset(text, e.span().map_or(0, |s| s.start));
-        ModelError::Invalid { file: file.to_string(), pos, message: e.message().trim().to_string() }
+        ModelError::Invalid {
+            file: file.to_string(),
+            pos,
+            message: e.message().trim().to_string(),
+        }
     })
 }
 
@@ -28,8 +32,10 @@ pub fn load_model_str(text: &str, file: &str) -> Result<Model, ModelError> {
 /// Reads, checks and compiles a model file.
 pub fn load_model_file(path: &Path) -> Result<Model, ModelError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| ModelError::Io { file: file.clone(), message: e.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+        file: file.clone(),
+        message: e.to_string(),
+    })?;
     load_model_str(&text, &file)
 }
 
@@ -56,13 +62,19 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
     let length = LengthUnit::parse(units.length.get_ref()).ok_or_else(|| {
         loc.at(
             units.length.span(),
-            format!("unknown length unit `{}` (expected \"mm\" or \"m\")", units.length.get_ref()),
+            format!(
+                "unknown length unit `{}` (expected \"mm\" or \"m\")",
+                units.length.get_ref()
+            ),
         )
     })?;
     let angle = AngleUnit::parse(units.angle.get_ref()).ok_or_else(|| {
         loc.at(
             units.angle.span(),
-            format!("unknown angle unit `{}` (expected \"deg\" or \"rad\")", units.angle.get_ref()),
+            format!(
+                "unknown angle unit `{}` (expected \"deg\" or \"rad\")",
+                units.angle.get_ref()
+            ),
         )
     })?;
     let (ls, as_) = (length.to_si(), angle.to_si());
@@ -86,17 +98,25 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
     }
 
     let frame = |f: &Option<Spanned<FrameSpec>>, what: &str| -> Result<Pose, ModelError> {
-        let Some(f) = f else { return Ok(Pose::IDENTITY) };
+        let Some(f) = f else {
+            return Ok(Pose::IDENTITY);
+        };
         let f = f.get_ref();
         let xyz = finite3(&loc, f.translation.as_ref(), &format!("{what} translation"))?;
         let rpy = finite3(&loc, f.rpy.as_ref(), &format!("{what} rpy"))?;
-        Ok(Pose::from_xyz_rpy(xyz.map(|v| v * ls), rpy.map(|v| v * as_)))
+        Ok(Pose::from_xyz_rpy(
+            xyz.map(|v| v * ls),
+            rpy.map(|v| v * as_),
+        ))
     };
     let world_from_base = frame(&robot.base, "base")?;
     let last_from_gripper = frame(&robot.tool, "tool")?;
 
     if robot.links.is_empty() {
-        return Err(loc.at(spec.robot.span(), "robot has no links: add at least one [[robot.links]]"));
+        return Err(loc.at(
+            spec.robot.span(),
+            "robot has no links: add at least one [[robot.links]]",
+        ));
     }
     let mut joints = Vec::with_capacity(robot.links.len());
     for (i, link) in robot.links.iter().enumerate() {
@@ -122,7 +142,13 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
             match v {
                 None => Ok(0.0),
                 Some(v) if v.get_ref().is_finite() => Ok(v.get_ref() * scale),
-                Some(v) => Err(loc.at(v.span(), format!("link `{name}`: {field} is {} (must be a finite number)", v.get_ref()))),
+                Some(v) => Err(loc.at(
+                    v.span(),
+                    format!(
+                        "link `{name}`: {field} is {} (must be a finite number)",
+                        v.get_ref()
+                    ),
+                )),
             }
         };
         let a = num(&l.a, "a", ls)?;
@@ -151,17 +177,31 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
         };
         let max_velocity = match &l.max_velocity {
             None => None,
-            Some(v) if v.get_ref().is_finite() && *v.get_ref() > 0.0 => Some(v.get_ref() * value_scale),
+            Some(v) if v.get_ref().is_finite() && *v.get_ref() > 0.0 => {
+                Some(v.get_ref() * value_scale)
+            }
             Some(v) => {
                 return Err(loc.at(
                     v.span(),
-                    format!("link `{name}`: max_velocity must be a positive finite number, got {}", v.get_ref()),
+                    format!(
+                        "link `{name}`: max_velocity must be a positive finite number, got {}",
+                        v.get_ref()
+                    ),
                 ));
             }
         };
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
         // Snap the twist's sine and cosine so 90 deg gives exact zeros (keeps eq. 4 exact).
-        let snap = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
+        let snap = |x: f64| {
+            if x.abs() < 1e-15 {
+                0.0
+            } else if (x.abs() - 1.0).abs() < 1e-15 {
+                x.signum()
+            } else {
+                x
+            }
+        };
+        let (cos_alpha, sin_alpha) = (snap(cos_alpha), snap(sin_alpha));
         joints.push(Joint {
             name,
             kind,
@@ -171,8 +211,9 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
             theta,
             limits,
             max_velocity,
-            cos_alpha: snap(cos_alpha),
-            sin_alpha: snap(sin_alpha),
+            cos_alpha,
+            sin_alpha,
+            twist: Twist::classify(cos_alpha, sin_alpha),
         });
     }
 
@@ -180,17 +221,47 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
         name: spec.name.get_ref().clone(),
         convention,
         world_from_base,
+        tool_axes: signed_permutation(&last_from_gripper.rotation),
         last_from_gripper,
         joints,
         display: DisplayUnits { length, angle },
     })
 }
 
-fn finite3(loc: &Locator, v: Option<&Spanned<[f64; 3]>>, what: &str) -> Result<[f64; 3], ModelError> {
+/// `Some([(index, sign); 3])` when every column of `r` is +-1 times a unit axis (to
+/// 1e-15), else `None`.
+fn signed_permutation(r: &nalgebra::Matrix3<f64>) -> Option<[(usize, f64); 3]> {
+    let mut out = [(0, 0.0); 3];
+    for (k, slot) in out.iter_mut().enumerate() {
+        let col = r.column(k);
+        let (i, v) = col
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+        if (v.abs() - 1.0).abs() > 1e-15
+            || col
+                .iter()
+                .enumerate()
+                .any(|(j, x)| j != i && x.abs() > 1e-15)
+        {
+            return None;
+        }
+        *slot = (i, v.signum());
+    }
+    Some(out)
+}
+
+fn finite3(
+    loc: &Locator,
+    v: Option<&Spanned<[f64; 3]>>,
+    what: &str,
+) -> Result<[f64; 3], ModelError> {
     match v {
         None => Ok([0.0; 3]),
         Some(v) if v.get_ref().iter().all(|x| x.is_finite()) => Ok(*v.get_ref()),
-        Some(v) => Err(loc.at(v.span(), format!("{what} must be three finite numbers, got {:?}", v.get_ref()))),
+        Some(v) => Err(loc.at(
+            v.span(),
+            format!("{what} must be three finite numbers, got {:?}", v.get_ref()),
+        )),
     }
 }
-

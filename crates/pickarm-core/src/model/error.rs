@@ -92,9 +92,18 @@ mod tests {
     #[test]
     fn positions_are_one_based_characters() {
         let text = "ab\ncdé f\n";
-        assert_eq!(SourcePos::from_offset(text, 0), SourcePos { line: 1, column: 1 });
-        assert_eq!(SourcePos::from_offset(text, 4), SourcePos { line: 2, column: 2 });
+        assert_eq!(
+            SourcePos::from_offset(text, 0),
+            SourcePos { line: 1, column: 1 }
+        );
+        assert_eq!(
+            SourcePos::from_offset(text, 4),
+            SourcePos { line: 2, column: 2 }
+        );
         // 'f' is after a two-byte character: byte 8, character column 5.
-        assert_eq!(SourcePos::from_offset(text, 8), SourcePos { line: 2, column: 5 });
+        assert_eq!(
+            SourcePos::from_offset(text, 8),
+            SourcePos { line: 2, column: 5 }
+        );
     }
 }

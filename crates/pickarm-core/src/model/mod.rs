@@ -12,6 +12,7 @@
 mod builtin;
 mod compile;
 mod error;
+mod mechanism_spec;
 mod robot;
 mod spec;
 mod units;
@@ -19,6 +20,11 @@ mod units;
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
 pub use compile::{compile, load_model, load_model_file, load_model_str, parse_spec};
 pub use error::{ModelError, SourcePos};
+pub use mechanism_spec::{
+    BoxSpec, CylinderSpec, GeometrySpec, MarkerSpec, MechanismFileSpec, MechanismJointSpec,
+    MechanismSpec, MotionSpec, PartSpec, SimulationSpec,
+};
+pub(crate) use robot::Twist;
 pub use robot::{Convention, Joint, JointKind, Model};
 pub use spec::{FrameSpec, LinkSpec, ModelSpec, RobotSpec, UnitsSpec};
 pub use units::{AngleUnit, DisplayUnits, LengthUnit};

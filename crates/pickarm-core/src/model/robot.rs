@@ -54,6 +54,28 @@ pub struct Joint {
     pub(crate) max_velocity: Option<f64>,
     pub(crate) cos_alpha: f64,
     pub(crate) sin_alpha: f64,
+    pub(crate) twist: Twist,
+}
+
+/// The twist angle classified once at compile so forward kinematics can skip the
+/// multiplications of the common 0 and +-90 deg cases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Twist {
+    Zero,
+    Plus90,
+    Minus90,
+    General,
+}
+
+impl Twist {
+    pub(crate) fn classify(cos_alpha: f64, sin_alpha: f64) -> Self {
+        match (cos_alpha, sin_alpha) {
+            (1.0, 0.0) => Self::Zero,
+            (0.0, 1.0) => Self::Plus90,
+            (0.0, -1.0) => Self::Minus90,
+            _ => Self::General,
+        }
+    }
 }
 
 impl Joint {
@@ -119,6 +141,9 @@ pub struct Model {
     pub(crate) convention: Convention,
     pub(crate) world_from_base: Pose,
     pub(crate) last_from_gripper: Pose,
+    /// `Some` when the tool rotation is a signed permutation of axes (e.g. the seed
+    /// paper's Rot(y, 90 deg)): gripper column k = sign_k * last-frame column index_k.
+    pub(crate) tool_axes: Option<[(usize, f64); 3]>,
     pub(crate) joints: Vec<Joint>,
     pub(crate) display: DisplayUnits,
 }

@@ -2,6 +2,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use super::mechanism_spec::{MechanismSpec, SimulationSpec};
+
 /// A whole model file.
 ///
 /// ```toml
@@ -25,12 +27,12 @@ pub struct ModelSpec {
     pub units: Spanned<UnitsSpec>,
     /// The serial arm, as D-H rows.
     pub robot: Spanned<RobotSpec>,
-    /// Multibody mechanism (parts, markers, joints, motions); read by the `mbd` module.
+    /// Multibody mechanism (parts, markers, joints, motions); compiled by the `mbd` module.
     #[serde(default)]
-    pub mechanism: Option<Spanned<toml::Table>>,
+    pub mechanism: Option<Spanned<MechanismSpec>>,
     /// Simulation settings; read by the `mbd` module.
     #[serde(default)]
-    pub simulation: Option<Spanned<toml::Table>>,
+    pub simulation: Option<Spanned<SimulationSpec>>,
 }
 
 /// `[units]`: the units numbers are written in.

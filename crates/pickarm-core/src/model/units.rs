@@ -104,6 +104,9 @@ pub struct DisplayUnits {
 
 impl Default for DisplayUnits {
     fn default() -> Self {
-        Self { length: LengthUnit::Metre, angle: AngleUnit::Radian }
+        Self {
+            length: LengthUnit::Metre,
+            angle: AngleUnit::Radian,
+        }
     }
 }

@@ -28,12 +28,18 @@ impl Pose {
 
     /// A transform from a rotation and a translation.
     pub fn new(rotation: Matrix3<f64>, translation: Vector3<f64>) -> Self {
-        Self { rotation, translation }
+        Self {
+            rotation,
+            translation,
+        }
     }
 
     /// A pure translation.
     pub fn from_translation(translation: Vector3<f64>) -> Self {
-        Self { rotation: Matrix3::identity(), translation }
+        Self {
+            rotation: Matrix3::identity(),
+            translation,
+        }
     }
 
     /// A transform from URDF-style `xyz` and `rpy` (fixed-axis roll, pitch, yaw).
@@ -57,7 +63,10 @@ impl Pose {
     #[inline]
     pub fn inverse(&self) -> Pose {
         let rt = self.rotation.transpose();
-        Pose { rotation: rt, translation: -(rt * self.translation) }
+        Pose {
+            rotation: rt,
+            translation: -(rt * self.translation),
+        }
     }
 
     /// Maps a point given in the child frame into the parent frame.
@@ -168,7 +177,10 @@ mod tests {
         for angle in [1e-9, 1e-5, 0.3, 2.0, std::f64::consts::PI - 1e-7] {
             let r = Rotation3::from_axis_angle(&axis, angle);
             let v = rotation_log(r.matrix());
-            assert!((v - axis.into_inner() * angle).norm() < 1e-15 + 1e-12 * angle, "{angle}");
+            assert!(
+                (v - axis.into_inner() * angle).norm() < 1e-15 + 1e-12 * angle,
+                "{angle}"
+            );
         }
         assert_eq!(rotation_log(&Matrix3::identity()), Vector3::zeros());
     }

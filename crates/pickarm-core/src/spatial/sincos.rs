@@ -7,7 +7,10 @@
 //! interval); accuracy is checked against the C library in the tests. Arguments
 //! beyond 1e5 rad, and non-finite ones, go to the standard library.
 
+#![allow(clippy::excessive_precision)] // fdlibm constants, verbatim.
+
 const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
+const TOINT: f64 = 1.5 / f64::EPSILON;
 // pi/2 split as in fdlibm's __rem_pio2: the first 33 bits, then the next 53.
 const PIO2_1: f64 = 1.570_796_326_734_125_614_17e+00;
 const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
@@ -29,22 +32,31 @@ const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 /// `(sin x, cos x)`, to within about one ulp of the C library for |x| <= 1e5.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= 1e5) {
+    if x.is_nan() || x.abs() > 1e5 {
         return x.sin_cos();
     }
-    let n = (x * FRAC_2_PI).round();
+    // Round to nearest without a libm call: adding 1.5 * 2^52 pushes the fraction out
+    // of the mantissa (fdlibm's `toint`); the integer is in the low mantissa bits.
+    let shifted = x * FRAC_2_PI + TOINT;
+    let quadrant = shifted.to_bits() as u32;
+    let n = shifted - TOINT;
     let r = (x - n * PIO2_1) - n * PIO2_1T;
     let z = r * r;
     let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    let c = w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-    match (n as i64) & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    let c =
+        w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+    // Quadrant fix-up without branches (random joint angles would mispredict them):
+    // odd quadrants swap sin and cos; sin is negated in quadrants 2, 3; cos in 1, 2.
+    let swap = quadrant & 1 != 0;
+    let (a, b) = if swap { (c, s) } else { (s, c) };
+    let sin_flip = ((quadrant & 2) as u64) << 62;
+    let cos_flip = ((quadrant.wrapping_add(1) & 2) as u64) << 62;
+    (
+        f64::from_bits(a.to_bits() ^ sin_flip),
+        f64::from_bits(b.to_bits() ^ cos_flip),
+    )
 }
 
 #[cfg(test)]
@@ -61,12 +73,22 @@ mod tests {
     fn agrees_with_libm_to_two_ulp_or_tiny_absolute() {
         let mut g = SplitMix64::new(42);
         for k in 0..200_000 {
-            let x = if k % 2 == 0 { g.uniform(-10.0, 10.0) } else { g.uniform(-1e5, 1e5) };
+            let x = if k % 2 == 0 {
+                g.uniform(-10.0, 10.0)
+            } else {
+                g.uniform(-1e5, 1e5)
+            };
             let (s, c) = sin_cos(x);
             let (s0, c0) = x.sin_cos();
             // Near zeros of sin/cos the reduction error dominates; absolute 4e-16 bound.
-            assert!(ulps(s, s0) <= 2.0 || (s - s0).abs() < 4e-16 * x.abs().max(1.0), "sin({x})");
-            assert!(ulps(c, c0) <= 2.0 || (c - c0).abs() < 4e-16 * x.abs().max(1.0), "cos({x})");
+            assert!(
+                ulps(s, s0) <= 2.0 || (s - s0).abs() < 4e-16 * x.abs().max(1.0),
+                "sin({x})"
+            );
+            assert!(
+                ulps(c, c0) <= 2.0 || (c - c0).abs() < 4e-16 * x.abs().max(1.0),
+                "cos({x})"
+            );
         }
     }
 

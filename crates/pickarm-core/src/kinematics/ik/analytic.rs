@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 use super::error::{IkError, UnreachableKind};
 use super::select::normalize_into_limits;
 use crate::model::{Convention, JointKind, Model};
-use crate::spatial::Pose;
+use crate::spatial::{Pose, atan2};
 
 /// Largest angle (rad) by which a requested approach may leave the arm plane before
 /// [`solve_arm`] refuses it; smaller deviations are projected into the plane.
@@ -99,10 +99,16 @@ impl ArmSolutions {
     fn new() -> Self {
         let empty = ArmSolution {
             joints: [0.0; 4],
-            branch: Branch { waist: WaistBranch::Front, elbow: ElbowBranch::Up },
+            branch: Branch {
+                waist: WaistBranch::Front,
+                elbow: ElbowBranch::Up,
+            },
             within_limits: false,
         };
-        Self { items: [empty; 4], len: 0 }
+        Self {
+            items: [empty; 4],
+            len: 0,
+        }
     }
     fn push(&mut self, s: ArmSolution) {
         self.items[self.len] = s;
@@ -138,8 +144,10 @@ pub struct ArmGeometry {
     wz: f64,
     /// Lateral offset of the arm plane along z1 (m).
     delta: f64,
-    /// Angle of the tool's approach axis from x4 in the arm plane.
+    /// Angle of the tool's approach axis from x4 in the arm plane, and its cos / sin.
     beta: f64,
+    cos_beta: f64,
+    sin_beta: f64,
     offsets: [f64; 4],
     limits: [[f64; 2]; 4],
 }
@@ -152,7 +160,9 @@ impl ArmGeometry {
             return fail(format!("it has {} joints, the family has 4", model.dof()));
         }
         if model.convention() != Convention::Standard {
-            return fail("it uses modified D-H; the closed form is written for standard D-H".into());
+            return fail(
+                "it uses modified D-H; the closed form is written for standard D-H".into(),
+            );
         }
         let j = model.joints();
         if let Some(p) = j.iter().find(|j| j.kind() != JointKind::Revolute) {
@@ -175,7 +185,10 @@ impl ArmGeometry {
         let tool = model.last_from_gripper();
         let u = tool.rotation.column(2);
         if u.y.abs() > GEOMETRY_TOLERANCE {
-            return fail("the tool's approach axis is not in the arm plane (its y4 component is not 0)".into());
+            return fail(
+                "the tool's approach axis is not in the arm plane (its y4 component is not 0)"
+                    .into(),
+            );
         }
         let t = tool.translation;
         Ok(Self {
@@ -188,6 +201,8 @@ impl ArmGeometry {
             wz: -t.z,
             delta: j[1].d() + j[2].d() + j[3].d() + t.y,
             beta: (-u.z).atan2(u.x),
+            cos_beta: u.x / u.x.hypot(u.z),
+            sin_beta: -u.z / u.x.hypot(u.z),
             offsets: [j[0].theta(), j[1].theta(), j[2].theta(), j[3].theta()],
             limits: [j[0].limits(), j[1].limits(), j[2].limits(), j[3].limits()],
         })
@@ -215,7 +230,7 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         TargetOrientation::Approach(a) => {
             let a = geo.base_from_world.transform_vector(&a);
             let n = a.norm();
-            if !(n > 0.0) {
+            if n.is_nan() || n <= 0.0 {
                 return Err(IkError::ZeroApproach);
             }
             Some(a / n)
@@ -234,25 +249,39 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
     let rr = (rho2 - lat2).max(0.0).sqrt();
     let axis_scale = geo.l2 + geo.l3;
     let on_axis = rr <= 1e-12 * axis_scale && geo.delta.abs() <= 1e-12 * axis_scale;
-    let gamma = if on_axis {
+    // Direction of the target from the waist axis (theta1 before the offset correction).
+    // Sines and cosines are formed algebraically; only the angles themselves need atan2.
+    let (cg, sg, gamma) = if on_axis {
         // theta1 is free on the waist axis: take it from the approach's horizontal part.
         match approach {
-            Some(a) if a.x.hypot(a.y) > 1e-9 => a.y.atan2(a.x),
-            Some(_) => 0.0,
+            Some(a) if a.x.hypot(a.y) > 1e-9 => {
+                let h = a.x.hypot(a.y);
+                (a.x / h, a.y / h, atan2(a.y, a.x))
+            }
+            Some(_) => (1.0, 0.0, 0.0),
             None => return Err(IkError::PitchOnAxis),
         }
     } else {
-        p.y.atan2(p.x)
+        let rho = rho2.sqrt();
+        (p.x / rho, p.y / rho, atan2(p.y, p.x))
     };
-    let theta1_front = gamma - (-geo.delta).atan2(rr);
-    let theta1_back = gamma - (-geo.delta).atan2(-rr);
     let mut out = ArmSolutions::new();
     let mut nearest_miss: Option<(UnreachableKind, f64)> = None;
     let mut least_deviation = f64::INFINITY;
-    for (waist, theta1, radial) in
-        [(WaistBranch::Front, theta1_front, rr), (WaistBranch::Back, theta1_back, -rr)]
-    {
-        let (s1, c1) = theta1.sin_cos();
+    let plane_tolerance = APPROACH_PLANE_TOLERANCE.sin();
+    for (waist, radial) in [(WaistBranch::Front, rr), (WaistBranch::Back, -rr)] {
+        // theta1 = gamma - atan2(-delta, radial): (cos, sin) of the correction angle.
+        let (cb, sb, correction) = if geo.delta == 0.0 {
+            match waist {
+                WaistBranch::Front => (1.0, 0.0, 0.0),
+                WaistBranch::Back => (-1.0, 0.0, std::f64::consts::PI),
+            }
+        } else {
+            let h = (radial * radial + geo.delta * geo.delta).sqrt();
+            (radial / h, -geo.delta / h, atan2(-geo.delta, radial))
+        };
+        let theta1 = gamma - correction;
+        let (c1, s1) = (cg * cb + sg * sb, sg * cb - cg * sb);
         // Approach in frame 0: given, or from the pitch, pointing away from the waist
         // axis in this branch's plane (along +x1 in front, -x1 behind).
         let a_world = match (approach, target.orientation) {
@@ -267,20 +296,23 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         // The approach must lie in this branch's arm plane (normal z1 = (S1, -C1, 0)).
         // Without a lateral offset both branches share one plane; with one they do not.
         let lateral = a_world.x * s1 - a_world.y * c1;
-        let deviation = lateral.clamp(-1.0, 1.0).asin().abs();
-        if deviation > APPROACH_PLANE_TOLERANCE {
-            least_deviation = least_deviation.min(deviation);
+        if lateral.abs() > plane_tolerance {
+            least_deviation = least_deviation.min(lateral.clamp(-1.0, 1.0).asin().abs());
             continue;
         }
         let along = a_world.x * c1 + a_world.y * s1;
-        let psi = a_world.z.atan2(along);
-        let phi = psi - geo.beta;
-        let (sp, cp) = phi.sin_cos();
+        let h = (along * along + a_world.z * a_world.z).sqrt();
+        let (cpsi, spsi) = (along / h, a_world.z / h);
+        let phi = atan2(a_world.z, along) - geo.beta;
+        let (cp, sp) = (
+            cpsi * geo.cos_beta + spsi * geo.sin_beta,
+            spsi * geo.cos_beta - cpsi * geo.sin_beta,
+        );
         let m = radial - geo.a1 - (geo.wx * cp - geo.wz * sp);
         let n = p.z - geo.d1 - (geo.wx * sp + geo.wz * cp);
         let dist2 = m * m + n * n;
         let c3 = (dist2 - geo.l2 * geo.l2 - geo.l3 * geo.l3) / (2.0 * geo.l2 * geo.l3);
-        if !(c3.abs() <= 1.0 + 1e-12) {
+        if c3.is_nan() || c3.abs() > 1.0 + 1e-12 {
             let dist = dist2.sqrt();
             let miss = if c3 > 1.0 {
                 (UnreachableKind::TooFar, dist - (geo.l2 + geo.l3))
@@ -294,11 +326,14 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         }
         let c3 = c3.clamp(-1.0, 1.0);
         let s3_abs = (1.0 - c3 * c3).sqrt();
-        for (elbow, s3) in [(ElbowBranch::Up, -s3_abs), (ElbowBranch::Down, s3_abs)] {
-            let theta3 = s3.atan2(c3);
+        let theta3_abs = c3.acos();
+        for (elbow, s3, theta3) in [
+            (ElbowBranch::Up, -s3_abs, -theta3_abs),
+            (ElbowBranch::Down, s3_abs, theta3_abs),
+        ] {
             let k1 = geo.l2 + geo.l3 * c3;
             let k2 = geo.l3 * s3;
-            let theta2 = (n * k1 - m * k2).atan2(m * k1 + n * k2);
+            let theta2 = atan2(n * k1 - m * k2, m * k1 + n * k2);
             let theta4 = phi - theta2 - theta3;
             let raw = [theta1, theta2, theta3, theta4];
             let mut joints = [0.0; 4];
@@ -309,17 +344,29 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
                 within &= joints[k] >= lim[0] && joints[k] <= lim[1];
             }
             let duplicate = out.as_slice().iter().any(|s| {
-                s.joints.iter().zip(&joints).all(|(a, b)| super::super::wrap_angle(a - b).abs() < 1e-12)
+                s.joints
+                    .iter()
+                    .zip(&joints)
+                    .all(|(a, b)| super::super::wrap_angle(a - b).abs() < 1e-12)
             });
             if !duplicate {
-                out.push(ArmSolution { joints, branch: Branch { waist, elbow }, within_limits: within });
+                out.push(ArmSolution {
+                    joints,
+                    branch: Branch { waist, elbow },
+                    within_limits: within,
+                });
             }
         }
     }
     if out.is_empty() {
         return Err(match nearest_miss {
-            Some((kind, distance_outside)) => IkError::Unreachable { kind, distance_outside },
-            None => IkError::ApproachOutOfPlane { deviation: least_deviation },
+            Some((kind, distance_outside)) => IkError::Unreachable {
+                kind,
+                distance_outside,
+            },
+            None => IkError::ApproachOutOfPlane {
+                deviation: least_deviation,
+            },
         });
     }
     Ok(out)

@@ -19,7 +19,10 @@ pub enum IkError {
         deviation: f64,
     },
     /// The target cannot be reached by any branch.
-    #[error("target unreachable: {kind}, the wrist point is {:.6} m outside the reachable annulus", distance_outside)]
+    #[error(
+        "target unreachable: {kind}, the wrist point is {:.6} m outside the reachable annulus",
+        distance_outside
+    )]
     Unreachable {
         /// Which side of the workspace.
         kind: UnreachableKind,
@@ -31,7 +34,9 @@ pub enum IkError {
     #[error("approach vector has zero length")]
     ZeroApproach,
     /// A pitch target on the waist axis has no defined horizontal direction.
-    #[error("target is on the waist axis: a pitch does not define an approach there; give an approach vector")]
+    #[error(
+        "target is on the waist axis: a pitch does not define an approach there; give an approach vector"
+    )]
     PitchOnAxis,
     /// A joint vector of the wrong length was passed.
     #[error("expected {expected} joint values, got {got}")]

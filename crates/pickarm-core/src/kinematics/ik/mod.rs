@@ -18,4 +18,6 @@ pub use select::{
     LimitViolation, choose_nearest, choose_shortest, default_joint_weights, limit_violations,
     normalize_into_limits,
 };
-pub use solve::{IkAnswer, IkCandidate, IkMethod, IkRequest, OrientationGoal, Selection, SolverUsed, solve_ik};
+pub use solve::{
+    IkAnswer, IkCandidate, IkMethod, IkRequest, OrientationGoal, Selection, SolverUsed, solve_ik,
+};

@@ -38,10 +38,16 @@ impl PoseTarget {
     /// A position-and-approach target (the rotation about the approach is arbitrary).
     pub fn position_approach(position: Vector3<f64>, approach: Vector3<f64>) -> Self {
         let z = approach.normalize();
-        let helper = if z.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+        let helper = if z.x.abs() < 0.9 {
+            Vector3::x()
+        } else {
+            Vector3::y()
+        };
         let y = z.cross(&helper).normalize();
         let x = y.cross(&z);
-        Self { pose: Pose::new(Matrix3::from_columns(&[x, y, z]), position) }
+        Self {
+            pose: Pose::new(Matrix3::from_columns(&[x, y, z]), position),
+        }
     }
 }
 
@@ -62,6 +68,10 @@ pub struct IkOptions {
     pub initial_damping: f64,
     /// Weight of orientation rows against position rows (m per rad).
     pub orientation_weight: f64,
+    /// A start is abandoned after this many consecutive steps that each reduce the
+    /// squared residual by less than 10 % (Gauss-Newton converges much faster near a
+    /// solution, so such a start is stuck in a valley or against a limit).
+    pub stall_iterations: usize,
 }
 
 impl Default for IkOptions {
@@ -74,6 +84,7 @@ impl Default for IkOptions {
             seed: DEFAULT_SEED,
             initial_damping: 1e-3,
             orientation_weight: 0.5,
+            stall_iterations: 6,
         }
     }
 }
@@ -122,7 +133,12 @@ fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
             (6, v.norm())
         }
     };
-    Residual { r, rows, pos_err, ori_err }
+    Residual {
+        r,
+        rows,
+        pos_err,
+        ori_err,
+    }
 }
 
 /// Solves `gripper_pose(q) = target` (under `mask`) from `q0`, writing the solution
@@ -133,7 +149,8 @@ fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
 /// `-[a]x J_w`, or the rotation vector of `R R*^T`, with Jacobian `J_w` to first order),
 /// clamping every step into the joint limits. A start ends when the tolerances are met,
 /// the damping saturates (no descent direction) or the iteration cap is hit; then a
-/// seeded random configuration within the limits is tried, up to `max_starts`.
+/// seeded random configuration within the limits is tried, up to `max_starts`. A start
+/// also ends when it stalls (see [`IkOptions::stall_iterations`]).
 ///
 /// Never reports success above tolerance: an unreachable target is
 /// [`IkError::NotConverged`] with the best residual found (`q_out` then holds that
@@ -165,7 +182,9 @@ pub fn solve_numeric(
                 q0[i]
             } else {
                 let (lo, hi) = match j.kind() {
-                    JointKind::Revolute => (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI)),
+                    JointKind::Revolute => {
+                        (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
+                    }
                     JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
                 };
                 rng.uniform(lo, hi)
@@ -175,8 +194,11 @@ pub fn solve_numeric(
         let mut res = residual(&gripper_pose(model, q_out), &target.pose, mask, w);
         let mut cost = res.cost();
         let mut lambda = options.initial_damping;
+        let mut slow = 0;
         for _ in 0..options.max_iterations {
-            if res.pos_err <= options.position_tolerance && res.ori_err <= options.orientation_tolerance {
+            if res.pos_err <= options.position_tolerance
+                && res.ori_err <= options.orientation_tolerance
+            {
                 return Ok(NumericIkReport {
                     iterations,
                     starts: start + 1,
@@ -186,18 +208,31 @@ pub fn solve_numeric(
             }
             iterations += 1;
             build_normal_equations(model, data, q_out, mask, w, &res);
-            let max_diag = (0..n).map(|i| data.normal[i * n + i]).fold(0.0, f64::max).max(1e-12);
+            let max_diag = (0..n)
+                .map(|i| data.normal[i * n + i])
+                .fold(0.0, f64::max)
+                .max(1e-12);
             let mut improved = false;
             while lambda < 1e10 {
-                let ok = damped_solve(n, &data.normal, lambda * max_diag, &data.rhs, &mut data.step);
+                let ok = damped_solve(
+                    n,
+                    &data.normal,
+                    lambda * max_diag,
+                    &data.rhs,
+                    &mut data.step,
+                );
                 if ok {
                     for (i, j) in model.joints().iter().enumerate() {
                         let [lo, hi] = j.limits();
-                        data.q_trial[i] = (q_out[i] + data.step[i]).clamp(lo, hi);
+                        data.q_trial[i] = project_into_limits(j, q_out[i] + data.step[i], lo, hi);
                     }
-                    let trial = residual(&gripper_pose(model, &data.q_trial), &target.pose, mask, w);
+                    let trial =
+                        residual(&gripper_pose(model, &data.q_trial), &target.pose, mask, w);
                     let trial_cost = trial.cost();
                     if trial_cost < cost {
+                        // Stall detection: a start whose cost falls by less than 10 %
+                        // per step for several steps is stuck in a valley or at a limit.
+                        slow = if trial_cost > 0.9 * cost { slow + 1 } else { 0 };
                         q_out.copy_from_slice(&data.q_trial);
                         res = trial;
                         cost = trial_cost;
@@ -208,11 +243,12 @@ pub fn solve_numeric(
                 }
                 lambda *= 10.0;
             }
-            if !improved {
+            if !improved || slow >= options.stall_iterations {
                 break;
             }
         }
-        if res.pos_err <= options.position_tolerance && res.ori_err <= options.orientation_tolerance {
+        if res.pos_err <= options.position_tolerance && res.ori_err <= options.orientation_tolerance
+        {
             return Ok(NumericIkReport {
                 iterations,
                 starts: start + 1,
@@ -233,6 +269,18 @@ pub fn solve_numeric(
         position_error: best_err.0,
         orientation_error: best_err.1,
     })
+}
+
+/// Keeps a joint value inside its range after a step: revolute joints whose range spans
+/// a full turn wrap around (crossing the +-180 deg seam is a legal move there); all
+/// others are clamped to the limit they crossed.
+#[inline]
+fn project_into_limits(joint: &crate::model::Joint, q: f64, lo: f64, hi: f64) -> f64 {
+    if joint.kind() == JointKind::Revolute && hi - lo >= std::f64::consts::TAU - 1e-12 && !(lo..=hi).contains(&q) {
+        super::select::normalize_into_limits(q, [lo, hi], q)
+    } else {
+        q.clamp(lo, hi)
+    }
 }
 
 /// Fills `data.normal = K^T K` (n x n, row-major) and `data.rhs = -K^T r` for the task
@@ -303,7 +351,7 @@ fn damped_solve(n: usize, a: &[f64], mu: f64, b: &[f64], x: &mut [f64]) -> bool 
                 s -= l[i * n + k] * l[j * n + k];
             }
             if i == j {
-                if !(s > 0.0) {
+                if s.is_nan() || s <= 0.0 {
                     return false;
                 }
                 l[i * n + i] = s.sqrt();

@@ -5,28 +5,37 @@ use crate::model::{JointKind, Model};
 
 /// The representative of revolute angle `q` (mod 2 pi) that lies in `limits` and is
 /// nearest to `reference`; when no 2 pi shift brings it into the range, the
-/// representative nearest to the range. Shifts of up to +-3 turns are considered.
+/// representative nearest to the range.
 #[inline]
 pub fn normalize_into_limits(q: f64, limits: [f64; 2], reference: f64) -> f64 {
+    let [lo, hi] = limits;
+    // The representative nearest the reference; the common case is already in range.
     let base = super::super::wrap_angle(q - reference) + reference;
-    let mut best = base;
-    let mut best_key = (f64::INFINITY, f64::INFINITY);
-    for k in -3..=3 {
-        let c = base + k as f64 * TAU;
-        let excess = if c < limits[0] {
-            limits[0] - c
-        } else if c > limits[1] {
-            c - limits[1]
-        } else {
-            0.0
-        };
-        let key = (excess, (c - reference).abs());
-        if key < best_key {
-            best_key = key;
-            best = c;
-        }
+    if base >= lo && base <= hi {
+        return base;
     }
-    best
+    if !base.is_finite() {
+        return base;
+    }
+    // The first whole-turn shift toward the range; further shifts move away from the
+    // reference, so this is the nearest in-range representative if any is.
+    let (inside, beyond) = if base < lo {
+        let c = base + ((lo - base) / TAU).ceil() * TAU;
+        (c, c - TAU)
+    } else {
+        let c = base - ((base - hi) / TAU).ceil() * TAU;
+        (c, c + TAU)
+    };
+    if inside >= lo && inside <= hi {
+        return inside;
+    }
+    // No representative in range: the one closest to it.
+    let excess = |c: f64| if c < lo { lo - c } else { c - hi };
+    if excess(inside) <= excess(beyond) {
+        inside
+    } else {
+        beyond
+    }
 }
 
 /// A joint outside its range.
@@ -49,7 +58,11 @@ pub fn limit_violations(model: &Model, q: &[f64]) -> Vec<LimitViolation> {
         .enumerate()
         .filter_map(|(joint, (j, &value))| {
             let excess = j.limit_excess(value);
-            (excess != 0.0).then_some(LimitViolation { joint, value, excess })
+            (excess != 0.0).then_some(LimitViolation {
+                joint,
+                value,
+                excess,
+            })
         })
         .collect()
 }
@@ -73,7 +86,11 @@ fn shifted_toward(model: &Model, q: &[f64], from: &[f64], out: &mut Vec<f64>) {
 }
 
 fn within(model: &Model, q: &[f64]) -> bool {
-    model.joints().iter().zip(q).all(|(j, &v)| j.within_limits(v))
+    model
+        .joints()
+        .iter()
+        .zip(q)
+        .all(|(j, &v)| j.within_limits(v))
 }
 
 /// Picks, among the candidates inside the joint limits, the one with the least weighted
@@ -81,8 +98,19 @@ fn within(model: &Model, q: &[f64]) -> bool {
 /// are first shifted by whole turns to the in-range representative nearest `from`
 /// (the candidates are updated in place). Returns the index, or `None` when no
 /// candidate is within the limits.
-pub fn choose_nearest(model: &Model, candidates: &mut [Vec<f64>], from: &[f64], weights: &[f64]) -> Option<usize> {
-    let cost = |q: &[f64]| -> f64 { q.iter().zip(from).zip(weights).map(|((a, b), w)| w * (a - b).abs()).sum() };
+pub fn choose_nearest(
+    model: &Model,
+    candidates: &mut [Vec<f64>],
+    from: &[f64],
+    weights: &[f64],
+) -> Option<usize> {
+    let cost = |q: &[f64]| -> f64 {
+        q.iter()
+            .zip(from)
+            .zip(weights)
+            .map(|((a, b), w)| w * (a - b).abs())
+            .sum()
+    };
     pick(model, candidates, from, cost, |a, b| a < b)
 }
 
@@ -90,7 +118,12 @@ pub fn choose_nearest(model: &Model, candidates: &mut [Vec<f64>], from: &[f64], 
 /// every joint moves at its speed limit and all joints start and stop together:
 /// `max_i |q_i - from_i| / v_i`. Joints without a speed limit use `default_speed`
 /// (rad/s or m/s). Ties (within 1e-12 s) go to the smaller total travel.
-pub fn choose_shortest(model: &Model, candidates: &mut [Vec<f64>], from: &[f64], default_speed: f64) -> Option<usize> {
+pub fn choose_shortest(
+    model: &Model,
+    candidates: &mut [Vec<f64>],
+    from: &[f64],
+    default_speed: f64,
+) -> Option<usize> {
     let cost = |q: &[f64]| -> (f64, f64) {
         let time = model
             .joints()
@@ -102,7 +135,11 @@ pub fn choose_shortest(model: &Model, candidates: &mut [Vec<f64>], from: &[f64],
         (time, travel)
     };
     let better = |a: &(f64, f64), b: &(f64, f64)| {
-        if (a.0 - b.0).abs() > 1e-12 { a.0 < b.0 } else { a.1 < b.1 }
+        if (a.0 - b.0).abs() > 1e-12 {
+            a.0 < b.0
+        } else {
+            a.1 < b.1
+        }
     };
     pick(model, candidates, from, cost, better)
 }
@@ -128,4 +165,49 @@ fn pick<K>(
         }
     }
     best.map(|(i, _)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn normalisation_cases() {
+        let deg = |x: f64| x.to_radians();
+        // In range already.
+        assert!((normalize_into_limits(deg(30.0), [-PI, PI], 0.0) - deg(30.0)).abs() < 1e-15);
+        // 350 deg is -10 deg in a +-180 range.
+        assert!((normalize_into_limits(deg(350.0), [-PI, PI], 0.0) + deg(10.0)).abs() < 1e-12);
+        // A 0..360 range keeps 350 deg.
+        assert!(
+            (normalize_into_limits(deg(-10.0), [0.0, 2.0 * PI], 0.0) - deg(350.0)).abs() < 1e-12
+        );
+        // A +-360 range: the representative nearest the reference.
+        assert!(
+            (normalize_into_limits(deg(-10.0), [-2.0 * PI, 2.0 * PI], deg(300.0)) - deg(350.0))
+                .abs()
+                < 1e-12
+        );
+        assert!(
+            (normalize_into_limits(deg(350.0), [-2.0 * PI, 2.0 * PI], deg(-300.0)) + deg(10.0))
+                .abs()
+                < 1e-12
+        );
+        // No shift reaches a +-90 range from 170 deg: stays the nearest (170 deg, 80 beyond).
+        assert!(
+            (normalize_into_limits(deg(170.0), [-PI / 2.0, PI / 2.0], 0.0) - deg(170.0)).abs()
+                < 1e-12
+        );
+        // -190 deg in +-90: 170 deg is 80 beyond, -190 is 100 beyond: 170 deg.
+        assert!(
+            (normalize_into_limits(deg(-190.0), [-PI / 2.0, PI / 2.0], 0.0) - deg(170.0)).abs()
+                < 1e-12
+        );
+        // Range far from zero: [400, 500] deg takes 60 deg + 360.
+        assert!(
+            (normalize_into_limits(deg(60.0), [deg(400.0), deg(500.0)], 0.0) - deg(420.0)).abs()
+                < 1e-12
+        );
+    }
 }

@@ -5,7 +5,9 @@ use nalgebra::{Matrix3, Vector3};
 use super::analytic::{ArmGeometry, Branch, GripperTarget, TargetOrientation, solve_arm};
 use super::error::IkError;
 use super::numeric::{IkOptions, PoseTarget, TaskMask, solve_numeric};
-use super::select::{LimitViolation, choose_nearest, choose_shortest, default_joint_weights, limit_violations};
+use super::select::{
+    LimitViolation, choose_nearest, choose_shortest, default_joint_weights, limit_violations,
+};
 use crate::kinematics::KinematicsData;
 use crate::model::Model;
 use crate::spatial::Pose;
@@ -129,16 +131,28 @@ pub fn solve_ik(model: &Model, request: &IkRequest) -> Result<IkAnswer, IkError>
 
     let (solver, mut joint_sets, branches) = if use_analytic {
         let geo = ArmGeometry::from_model(model)?;
-        let target = GripperTarget { position: request.position, orientation: analytic_goal.unwrap() };
+        let target = GripperTarget {
+            position: request.position,
+            orientation: analytic_goal.unwrap(),
+        };
         let sols = solve_arm(&geo, &target)?;
         let sets: Vec<Vec<f64>> = sols.as_slice().iter().map(|s| s.joints.to_vec()).collect();
-        let branches: Vec<Option<Branch>> = sols.as_slice().iter().map(|s| Some(s.branch)).collect();
+        let branches: Vec<Option<Branch>> =
+            sols.as_slice().iter().map(|s| Some(s.branch)).collect();
         (SolverUsed::Analytic, sets, branches)
     } else {
         let (target, mask) = numeric_target(request)?;
         let mut data = KinematicsData::new(model);
         let mut q = vec![0.0; model.dof()];
-        solve_numeric(model, &mut data, &target, mask, &request.from, &request.options, &mut q)?;
+        solve_numeric(
+            model,
+            &mut data,
+            &target,
+            mask,
+            &request.from,
+            &request.options,
+            &mut q,
+        )?;
         (SolverUsed::Numeric, vec![q], vec![None])
     };
 
@@ -147,28 +161,45 @@ pub fn solve_ik(model: &Model, request: &IkRequest) -> Result<IkAnswer, IkError>
             let weights = w.clone().unwrap_or_else(|| default_joint_weights(model));
             choose_nearest(model, &mut joint_sets, &request.from, &weights)
         }
-        Selection::Shortest(speed) => choose_shortest(model, &mut joint_sets, &request.from, *speed),
+        Selection::Shortest(speed) => {
+            choose_shortest(model, &mut joint_sets, &request.from, *speed)
+        }
     };
     let solutions = joint_sets
         .into_iter()
         .zip(branches)
         .map(|(joints, branch)| {
             let violations = limit_violations(model, &joints);
-            IkCandidate { within_limits: violations.is_empty(), violations, joints, branch }
+            IkCandidate {
+                within_limits: violations.is_empty(),
+                violations,
+                joints,
+                branch,
+            }
         })
         .collect();
-    Ok(IkAnswer { solver, solutions, chosen })
+    Ok(IkAnswer {
+        solver,
+        solutions,
+        chosen,
+    })
 }
 
 fn numeric_target(request: &IkRequest) -> Result<(PoseTarget, TaskMask), IkError> {
     let p = request.position;
     Ok(match request.orientation {
-        OrientationGoal::Free => (PoseTarget::new(Pose::from_translation(p)), TaskMask::Position),
+        OrientationGoal::Free => (
+            PoseTarget::new(Pose::from_translation(p)),
+            TaskMask::Position,
+        ),
         OrientationGoal::Approach(a) => {
-            if !(a.norm() > 0.0) {
+            if a.norm().is_nan() || a.norm() <= 0.0 {
                 return Err(IkError::ZeroApproach);
             }
-            (PoseTarget::position_approach(p, a), TaskMask::PositionApproach)
+            (
+                PoseTarget::position_approach(p, a),
+                TaskMask::PositionApproach,
+            )
         }
         OrientationGoal::Pitch(psi) => {
             let h = Vector3::new(p.x, p.y, 0.0);
@@ -176,7 +207,10 @@ fn numeric_target(request: &IkRequest) -> Result<(PoseTarget, TaskMask), IkError
                 return Err(IkError::PitchOnAxis);
             }
             let a = h.normalize() * psi.cos() + Vector3::z() * psi.sin();
-            (PoseTarget::position_approach(p, a), TaskMask::PositionApproach)
+            (
+                PoseTarget::position_approach(p, a),
+                TaskMask::PositionApproach,
+            )
         }
         OrientationGoal::Rotation(r) => (PoseTarget::new(Pose::new(r, p)), TaskMask::FullPose),
     })

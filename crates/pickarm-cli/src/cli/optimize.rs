@@ -1,0 +1,203 @@
+//! `pickarm optimize`: link-length design against a required zone.
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Result;
+use pickarm_core::design::{Evaluation, StopReason, load_study, optimize_study};
+use pickarm_core::workspace::ZoneShape;
+use serde_json::{Map, Value, json};
+
+use crate::post::save_figure;
+use crate::post::workspace_plots::ObjectiveFigure;
+
+/// Arguments of `pickarm optimize`.
+#[derive(clap::Args, Debug)]
+pub struct OptimizeArgs {
+    /// Study: a built-in name (`eggplant`, the default) or a study file (TOML).
+    #[arg(default_value = "eggplant")]
+    study: String,
+    /// Write the objective figure (objective.svg/png) into this folder.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+fn values(names: &[String], x: &[f64]) -> Value {
+    let mut m = Map::new();
+    for (n, v) in names.iter().zip(x) {
+        m.insert(n.clone(), json!(v));
+    }
+    Value::Object(m)
+}
+
+/// Runs `pickarm optimize`.
+pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
+    let study = load_study(&args.study)?;
+    let report = optimize_study(&study)?;
+    let unit = study.base.display_units().length.symbol();
+    let names = &report.variables;
+    let objective_name: Vec<String> = study
+        .objective
+        .terms
+        .iter()
+        .map(|(t, w)| {
+            if *w == 1.0 {
+                t.name().to_string()
+            } else {
+                format!("{w}*{}", t.name())
+            }
+        })
+        .collect();
+    let objective_name = objective_name.join(" + ");
+
+    if let Some(dir) = &args.out {
+        let o = &report.optimum.x;
+        let fig = ObjectiveFigure {
+            title: format!(
+                "{}: objective {objective_name} over {}",
+                study.base.name(),
+                names.iter().take(2).cloned().collect::<Vec<_>>().join(", ")
+            ),
+            map: &report.map,
+            optimum: (o[0], o.get(1).copied().unwrap_or(0.5)),
+            rounded: report
+                .rounded
+                .as_ref()
+                .map(|r| (r.x[0], r.x.get(1).copied().unwrap_or(0.5))),
+            unit,
+        };
+        let written = save_figure(&fig, dir, "objective", (900, 800))?;
+        if !args.json {
+            for p in &written {
+                eprintln!("wrote {}", p.display());
+            }
+        }
+    }
+
+    let eval_json = |e: &Evaluation| json!({ "values": values(names, &e.x), "objective": e.objective, "coverage": e.coverage, "feasible": e.feasible });
+    if args.json {
+        let out = json!({
+            "study": study.file,
+            "model": study.base.name(),
+            "length_unit": unit,
+            "objective_kind": objective_name,
+            "optimum": values(names, &report.optimum.x),
+            "objective": report.optimum.objective,
+            "coverage": report.optimum.coverage,
+            "feasible": report.optimum.feasible,
+            "required_coverage": study.min_coverage,
+            "active_constraints": report.active,
+            "rounded": report.rounded.as_ref().map(|r| values(names, &r.x)),
+            "rounded_objective": report.rounded.as_ref().map(|r| r.objective),
+            "rounded_coverage": report.rounded.as_ref().map(|r| r.coverage),
+            "rounding_step": study.rounding_step,
+            "rounding_candidates": report.rounding_candidates.iter().map(eval_json).collect::<Vec<_>>(),
+            "initial": eval_json(&report.initial),
+            "evaluations": report.search.evaluations,
+            "stop": match report.search.stop { StopReason::MeshConverged => "mesh converged", StopReason::EvaluationBudget => "evaluation budget" },
+            "final_step": report.search.final_step,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    let show = |x: &[f64]| {
+        names
+            .iter()
+            .zip(x)
+            .map(|(n, v)| format!("{n} = {v:.3} {unit}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    println!(
+        "study: {} (model {}, objective {objective_name})",
+        study.file,
+        study.base.name()
+    );
+    if let ZoneShape::Rectangle { r, z } = &study.zone.shape {
+        let s = study.base.display_units().length.from_si();
+        println!(
+            "zone: r {:.1}..{:.1}, z {:.1}..{:.1} {unit}, check spacing {:.2} {unit}",
+            r[0] * s,
+            r[1] * s,
+            z[0] * s,
+            z[1] * s,
+            study.zone.spacing * s
+        );
+    }
+    println!("required coverage: {} %", study.min_coverage * 100.0);
+    println!(
+        "as written: {} -> objective {:.6e}, coverage {:.2} %",
+        show(&report.initial.x),
+        report.initial.objective,
+        report.initial.coverage * 100.0
+    );
+    println!(
+        "optimum: {} -> objective {:.6e}, coverage {:.2} %{}",
+        show(&report.optimum.x),
+        report.optimum.objective,
+        report.optimum.coverage * 100.0,
+        if report.optimum.feasible {
+            ""
+        } else {
+            " (INFEASIBLE: no design in the bounds meets the coverage)"
+        }
+    );
+    println!(
+        "search: {} evaluations ({}^{} grid, then mesh-adaptive polling), stopped: {}, final mesh {}",
+        report.search.evaluations,
+        report.search.grid_points,
+        names.len(),
+        match report.search.stop {
+            StopReason::MeshConverged => "mesh converged",
+            StopReason::EvaluationBudget => "evaluation budget spent",
+        },
+        report
+            .search
+            .final_step
+            .iter()
+            .map(|s| format!("{s:.2e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    if report.active.is_empty() {
+        println!("active constraints: none");
+    } else {
+        println!("active constraints: {}", report.active.join("; "));
+    }
+    let s = study.base.display_units().length.from_si();
+    for b in &report.binding {
+        println!(
+            "  binding zone points ({}): up to {} points near r/x {:.1}..{:.1}, z/y {:.1}..{:.1} {unit}",
+            b.reason.name(),
+            b.count,
+            b.min.x * s,
+            b.max.x * s,
+            b.min.y * s,
+            b.max.y * s
+        );
+    }
+    if let (Some(r), Some(step)) = (&report.rounded, study.rounding_step) {
+        println!(
+            "rounded to {step} {unit}: {} -> objective {:.6e}, coverage {:.2} %{}",
+            show(&r.x),
+            r.objective,
+            r.coverage * 100.0,
+            if r.feasible {
+                ""
+            } else {
+                " (no rounded candidate meets the coverage)"
+            }
+        );
+        for c in &report.rounding_candidates {
+            println!(
+                "  candidate {}: objective {:.6e}, coverage {:.2} %",
+                show(&c.x),
+                c.objective,
+                c.coverage * 100.0
+            );
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,347 @@
+//! `pickarm workspace`: reachable workspace, dexterity and coverage of a required zone.
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Result, bail};
+use pickarm_core::workspace::{
+    Approach, ApproachRequirement, CoverageReport, DexterityOptions, Estimate, WorkspaceOptions,
+    Zone, ZoneShape, compute_coverage, compute_dexterity, compute_workspace_with_progress,
+    load_zone, point_cloud,
+};
+use serde_json::json;
+
+use super::common::{ModelArg, length_scale};
+use crate::post::workspace_plots::{SectionFigure, cloud_csv, cloud_ply};
+use crate::post::{save_figure, write_atomic};
+
+/// Arguments of `pickarm workspace`.
+#[derive(clap::Args, Debug)]
+pub struct WorkspaceArgs {
+    #[command(flatten)]
+    model: ModelArg,
+    /// Joint-space samples (low-discrepancy, within the joint limits).
+    #[arg(long, short = 'n', default_value_t = 4_000_000)]
+    samples: u64,
+    /// Seed of the sequence's shift.
+    #[arg(long, default_value_t = pickarm_core::rng::DEFAULT_SEED)]
+    seed: u64,
+    /// Required zone: a built-in name (`eggplant`) or a zone file; adds coverage.
+    #[arg(long)]
+    zone: Option<String>,
+    /// Required approach without a zone: `horizontal`, `any` or `ax,ay,az`.
+    #[arg(long, default_value = "horizontal", allow_hyphen_values = true)]
+    approach: String,
+    /// Tolerance on the approach without a zone (degrees).
+    #[arg(long, default_value_t = 0.0)]
+    tolerance: f64,
+    /// Section cells along the height.
+    #[arg(long, default_value_t = 256)]
+    section_cells: usize,
+    /// Voxels along each side of the cube (0: no volume).
+    #[arg(long, default_value_t = 96)]
+    voxel_cells: usize,
+    /// Dexterity cells along the height.
+    #[arg(long, default_value_t = 128)]
+    dexterity_cells: usize,
+    /// Write figures (section.svg/png, manipulability.svg/png) and the point cloud
+    /// (cloud.csv, cloud.ply) into this folder.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Points in the exported cloud.
+    #[arg(long, default_value_t = 20_000)]
+    cloud: u64,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_approach(text: &str) -> Result<Approach> {
+    Ok(match text {
+        "horizontal" => Approach::Horizontal,
+        "any" => Approach::Any,
+        v => {
+            let v = super::common::parse_vector(v, "--approach")?;
+            if !(v.norm() > 0.0) {
+                bail!("--approach: the vector is zero");
+            }
+            Approach::Vector(v.normalize())
+        }
+    })
+}
+
+/// Runs `pickarm workspace`.
+pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
+    let model = args.model.load()?;
+    let (ls, lsym) = length_scale(&model);
+    if !(args.tolerance.is_finite() && (0.0..=180.0).contains(&args.tolerance)) {
+        bail!("--tolerance must be in [0, 180] degrees");
+    }
+    let zone: Option<Zone> = match &args.zone {
+        Some(z) => Some(load_zone(z, model.display_units().length)?),
+        None => None,
+    };
+    let requirement = match &zone {
+        Some(z) => pickarm_core::workspace::zone_requirement(&model, z),
+        None => ApproachRequirement {
+            approach: parse_approach(&args.approach)?,
+            tolerance: args.tolerance.to_radians(),
+        },
+    };
+    let options = WorkspaceOptions {
+        samples: args.samples,
+        seed: args.seed,
+        section_cells: args.section_cells,
+        voxel_cells: args.voxel_cells,
+    };
+    let bar = (args.samples >= 20_000_000 && !args.json).then(|| {
+        let b = indicatif::ProgressBar::new(args.samples);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "sampling {bar:40} {pos}/{len} ({per_sec}, {eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let map = compute_workspace_with_progress(&model, &options, &|done| {
+        if let Some(b) = &bar {
+            b.set_position(done);
+        }
+    })?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let dex = compute_dexterity(
+        &model,
+        &map,
+        &DexterityOptions {
+            cells: args.dexterity_cells,
+            requirement,
+        },
+    );
+    let coverage = zone.as_ref().map(|z| compute_coverage(&model, z));
+    let section = map.section_area();
+    let approach = dex.approach_area();
+    let volume = map.volume();
+    let a2 = ls * ls;
+    let v3 = ls * ls * ls;
+
+    if let Some(dir) = &args.out {
+        let zone_rect = zone.as_ref().and_then(|z| match z.shape {
+            ZoneShape::Rectangle { r, z } => Some([r[0], r[1], z[0], z[1]]),
+            _ => None,
+        });
+        let mut written = Vec::new();
+        let fig = SectionFigure {
+            title: format!(
+                "{}: workspace cross-section through the waist axis",
+                model.name()
+            ),
+            section: &map.section,
+            dexterity: Some(&dex),
+            zone: zone_rect,
+            unit: (ls, lsym),
+            heat: false,
+        };
+        written.extend(save_figure(&fig, dir, "section", (900, 900))?);
+        let heat = SectionFigure {
+            title: format!(
+                "{}: manipulability with the required approach (max {:.3e} m^3)",
+                model.name(),
+                dex.max_manipulability()
+            ),
+            heat: true,
+            ..fig
+        };
+        written.extend(save_figure(&heat, dir, "manipulability", (900, 900))?);
+        let cloud = point_cloud(&model, &map.sampler, args.cloud.min(args.samples));
+        for (name, bytes) in [
+            ("cloud.csv", cloud_csv(&cloud, ls)),
+            ("cloud.ply", cloud_ply(&cloud, ls)),
+        ] {
+            let p = dir.join(name);
+            write_atomic(&p, &bytes)?;
+            written.push(p);
+        }
+        if !args.json {
+            for p in &written {
+                eprintln!("wrote {}", p.display());
+            }
+        }
+    }
+
+    let est = |e: &Estimate, s: f64| json!({ "value": e.value * s, "error_bound": e.error_bound * s, "cell": e.cell_measure * s });
+    if args.json {
+        let mut out = json!({
+            "model": model.name(),
+            "length_unit": lsym,
+            "samples": map.samples,
+            "seed": args.seed,
+            "reach": map.reach * ls,
+            "radial_reach": map.radial_reach * ls,
+            "bbox": { "min": (map.bbox_min * ls).as_slice(), "max": (map.bbox_max * ls).as_slice() },
+            "section_area": section.value * a2,
+            "approach_area": approach.value * a2,
+            "volume": volume.map(|v| v.value * v3),
+            "estimates": {
+                "section_area": est(&section, a2),
+                "approach_area": est(&approach, a2),
+                "volume": volume.map(|v| est(&v, v3)),
+                "section_cell": map.section.r.cell * ls,
+                "dexterity_cell": dex.approach.r.cell * ls,
+                "voxel_cell": map.voxels.as_ref().map(|v| v.axes[0].cell * ls),
+            },
+            "dexterity": { "analytic": dex.analytic, "max_manipulability": dex.max_manipulability() },
+        });
+        if let Some(c) = &coverage {
+            out["coverage"] = json!(c.fraction);
+            out["coverage_detail"] = coverage_json(c, ls);
+        }
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    println!(
+        "model: {} ({} joint samples, seed {})",
+        model.name(),
+        map.samples,
+        args.seed
+    );
+    println!(
+        "reach: {:.1} {lsym} from the base origin, {:.1} {lsym} from the waist axis",
+        map.reach * ls,
+        map.radial_reach * ls
+    );
+    let b =
+        |v: nalgebra::Vector3<f64>| format!("[{:.1}, {:.1}, {:.1}]", v.x * ls, v.y * ls, v.z * ls);
+    println!(
+        "bounding box: {} .. {} {lsym}",
+        b(map.bbox_min),
+        b(map.bbox_max)
+    );
+    let line = |name: &str, e: &Estimate, s: f64, unit: &str, cell: String| {
+        println!(
+            "{name}: {:.6e} +- {:.2e} {unit} ({cell})",
+            e.value * s,
+            e.error_bound * s
+        );
+    };
+    line(
+        "section area",
+        &section,
+        a2,
+        &format!("{lsym}^2"),
+        format!(
+            "{} cells of {:.2} {lsym}",
+            section.occupied,
+            map.section.r.cell * ls
+        ),
+    );
+    line(
+        "approach area",
+        &approach,
+        a2,
+        &format!("{lsym}^2"),
+        format!(
+            "{} cells of {:.2} {lsym}, {}",
+            approach.occupied,
+            dex.approach.r.cell * ls,
+            if dex.analytic {
+                "closed-form IK per cell"
+            } else {
+                "numeric IK per cell"
+            }
+        ),
+    );
+    if let (Some(v), Some(g)) = (volume, map.voxels.as_ref()) {
+        line(
+            "volume",
+            &v,
+            v3,
+            &format!("{lsym}^3"),
+            format!("{} voxels of {:.2} {lsym}", v.occupied, g.axes[0].cell * ls),
+        );
+    }
+    if map.frame.full_turn {
+        let p = map.section.revolved_volume();
+        println!(
+            "volume (section turned a full turn, Pappus): {:.6e} +- {:.2e} {lsym}^3",
+            p.value * v3,
+            p.error_bound * v3
+        );
+    }
+    println!(
+        "max manipulability (position rows): {:.4e} m^3",
+        dex.max_manipulability()
+    );
+    if let Some(c) = &coverage {
+        print_coverage(
+            c,
+            ls,
+            lsym,
+            matches!(
+                zone.as_ref().map(|z| &z.shape),
+                Some(ZoneShape::Rectangle { .. })
+            ),
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// JSON of a coverage report (model length unit).
+pub fn coverage_json(c: &CoverageReport, ls: f64) -> serde_json::Value {
+    json!({
+        "points": c.points,
+        "covered": c.covered,
+        "fraction": c.fraction,
+        "spacing": c.spacing * ls,
+        "analytic": c.analytic,
+        "uncovered": c.uncovered.iter().map(|u| json!({
+            "reason": u.reason.name(),
+            "count": u.count,
+            "min": (u.min * ls).as_slice(),
+            "max": (u.max * ls).as_slice(),
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// Prints a coverage report.
+pub fn print_coverage(c: &CoverageReport, ls: f64, lsym: &str, rectangle: bool) {
+    println!(
+        "coverage: {:.2} % ({} of {} check points, spacing {:.2} {lsym}, {})",
+        c.fraction * 100.0,
+        c.covered,
+        c.points,
+        c.spacing * ls,
+        if c.analytic {
+            "closed-form IK"
+        } else {
+            "numeric IK"
+        }
+    );
+    for u in &c.uncovered {
+        let range = if rectangle {
+            format!(
+                "r {:.1}..{:.1}, z {:.1}..{:.1} {lsym}",
+                u.min.x * ls,
+                u.max.x * ls,
+                u.min.y * ls,
+                u.max.y * ls
+            )
+        } else {
+            format!(
+                "x {:.1}..{:.1}, y {:.1}..{:.1}, z {:.1}..{:.1} {lsym}",
+                u.min.x * ls,
+                u.max.x * ls,
+                u.min.y * ls,
+                u.max.y * ls,
+                u.min.z * ls,
+                u.max.z * ls
+            )
+        };
+        println!(
+            "  unreachable ({}): {} points, {range}",
+            u.reason.name(),
+            u.count
+        );
+    }
+}

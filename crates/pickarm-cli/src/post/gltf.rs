@@ -1,0 +1,353 @@
+//! glTF 2.0 binary (`.glb`) export of an animated [`Scene`]: one node and mesh per body,
+//! one translation and one rotation channel per moving body, linear interpolation.
+//!
+//! Written directly (JSON chunk via serde_json, binary chunk by hand) rather than with
+//! the `gltf-json` crate: the subset needed is small, and the crate was the heaviest
+//! compile of the workspace. Conformance is checked by the Khronos glTF validator in the
+//! tests (spec: <https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html>).
+use nalgebra::{Rotation3, UnitQuaternion};
+use serde_json::{Value, json};
+
+use super::scene::{Scene, body_mesh};
+
+const ARRAY_BUFFER: u32 = 34962;
+const ELEMENT_ARRAY_BUFFER: u32 = 34963;
+const FLOAT: u32 = 5126;
+const UNSIGNED_INT: u32 = 5125;
+
+struct Builder {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+}
+
+impl Builder {
+    /// Appends `bytes` as a new buffer view (4-byte aligned) and returns its index.
+    fn view(&mut self, bytes: &[u8], target: Option<u32>) -> usize {
+        while self.bin.len() % 4 != 0 {
+            self.bin.push(0);
+        }
+        let mut v = json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() });
+        if let Some(t) = target {
+            v["target"] = json!(t);
+        }
+        self.bin.extend_from_slice(bytes);
+        self.views.push(v);
+        self.views.len() - 1
+    }
+
+    fn accessor(
+        &mut self,
+        view: usize,
+        component: u32,
+        count: usize,
+        kind: &str,
+        min_max: Option<(Vec<f32>, Vec<f32>)>,
+    ) -> usize {
+        let mut a =
+            json!({ "bufferView": view, "componentType": component, "count": count, "type": kind });
+        if let Some((lo, hi)) = min_max {
+            a["min"] = json!(lo);
+            a["max"] = json!(hi);
+        }
+        self.accessors.push(a);
+        self.accessors.len() - 1
+    }
+}
+
+fn f32_bytes(values: impl IntoIterator<Item = f32>) -> Vec<u8> {
+    values.into_iter().flat_map(f32::to_le_bytes).collect()
+}
+
+/// The `.glb` bytes of `scene`. Times must be strictly increasing (glTF requires it for
+/// animation inputs); bodies' meshes are in their body frames, nodes carry the poses.
+pub fn scene_to_glb(scene: &Scene) -> Vec<u8> {
+    let mut b = Builder {
+        bin: Vec::new(),
+        views: Vec::new(),
+        accessors: Vec::new(),
+    };
+    let mut nodes = Vec::new();
+    let mut meshes = Vec::new();
+    let mut materials = Vec::new();
+    for (i, body) in scene.bodies.iter().enumerate() {
+        let mesh = body_mesh(body, 32);
+        let mut node = json!({ "name": body.name });
+        if let Some(first) = scene.poses.first() {
+            let (t, r) = pose_trs(&first[i]);
+            node["translation"] = json!(t);
+            node["rotation"] = json!(r);
+        }
+        if !mesh.indices.is_empty() {
+            let n = mesh.positions.len();
+            let pv = b.view(
+                &f32_bytes(mesh.positions.iter().flatten().copied()),
+                Some(ARRAY_BUFFER),
+            );
+            let (lo, hi) = mesh.bounds();
+            let pa = b.accessor(pv, FLOAT, n, "VEC3", Some((lo.to_vec(), hi.to_vec())));
+            let nv = b.view(
+                &f32_bytes(mesh.normals.iter().flatten().copied()),
+                Some(ARRAY_BUFFER),
+            );
+            let na = b.accessor(nv, FLOAT, n, "VEC3", None);
+            let iv = b.view(
+                &mesh
+                    .indices
+                    .iter()
+                    .flat_map(|i| i.to_le_bytes())
+                    .collect::<Vec<u8>>(),
+                Some(ELEMENT_ARRAY_BUFFER),
+            );
+            let ia = b.accessor(iv, UNSIGNED_INT, mesh.indices.len(), "SCALAR", None);
+            let [r, g, bl] = body.color;
+            materials.push(json!({
+                "name": format!("{}_material", body.name),
+                "pbrMetallicRoughness": { "baseColorFactor": [r, g, bl, 1.0], "metallicFactor": 0.3, "roughnessFactor": 0.6 },
+            }));
+            meshes.push(json!({
+                "name": body.name,
+                "primitives": [{ "attributes": { "POSITION": pa, "NORMAL": na }, "indices": ia, "material": materials.len() - 1 }],
+            }));
+            node["mesh"] = json!(meshes.len() - 1);
+        }
+        nodes.push(node);
+    }
+
+    let mut animations = Vec::new();
+    if scene.times.len() >= 2 {
+        let t0 = scene.times[0] as f32;
+        let times: Vec<f32> = scene.times.iter().map(|&t| t as f32 - t0).collect();
+        let tv = b.view(&f32_bytes(times.iter().copied()), None);
+        let ta = b.accessor(
+            tv,
+            FLOAT,
+            times.len(),
+            "SCALAR",
+            Some((vec![times[0]], vec![*times.last().unwrap()])),
+        );
+        let mut samplers = Vec::new();
+        let mut channels = Vec::new();
+        for (i, body) in scene.bodies.iter().enumerate() {
+            if !body.moving {
+                continue;
+            }
+            let mut translations = Vec::with_capacity(times.len() * 3);
+            let mut rotations = Vec::with_capacity(times.len() * 4);
+            let mut previous: Option<[f32; 4]> = None;
+            for frame in &scene.poses {
+                let (t, mut r) = pose_trs(&frame[i]);
+                // Keep consecutive quaternions in one hemisphere so interpolation takes
+                // the short way.
+                if let Some(p) = previous {
+                    if p.iter().zip(&r).map(|(a, b)| a * b).sum::<f32>() < 0.0 {
+                        r = r.map(|x| -x);
+                    }
+                }
+                previous = Some(r);
+                translations.extend_from_slice(&t);
+                rotations.extend_from_slice(&r);
+            }
+            for (path, data, kind) in [
+                ("translation", translations, "VEC3"),
+                ("rotation", rotations, "VEC4"),
+            ] {
+                let width = if kind == "VEC3" { 3 } else { 4 };
+                let v = b.view(&f32_bytes(data.iter().copied()), None);
+                let a = b.accessor(v, FLOAT, data.len() / width, kind, None);
+                samplers.push(json!({ "input": ta, "output": a, "interpolation": "LINEAR" }));
+                channels.push(
+                    json!({ "sampler": samplers.len() - 1, "target": { "node": i, "path": path } }),
+                );
+            }
+        }
+        if !channels.is_empty() {
+            animations
+                .push(json!({ "name": "simulation", "samplers": samplers, "channels": channels }));
+        }
+    }
+
+    while b.bin.len() % 4 != 0 {
+        b.bin.push(0);
+    }
+    let mut doc = json!({
+        "asset": { "version": "2.0", "generator": concat!("pickarm ", env!("CARGO_PKG_VERSION")) },
+        "scene": 0,
+        "scenes": [{ "name": scene.title, "nodes": (0..nodes.len()).collect::<Vec<_>>() }],
+        "nodes": nodes,
+        "buffers": [{ "byteLength": b.bin.len() }],
+    });
+    if !meshes.is_empty() {
+        doc["meshes"] = json!(meshes);
+        doc["materials"] = json!(materials);
+    }
+    if !b.views.is_empty() {
+        doc["bufferViews"] = json!(b.views);
+        doc["accessors"] = json!(b.accessors);
+    }
+    if !animations.is_empty() {
+        doc["animations"] = json!(animations);
+    }
+    let mut json_bytes = serde_json::to_vec(&doc).expect("JSON of plain values");
+    while json_bytes.len() % 4 != 0 {
+        json_bytes.push(b' ');
+    }
+    let total = 12 + 8 + json_bytes.len() + 8 + b.bin.len();
+    let mut out = Vec::with_capacity(total);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(json_bytes.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&json_bytes);
+    out.extend_from_slice(&(b.bin.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(&b.bin);
+    out
+}
+
+/// Translation and unit quaternion `[x, y, z, w]` of a pose.
+fn pose_trs(p: &pickarm_core::spatial::Pose) -> ([f32; 3], [f32; 4]) {
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(p.rotation));
+    let t = p.translation;
+    (
+        [t.x as f32, t.y as f32, t.z as f32],
+        [q.i as f32, q.j as f32, q.k as f32, q.w as f32],
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::post::scene::{Body, Shape};
+    use nalgebra::Vector3;
+    use pickarm_core::spatial::Pose;
+
+    fn sample_scene() -> Scene {
+        let bodies = vec![
+            Body {
+                name: "link".into(),
+                shapes: vec![Shape::Cylinder {
+                    from: Vector3::zeros(),
+                    to: Vector3::new(0.3, 0.0, 0.0),
+                    radius: 0.02,
+                }],
+                color: [0.8, 0.3, 0.2],
+                moving: true,
+            },
+            Body {
+                name: "ground".into(),
+                shapes: vec![],
+                color: [0.5; 3],
+                moving: false,
+            },
+        ];
+        let times: Vec<f64> = (0..5).map(|k| k as f64 * 0.25).collect();
+        let poses = times
+            .iter()
+            .map(|&t| {
+                let r = *Rotation3::from_axis_angle(&Vector3::z_axis(), t).matrix();
+                vec![Pose::new(r, Vector3::new(0.0, 0.0, 0.3)), Pose::IDENTITY]
+            })
+            .collect();
+        Scene {
+            title: "t".into(),
+            bodies,
+            times,
+            poses,
+            joints: vec![],
+            trace: vec![],
+            floor: 0.0,
+        }
+    }
+
+    #[test]
+    fn glb_layout_is_consistent() {
+        let glb = scene_to_glb(&sample_scene());
+        assert_eq!(&glb[0..4], b"glTF");
+        assert_eq!(
+            u32::from_le_bytes(glb[8..12].try_into().unwrap()) as usize,
+            glb.len()
+        );
+        let json_len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+        assert_eq!(&glb[16..20], b"JSON");
+        let doc: Value = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
+        let bin_len =
+            u32::from_le_bytes(glb[20 + json_len..24 + json_len].try_into().unwrap()) as usize;
+        assert_eq!(
+            doc["buffers"][0]["byteLength"].as_u64().unwrap() as usize,
+            bin_len
+        );
+        assert_eq!(json_len % 4, 0);
+        assert_eq!(bin_len % 4, 0);
+        // One moving body: a translation and a rotation channel.
+        assert_eq!(
+            doc["animations"][0]["channels"].as_array().unwrap().len(),
+            2
+        );
+        // Rotation output at t = 1 s: quaternion of 1 rad about z = (0, 0, sin 0.5, cos 0.5).
+        let acc = &doc["accessors"][doc["animations"][0]["samplers"][1]["output"]
+            .as_u64()
+            .unwrap() as usize];
+        let view = &doc["bufferViews"][acc["bufferView"].as_u64().unwrap() as usize];
+        let off = 24 + json_len + 4 + view["byteOffset"].as_u64().unwrap() as usize + 4 * 4 * 4;
+        let f =
+            |k: usize| f32::from_le_bytes(glb[off + 4 * k..off + 4 * k + 4].try_into().unwrap());
+        assert!((f(2) - 0.5f32.sin()).abs() < 1e-6 && (f(3) - 0.5f32.cos()).abs() < 1e-6);
+    }
+
+    /// Runs the Khronos glTF validator (npm `gltf-validator`, installed into
+    /// `tools/gltf-validator` by `npm ci` on first use) on `glb`; returns its report, or
+    /// `None` when Node.js is not installed (the only case in which the check is skipped).
+    pub(crate) fn khronos_validate(glb: &[u8]) -> Option<Value> {
+        use std::process::Command;
+        if Command::new("node").arg("--version").output().is_err() {
+            eprintln!("SKIPPED glTF validation: Node.js (node) is not installed");
+            return None;
+        }
+        let tool =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tools/gltf-validator");
+        if !tool.join("node_modules/gltf-validator").exists() {
+            let st = Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&tool)
+                .status();
+            assert!(
+                st.map(|s| s.success()).unwrap_or(false),
+                "npm ci in {} failed",
+                tool.display()
+            );
+        }
+        let path = std::env::temp_dir().join(format!(
+            "pickarm-validate-{}-{}.glb",
+            std::process::id(),
+            glb.len()
+        ));
+        std::fs::write(&path, glb).unwrap();
+        let out = Command::new("node")
+            .arg(tool.join("validate.mjs"))
+            .arg(&path)
+            .output()
+            .expect("run node");
+        let _ = std::fs::remove_file(&path);
+        let report: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+            panic!(
+                "validator output ({e}): {}",
+                String::from_utf8_lossy(&out.stderr)
+            )
+        });
+        Some(report)
+    }
+
+    #[test]
+    fn khronos_validator_finds_no_errors() {
+        let scene = crate::post::animation::tests::eggplant_scene(1.0, 50);
+        if let Some(report) = khronos_validate(&scene_to_glb(&scene)) {
+            println!("validator: {report}");
+            assert_eq!(report["errors"], 0, "{report}");
+        }
+        if let Some(report) = khronos_validate(&scene_to_glb(&sample_scene())) {
+            assert_eq!(report["errors"], 0, "{report}");
+        }
+    }
+}

@@ -1,0 +1,242 @@
+//! A study report as a small document model, rendered to Markdown and to one
+//! self-contained HTML file (figures inlined as SVG, no network, no scripts).
+use std::fmt::Write;
+
+/// A block of report content.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Block {
+    /// A paragraph of plain text.
+    Paragraph(String),
+    /// A bulleted list.
+    List(Vec<String>),
+    /// A table with a header row.
+    Table {
+        /// Column headings.
+        header: Vec<String>,
+        /// Rows of cells.
+        rows: Vec<Vec<String>>,
+    },
+    /// Preformatted text (tool output).
+    Pre(String),
+    /// A figure: inline SVG markup for HTML, and the path of its file for Markdown.
+    Figure {
+        /// Caption.
+        caption: String,
+        /// SVG document text.
+        svg: String,
+        /// File name (relative to the report) of the same figure.
+        file: String,
+    },
+}
+
+/// A titled section.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    /// Heading.
+    pub title: String,
+    /// Content.
+    pub blocks: Vec<Block>,
+}
+
+/// A whole report.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Report {
+    /// Title.
+    pub title: String,
+    /// One-paragraph summary under the title.
+    pub summary: String,
+    /// Sections in order.
+    pub sections: Vec<Section>,
+}
+
+impl Report {
+    /// Appends a section and returns it for filling.
+    pub fn section(&mut self, title: impl Into<String>) -> &mut Vec<Block> {
+        self.sections.push(Section {
+            title: title.into(),
+            blocks: Vec::new(),
+        });
+        &mut self.sections.last_mut().expect("just pushed").blocks
+    }
+
+    /// Markdown text.
+    pub fn to_markdown(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "# {}\n\n{}\n", self.title, self.summary);
+        for sec in &self.sections {
+            let _ = writeln!(s, "## {}\n", sec.title);
+            for b in &sec.blocks {
+                match b {
+                    Block::Paragraph(p) => {
+                        let _ = writeln!(s, "{p}\n");
+                    }
+                    Block::List(items) => {
+                        for i in items {
+                            let _ = writeln!(s, "- {i}");
+                        }
+                        s.push('\n');
+                    }
+                    Block::Table { header, rows } => {
+                        let esc = |c: &String| c.replace('|', "\\|");
+                        let _ = writeln!(
+                            s,
+                            "| {} |",
+                            header.iter().map(esc).collect::<Vec<_>>().join(" | ")
+                        );
+                        let _ =
+                            writeln!(s, "|{}", header.iter().map(|_| "---|").collect::<String>());
+                        for r in rows {
+                            let _ = writeln!(
+                                s,
+                                "| {} |",
+                                r.iter().map(esc).collect::<Vec<_>>().join(" | ")
+                            );
+                        }
+                        s.push('\n');
+                    }
+                    Block::Pre(t) => {
+                        let _ = writeln!(s, "```\n{}\n```\n", t.trim_end());
+                    }
+                    Block::Figure { caption, file, .. } => {
+                        let _ = writeln!(s, "![{caption}]({file})\n\n*{caption}*\n");
+                    }
+                }
+            }
+        }
+        s
+    }
+
+    /// One self-contained HTML page.
+    pub fn to_html(&self) -> String {
+        let mut s = String::new();
+        let _ = write!(
+            s,
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>{}</style></head><body>\n",
+            esc(&self.title),
+            CSS
+        );
+        let _ = writeln!(
+            s,
+            "<h1>{}</h1>\n<p>{}</p>",
+            esc(&self.title),
+            esc(&self.summary)
+        );
+        let _ = writeln!(s, "<nav><ol>");
+        for (i, sec) in self.sections.iter().enumerate() {
+            let _ = writeln!(s, "<li><a href=\"#s{i}\">{}</a></li>", esc(&sec.title));
+        }
+        let _ = writeln!(s, "</ol></nav>");
+        for (i, sec) in self.sections.iter().enumerate() {
+            let _ = writeln!(s, "<section id=\"s{i}\"><h2>{}</h2>", esc(&sec.title));
+            for b in &sec.blocks {
+                match b {
+                    Block::Paragraph(p) => {
+                        let _ = writeln!(s, "<p>{}</p>", esc(p));
+                    }
+                    Block::List(items) => {
+                        let _ = writeln!(
+                            s,
+                            "<ul>{}</ul>",
+                            items
+                                .iter()
+                                .map(|i| format!("<li>{}</li>", esc(i)))
+                                .collect::<String>()
+                        );
+                    }
+                    Block::Table { header, rows } => {
+                        let _ = write!(
+                            s,
+                            "<table><thead><tr>{}</tr></thead><tbody>",
+                            header
+                                .iter()
+                                .map(|h| format!("<th>{}</th>", esc(h)))
+                                .collect::<String>()
+                        );
+                        for r in rows {
+                            let _ = write!(
+                                s,
+                                "<tr>{}</tr>",
+                                r.iter()
+                                    .map(|c| format!("<td>{}</td>", esc(c)))
+                                    .collect::<String>()
+                            );
+                        }
+                        let _ = writeln!(s, "</tbody></table>");
+                    }
+                    Block::Pre(t) => {
+                        let _ = writeln!(s, "<pre>{}</pre>", esc(t.trim_end()));
+                    }
+                    Block::Figure { caption, svg, .. } => {
+                        let _ = writeln!(
+                            s,
+                            "<figure>{}<figcaption>{}</figcaption></figure>",
+                            strip_xml_prolog(svg),
+                            esc(caption)
+                        );
+                    }
+                }
+            }
+            let _ = writeln!(s, "</section>");
+        }
+        s.push_str("</body></html>\n");
+        s
+    }
+}
+
+const CSS: &str = "body{font-family:sans-serif;max-width:980px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}\
+table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}\
+th{background:#eee}td:first-child,th:first-child{text-align:left}pre{background:#f6f6f6;padding:.8em;overflow-x:auto}\
+figure{margin:1em 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic;color:#555}nav ol{columns:2}";
+
+/// Escapes text for HTML.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn strip_xml_prolog(svg: &str) -> &str {
+    match svg.find("<svg") {
+        Some(i) => &svg[i..],
+        None => svg,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_every_block_kind() {
+        let mut r = Report {
+            title: "T <1>".into(),
+            summary: "S".into(),
+            sections: vec![],
+        };
+        let b = r.section("A & B");
+        b.push(Block::Paragraph("p".into()));
+        b.push(Block::List(vec!["x".into()]));
+        b.push(Block::Table {
+            header: vec!["h|1".into(), "h2".into()],
+            rows: vec![vec!["1".into(), "2".into()]],
+        });
+        b.push(Block::Pre("out".into()));
+        b.push(Block::Figure {
+            caption: "c".into(),
+            svg: "<?xml version=\"1.0\"?><svg></svg>".into(),
+            file: "f.svg".into(),
+        });
+        let md = r.to_markdown();
+        assert!(
+            md.contains("| h\\|1 | h2 |") && md.contains("![c](f.svg)") && md.contains("## A & B")
+        );
+        let html = r.to_html();
+        assert!(
+            html.contains("<h2>A &amp; B</h2>")
+                && html.contains("<figure><svg></svg>")
+                && !html.contains("<?xml")
+        );
+        assert!(html.contains("<title>T &lt;1&gt;</title>"));
+    }
+}

@@ -1,0 +1,251 @@
+//! A neutral description of an animated mechanism (shapes, per-frame poses, a marker
+//! trace), shared by the GIF renderer and the glTF writer.
+use nalgebra::{Matrix3, Vector3};
+use pickarm_core::spatial::Pose;
+
+/// A body's shape in its own (body) frame, metres.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// Cylinder between two end-face centres.
+    Cylinder {
+        /// One end.
+        from: Vector3<f64>,
+        /// Other end.
+        to: Vector3<f64>,
+        /// Radius.
+        radius: f64,
+    },
+    /// Box with centre, edge lengths and axes.
+    Cuboid {
+        /// Centre.
+        center: Vector3<f64>,
+        /// Edge lengths.
+        size: Vector3<f64>,
+        /// Box axes in the body frame.
+        rotation: Matrix3<f64>,
+    },
+}
+
+/// One rigid body of the scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    /// Name (becomes the glTF node name).
+    pub name: String,
+    /// Shapes in the body frame.
+    pub shapes: Vec<Shape>,
+    /// RGB colour, 0..1.
+    pub color: [f32; 3],
+    /// Whether the body moves (ground-fixed bodies get no animation channel).
+    pub moving: bool,
+}
+
+/// An animated scene: bodies, their `world_from_body` pose at each time, joint
+/// centres to mark, and the path of a marker to trace.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// Title (model name).
+    pub title: String,
+    /// Bodies.
+    pub bodies: Vec<Body>,
+    /// Sample times (s), increasing.
+    pub times: Vec<f64>,
+    /// `poses[k][b]`: pose of body b at `times[k]`.
+    pub poses: Vec<Vec<Pose>>,
+    /// `joints[k]`: joint centres (world) at `times[k]`.
+    pub joints: Vec<Vec<Vector3<f64>>>,
+    /// `trace[k]`: the traced marker's position at `times[k]`.
+    pub trace: Vec<Vector3<f64>>,
+    /// Floor height (world z), drawn as a grid.
+    pub floor: f64,
+}
+
+/// A triangle mesh with per-vertex normals (flat shading: vertices are not shared
+/// across faces with different normals).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Mesh {
+    /// Vertex positions.
+    pub positions: Vec<[f32; 3]>,
+    /// Vertex normals (unit).
+    pub normals: Vec<[f32; 3]>,
+    /// Triangle corner indices, counter-clockwise seen from outside.
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    fn push_triangle(
+        &mut self,
+        a: Vector3<f64>,
+        b: Vector3<f64>,
+        c: Vector3<f64>,
+        n: Vector3<f64>,
+    ) {
+        let base = self.positions.len() as u32;
+        for p in [a, b, c] {
+            self.positions.push([p.x as f32, p.y as f32, p.z as f32]);
+            self.normals.push([n.x as f32, n.y as f32, n.z as f32]);
+        }
+        self.indices.extend_from_slice(&[base, base + 1, base + 2]);
+    }
+
+    fn push_quad(
+        &mut self,
+        a: Vector3<f64>,
+        b: Vector3<f64>,
+        c: Vector3<f64>,
+        d: Vector3<f64>,
+        n: Vector3<f64>,
+    ) {
+        self.push_triangle(a, b, c, n);
+        self.push_triangle(a, c, d, n);
+    }
+
+    /// Appends the triangulation of `shape` (cylinders with `segments` sides).
+    pub fn add_shape(&mut self, shape: &Shape, segments: usize) {
+        match shape {
+            Shape::Cylinder { from, to, radius } => {
+                self.add_cylinder(from, to, *radius, segments.max(3))
+            }
+            Shape::Cuboid {
+                center,
+                size,
+                rotation,
+            } => self.add_cuboid(center, size, rotation),
+        }
+    }
+
+    fn add_cylinder(
+        &mut self,
+        from: &Vector3<f64>,
+        to: &Vector3<f64>,
+        radius: f64,
+        segments: usize,
+    ) {
+        let axis = to - from;
+        let len = axis.norm();
+        if len <= 0.0 || radius <= 0.0 {
+            return;
+        }
+        let w = axis / len;
+        let helper = if w.x.abs() < 0.9 {
+            Vector3::x()
+        } else {
+            Vector3::y()
+        };
+        let u = w.cross(&helper).normalize();
+        let v = w.cross(&u);
+        let ring = |k: usize| {
+            let a = std::f64::consts::TAU * k as f64 / segments as f64;
+            u * a.cos() + v * a.sin()
+        };
+        for k in 0..segments {
+            let (r0, r1) = (ring(k), ring(k + 1));
+            let (a, b) = (from + r0 * radius, from + r1 * radius);
+            let (c, d) = (to + r1 * radius, to + r0 * radius);
+            let n = (r0 + r1).normalize();
+            self.push_quad(a, b, c, d, n);
+            self.push_triangle(*to, d, c, w);
+            self.push_triangle(*from, b, a, -w);
+        }
+    }
+
+    fn add_cuboid(&mut self, center: &Vector3<f64>, size: &Vector3<f64>, rotation: &Matrix3<f64>) {
+        let h = size * 0.5;
+        let axes = [
+            rotation.column(0).into_owned(),
+            rotation.column(1).into_owned(),
+            rotation.column(2).into_owned(),
+        ];
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            for sign in [1.0, -1.0] {
+                let n = axes[k] * sign;
+                let c = center + n * h[k];
+                let (a, b) = (axes[i] * h[i], axes[j] * h[j] * sign);
+                self.push_quad(c - a - b, c + a - b, c + a + b, c - a + b, n);
+            }
+        }
+    }
+
+    /// Axis-aligned bounds of the positions `(min, max)`; zeros when empty.
+    pub fn bounds(&self) -> ([f32; 3], [f32; 3]) {
+        if self.positions.is_empty() {
+            return ([0.0; 3], [0.0; 3]);
+        }
+        let mut lo = [f32::INFINITY; 3];
+        let mut hi = [f32::NEG_INFINITY; 3];
+        for p in &self.positions {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        (lo, hi)
+    }
+}
+
+/// The mesh of a body (all its shapes).
+pub fn body_mesh(body: &Body, segments: usize) -> Mesh {
+    let mut m = Mesh::default();
+    for s in &body.shapes {
+        m.add_shape(s, segments);
+    }
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Divergence theorem: volume = 1/3 sum over faces of (centroid . normal) * area.
+    fn volume(m: &Mesh) -> f64 {
+        m.indices
+            .chunks(3)
+            .map(|t| {
+                let p = |i: u32| {
+                    let v = m.positions[i as usize];
+                    Vector3::new(v[0] as f64, v[1] as f64, v[2] as f64)
+                };
+                let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+                a.dot(&b.cross(&c)) / 6.0
+            })
+            .sum()
+    }
+
+    #[test]
+    fn cylinder_mesh_is_closed_outward_with_the_polygon_volume() {
+        let mut m = Mesh::default();
+        let n = 24;
+        m.add_shape(
+            &Shape::Cylinder {
+                from: Vector3::new(0.1, 0.2, 0.3),
+                to: Vector3::new(0.5, 0.2, 0.3),
+                radius: 0.05,
+            },
+            n,
+        );
+        // A regular n-gon prism: area n/2 r^2 sin(2 pi / n) times the length.
+        let expected =
+            0.5 * n as f64 * 0.05f64.powi(2) * (std::f64::consts::TAU / n as f64).sin() * 0.4;
+        assert!(
+            (volume(&m) - expected).abs() < 1e-8 * expected.max(1.0),
+            "{} vs {expected}",
+            volume(&m)
+        );
+    }
+
+    #[test]
+    fn cuboid_mesh_volume_and_bounds() {
+        let mut m = Mesh::default();
+        m.add_shape(
+            &Shape::Cuboid {
+                center: Vector3::new(1.0, 0.0, 0.0),
+                size: Vector3::new(0.2, 0.4, 0.6),
+                rotation: Matrix3::identity(),
+            },
+            8,
+        );
+        assert!((volume(&m) - 0.048).abs() < 1e-7);
+        let (lo, hi) = m.bounds();
+        assert!((lo[0] - 0.9).abs() < 1e-6 && (hi[2] - 0.3).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,31 @@
+//! End-to-end tests of the `pickarm` binary: JSON contracts, exit codes, error messages.
+//! One test binary, one module per command family.
+mod kinematics_cli;
+mod workspace_cli;
+
+pub mod run {
+    use std::process::{Command, Output};
+
+    /// Runs `pickarm` with `args` in `dir` (default: a fresh temporary folder).
+    pub fn pickarm(args: &[&str]) -> Output {
+        Command::new(env!("CARGO_BIN_EXE_pickarm")).args(args).output().expect("run pickarm")
+    }
+
+    /// stdout as text.
+    pub fn stdout(o: &Output) -> String {
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    }
+
+    /// stderr as text.
+    pub fn stderr(o: &Output) -> String {
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    }
+
+    /// A fresh empty temporary folder for one test.
+    pub fn temp_dir(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("pickarm-test-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+}

@@ -1,0 +1,30 @@
+//! Design optimization: choose link lengths (and the pedestal height) so a crop's
+//! required zone lies inside the reachable workspace, as compactly as possible.
+//!
+//! A study file ([`load_study`], [`Study`]) names the model, the zone, the design
+//! variables with bounds, the objective ([`ObjectiveTerm`]: the seed paper's eq. 1
+//! ([`paper_objective`]), the section area or volume from the workspace code, the total
+//! reach, or a weighted sum) and the required coverage (default 100 %).
+//! [`optimize_study`] runs a deterministic derivative-free search ([`minimize`]: coarse
+//! grid, then a mesh-adaptive direct search with seeded poll bases, extreme barrier for
+//! the coverage constraint), rounds the optimum to the manufacturing step and re-checks
+//! every rounded candidate. Each design is a new [`Model`](crate::model::Model) compiled
+//! from the edited spec ([`Study::model_at`]): models stay immutable.
+//!
+//! Lengths in studies are in the model's length unit; reports use it too.
+
+mod error;
+mod optimize;
+mod search;
+mod study;
+
+pub use error::DesignError;
+pub use optimize::{
+    ObjectiveMap, OptimizationReport, evaluate_design, objective_value, optimize_study,
+    paper_objective,
+};
+pub use search::{Evaluation, SearchOptions, SearchResult, StopReason, minimize};
+pub use study::{
+    BUILTIN_STUDIES, DesignVariable, Objective, ObjectiveTerm, SolverOptions, Study, VariableField,
+    builtin_study_source, load_study, parse_study_str,
+};

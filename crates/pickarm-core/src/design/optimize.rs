@@ -1,0 +1,274 @@
+//! Running a study: evaluate designs, search, round, find the active constraints.
+use rayon::prelude::*;
+
+use super::error::DesignError;
+use super::search::{Evaluation, SearchOptions, SearchResult, StopReason, minimize};
+use super::study::{ObjectiveTerm, Study};
+use crate::model::Model;
+use crate::workspace::{
+    UncoveredPart, WorkspaceOptions, compute_coverage, compute_workspace, coverage_fraction,
+};
+
+/// The seed paper's eq. 1 as written, for upper arm `x1` and forearm `x2`:
+/// `f(X) = 1/4 pi (x1 + x2)^2 + 1/2 pi x2^2 - 1/2 (x1^2 + x2^2 - 2 x1 x2 cos 30 deg)`
+/// (in the square of the lengths' unit).
+pub fn paper_objective(x1: f64, x2: f64) -> f64 {
+    use std::f64::consts::PI;
+    0.25 * PI * (x1 + x2).powi(2) + 0.5 * PI * x2 * x2
+        - 0.5 * (x1 * x1 + x2 * x2 - 2.0 * x1 * x2 * (PI / 6.0).cos())
+}
+
+/// The value of the study's objective for `model` at `x` (model units).
+pub fn objective_value(study: &Study, model: &Model, x: &[f64]) -> Result<f64, DesignError> {
+    let ls = model.display_units().length.from_si();
+    let needs_area = study
+        .objective
+        .terms
+        .iter()
+        .any(|(t, _)| *t == ObjectiveTerm::Area);
+    let needs_volume = study
+        .objective
+        .terms
+        .iter()
+        .any(|(t, _)| *t == ObjectiveTerm::Volume);
+    let map = if needs_area || needs_volume {
+        let options = WorkspaceOptions {
+            voxel_cells: if needs_volume {
+                study.workspace.voxel_cells
+            } else {
+                0
+            },
+            ..study.workspace.clone()
+        };
+        Some(compute_workspace(model, &options)?)
+    } else {
+        None
+    };
+    let mut total = 0.0;
+    for &(term, w) in &study.objective.terms {
+        let v = match term {
+            ObjectiveTerm::Paper => paper_objective(x[0], x[1]),
+            ObjectiveTerm::Area => map.as_ref().map_or(0.0, |m| m.section_area().value) * ls * ls,
+            ObjectiveTerm::Volume => {
+                map.as_ref()
+                    .and_then(|m| m.volume())
+                    .map_or(0.0, |v| v.value)
+                    * ls
+                    * ls
+                    * ls
+            }
+            ObjectiveTerm::Reach => model.reach_bound() * ls,
+        };
+        total += w * v;
+    }
+    Ok(total)
+}
+
+/// Objective and coverage of design `x` (model length unit).
+pub fn evaluate_design(study: &Study, x: &[f64]) -> Result<Evaluation, DesignError> {
+    let model = study.model_at(x)?;
+    let coverage = coverage_fraction(&model, &study.zone);
+    let objective = objective_value(study, &model, x)?;
+    Ok(Evaluation {
+        x: x.to_vec(),
+        objective,
+        coverage,
+        feasible: coverage >= study.min_coverage - 1e-12,
+    })
+}
+
+/// The objective over the first two variables (others at the optimum), for the figure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectiveMap {
+    /// Name of the horizontal variable.
+    pub x_name: String,
+    /// Name of the vertical variable (None with a single variable).
+    pub y_name: Option<String>,
+    /// Horizontal values (model length unit).
+    pub xs: Vec<f64>,
+    /// Vertical values (empty with a single variable).
+    pub ys: Vec<f64>,
+    /// Evaluations, `xs` fastest.
+    pub values: Vec<Evaluation>,
+}
+
+/// What [`optimize_study`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OptimizationReport {
+    /// Variable names, in order.
+    pub variables: Vec<String>,
+    /// The design as written in the model file.
+    pub initial: Evaluation,
+    /// The optimum.
+    pub optimum: Evaluation,
+    /// Active constraints at the optimum, in words (`coverage >= 100 %`, `x1 <= 500 (upper bound)`).
+    pub active: Vec<String>,
+    /// Zone points lost by the infeasible poll points next to the optimum: where the
+    /// coverage constraint binds.
+    pub binding: Vec<UncoveredPart>,
+    /// The rounded design (None without a rounding step).
+    pub rounded: Option<Evaluation>,
+    /// Every rounding candidate evaluated (floor / ceil combinations).
+    pub rounding_candidates: Vec<Evaluation>,
+    /// The search record (coarse grid, evaluations, stop reason, final mesh).
+    pub search: SearchResult,
+    /// The objective over the two main variables.
+    pub map: ObjectiveMap,
+}
+
+/// Runs `study`: coarse grid and mesh-adaptive search ([`super::minimize`]), rounding to
+/// the manufacturing step with every rounded candidate re-checked, active constraints.
+pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> {
+    let k = study.variables.len();
+    let bounds: Vec<[f64; 2]> = study.variables.iter().map(|v| v.bounds).collect();
+    let widest = bounds.iter().map(|b| b[1] - b[0]).fold(0.0, f64::max);
+    let grid_points = match study.solver.grid {
+        0 => [41, 21, 9, 5].get(k - 1).copied().unwrap_or(3),
+        g => g,
+    };
+    let options = SearchOptions {
+        grid_points,
+        min_step: if study.solver.min_step > 0.0 {
+            study.solver.min_step
+        } else {
+            1e-5 * widest
+        },
+        max_evaluations: study.solver.max_evaluations,
+        seed: study.solver.seed,
+    };
+    let eval = |x: &[f64]| evaluate_design(study, x);
+    let search = minimize(&bounds, &options, &eval)?;
+    let initial = evaluate_design(study, &study.initial_values())?;
+    let optimum = search.best.clone();
+
+    // Active constraints.
+    let mut active = Vec::new();
+    for (i, v) in study.variables.iter().enumerate() {
+        let tol = 2.0 * search.final_step[i].max(1e-12);
+        if optimum.x[i] - v.bounds[0] <= tol {
+            active.push(format!("{} >= {} (lower bound)", v.name, v.bounds[0]));
+        }
+        if v.bounds[1] - optimum.x[i] <= tol {
+            active.push(format!("{} <= {} (upper bound)", v.name, v.bounds[1]));
+        }
+    }
+    let mut binding: Vec<UncoveredPart> = Vec::new();
+    if optimum.feasible && search.stop == StopReason::MeshConverged {
+        let lost: Vec<&Evaluation> = search.last_poll.iter().filter(|e| !e.feasible).collect();
+        if !lost.is_empty() {
+            active.push(format!("coverage >= {} %", study.min_coverage * 100.0));
+            for e in lost {
+                let report = compute_coverage(&study.model_at(&e.x)?, &study.zone);
+                for part in report.uncovered {
+                    match binding.iter_mut().find(|b| b.reason == part.reason) {
+                        Some(b) => {
+                            b.count = b.count.max(part.count);
+                            b.min = b.min.inf(&part.min);
+                            b.max = b.max.sup(&part.max);
+                        }
+                        None => binding.push(part),
+                    }
+                }
+            }
+        }
+    }
+
+    // Rounding: every floor / ceil combination, re-checked.
+    let mut rounding_candidates = Vec::new();
+    let mut rounded = None;
+    if let Some(step) = study.rounding_step {
+        let combos = 1usize << k.min(10);
+        let xs: Vec<Vec<f64>> = (0..combos)
+            .map(|mask| {
+                (0..k)
+                    .map(|i| {
+                        let x = optimum.x[i] / step;
+                        let up = i < 10 && mask & (1 << i) != 0;
+                        step * if up { x.ceil() } else { x.floor() }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut unique: Vec<Vec<f64>> = Vec::new();
+        for x in xs {
+            if !unique.contains(&x) {
+                unique.push(x);
+            }
+        }
+        rounding_candidates = unique
+            .par_iter()
+            .map(|x| evaluate_design(study, x))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut best: Option<&Evaluation> = None;
+        for c in &rounding_candidates {
+            if best.is_none_or(|b| c.better_than(b)) {
+                best = Some(c);
+            }
+        }
+        rounded = best.cloned();
+    }
+
+    // Objective map over the first two variables.
+    let map = if k == 2 {
+        let g = search.grid_points;
+        let axis = |i: usize| {
+            (0..g)
+                .map(|j| bounds[i][0] + (bounds[i][1] - bounds[i][0]) * j as f64 / (g - 1) as f64)
+                .collect()
+        };
+        ObjectiveMap {
+            x_name: study.variables[0].name.clone(),
+            y_name: Some(study.variables[1].name.clone()),
+            xs: axis(0),
+            ys: axis(1),
+            values: search.grid.clone(),
+        }
+    } else {
+        let n = if k == 1 { 81 } else { 21 };
+        let axis = |i: usize| -> Vec<f64> {
+            (0..n)
+                .map(|j| bounds[i][0] + (bounds[i][1] - bounds[i][0]) * j as f64 / (n - 1) as f64)
+                .collect()
+        };
+        let xs = axis(0);
+        let ys = if k == 1 { Vec::new() } else { axis(1) };
+        let pts: Vec<Vec<f64>> = if k == 1 {
+            xs.iter().map(|&a| vec![a]).collect()
+        } else {
+            ys.iter()
+                .flat_map(|&b| {
+                    let base = optimum.x.clone();
+                    xs.iter().map(move |&a| {
+                        let mut x = base.clone();
+                        x[0] = a;
+                        x[1] = b;
+                        x
+                    })
+                })
+                .collect()
+        };
+        let values = pts
+            .par_iter()
+            .map(|x| evaluate_design(study, x))
+            .collect::<Result<Vec<_>, _>>()?;
+        ObjectiveMap {
+            x_name: study.variables[0].name.clone(),
+            y_name: study.variables.get(1).map(|v| v.name.clone()),
+            xs,
+            ys,
+            values,
+        }
+    };
+
+    Ok(OptimizationReport {
+        variables: study.variables.iter().map(|v| v.name.clone()).collect(),
+        initial,
+        optimum,
+        active,
+        binding,
+        rounded,
+        rounding_candidates,
+        search,
+        map,
+    })
+}

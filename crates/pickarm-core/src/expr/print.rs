@@ -1,0 +1,122 @@
+//! The pretty printer: canonical lower-case ADAMS text that parses back to the same tree.
+
+use std::fmt::{self, Write};
+
+use super::ast::{BinOp, Kind, Node, SplineKind};
+
+/// Precedence levels, loosest first.
+const ADD: u8 = 1;
+const MUL: u8 = 2;
+const UNARY: u8 = 3;
+const POW: u8 = 4;
+const ATOM: u8 = 5;
+
+fn precedence(node: &Node) -> u8 {
+    match &node.kind {
+        Kind::Num { lit, .. } if lit.is_sign_negative() => UNARY,
+        Kind::Neg(_) => UNARY,
+        Kind::Binary(BinOp::Add | BinOp::Sub, ..) => ADD,
+        Kind::Binary(BinOp::Mul | BinOp::Div, ..) => MUL,
+        Kind::Binary(BinOp::Pow, ..) => POW,
+        _ => ATOM,
+    }
+}
+
+/// Writes `x` so that it parses back to the same bits: shortest round-trip digits,
+/// in exponent form when very large or very small.
+pub(crate) fn write_number(out: &mut impl Write, x: f64) -> fmt::Result {
+    let a = x.abs();
+    if a != 0.0 && !(1e-5..1e16).contains(&a) {
+        write!(out, "{x:e}")
+    } else {
+        write!(out, "{x}")
+    }
+}
+
+/// `x` as [`write_number`] writes it.
+pub(crate) fn number_text(x: f64) -> String {
+    let mut s = String::new();
+    let _ = write_number(&mut s, x);
+    s
+}
+
+/// Writes `node`, in parentheses when its precedence is below `min`.
+pub(crate) fn write_node(out: &mut impl Write, node: &Node, min: u8) -> fmt::Result {
+    let paren = precedence(node) < min;
+    if paren {
+        out.write_char('(')?;
+    }
+    match &node.kind {
+        Kind::Num { lit, deg } => {
+            write_number(out, *lit)?;
+            if *deg {
+                out.write_char('d')?;
+            }
+        }
+        Kind::Time => out.write_str("time")?,
+        Kind::Const(c) => out.write_str(c.name())?,
+        Kind::Neg(x) => {
+            out.write_char('-')?;
+            write_node(out, x, UNARY)?;
+        }
+        Kind::Binary(op, l, r) => {
+            let (text, lmin, rmin) = match op {
+                BinOp::Add => (" + ", ADD, MUL),
+                BinOp::Sub => (" - ", ADD, MUL),
+                BinOp::Mul => ("*", MUL, UNARY),
+                BinOp::Div => ("/", MUL, UNARY),
+                BinOp::Pow => ("**", ATOM, UNARY),
+            };
+            write_node(out, l, lmin)?;
+            out.write_str(text)?;
+            write_node(out, r, rmin)?;
+        }
+        Kind::Call(func, args) => {
+            out.write_str(&func.name().to_ascii_lowercase())?;
+            out.write_char('(')?;
+            for (i, arg) in args.iter().enumerate() {
+                match i {
+                    0 => {}
+                    1 if *func == super::ast::Func::If => out.write_str(": ")?,
+                    _ => out.write_str(", ")?,
+                }
+                write_node(out, arg, 0)?;
+            }
+            out.write_char(')')?;
+        }
+        Kind::Spline {
+            kind,
+            x,
+            z,
+            table,
+            order,
+        } => {
+            out.write_str(match kind {
+                SplineKind::Cubic => "cubspl(",
+                SplineKind::Akima => "akispl(",
+            })?;
+            write_node(out, x, 0)?;
+            out.write_str(", ")?;
+            write_node(out, z, 0)?;
+            write!(out, ", {table}")?;
+            if *order != 0 {
+                write!(out, ", {order}")?;
+            }
+            out.write_char(')')?;
+        }
+    }
+    if paren {
+        out.write_char(')')?;
+    }
+    Ok(())
+}
+
+/// `node` as text, in parentheses when its precedence is below `min`.
+pub(crate) fn node_text(node: &Node, min: u8) -> String {
+    let mut s = String::new();
+    let _ = write_node(&mut s, node, min);
+    s
+}
+
+/// Precedence a factor of a product needs (for lint suggestions such as `145d*time`).
+pub(crate) const FACTOR: u8 = MUL;

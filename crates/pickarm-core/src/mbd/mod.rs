@@ -1,0 +1,74 @@
+//! Multibody kinematics and inverse dynamics, after ADAMS: parts, markers, joints and
+//! motions; model verify; kinematic simulation with driver torques.
+//!
+//! A mechanism comes from a model file's `[mechanism]` section ([`load_mechanism`]) or
+//! is generated from a D-H robot ([`mechanism_from_dh`]: one part per link, markers at
+//! the joint axes, revolute or translational joints). It compiles into an immutable
+//! [`Mechanism`]; state and scratch live in a [`MechanismData`].
+//!
+//! # Formulation
+//!
+//! Absolute coordinates: each moving part has the world position of its centre of mass
+//! and its orientation as Euler parameters (a unit quaternion, singularity-free). The
+//! normalisation constraint `p . p = 1` is kept exactly rather than solved for: Newton
+//! steps are taken in the tangent space (a world-frame rotation `dpi` per part, applied
+//! as `p <- exp(dpi / 2) p` and renormalised), so each part has 6 velocity coordinates
+//! `(r_dot, omega)`. Each joint contributes its ADAMS equations (fixed 6, revolute 5,
+//! translational 5, cylindrical 4, universal 4, spherical 3, planar 3), built from four
+//! primitives (origin components, two kinds of perpendicularity, and the angle about
+//! z_j), each motion one driver equation.
+//!
+//! Stages, each filling the data: [`assemble`] (rank of the constraint Jacobian ->
+//! redundant equations dropped with their names; Newton from the declared positions;
+//! the dropped equations checked), [`solve_position`] (Newton-Raphson to
+//! [`SolverOptions::tolerance`], default 1e-10, with a Taylor predictor and reused LU
+//! factors), [`solve_velocity`] (`J v = nu`, the drives' exact first derivatives),
+//! [`solve_acceleration`] (`J a = gamma`, quadratic velocity terms plus the drives'
+//! second derivatives), [`solve_forces`] (`J^T lambda = Q - M a`: driver torques and
+//! joint reactions from the Lagrange multipliers, gravity and inertia included).
+//! [`simulate`] runs them over a time grid into [`SimulationResults`], [`verify`]
+//! reports like ADAMS's model verify and [`crosscheck`] compares with D-H kinematics.
+//!
+//! ```
+//! use pickarm_core::mbd::{load_mechanism, verify, VerifyOptions};
+//! let mech = load_mechanism("eggplant").unwrap();
+//! let report = verify(&mech, &VerifyOptions::default());
+//! assert_eq!((report.gruebler, report.dof), (0, 0));
+//! ```
+
+mod build;
+mod compile;
+mod crosscheck;
+mod data;
+mod equations;
+mod error;
+mod function;
+mod geometry;
+mod linalg;
+mod mechanism;
+mod simulate;
+mod solve;
+mod verify;
+mod violations;
+
+pub use build::{ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_dh};
+pub use crosscheck::{CrosscheckReport, crosscheck};
+pub use compile::{compile_mechanism, load_mechanism, load_mechanism_str};
+pub use data::{
+    MechanismData, SolverOptions, get_driver_force, get_joint_displacement, get_joint_reaction, get_marker_acceleration,
+    get_marker_pose, get_marker_velocity, get_part_pose, get_part_velocity,
+};
+pub use error::MbdError;
+pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
+pub use geometry::MassProperties;
+pub use mechanism::{
+    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId, MotionType, Part,
+    PartId, SimulationSettings,
+};
+pub use solve::{
+    Assembly, assemble, compute_constraint_jacobian, compute_residuals, displace, get_joint_rates, get_residuals,
+    solve_acceleration, solve_forces, solve_position, solve_velocity,
+};
+pub use simulate::{JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate};
+pub use verify::{RedundantEquation, VerifyOptions, VerifyReport, verify};
+pub use violations::{FLOOR_TOLERANCE, FloorSubject, LIMIT_TOLERANCE, Violation};

@@ -1,0 +1,150 @@
+//! Model verify, as in ADAMS: Gruebler count, true degrees of freedom from the rank of
+//! the constraint Jacobian, redundant equations, unconnected and massless parts, and
+//! whether the mechanism assembles.
+use super::data::{MechanismData, SolverOptions};
+use super::equations::Source;
+use super::mechanism::{JointType, Mechanism};
+use super::solve::assemble;
+
+/// Options of [`verify`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VerifyOptions {
+    /// Solver settings for the assembly.
+    pub solver: SolverOptions,
+    /// Whether dynamic quantities (torques) are asked for: then parts without mass fail
+    /// the verify instead of only being listed.
+    pub dynamics: bool,
+}
+
+/// A redundant equation, dropped by the solver.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RedundantEquation {
+    /// The joint it belongs to (for a motion's driver equation, the driven joint).
+    pub joint: String,
+    /// Which equation (`z_i . x_j`, `x position`, `motion rotation`).
+    pub equation: String,
+}
+
+/// What [`verify`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VerifyReport {
+    /// Gruebler count: 6 x moving parts - joint equations - motions (may be negative).
+    pub gruebler: i64,
+    /// True degrees of freedom: 6 x moving parts - rank of the constraint Jacobian.
+    pub dof: usize,
+    /// Moving parts (all but ground; parts fixed to ground count, as in ADAMS).
+    pub moving_parts: usize,
+    /// Joints by type, in [`JointType::ALL`] order, types present only.
+    pub joints: Vec<(JointType, usize)>,
+    /// Number of motions.
+    pub motions: usize,
+    /// Redundant equations (consistent with the others), in model order.
+    pub redundant: Vec<RedundantEquation>,
+    /// Parts without mass.
+    pub massless_parts: Vec<String>,
+    /// Parts with no chain of joints to ground.
+    pub unconnected_parts: Vec<String>,
+    /// Whether the mechanism assembled at t = 0.
+    pub assembled: bool,
+    /// Why it did not assemble.
+    pub assembly_error: Option<String>,
+    /// Everything that failed (empty when verified).
+    pub failures: Vec<String>,
+    /// Load warnings (likely unit mistakes in motion functions).
+    pub warnings: Vec<String>,
+    /// True when nothing failed: the mechanism assembles, is connected to ground and
+    /// has 0 degrees of freedom (and masses, when dynamics is asked for).
+    pub verified: bool,
+}
+
+/// Verifies a mechanism (assembles a fresh [`MechanismData`] at t = 0).
+pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
+    let moving = mech.moving_parts();
+    let removed: usize = mech.joints.iter().map(|j| j.kind.constraint_count()).sum::<usize>() + mech.motions.len();
+    let gruebler = 6 * moving as i64 - removed as i64;
+    let joints = JointType::ALL
+        .iter()
+        .map(|&t| (t, mech.joints.iter().filter(|j| j.kind == t).count()))
+        .filter(|&(_, n)| n > 0)
+        .collect();
+
+    let mut data = MechanismData::new(mech);
+    let assembly = assemble(mech, &mut data, &options.solver);
+    let (assembled, assembly_error) = match &assembly {
+        Ok(_) => (true, None),
+        Err(e) => (false, Some(e.to_string())),
+    };
+    let dof = data.dof();
+    let redundant = data
+        .redundant_equations()
+        .iter()
+        .map(|&k| {
+            let eq = &mech.equations[k];
+            match eq.source {
+                Source::Joint(j) => RedundantEquation { joint: mech.joints[j.0].name.clone(), equation: eq.label.to_string() },
+                Source::Motion(m) => RedundantEquation {
+                    joint: mech.joints[mech.motions[m.0].joint.0].name.clone(),
+                    equation: format!("motion {}", eq.label),
+                },
+            }
+        })
+        .collect();
+
+    let massless_parts: Vec<String> = mech.parts[1..]
+        .iter()
+        .filter(|p| !p.mass.is_some_and(|m| m > 0.0))
+        .map(|p| p.name.clone())
+        .collect();
+    let unconnected_parts = unconnected(mech);
+
+    let mut failures = Vec::new();
+    if let Some(e) = &assembly_error {
+        failures.push(format!("the model does not assemble: {e}"));
+    }
+    if !unconnected_parts.is_empty() {
+        failures.push(format!("parts not connected to ground: {}", unconnected_parts.join(", ")));
+    }
+    if dof > 0 {
+        failures.push(format!(
+            "{dof} degree(s) of freedom remain: a kinematic simulation needs 0 (add a motion for each free joint coordinate)"
+        ));
+    }
+    if options.dynamics && !massless_parts.is_empty() {
+        failures.push(format!("parts without mass (dynamics asked for): {}", massless_parts.join(", ")));
+    }
+    VerifyReport {
+        gruebler,
+        dof,
+        moving_parts: moving,
+        joints,
+        motions: mech.motions.len(),
+        redundant,
+        massless_parts,
+        unconnected_parts,
+        assembled,
+        assembly_error,
+        verified: failures.is_empty(),
+        failures,
+        warnings: mech.warnings.clone(),
+    }
+}
+
+/// Names of the moving parts with no chain of joints to ground.
+fn unconnected(mech: &Mechanism) -> Vec<String> {
+    let n = mech.parts.len();
+    let mut reached = vec![false; n];
+    reached[0] = true;
+    let mut changed = true;
+    while changed {
+        changed = false;
+        for j in &mech.joints {
+            let (a, b) = (mech.markers[j.i.0].part.0, mech.markers[j.j.0].part.0);
+            if reached[a] != reached[b] {
+                reached[a] = true;
+                reached[b] = true;
+                changed = true;
+            }
+        }
+    }
+    (1..n).filter(|&k| !reached[k]).map(|k| mech.parts[k].name.clone()).collect()
+}

@@ -1,0 +1,293 @@
+//! Joint-limit and floor-clearance violations found during a simulation, with the first
+//! crossing located by root-finding between steps (re-solving the positions).
+use super::data::{MechanismData, SolverOptions, get_marker_pose, get_part_pose};
+use super::error::MbdError;
+use super::mechanism::{JointId, MarkerId, Mechanism, PartId};
+use super::solve::{get_joint_rates, newton_position};
+
+/// Depth below the floor (m) tolerated before a clearance violation is reported.
+pub const FLOOR_TOLERANCE: f64 = 1e-9;
+
+/// Excess over a joint limit (rad or m) tolerated before a violation is reported (a
+/// drive that just reaches its limit, like the paper's shoulder at -90 deg, is not one).
+pub const LIMIT_TOLERANCE: f64 = 1e-9;
+
+/// What went below the floor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FloorSubject {
+    /// A part's geometry (its lowest point).
+    Part,
+    /// A marker's origin.
+    Marker,
+}
+
+/// A violation found by [`simulate`](super::simulate). Times in s, values SI.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Violation {
+    /// A joint left its range.
+    JointLimit {
+        /// Joint name.
+        joint: String,
+        /// First time outside the range (root-found between steps).
+        time: f64,
+        /// The limit crossed first (rad or m).
+        limit: f64,
+        /// The most extreme displacement over the run (rad or m).
+        extreme: f64,
+        /// When it was reached.
+        extreme_time: f64,
+    },
+    /// A part or marker went below the floor.
+    Floor {
+        /// Part or marker.
+        subject: FloorSubject,
+        /// Its name.
+        name: String,
+        /// First time below the floor (root-found between steps).
+        time: f64,
+        /// Greatest depth below the floor over the run (m).
+        depth: f64,
+        /// When it was reached.
+        deepest_time: f64,
+    },
+}
+
+impl Violation {
+    /// `"joint_limit"` or `"floor"`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::JointLimit { .. } => "joint_limit",
+            Self::Floor { .. } => "floor",
+        }
+    }
+    /// First time of the violation (s).
+    pub fn time(&self) -> f64 {
+        match self {
+            Self::JointLimit { time, .. } | Self::Floor { time, .. } => *time,
+        }
+    }
+    /// The joint, part or marker name.
+    pub fn name(&self) -> &str {
+        match self {
+            Self::JointLimit { joint, .. } => joint,
+            Self::Floor { name, .. } => name,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Subject {
+    Part(PartId),
+    Marker(MarkerId),
+}
+
+#[derive(Debug, Clone)]
+struct JointTrack {
+    joint: JointId,
+    first: Option<(f64, f64)>,
+    /// |excess|, value, time, velocity, acceleration.
+    extreme: (f64, f64, f64, f64, f64),
+}
+
+#[derive(Debug, Clone)]
+struct FloorTrack {
+    subject: Subject,
+    first: Option<f64>,
+    deepest: (f64, f64),
+}
+
+/// Watches a run; owns a scratch copy of the data to re-solve between steps.
+#[derive(Debug, Clone)]
+pub(crate) struct Tracker {
+    scratch: MechanismData,
+    snap: MechanismData,
+    joints: Vec<JointTrack>,
+    floors: Vec<FloorTrack>,
+    step: f64,
+}
+
+fn copy_state(dst: &mut MechanismData, src: &MechanismData) {
+    dst.time = src.time;
+    dst.level = src.level;
+    dst.r.copy_from_slice(&src.r);
+    dst.quat.copy_from_slice(&src.quat);
+    dst.rot.copy_from_slice(&src.rot);
+    dst.v.copy_from_slice(&src.v);
+    dst.w.copy_from_slice(&src.w);
+    dst.a.copy_from_slice(&src.a);
+    dst.alpha.copy_from_slice(&src.alpha);
+    dst.drive.copy_from_slice(&src.drive);
+    dst.base.copy_from_slice(&src.base);
+    dst.disp.copy_from_slice(&src.disp);
+    // The LU (if any) is kept: a Jacobian from within the same step, good as a chord.
+}
+
+fn lowest(mech: &Mechanism, data: &MechanismData, s: Subject) -> f64 {
+    match s {
+        Subject::Marker(m) => get_marker_pose(mech, data, m).translation.z,
+        Subject::Part(p) => {
+            let part = &mech.parts[p.0];
+            let d = get_part_pose(data, p).compose(&part.declared_pose().inverse());
+            part.geometry.as_ref().map_or(f64::INFINITY, |g| g.transformed(&d).lowest_z())
+        }
+    }
+}
+
+impl Tracker {
+    /// Starts watching a run whose data has just been assembled.
+    pub(crate) fn new(mech: &Mechanism, data: &MechanismData) -> Self {
+        let joints = (0..mech.joints.len())
+            .filter(|&k| {
+                let j = &mech.joints[k];
+                j.freedom.is_some() && (j.limits[0].is_finite() || j.limits[1].is_finite())
+            })
+            .map(|k| JointTrack { joint: JointId(k), first: None, extreme: (0.0, 0.0, 0.0, 0.0, 0.0) })
+            .collect();
+        let mut floors = Vec::new();
+        if mech.floor.is_some() {
+            for p in 1..mech.parts.len() {
+                if mech.parts[p].geometry.is_some() {
+                    floors.push(FloorTrack { subject: Subject::Part(PartId(p)), first: None, deepest: (0.0, 0.0) });
+                }
+            }
+            for (k, m) in mech.markers.iter().enumerate() {
+                if m.part != PartId::GROUND {
+                    floors.push(FloorTrack { subject: Subject::Marker(MarkerId(k)), first: None, deepest: (0.0, 0.0) });
+                }
+            }
+        }
+        Self { scratch: data.clone(), snap: data.clone(), joints, floors, step: 0.0 }
+    }
+
+    /// Remembers the state of the last step (call before advancing `data`).
+    pub(crate) fn snapshot(&mut self, data: &MechanismData) {
+        copy_state(&mut self.snap, data);
+    }
+
+    /// Finds the first time in `(snap.time, t1]` where `g` turns positive.
+    fn crossing<G>(&mut self, mech: &Mechanism, t1: f64, opts: &SolverOptions, g: G) -> Result<f64, MbdError>
+    where
+        G: Fn(&Mechanism, &MechanismData) -> f64,
+    {
+        let t0 = self.snap.time;
+        let eval = |t: f64, this: &mut Self| -> Result<f64, MbdError> {
+            copy_state(&mut this.scratch, &this.snap);
+            newton_position(mech, &mut this.scratch, t, opts)?;
+            Ok(g(mech, &this.scratch))
+        };
+        let (mut a, mut b) = (t0, t1);
+        let mut fa = eval(a, self)?;
+        let mut fb = eval(b, self)?;
+        if !(fa <= 0.0 && fb > 0.0) {
+            return Ok(t1);
+        }
+        let mut side = 0;
+        for _ in 0..200 {
+            let mut c = (a * fb - b * fa) / (fb - fa);
+            if !(c > a && c < b) {
+                c = 0.5 * (a + b);
+            }
+            let fc = eval(c, self)?;
+            if fc > 0.0 {
+                b = c;
+                fb = fc;
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            } else {
+                a = c;
+                fa = fc;
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            }
+            if b - a <= 1e-13 * (1.0 + b.abs()) || fc == 0.0 {
+                break;
+            }
+        }
+        Ok(b)
+    }
+
+    /// Looks at step `k` (data solved through forces at its time).
+    pub(crate) fn check(&mut self, mech: &Mechanism, data: &MechanismData, k: usize, opts: &SolverOptions) -> Result<(), MbdError> {
+        let t = data.time;
+        if k > 0 {
+            self.step = t - self.snap.time;
+        }
+        for idx in 0..self.joints.len() {
+            let jid = self.joints[idx].joint;
+            let [lo, hi] = mech.joints[jid.0].limits;
+            let x = data.disp[jid.0];
+            let excess = if x > hi { x - hi } else if x < lo { lo - x } else { 0.0 };
+            if excess <= LIMIT_TOLERANCE {
+                continue;
+            }
+            if self.joints[idx].first.is_none() {
+                let limit = if x > hi { hi } else { lo };
+                let time = if k == 0 {
+                    t
+                } else {
+                    let sign = if x > hi { 1.0 } else { -1.0 };
+                    self.crossing(mech, t, opts, move |_, d| sign * (d.disp[jid.0] - limit) - LIMIT_TOLERANCE)?
+                };
+                self.joints[idx].first = Some((time, limit));
+            }
+            if excess > self.joints[idx].extreme.0 {
+                let (v, a) = get_joint_rates(mech, data, jid).unwrap_or((0.0, 0.0));
+                self.joints[idx].extreme = (excess, x, t, v, a);
+            }
+        }
+        if let Some(floor) = mech.floor {
+            for idx in 0..self.floors.len() {
+                let s = self.floors[idx].subject;
+                let depth = floor - lowest(mech, data, s);
+                if depth <= FLOOR_TOLERANCE {
+                    continue;
+                }
+                if self.floors[idx].first.is_none() {
+                    let time = if k == 0 {
+                        t
+                    } else {
+                        self.crossing(mech, t, opts, move |m, d| floor - lowest(m, d, s) - FLOOR_TOLERANCE)?
+                    };
+                    self.floors[idx].first = Some(time);
+                }
+                if depth > self.floors[idx].deepest.0 {
+                    self.floors[idx].deepest = (depth, t);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The violations found, by first time. A joint's extreme is refined by a
+    /// quadratic through the sample nearest to it.
+    pub(crate) fn finish(self, mech: &Mechanism) -> Vec<Violation> {
+        let mut out = Vec::new();
+        for j in &self.joints {
+            let Some((time, limit)) = j.first else { continue };
+            let (_, x, t, v, a) = j.extreme;
+            let (mut extreme, mut extreme_time) = (x, t);
+            if a != 0.0 {
+                let tau = -v / a;
+                if tau.abs() <= self.step {
+                    extreme = x + v * tau + 0.5 * a * tau * tau;
+                    extreme_time = t + tau;
+                }
+            }
+            out.push(Violation::JointLimit { joint: mech.joints[j.joint.0].name.clone(), time, limit, extreme, extreme_time });
+        }
+        for f in &self.floors {
+            let Some(time) = f.first else { continue };
+            let (subject, name) = match f.subject {
+                Subject::Part(p) => (FloorSubject::Part, mech.parts[p.0].name.clone()),
+                Subject::Marker(m) => (FloorSubject::Marker, mech.markers[m.0].name.clone()),
+            };
+            out.push(Violation::Floor { subject, name, time, depth: f.deepest.0, deepest_time: f.deepest.1 });
+        }
+        out.sort_by(|a, b| a.time().total_cmp(&b.time()));
+        out
+    }
+}

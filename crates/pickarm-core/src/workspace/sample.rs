@@ -1,0 +1,270 @@
+//! Parallel joint-space sampling into the section map, the voxel grid, bounding box and reach.
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+use super::error::WorkspaceError;
+use super::fastpath::FamilyFk;
+use super::grid::{Estimate, GridAxis, OccupancyGrid, VoxelGrid};
+use super::section::{SectionFrame, SectionKind};
+use super::sequence::JointSampler;
+use crate::kinematics::gripper_pose;
+use crate::model::Model;
+use crate::rng::DEFAULT_SEED;
+
+/// Tuning of [`compute_workspace`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct WorkspaceOptions {
+    /// Joint-space samples (configurations evaluated).
+    pub samples: u64,
+    /// Seed of the low-discrepancy sequence's shift.
+    pub seed: u64,
+    /// Cells of the section map along its height (the r axis gets the same cell size).
+    pub section_cells: usize,
+    /// Voxels along each side of the 3-D grid's cube; 0 skips the voxel volume.
+    pub voxel_cells: usize,
+}
+
+impl Default for WorkspaceOptions {
+    fn default() -> Self {
+        Self {
+            samples: 4_000_000,
+            seed: DEFAULT_SEED,
+            section_cells: 256,
+            voxel_cells: 96,
+        }
+    }
+}
+
+/// Samples per parallel work item.
+const CHUNK: u64 = 16_384;
+
+/// What [`compute_workspace`] found: the section occupancy map, voxels, bounding box
+/// and reach, all in SI units.
+#[derive(Debug, Clone)]
+pub struct WorkspaceMap {
+    /// Samples evaluated.
+    pub samples: u64,
+    /// The sampler (to regenerate sample `i`: [`JointSampler::sample`]).
+    pub sampler: JointSampler,
+    /// The section plane.
+    pub frame: SectionFrame,
+    /// The section occupancy map over `(r, z)`.
+    pub section: OccupancyGrid,
+    /// The 3-D voxel grid (None when `voxel_cells` was 0).
+    pub voxels: Option<VoxelGrid>,
+    /// Smallest coordinates of the gripper centre over the samples (world, m).
+    pub bbox_min: Vector3<f64>,
+    /// Largest coordinates of the gripper centre over the samples (world, m).
+    pub bbox_max: Vector3<f64>,
+    /// Largest distance from the base origin (frame 0) to the gripper centre (m).
+    pub reach: f64,
+    /// Largest `|r|` in the section: distance from the waist axis (m).
+    pub radial_reach: f64,
+    first_sample: Vec<u64>,
+}
+
+impl WorkspaceMap {
+    /// The lowest sample index that landed in section cell `(ir, iz)`, if any.
+    pub fn sample_in_cell(&self, ir: usize, iz: usize) -> Option<u64> {
+        let v = self.first_sample[iz * self.section.r.cells + ir];
+        (v != u64::MAX).then_some(v)
+    }
+    /// Section area with its error bound (m^2).
+    pub fn section_area(&self) -> Estimate {
+        self.section.area()
+    }
+    /// Reachable volume from the voxels, with its error bound (m^3).
+    pub fn volume(&self) -> Option<Estimate> {
+        self.voxels.as_ref().map(VoxelGrid::volume)
+    }
+}
+
+struct Acc {
+    first: Vec<u64>,
+    voxels: Option<VoxelGrid>,
+    min: [f64; 3],
+    max: [f64; 3],
+    reach2: f64,
+    radial: f64,
+}
+
+impl Acc {
+    fn new(cells: usize, voxels: &Option<VoxelGrid>) -> Self {
+        Self {
+            first: vec![u64::MAX; cells],
+            voxels: voxels.clone(),
+            min: [f64::INFINITY; 3],
+            max: [f64::NEG_INFINITY; 3],
+            reach2: 0.0,
+            radial: 0.0,
+        }
+    }
+    fn merge(mut self, other: Acc) -> Acc {
+        for (a, b) in self.first.iter_mut().zip(&other.first) {
+            *a = (*a).min(*b);
+        }
+        if let (Some(a), Some(b)) = (self.voxels.as_mut(), other.voxels.as_ref()) {
+            a.union(b);
+        }
+        for k in 0..3 {
+            self.min[k] = self.min[k].min(other.min[k]);
+            self.max[k] = self.max[k].max(other.max[k]);
+        }
+        self.reach2 = self.reach2.max(other.reach2);
+        self.radial = self.radial.max(other.radial);
+        self
+    }
+}
+
+/// Samples `options.samples` configurations of `model` within its joint limits and
+/// builds the [`WorkspaceMap`]. Deterministic for a given seed, whatever the thread count.
+pub fn compute_workspace(
+    model: &Model,
+    options: &WorkspaceOptions,
+) -> Result<WorkspaceMap, WorkspaceError> {
+    compute_workspace_with_progress(model, options, &|_| {})
+}
+
+/// As [`compute_workspace`], calling `progress(done)` with the number of samples
+/// finished so far after each work item (from worker threads).
+///
+/// Work is split into chunks of 16384 samples, grouped into a few contiguous blocks per
+/// thread; each block fills its own accumulator (lowest sample index per section cell,
+/// voxel bit set, box, reach) and the accumulators are merged, so nothing allocates per
+/// sample and the result does not depend on the scheduling.
+pub fn compute_workspace_with_progress(
+    model: &Model,
+    options: &WorkspaceOptions,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<WorkspaceMap, WorkspaceError> {
+    if options.samples == 0 {
+        return Err(WorkspaceError::InvalidOption(
+            "samples must be at least 1".into(),
+        ));
+    }
+    if !(4..=8192).contains(&options.section_cells) {
+        return Err(WorkspaceError::InvalidOption(format!(
+            "section cells must be in 4..=8192, got {}",
+            options.section_cells
+        )));
+    }
+    if options.voxel_cells > 1024 {
+        return Err(WorkspaceError::InvalidOption(format!(
+            "voxel cells must be at most 1024, got {}",
+            options.voxel_cells
+        )));
+    }
+    let sampler = JointSampler::new(model, options.seed)?;
+    let frame = SectionFrame::of_model(model);
+    let base = model.world_from_base().translation;
+    let reach = model.reach_bound().max(1e-6) * 1.02;
+    let cell = 2.0 * reach / options.section_cells as f64;
+    let z_axis = GridAxis::covering(base.z - reach, base.z + reach, cell);
+    let offset = (base - frame.origin).xy().norm();
+    let (r_axis, mirror) = match frame.kind {
+        SectionKind::Revolved => (GridAxis::covering(0.0, reach + offset, cell), true),
+        SectionKind::Planar => (
+            GridAxis::covering(-reach - offset, reach + offset, cell),
+            false,
+        ),
+    };
+    let slab = 0.5 * cell;
+    let voxels = (options.voxel_cells > 0).then(|| {
+        let v = 2.0 * reach / options.voxel_cells as f64;
+        VoxelGrid::new([0, 1, 2].map(|k| GridAxis::covering(base[k] - reach, base[k] + reach, v)))
+    });
+    let n_cells = r_axis.cells * z_axis.cells;
+    let nr = r_axis.cells;
+    let chunks = options.samples.div_ceil(CHUNK);
+    let done = AtomicU64::new(0);
+    let dof = model.dof();
+    let family = FamilyFk::new(model);
+    let position = |q: &[f64]| match &family {
+        Some(f) => f.position(q),
+        None => gripper_pose(model, q).translation,
+    };
+    let inv = 1.0 / cell;
+    let (r_min, z_min, nr_f, nz_f) = (
+        r_axis.min,
+        z_axis.min,
+        r_axis.cells as f64,
+        z_axis.cells as f64,
+    );
+
+    // A few contiguous blocks per thread, one accumulator each (bounded memory and
+    // merge cost, whatever rayon's splitting does).
+    let blocks = chunks.min(4 * rayon::current_num_threads() as u64).max(1);
+    let accs: Vec<Acc> = (0..blocks)
+        .into_par_iter()
+        .map(|b| {
+            let mut acc = Acc::new(n_cells, &voxels);
+            let mut q = vec![0.0; dof];
+            let mut st = vec![0u64; dof];
+            for c in (b * chunks / blocks)..((b + 1) * chunks / blocks) {
+                let start = c * CHUNK;
+                let end = (start + CHUNK).min(options.samples);
+                sampler.state(start, &mut st);
+                for i in start..end {
+                    sampler.advance(&mut st, &mut q);
+                    let p = position(&q);
+                    let pa = [p.x, p.y, p.z];
+                    for ((lo, hi), v) in acc.min.iter_mut().zip(acc.max.iter_mut()).zip(pa) {
+                        *lo = lo.min(v);
+                        *hi = hi.max(v);
+                    }
+                    let d = p - base;
+                    acc.reach2 = acc.reach2.max(d.norm_squared());
+                    if let Some(v) = acc.voxels.as_mut() {
+                        if let Some(idx) = v.index_of(pa) {
+                            v.mark(idx);
+                        }
+                    }
+                    let (r, z, lateral) = frame.project(&p);
+                    if lateral <= slab {
+                        acc.radial = acc.radial.max(r.abs());
+                        let (tr, tz) = ((r - r_min) * inv, (z - z_min) * inv);
+                        if tr >= 0.0 && tr < nr_f && tz >= 0.0 && tz < nz_f {
+                            let slot = &mut acc.first[tz as usize * nr + tr as usize];
+                            *slot = (*slot).min(i);
+                        }
+                    }
+                }
+                progress(done.fetch_add(end - start, Ordering::Relaxed) + (end - start));
+            }
+            acc
+        })
+        .collect();
+    let mut accs = accs.into_iter();
+    let first = accs.next().unwrap_or_else(|| Acc::new(n_cells, &voxels));
+    let acc = accs.fold(first, Acc::merge);
+
+    let cells = acc.first.iter().map(|&v| v != u64::MAX).collect();
+    Ok(WorkspaceMap {
+        samples: options.samples,
+        sampler,
+        frame,
+        section: OccupancyGrid::from_cells(r_axis, z_axis, mirror, cells),
+        voxels: acc.voxels,
+        bbox_min: Vector3::from(acc.min),
+        bbox_max: Vector3::from(acc.max),
+        reach: acc.reach2.sqrt(),
+        radial_reach: acc.radial,
+        first_sample: acc.first,
+    })
+}
+
+/// The gripper centres (world, m) of the first `count` samples of `sampler`: an evenly
+/// spread point cloud of the workspace (the sequence is low-discrepancy from its start).
+pub fn point_cloud(model: &Model, sampler: &JointSampler, count: u64) -> Vec<Vector3<f64>> {
+    let mut q = vec![0.0; model.dof()];
+    let mut st = vec![0u64; model.dof()];
+    sampler.state(0, &mut st);
+    (0..count)
+        .map(|_| {
+            sampler.advance(&mut st, &mut q);
+            gripper_pose(model, &q).translation
+        })
+        .collect()
+}
