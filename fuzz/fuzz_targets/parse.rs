@@ -6,7 +6,9 @@
 use std::sync::OnceLock;
 
 use libfuzzer_sys::fuzz_target;
-use pickarm_core::expr::{DriveFunction, EvalContext, Expr, LintMode, SplineTable, SplineTables};
+use pickarm_core::expr::{
+    DriveFunction, EvalContext, Expr, LintMode, ParseError, SplineTable, SplineTables,
+};
 
 fn tables() -> &'static SplineTables {
     static TABLES: OnceLock<SplineTables> = OnceLock::new();
@@ -39,7 +41,10 @@ fuzz_target!(|data: &[u8]| {
         Ok(b) => b,
         Err(e) => panic!("printed form does not parse: {}", e.render(&text)),
     };
-    assert!(back == expr, "round trip changed the tree: {src:?} -> {text:?}");
+    assert!(
+        back == expr,
+        "round trip changed the tree: {src:?} -> {text:?}"
+    );
     assert_eq!(back.to_string(), text);
     for mode in [LintMode::Revolute, LintMode::Translational, LintMode::None] {
         for w in expr.lint(mode) {
@@ -49,10 +54,12 @@ fuzz_target!(|data: &[u8]| {
     let tables = tables();
     let d1 = expr.derivative();
     let d1_text = d1.to_string();
-    assert!(
-        Expr::parse(&d1_text).ok().as_ref() == Some(&d1),
-        "derivative does not round trip: {d1_text:?}"
-    );
+    match Expr::parse(&d1_text) {
+        Ok(back) => assert!(back == d1, "derivative does not round trip: {d1_text:?}"),
+        // A derivative may nest deeper than the parser accepts from users.
+        Err(ParseError::TooDeep { .. }) => {}
+        Err(e) => panic!("printed derivative does not parse: {}", e.render(&d1_text)),
+    }
     for t in [0.0, 0.5, 2.4, -1.0] {
         let _ = expr.eval(&EvalContext::new(t, tables));
         let _ = d1.eval(&EvalContext::new(t, tables));

@@ -1,6 +1,7 @@
 //! End-to-end tests of the `pickarm` binary: JSON contracts, exit codes, error messages.
 //! One test binary, one module per command family.
 mod kinematics_cli;
+mod post_cli;
 mod workspace_cli;
 
 pub mod run {
@@ -29,3 +30,4 @@ pub mod run {
         dir
     }
 }
+mod mbd_cli;

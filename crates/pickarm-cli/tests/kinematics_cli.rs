@@ -126,13 +126,3 @@ fn broken_model_file_reports_file_line_and_column() {
     assert!(o.status.success());
     assert!(stdout(&o).contains("reach (sum of link offsets from joint 1): 880 mm"));
 }
-
-#[test]
-fn demo_prints_the_kinematic_study() {
-    let o = pickarm(&["demo"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let s = stdout(&o);
-    assert!(s.contains("position p = [880.0000, 0.0000, 340.0000] mm"), "{s}");
-    assert!(s.contains("4 solution(s) (analytic)"), "{s}");
-    assert!(s.contains("CHOSEN"), "{s}");
-}

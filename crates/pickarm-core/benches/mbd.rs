@@ -5,8 +5,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pickarm_core::mbd::{
-    MechanismData, SimulationOptions, SolverOptions, assemble, load_mechanism, simulate, solve_acceleration,
-    solve_forces, solve_position, solve_velocity,
+    MechanismData, SimulationOptions, SolverOptions, assemble, load_mechanism, simulate,
+    solve_acceleration, solve_forces, solve_position, solve_velocity,
 };
 
 fn paper_model(c: &mut Criterion) {
@@ -14,9 +14,18 @@ fn paper_model(c: &mut Criterion) {
     let mut group = c.benchmark_group("eggplant 5 s at 1 kHz");
     group.sample_size(20);
     // The whole run as `pickarm simulate` does it: results recorded, violations found.
-    let options = SimulationOptions { end: Some(5.0), steps: Some(5000), ..Default::default() };
+    let options = SimulationOptions {
+        end: Some(5.0),
+        steps: Some(5000),
+        ..Default::default()
+    };
     group.bench_function("simulate (5000 steps, results + violations)", |b| {
-        b.iter(|| simulate(&mech, black_box(&options)).expect("runs").times.len())
+        b.iter(|| {
+            simulate(&mech, black_box(&options))
+                .expect("runs")
+                .times
+                .len()
+        })
     });
     // The solver stages alone.
     let solver = SolverOptions::default();

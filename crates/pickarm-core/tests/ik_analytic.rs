@@ -15,10 +15,9 @@ fn round_trip(model: &Model, samples: usize, seed: u64) {
     let geo = ArmGeometry::from_model(model).unwrap();
     let mut rng = SplitMix64::new(seed);
     let mut max_pos_err: f64 = 0.0;
-    for k in 0..samples {
+    for _ in 0..samples {
         // Joint values over a full turn (not only within limits): every branch is exercised.
-        let q: Vec<f64> = (0..4).map(|_| rng.uniform(-3.14, 3.14)).collect();
-        let _ = k;
+        let q: Vec<f64> = (0..4).map(|_| rng.uniform(-std::f64::consts::PI, std::f64::consts::PI)).collect();
         let pose = gripper_pose(model, &q);
         let approach = pose.rotation.column(2).into_owned();
         let target = GripperTarget {

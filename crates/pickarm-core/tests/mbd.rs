@@ -17,7 +17,11 @@ const FOUR_BAR: (f64, f64, f64, f64) = (0.1, 0.35, 0.3, 0.4);
 /// form), measured at the ground pivot D from the ground line A -> D.
 fn freudenstein_theta4(theta2: f64) -> f64 {
     let (a, b, c, d) = FOUR_BAR;
-    let (k1, k2, k3) = (d / a, d / c, (a * a - b * b + c * c + d * d) / (2.0 * a * c));
+    let (k1, k2, k3) = (
+        d / a,
+        d / c,
+        (a * a - b * b + c * c + d * d) / (2.0 * a * c),
+    );
     let cap_a = theta2.cos() - k1 - k2 * theta2.cos() + k3;
     let cap_b = -2.0 * theta2.sin();
     let cap_c = k1 - (k2 + 1.0) * theta2.cos() + k3;
@@ -30,7 +34,13 @@ fn freudenstein_theta4(theta2: f64) -> f64 {
 fn four_bar(driven: bool) -> String {
     let (a, _, c, d) = FOUR_BAR;
     let t4 = freudenstein_theta4(0.0);
-    let (cx, cy) = (d + c * t4.cos(), c * t4.sin());
+    four_bar_at(a, d, (d + c * t4.cos(), c * t4.sin()), driven)
+}
+
+/// A four-bar with crank a, ground d and the coupler-rocker pin at `c_pin` at crank
+/// angle 0.
+fn four_bar_at(a: f64, d: f64, c_pin: (f64, f64), driven: bool) -> String {
+    let (cx, cy) = c_pin;
     let motion = if driven {
         "[[mechanism.motions]]\njoint = \"A\"\nfunction = \"360d*time + 10d\"\n"
     } else {
@@ -120,7 +130,11 @@ fn eggplant() -> Mechanism {
 fn four_bar_follows_freudenstein_over_a_full_crank_turn() {
     let mech = load_mechanism_str(&four_bar(true), "fourbar.toml").unwrap();
     let report = verify(&mech, &VerifyOptions::default());
-    assert_eq!((report.gruebler, report.dof, report.redundant.len()), (-3, 0, 3), "{report:#?}");
+    assert_eq!(
+        (report.gruebler, report.dof, report.redundant.len()),
+        (-3, 0, 3),
+        "{report:#?}"
+    );
     let res = simulate(&mech, &SimulationOptions::default()).unwrap();
     assert_eq!(res.times.len(), 201);
     let c = res.marker("C_r").unwrap();
@@ -230,10 +244,24 @@ outputs = ["slider_C"]
         let dd = (l * l - r * r * s * s).sqrt();
         let x = r * c + dd;
         let v = -r * s * w - r * r * s * c * w / dd;
-        let a = -r * c * w * w - r * r * w * w * ((c * c - s * s) / dd + r * r * s * s * c * c / dd.powi(3));
-        assert!((slide.displacement[k] - (x - r - l)).abs() < 1e-10, "x at {t}: {} vs {}", slide.displacement[k], x - r - l);
-        assert!((slide.velocity[k] - v).abs() < 1e-9, "v at {t}: {} vs {v}", slide.velocity[k]);
-        assert!((slide.acceleration[k] - a).abs() < 1e-8, "a at {t}: {} vs {a}", slide.acceleration[k]);
+        let a = -r * c * w * w
+            - r * r * w * w * ((c * c - s * s) / dd + r * r * s * s * c * c / dd.powi(3));
+        assert!(
+            (slide.displacement[k] - (x - r - l)).abs() < 1e-10,
+            "x at {t}: {} vs {}",
+            slide.displacement[k],
+            x - r - l
+        );
+        assert!(
+            (slide.velocity[k] - v).abs() < 1e-9,
+            "v at {t}: {} vs {v}",
+            slide.velocity[k]
+        );
+        assert!(
+            (slide.acceleration[k] - a).abs() < 1e-8,
+            "a at {t}: {} vs {a}",
+            slide.acceleration[k]
+        );
         let m = &res.markers[0];
         assert!((m.position[k].x - x).abs() < 1e-10 && (m.velocity[k].x - v).abs() < 1e-9);
         assert!((m.acceleration[k].x - a).abs() < 1e-8);
@@ -285,14 +313,112 @@ steps = 100
         let expected = m * g * l * theta.sin() + pivot_inertia * theta_dd;
         assert!((s.displacement[k] - theta).abs() < 1e-12);
         assert!((s.acceleration[k] - theta_dd).abs() < 1e-9);
-        assert!((s.torque[k] - expected).abs() < 1e-9 * (1.0 + expected.abs()), "t = {t}: {} vs {expected}", s.torque[k]);
+        assert!(
+            (s.torque[k] - expected).abs() < 1e-9 * (1.0 + expected.abs()),
+            "t = {t}: {} vs {expected}",
+            s.torque[k]
+        );
         // Reaction on the rod: m (a_cm - g); the rod's centre of mass swings on a circle.
         let theta_d = amp * TAU * (TAU * t).cos();
         let (st, ct) = theta.sin_cos();
-        let a_cm = Vector3::new(-l * (ct * theta_dd - st * theta_d * theta_d), 0.0, l * (st * theta_dd + ct * theta_d * theta_d));
+        let a_cm = Vector3::new(
+            -l * (ct * theta_dd - st * theta_d * theta_d),
+            0.0,
+            l * (st * theta_dd + ct * theta_d * theta_d),
+        );
         let f = m * (a_cm - Vector3::new(0.0, 0.0, -g));
-        assert!((s.reaction_force[k] - f).norm() < 1e-9, "{} vs {f}", s.reaction_force[k]);
+        assert!(
+            (s.reaction_force[k] - f).norm() < 1e-9,
+            "{} vs {f}",
+            s.reaction_force[k]
+        );
     }
+}
+
+#[test]
+fn velocity_and_acceleration_motions_are_integrated_from_their_initial_values() {
+    let base = r#"name = "pendulum"
+[units]
+length = "m"
+angle = "deg"
+[[mechanism.parts]]
+name = "rod"
+mass = 1
+cm = [0, 0, -0.5]
+[[mechanism.markers]]
+name = "pivot_rod"
+part = "rod"
+rpy = [-90, 0, 0]
+[[mechanism.markers]]
+name = "pivot_ground"
+part = "ground"
+rpy = [-90, 0, 0]
+[[mechanism.joints]]
+name = "pivot"
+type = "revolute"
+i = "pivot_rod"
+j = "pivot_ground"
+[simulation]
+end = 1
+steps = 50
+"#;
+    // theta = 30 deg sin(2 pi t) prescribed three ways (initial velocity 30 deg * 2 pi / s).
+    let drives = [
+        "[[mechanism.motions]]\njoint = \"pivot\"\nfunction = \"30d*sin(360d*time)\"\n",
+        "[[mechanism.motions]]\njoint = \"pivot\"\ntype = \"velocity\"\ninitial = 0\nfunction = \"30d*360d*cos(360d*time)\"\n",
+        "[[mechanism.motions]]\njoint = \"pivot\"\ntype = \"acceleration\"\ninitial = 0\ninitial_velocity = 188.49555921538757\n\
+         function = \"-30d*360d*360d*sin(360d*time)\"\n",
+    ];
+    let amp = 30f64.to_radians();
+    for drive in drives {
+        let mech = load_mechanism_str(&format!("{base}{drive}"), "p.toml").unwrap();
+        let res = simulate(&mech, &SimulationOptions::default()).unwrap();
+        let s = res.joint("pivot").unwrap();
+        for (k, &t) in res.times.iter().enumerate() {
+            let (sn, cs) = (TAU * t).sin_cos();
+            assert!(
+                (s.displacement[k] - amp * sn).abs() < 1e-10,
+                "{drive} at {t}"
+            );
+            assert!(
+                (s.velocity[k] - amp * TAU * cs).abs() < 1e-9,
+                "{drive} at {t}"
+            );
+            assert!(
+                (s.acceleration[k] + amp * TAU * TAU * sn).abs() < 1e-8,
+                "{drive} at {t}"
+            );
+        }
+    }
+}
+
+#[test]
+fn results_give_part_shapes_for_animation() {
+    let mech = eggplant();
+    let res = simulate(
+        &mech,
+        &SimulationOptions {
+            steps: Some(10),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(
+        res.part_names,
+        vec!["bed", "waist", "upper_arm", "forearm", "end_effector"]
+    );
+    // At t = 0 every part is where it was declared; later the end effector's far end is
+    // where the gripper marker is.
+    assert_eq!(res.part_shape(0, 4), res.part_geometry[4]);
+    let k = 7;
+    let Some(Geometry::Cylinder { to, .. }) = res.part_shape(k, 4) else {
+        panic!()
+    };
+    let mut data = MechanismData::new(&mech);
+    assemble(&mech, &mut data, &SolverOptions::default()).unwrap();
+    solve_position(&mech, &mut data, res.times[k], &SolverOptions::default()).unwrap();
+    let g = get_marker_pose(&mech, &data, mech.marker_id("gripper").unwrap());
+    assert!((to - g.translation).norm() < 1e-9);
 }
 
 // ---------------------------------------------------------------------------------
@@ -300,13 +426,24 @@ steps = 100
 
 #[test]
 fn paper_model_verifies_with_zero_dof() {
-    let r = verify(&eggplant(), &VerifyOptions { dynamics: true, ..Default::default() });
+    let r = verify(
+        &eggplant(),
+        &VerifyOptions {
+            dynamics: true,
+            ..Default::default()
+        },
+    );
     assert_eq!(r.gruebler, 0);
     assert_eq!(r.dof, 0);
     assert_eq!(r.moving_parts, 5);
-    assert_eq!(r.joints, vec![(JointType::Fixed, 1), (JointType::Revolute, 4)]);
+    assert_eq!(
+        r.joints,
+        vec![(JointType::Fixed, 1), (JointType::Revolute, 4)]
+    );
     assert_eq!(r.motions, 4);
-    assert!(r.redundant.is_empty() && r.unconnected_parts.is_empty() && r.massless_parts.is_empty());
+    assert!(
+        r.redundant.is_empty() && r.unconnected_parts.is_empty() && r.massless_parts.is_empty()
+    );
     assert!(r.assembled && r.verified && r.warnings.is_empty(), "{r:#?}");
 }
 
@@ -315,7 +452,12 @@ fn paper_drives_break_the_waist_and_wrist_limits_when_the_paper_says() {
     let res = simulate(&eggplant(), &SimulationOptions::default()).unwrap();
     let limit = |name: &str| {
         res.violations.iter().find_map(|v| match v {
-            Violation::JointLimit { joint, time, extreme, .. } if joint == name => Some((*time, *extreme)),
+            Violation::JointLimit {
+                joint,
+                time,
+                extreme,
+                ..
+            } if joint == name => Some((*time, *extreme)),
             _ => None,
         })
     };
@@ -325,9 +467,17 @@ fn paper_drives_break_the_waist_and_wrist_limits_when_the_paper_says() {
     assert!((wrist_t - 120.0 / 145.0).abs() < 1e-6, "{wrist_t}");
     assert!((waist_max - TAU).abs() < 1e-9 && (wrist_max - 160f64.to_radians()).abs() < 1e-6);
     // The shoulder only reaches its -90 deg limit; the elbow stays inside.
-    assert!(limit("shoulder").is_none() && limit("elbow").is_none(), "{:#?}", res.violations);
+    assert!(
+        limit("shoulder").is_none() && limit("elbow").is_none(),
+        "{:#?}",
+        res.violations
+    );
     // At 5 s the arm points down past the floor: the gripper marker is reported.
-    assert!(res.violations.iter().any(|v| matches!(v, Violation::Floor { name, .. } if name == "mark_21")));
+    assert!(
+        res.violations
+            .iter()
+            .any(|v| matches!(v, Violation::Floor { name, .. } if name == "mark_21"))
+    );
     // The output marker starts at the end effector's centre of mass.
     let m = res.marker("mark_21").unwrap();
     assert!((m.position[0] - Vector3::new(0.79, 0.0, 0.34)).norm() < 1e-12);
@@ -359,15 +509,37 @@ fn a_dh_robot_gets_a_mechanism_automatically() {
     let mech = load_mechanism_str(&text, "auto.toml").unwrap();
     assert!(mech.is_from_dh());
     assert_eq!(verify(&mech, &VerifyOptions::default()).dof, 0);
-    let c = crosscheck(&mech, &SimulationOptions { steps: Some(100), ..Default::default() }).unwrap();
-    assert!(c.max_position_error <= 1e-9 && c.max_orientation_error <= 1e-9, "{c:#?}");
+    let c = crosscheck(
+        &mech,
+        &SimulationOptions {
+            steps: Some(100),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        c.max_position_error <= 1e-9 && c.max_orientation_error <= 1e-9,
+        "{c:#?}"
+    );
     // Without motions every joint is free.
     let puma = load_mechanism("puma560").unwrap();
     assert_eq!(verify(&puma, &VerifyOptions::default()).dof, 6);
     // Holding still, the zero pose needs the static gravity torques only.
     let held = hold_still(&puma);
-    let res = simulate(&held, &SimulationOptions { end: Some(0.1), steps: Some(2), ..Default::default() }).unwrap();
-    assert!(res.joints.iter().all(|j| j.velocity.iter().all(|v| v.abs() < 1e-12)));
+    let res = simulate(
+        &held,
+        &SimulationOptions {
+            end: Some(0.1),
+            steps: Some(2),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        res.joints
+            .iter()
+            .all(|j| j.velocity.iter().all(|v| v.abs() < 1e-12))
+    );
 }
 
 // ---------------------------------------------------------------------------------
@@ -392,7 +564,9 @@ fn over_constrained_four_bar_reports_redundant_equations_and_true_dof_one() {
 #[test]
 fn under_driven_model_refuses_a_kinematic_run() {
     let text = builtin_source("eggplant").unwrap();
-    let cut = text.find("[[mechanism.motions]]\njoint = \"wrist\"").unwrap();
+    let cut = text
+        .find("[[mechanism.motions]]\njoint = \"wrist\"")
+        .unwrap();
     let end = cut + text[cut..].find("\n\n").unwrap();
     let under = format!("{}{}", &text[..cut], &text[end..]);
     let mech = load_mechanism_str(&under, "under.toml").unwrap();
@@ -415,7 +589,47 @@ fn inconsistent_constraints_are_an_error() {
     );
     let mech = load_mechanism_str(&text, "bad.toml").unwrap();
     let err = simulate(&mech, &SimulationOptions::default()).unwrap_err();
-    assert!(matches!(err, MbdError::Inconsistent { .. } | MbdError::NotConverged { .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            MbdError::Inconsistent { .. } | MbdError::NotConverged { .. }
+        ),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_linkage_driven_past_its_toggle_fails_with_time_and_equation() {
+    // Crank 0.3, coupler 0.35, rocker 0.3, ground 0.4: not Grashof, the crank cannot
+    // turn all the way round.
+    let (a, b, c, d) = (0.3f64, 0.35f64, 0.3f64, 0.4f64);
+    // Pin C at crank angle 0: circles |C - (a, 0)| = b and |C - (d, 0)| = c.
+    let cx = (b * b - c * c + d * d - a * a) / (2.0 * (d - a));
+    let cy = (b * b - (cx - a).powi(2)).sqrt();
+    let text = four_bar_at(a, d, (cx, cy), true).replace("360d*time + 10d", "360d*time");
+    let mech = load_mechanism_str(&text, "toggle.toml").unwrap();
+    match simulate(&mech, &SimulationOptions::default()) {
+        Err(MbdError::NotConverged { time, equation, .. })
+        | Err(MbdError::LockUp { time, equation }) => {
+            assert!(time > 0.0 && time < 1.0, "{time}");
+            assert!(
+                equation.contains("joint `") || equation.contains("motion `"),
+                "{equation}"
+            );
+        }
+        other => panic!("expected a lock-up, got {other:?}"),
+    }
+}
+
+#[test]
+fn the_issue_section_order_parses() {
+    // `[mechanism]` after the arrays of tables, as in the issue's example.
+    let text = four_bar(true).replace(
+        "[simulation]",
+        "[mechanism]\ngravity = [0, 0, -9.80665]\nfloor = -1\n[simulation]",
+    );
+    let mech = load_mechanism_str(&text, "order.toml").unwrap();
+    assert_eq!(mech.floor(), Some(-1.0));
 }
 
 // ---------------------------------------------------------------------------------

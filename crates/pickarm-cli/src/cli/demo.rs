@@ -1,7 +1,9 @@
-//! `pickarm demo`: the built-in eggplant study.
+//! `pickarm demo`: the built-in eggplant study, end to end.
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Result;
+use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
@@ -11,13 +13,36 @@ use super::common::length_scale;
 use super::fk::print_pose;
 use super::ik::print_answer;
 use super::info::describe;
+use crate::post::study::{StudyOptions, run_study};
 
 /// Arguments of `pickarm demo`.
 #[derive(clap::Args, Debug)]
-pub struct DemoArgs {}
+pub struct DemoArgs {
+    /// Output folder (created if missing; other files in it are kept).
+    #[arg(long, short, default_value = "pickarm-out")]
+    out: PathBuf,
+}
+
+/// A progress bar over the study's stages (hidden when stderr is not a terminal).
+pub fn progress_bar() -> ProgressBar {
+    let bar = ProgressBar::new(8);
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} {msg} ({elapsed})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+/// Moves `bar` to a stage.
+pub fn advance(bar: &ProgressBar, stage: &str, done: u64, total: u64) {
+    bar.set_length(total);
+    bar.set_position(done);
+    bar.set_message(stage.to_string());
+}
 
 /// Runs `pickarm demo`.
-pub fn run(_args: &DemoArgs) -> Result<ExitCode> {
+pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     let model = builtin_model("eggplant").expect("built-in eggplant model");
     let (ls, lsym) = length_scale(&model);
     println!("== pickarm demo: the eggplant picking arm of the seed paper ==\n");
@@ -52,5 +77,17 @@ pub fn run(_args: &DemoArgs) -> Result<ExitCode> {
         }
         Err(e) => println!("  no solution: {e}"),
     }
+
+    println!("\n-- Full study: workspace, design, verify, simulation, figures, animation, report --");
+    let options = StudyOptions { out: args.out.clone(), ..StudyOptions::default() };
+    let bar = progress_bar();
+    let started = std::time::Instant::now();
+    let out = run_study(&options, &|stage, done, total| advance(&bar, stage, done, total))?;
+    bar.finish_and_clear();
+    for line in &out.summary {
+        println!("  {line}");
+    }
+    println!("  {} files in {} ({:.1} s)", out.files.len(), args.out.display(), started.elapsed().as_secs_f64());
+    println!("\nreport: {}", out.report_html.display());
     Ok(ExitCode::SUCCESS)
 }

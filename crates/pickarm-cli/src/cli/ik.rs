@@ -108,7 +108,7 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
     let position = parse_position(model, &args.position, "--position")?;
     let orientation = if let Some(a) = &args.approach {
         let v = parse_vector(a, "--approach")?;
-        if !(v.norm() > 0.0) {
+        if v.norm().is_nan() || v.norm() <= 0.0 {
             bail!("--approach: the vector has zero length");
         }
         OrientationGoal::Approach(v)
@@ -148,7 +148,7 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
             Selection::Nearest(w)
         }
         SelectArg::Shortest => {
-            if !(args.default_speed > 0.0) {
+            if args.default_speed.is_nan() || args.default_speed <= 0.0 {
                 bail!("--default-speed must be positive");
             }
             Selection::Shortest(args.default_speed)

@@ -34,7 +34,7 @@ pub fn describe(model: &Model) -> String {
     let _ = writeln!(s);
     let _ = writeln!(
         s,
-        "{:>2}  {:<12} {:<10} {:>10} {:>10} {:>10} {:>10}  {}",
+        "{:>2}  {:<12} {:<10} {:>10} {:>10} {:>10} {:>10}  range",
         "i",
         "joint",
         "type",
@@ -42,7 +42,6 @@ pub fn describe(model: &Model) -> String {
         format!("alpha [{asym}]"),
         format!("d [{lsym}]"),
         format!("theta [{asym}]"),
-        "range"
     );
     for (i, j) in model.joints().iter().enumerate() {
         let _ = writeln!(

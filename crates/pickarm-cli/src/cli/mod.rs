@@ -3,7 +3,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod animate;
 mod common;
+mod crosscheck;
 mod demo;
 mod expr;
 mod fk;
@@ -11,6 +13,10 @@ mod ik;
 mod info;
 mod model;
 mod optimize;
+mod plot;
+mod report;
+pub(crate) mod simulate;
+mod verify;
 mod workspace;
 
 /// pickarm: kinematic design and virtual prototyping of fruit- and vegetable-picking arms.
@@ -23,7 +29,7 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Run the built-in eggplant study end to end (Table 1, pose at zero, IK of a sample fruit).
+    /// Run the built-in eggplant study end to end into ./pickarm-out (report.html, figures, GIF, GLB).
     Demo(demo::DemoArgs),
     /// Print a model: D-H table, limits, DOF, reach.
     Info(info::InfoArgs),
@@ -39,6 +45,18 @@ enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Evaluate and lint an ADAMS function expression (value, first and second time derivative).
     Expr(expr::ExprArgs),
+    /// Model verify of the mechanism (ADAMS style): Gruebler count, true DOF, redundant equations.
+    Verify(verify::VerifyArgs),
+    /// Kinematic simulation of the mechanism: results.csv, joint-limit and floor violations, torques.
+    Simulate(simulate::SimulateArgs),
+    /// Compare the multibody mechanism with D-H forward kinematics at every step.
+    Crosscheck(crosscheck::CrosscheckArgs),
+    /// Simulation figures (SVG and PNG) from a run or a saved results.csv.
+    Plot(plot::PlotArgs),
+    /// Animated GIF and glTF (.glb) of the mechanism moving through the simulation.
+    Animate(animate::AnimateArgs),
+    /// The full study of a model as report.html (self-contained) and report.md.
+    Report(report::ReportArgs),
 }
 
 /// Parses the command line, runs the subcommand and maps errors to exit code 2.
@@ -51,8 +69,14 @@ pub fn main() -> ExitCode {
         Command::Fk(a) => fk::run(a),
         Command::Ik(a) => ik::run(a),
         Command::Expr(a) => expr::run(a),
+        Command::Verify(a) => verify::run(a),
+        Command::Simulate(a) => simulate::run(a),
+        Command::Crosscheck(a) => crosscheck::run(a),
         Command::Workspace(a) => workspace::run(a),
         Command::Optimize(a) => optimize::run(a),
+        Command::Plot(a) => plot::run(a),
+        Command::Animate(a) => animate::run(a),
+        Command::Report(a) => report::run(a),
     };
     match result {
         Ok(code) => code,

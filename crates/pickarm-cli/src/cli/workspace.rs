@@ -61,7 +61,7 @@ fn parse_approach(text: &str) -> Result<Approach> {
         "any" => Approach::Any,
         v => {
             let v = super::common::parse_vector(v, "--approach")?;
-            if !(v.norm() > 0.0) {
+            if v.norm().is_nan() || v.norm() <= 0.0 {
                 bail!("--approach: the vector is zero");
             }
             Approach::Vector(v.normalize())

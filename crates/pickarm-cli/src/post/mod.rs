@@ -2,6 +2,7 @@
 //! ([`Plot`], [`save_figure`], [`LineChart`], [`write_atomic`]) plus the workspace and
 //! optimization figures.
 pub mod animation;
+pub mod csv;
 pub mod files;
 pub mod fonts;
 pub mod gltf;
@@ -143,3 +144,4 @@ impl Plot for LineChart {
         Ok(())
     }
 }
+pub mod study;

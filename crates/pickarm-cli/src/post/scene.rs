@@ -192,6 +192,77 @@ pub fn body_mesh(body: &Body, segments: usize) -> Mesh {
     m
 }
 
+/// Colours for bodies, cycled: distinct in colour and in grey level.
+const BODY_COLORS: [[f32; 3]; 8] = [
+    [0.55, 0.55, 0.60],
+    [0.85, 0.45, 0.20],
+    [0.20, 0.50, 0.80],
+    [0.30, 0.70, 0.35],
+    [0.80, 0.70, 0.20],
+    [0.60, 0.35, 0.70],
+    [0.25, 0.70, 0.75],
+    [0.75, 0.30, 0.45],
+];
+
+/// The animated scene of a simulation run: one body per moving part (its geometry in
+/// the part frame), the joint centres (marker i of every joint) and the path of the
+/// first output marker.
+pub fn scene_from_simulation(
+    mech: &pickarm_core::mbd::Mechanism,
+    results: &pickarm_core::mbd::SimulationResults,
+) -> Scene {
+    use pickarm_core::mbd::{Geometry, PartId};
+    let bodies: Vec<Body> = results
+        .part_names
+        .iter()
+        .enumerate()
+        .map(|(p, name)| {
+            let body_from_world = results.part_declared[p].inverse();
+            let shapes = match &results.part_geometry[p] {
+                Some(Geometry::Cylinder { from, to, radius, .. }) => vec![Shape::Cylinder {
+                    from: body_from_world.transform_point(from),
+                    to: body_from_world.transform_point(to),
+                    radius: *radius,
+                }],
+                Some(Geometry::Cuboid { center, size, rotation }) => vec![Shape::Cuboid {
+                    center: body_from_world.transform_point(center),
+                    size: *size,
+                    rotation: body_from_world.rotation * rotation,
+                }],
+                None => vec![],
+            };
+            let moving = (0..results.times.len()).any(|k| results.part_poses[k][p] != results.part_poses[0][p]);
+            Body { name: name.clone(), shapes, color: BODY_COLORS[p % BODY_COLORS.len()], moving }
+        })
+        .collect();
+    // Moving part index of a part id (ground has none).
+    let index_of = |id: PartId| results.part_names.iter().position(|n| n == mech.part(id).name());
+    let joints = (0..results.times.len())
+        .map(|k| {
+            mech.joints()
+                .iter()
+                .map(|j| {
+                    let m = mech.marker(j.i());
+                    match index_of(m.part()) {
+                        Some(p) => results.part_poses[k][p].transform_point(&m.part_from_marker().translation),
+                        None => mech.declared_marker_pose(j.i()).translation,
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let trace = results.markers.first().map(|m| m.position.clone()).unwrap_or_default();
+    Scene {
+        title: results.name.clone(),
+        bodies,
+        times: results.times.clone(),
+        poses: results.part_poses.clone(),
+        joints,
+        trace,
+        floor: results.floor.unwrap_or(0.0),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

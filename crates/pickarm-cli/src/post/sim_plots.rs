@@ -65,7 +65,6 @@ fn draw_curve<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<F
         Dash::Dotted => chart.draw_series(DashedLineSeries::new(pts, 2, 4, style)),
     }
     .map_err(plot_err)?;
-    let dash = curve.dash;
     // Legend sample: three segments relative to the anchor, gaps showing the pattern.
     let (seg, gap) = match curve.dash {
         Dash::Solid => (8, 0),
@@ -169,7 +168,10 @@ impl Plot for LimitChart {
             chart
                 .draw_series(LineSeries::new(panel.points.iter().copied(), COLORS[0].stroke_width(2)))
                 .map_err(plot_err)?;
-            let outside = panel.points.iter().filter(|p| p.1 < lo || p.1 > hi).step_by(5);
+            // Beyond the limits by more than rounding (a drive that just reaches a limit,
+            // like the paper's shoulder at -90 deg, is not marked).
+            let tol = 1e-9 * (1.0 + lo.abs().min(hi.abs()).min(1e12));
+            let outside = panel.points.iter().filter(|p| p.1 < lo - tol || p.1 > hi + tol).step_by(5);
             chart
                 .draw_series(outside.map(|&p| Circle::new(p, 2, COLORS[1].filled())))
                 .map_err(plot_err)?;
@@ -184,6 +186,140 @@ impl Plot for LimitChart {
         }
         Ok(())
     }
+}
+
+/// Any of the simulation figures.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimFigure {
+    /// Curves against time.
+    Time(TimeChart),
+    /// Joint angles against their limits.
+    Limits(LimitChart),
+}
+
+impl Plot for SimFigure {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
+        match self {
+            Self::Time(c) => c.draw(area),
+            Self::Limits(c) => c.draw(area),
+        }
+    }
+}
+
+/// A figure with its file stem and caption.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NamedFigure {
+    /// File stem (`marker_displacement`).
+    pub name: String,
+    /// Caption for reports.
+    pub caption: String,
+    /// The figure.
+    pub figure: SimFigure,
+}
+
+/// The standard figures of a run: per output marker its displacement, velocity and
+/// acceleration (X solid, Y long-dash, Z short-dash); joint angles with limit bands;
+/// joint speeds; driver torques. Values in the model file's units (angles in degrees).
+pub fn simulation_figures(results: &pickarm_core::mbd::SimulationResults) -> Vec<NamedFigure> {
+    use pickarm_core::mbd::{Freedom, Violation};
+    let (ls, lsym) = (results.display.length.from_si(), results.display.length.symbol());
+    let t = &results.times;
+    let mut out = Vec::new();
+    for m in &results.markers {
+        for (what, series, unit) in [
+            ("displacement", &m.position, lsym.to_string()),
+            ("velocity", &m.velocity, format!("{lsym}/s")),
+            ("acceleration", &m.acceleration, format!("{lsym}/s^2")),
+        ] {
+            let curves = ["X", "Y", "Z"]
+                .iter()
+                .enumerate()
+                .map(|(k, axis)| Curve {
+                    name: axis.to_string(),
+                    points: t.iter().zip(series).map(|(&t, v)| (t, v[k] * ls)).collect(),
+                    dash: Dash::nth(k),
+                })
+                .collect();
+            out.push(NamedFigure {
+                name: format!("{}_{what}", m.name),
+                caption: format!("{}: {what} of marker {} (X solid, Y long dash, Z short dash)", results.name, m.name),
+                figure: SimFigure::Time(TimeChart {
+                    title: format!("{}: {} {what}", results.name, m.name),
+                    y_label: format!("{what} [{unit}]"),
+                    curves,
+                }),
+            });
+        }
+    }
+    let scalar: Vec<_> = results.joints.iter().filter(|j| !j.displacement.is_empty()).collect();
+    let is_angle = |j: &pickarm_core::mbd::JointSeries| j.freedom == Some(Freedom::Rotational);
+    let value_scale = |j: &pickarm_core::mbd::JointSeries| if is_angle(j) { 180.0 / std::f64::consts::PI } else { ls };
+    if !scalar.is_empty() {
+        let first_violation = |name: &str| {
+            results.violations.iter().find_map(|v| match v {
+                Violation::JointLimit { joint, time, .. } if joint == name => Some(*time),
+                _ => None,
+            })
+        };
+        out.push(NamedFigure {
+            name: "joint_angles".into(),
+            caption: format!("{}: joint displacements with their ranges (shaded: outside the limits)", results.name),
+            figure: SimFigure::Limits(LimitChart {
+                title: format!("{}: joint displacements and limits", results.name),
+                unit: if scalar.iter().all(|j| is_angle(j)) { "deg".into() } else { format!("deg | {lsym}") },
+                panels: scalar
+                    .iter()
+                    .map(|j| LimitPanel {
+                        joint: j.name.clone(),
+                        points: t.iter().zip(&j.displacement).map(|(&t, &v)| (t, v * value_scale(j))).collect(),
+                        limits: j.limits.map(|l| l * value_scale(j)),
+                        first_violation: first_violation(&j.name),
+                    })
+                    .collect(),
+            }),
+        });
+        let joint_curves = |f: &dyn Fn(&pickarm_core::mbd::JointSeries) -> &Vec<f64>, scale: &dyn Fn(&pickarm_core::mbd::JointSeries) -> f64| {
+            scalar
+                .iter()
+                .enumerate()
+                .map(|(k, j)| Curve {
+                    name: j.name.clone(),
+                    points: t.iter().zip(f(j)).map(|(&t, &v)| (t, v * scale(j))).collect(),
+                    dash: Dash::nth(k),
+                })
+                .collect()
+        };
+        out.push(NamedFigure {
+            name: "joint_speeds".into(),
+            caption: format!("{}: joint speeds", results.name),
+            figure: SimFigure::Time(TimeChart {
+                title: format!("{}: joint speeds", results.name),
+                y_label: if scalar.iter().all(|j| is_angle(j)) { "speed [deg/s]".into() } else { format!("speed [deg/s | {lsym}/s]") },
+                curves: joint_curves(&|j| &j.velocity, &value_scale),
+            }),
+        });
+        let driven: Vec<_> = scalar.iter().filter(|j| j.driven).collect();
+        if !driven.is_empty() {
+            out.push(NamedFigure {
+                name: "driver_torques".into(),
+                caption: format!("{}: driver torques (inverse dynamics of the prescribed motion, gravity included)", results.name),
+                figure: SimFigure::Time(TimeChart {
+                    title: format!("{}: driver torques", results.name),
+                    y_label: if driven.iter().all(|j| is_angle(j)) { "torque [N*m]".into() } else { "torque [N*m] | force [N]".into() },
+                    curves: driven
+                        .iter()
+                        .enumerate()
+                        .map(|(k, j)| Curve {
+                            name: j.name.clone(),
+                            points: t.iter().zip(&j.torque).map(|(&t, &v)| (t, v)).collect(),
+                            dash: Dash::nth(k),
+                        })
+                        .collect(),
+                }),
+            });
+        }
+    }
+    out
 }
 
 #[cfg(test)]

@@ -161,7 +161,7 @@ fn angle_position(n: &Node, out: &mut Vec<Warning>) {
             angle_position(b, out);
         }
         Kind::Binary(BinOp::Mul | BinOp::Div, ..) => amplitude(n, out),
-        Kind::Call(Func::If, args) => args[1..].iter().for_each(|a| angle_position(a, out)),
+        Kind::Call(Func::If, args) => args.iter().skip(1).for_each(|a| angle_position(a, out)),
         Kind::Call(Func::Max | Func::Min, args) => {
             args.iter().for_each(|a| angle_position(a, out));
         }

@@ -85,7 +85,8 @@
 //!
 //! [`Expr`]'s `Display` writes canonical lower-case text (`180d*sin(75d*time - 90d) +
 //! 180d`) that parses back to a structurally equal expression ([`PartialEq`] on `Expr`
-//! compares trees, ignoring spans).
+//! compares trees, ignoring spans). Derivatives print the same way, but one nested
+//! deeper than [`MAX_DEPTH`] is refused by the parser when read back.
 
 mod ast;
 mod derivative;

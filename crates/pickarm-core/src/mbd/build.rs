@@ -5,8 +5,8 @@ use nalgebra::{Matrix3, Vector3};
 use super::equations::{MarkerGeom, Source, displacement_primitive, joint_equations};
 use super::function::MotionFunction;
 use super::mechanism::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId, MotionType, Part,
-    PartId, SimulationSettings,
+    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId,
+    MotionType, Part, PartId, SimulationSettings,
 };
 use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose};
 use crate::model::{Convention, DisplayUnits, JointKind, Model};
@@ -69,7 +69,11 @@ impl Draft {
             .into_iter()
             .map(|(name, part, world)| {
                 let part_from_marker = self.parts[part.0].declared_pose().inverse().compose(&world);
-                Marker { name, part, part_from_marker }
+                Marker {
+                    name,
+                    part,
+                    part_from_marker,
+                }
             })
             .collect();
         let geom = |m: MarkerId| {
@@ -97,12 +101,22 @@ impl Draft {
                 Freedom::Rotational => "rotation",
                 Freedom::Translational => "translation",
             };
-            equations.push(super::equations::Equation { source: Source::Motion(MotionId(k)), label, prim });
+            equations.push(super::equations::Equation {
+                source: Source::Motion(MotionId(k)),
+                label,
+                prim,
+            });
         }
         let outputs = s.outputs.unwrap_or_else(|| {
-            match markers.iter().position(|m| m.name == "gripper" && s.from_dh) {
+            match markers
+                .iter()
+                .position(|m| m.name == "gripper" && s.from_dh)
+            {
                 Some(g) => vec![MarkerId(g)],
-                None => (0..markers.len()).filter(|&k| markers[k].part != PartId::GROUND).map(MarkerId).collect(),
+                None => (0..markers.len())
+                    .filter(|&k| markers[k].part != PartId::GROUND)
+                    .map(MarkerId)
+                    .collect(),
             }
         });
         Mechanism {
@@ -113,7 +127,11 @@ impl Draft {
             motions: self.motions,
             gravity: s.gravity,
             floor: s.floor,
-            simulation: SimulationSettings { end: s.end, steps: s.steps, outputs },
+            simulation: SimulationSettings {
+                end: s.end,
+                steps: s.steps,
+                outputs,
+            },
             display: s.display,
             robot: s.robot,
             from_dh: s.from_dh,
@@ -145,14 +163,23 @@ pub(crate) fn draft_from_dh(model: &Model) -> Draft {
     let mut draft = Draft::with_ground();
     for (i, joint) in model.joints().iter().enumerate() {
         let at = axis_frame(i);
-        let next = if i + 1 < n { axis_frame(i + 1).translation } else { gripper.translation };
+        let next = if i + 1 < n {
+            axis_frame(i + 1).translation
+        } else {
+            gripper.translation
+        };
         let (from, to) = if (next - at.translation).norm() > 1e-9 {
             (at.translation, next)
         } else {
             let z = at.rotation.column(2).into_owned();
             (at.translation - z * radius, at.translation + z * radius)
         };
-        let geometry = Geometry::Cylinder { from, to, radius, inner_radius: 0.0 };
+        let geometry = Geometry::Cylinder {
+            from,
+            to,
+            radius,
+            inner_radius: 0.0,
+        };
         let mp = geometry.mass_properties(ALUMINIUM_DENSITY);
         draft.parts.push(Part {
             name: format!("{}_link", joint.name()),
@@ -163,8 +190,12 @@ pub(crate) fn draft_from_dh(model: &Model) -> Draft {
         });
         let (part, parent) = (PartId(i + 1), PartId(i));
         let mi = MarkerId(draft.markers.len());
-        draft.markers.push((format!("{}_i", joint.name()), part, at));
-        draft.markers.push((format!("{}_j", joint.name()), parent, at));
+        draft
+            .markers
+            .push((format!("{}_i", joint.name()), part, at));
+        draft
+            .markers
+            .push((format!("{}_j", joint.name()), parent, at));
         let (kind, freedom) = match joint.kind() {
             JointKind::Revolute => (JointType::Revolute, Freedom::Rotational),
             JointKind::Prismatic => (JointType::Translational, Freedom::Translational),
@@ -227,9 +258,22 @@ fn rebuild(mech: Mechanism) -> Mechanism {
     let markers = mech
         .markers
         .iter()
-        .map(|m| (m.name.clone(), m.part, mech.parts[m.part.0].declared_pose().compose(&m.part_from_marker)))
+        .map(|m| {
+            (
+                m.name.clone(),
+                m.part,
+                mech.parts[m.part.0]
+                    .declared_pose()
+                    .compose(&m.part_from_marker),
+            )
+        })
         .collect();
-    let draft = Draft { parts: mech.parts, markers, joints: mech.joints, motions: mech.motions };
+    let draft = Draft {
+        parts: mech.parts,
+        markers,
+        joints: mech.joints,
+        motions: mech.motions,
+    };
     draft.finish(Settings {
         name: mech.name,
         gravity: mech.gravity,

@@ -4,7 +4,8 @@ use super::data::{MechanismData, get_marker_pose};
 use super::error::MbdError;
 use super::mechanism::{Freedom, MarkerId, Mechanism, PartId};
 use super::simulate::{SimulationOptions, grid};
-use super::solve::{assemble, solve_acceleration, solve_position, solve_velocity};
+use super::solve::{assemble, solve_position};
+use super::stages::{solve_acceleration, solve_velocity};
 use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame};
 use crate::model::{Convention, JointKind};
 use crate::spatial::{Pose, rotation_log};
@@ -39,15 +40,23 @@ pub struct CrosscheckReport {
 /// measured displacement for undriven joints). A marker on link i is compared with D-H
 /// frame i times its offset at t = 0; a marker named `gripper` on the last link with the
 /// D-H gripper frame itself (no offset taken from the mechanism).
-pub fn crosscheck(mech: &Mechanism, options: &SimulationOptions) -> Result<CrosscheckReport, MbdError> {
+pub fn crosscheck(
+    mech: &Mechanism,
+    options: &SimulationOptions,
+) -> Result<CrosscheckReport, MbdError> {
     let Some(model) = mech.robot() else {
-        return Err(MbdError::Crosscheck("the model has no [robot] D-H rows".into()));
+        return Err(MbdError::Crosscheck(
+            "the model has no [robot] D-H rows".into(),
+        ));
     };
     let n = model.dof();
     let mut links = Vec::with_capacity(n);
     for dh in model.joints() {
         let Some(jid) = mech.joint_id(dh.name()) else {
-            return Err(MbdError::Crosscheck(format!("the mechanism has no joint named `{}` (D-H joint)", dh.name())));
+            return Err(MbdError::Crosscheck(format!(
+                "the mechanism has no joint named `{}` (D-H joint)",
+                dh.name()
+            )));
         };
         let joint = mech.joint(jid);
         let want = match dh.kind() {
@@ -69,7 +78,9 @@ pub fn crosscheck(mech: &Mechanism, options: &SimulationOptions) -> Result<Cross
         .filter_map(|k| link_of(mech.markers[k].part).map(|l| (MarkerId(k), l)))
         .collect();
     if markers.is_empty() {
-        return Err(MbdError::Crosscheck("no marker is fixed on a part moved by a D-H joint".into()));
+        return Err(MbdError::Crosscheck(
+            "no marker is fixed on a part moved by a D-H joint".into(),
+        ));
     }
 
     let (end, steps) = grid(mech, options)?;
@@ -97,7 +108,9 @@ pub fn crosscheck(mech: &Mechanism, options: &SimulationOptions) -> Result<Cross
             if mech.markers[m.0].name == "gripper" && l == n - 1 {
                 *model.last_from_gripper()
             } else {
-                link_frame(&kd, l).inverse().compose(&get_marker_pose(mech, &data, m))
+                link_frame(&kd, l)
+                    .inverse()
+                    .compose(&get_marker_pose(mech, &data, m))
             }
         })
         .collect();
@@ -116,7 +129,10 @@ pub fn crosscheck(mech: &Mechanism, options: &SimulationOptions) -> Result<Cross
 
     let mut report = CrosscheckReport {
         steps,
-        compared: markers.iter().map(|&(m, _)| mech.markers[m.0].name.clone()).collect(),
+        compared: markers
+            .iter()
+            .map(|&(m, _)| mech.markers[m.0].name.clone())
+            .collect(),
         max_position_error: 0.0,
         max_position_at: (0.0, String::new()),
         max_orientation_error: 0.0,
@@ -126,7 +142,11 @@ pub fn crosscheck(mech: &Mechanism, options: &SimulationOptions) -> Result<Cross
         reach: model.reach_bound(),
     };
     for k in 0..=steps {
-        let t = if k == steps { end } else { end * k as f64 / steps as f64 };
+        let t = if k == steps {
+            end
+        } else {
+            end * k as f64 / steps as f64
+        };
         if k > 0 {
             solve_position(mech, &mut data, t, opts)?;
         }

@@ -27,7 +27,12 @@ pub struct SolverOptions {
 
 impl Default for SolverOptions {
     fn default() -> Self {
-        Self { tolerance: 1e-10, max_iterations: 25, rank_tolerance: 1e-8, singular_tolerance: 1e-12 }
+        Self {
+            tolerance: 1e-10,
+            max_iterations: 25,
+            rank_tolerance: 1e-8,
+            singular_tolerance: 1e-12,
+        }
     }
 }
 
@@ -65,15 +70,73 @@ pub struct MechanismData {
     pub(crate) drive: Vec<[f64; 3]>,
     pub(crate) base: Vec<(f64, f64, f64)>,
     pub(crate) disp: Vec<f64>,
+    /// The state before the last position attempt (to retry in smaller steps).
+    pub(crate) saved: Snapshot,
+}
+
+/// The part of a [`MechanismData`] a position solve changes.
+#[derive(Debug, Clone)]
+pub(crate) struct Snapshot {
+    time: f64,
+    level: u8,
+    r: Vec<V3>,
+    quat: Vec<UnitQuaternion<f64>>,
+    v: Vec<V3>,
+    w: Vec<V3>,
+    a: Vec<V3>,
+    alpha: Vec<V3>,
+    drive: Vec<[f64; 3]>,
+    base: Vec<(f64, f64, f64)>,
+    disp: Vec<f64>,
 }
 
 impl MechanismData {
+    /// Saves the state into `saved` (no allocation).
+    pub(crate) fn save(&mut self) {
+        let s = &mut self.saved;
+        s.time = self.time;
+        s.level = self.level;
+        s.r.copy_from_slice(&self.r);
+        s.quat.copy_from_slice(&self.quat);
+        s.v.copy_from_slice(&self.v);
+        s.w.copy_from_slice(&self.w);
+        s.a.copy_from_slice(&self.a);
+        s.alpha.copy_from_slice(&self.alpha);
+        s.drive.copy_from_slice(&self.drive);
+        s.base.copy_from_slice(&self.base);
+        s.disp.copy_from_slice(&self.disp);
+    }
+
+    /// Restores the state saved by [`MechanismData::save`].
+    pub(crate) fn restore(&mut self) {
+        let s = &self.saved;
+        self.time = s.time;
+        self.level = s.level;
+        self.r.copy_from_slice(&s.r);
+        self.quat.copy_from_slice(&s.quat);
+        for (rot, q) in self.rot.iter_mut().zip(&self.quat).skip(1) {
+            *rot = *q.to_rotation_matrix().matrix();
+        }
+        self.v.copy_from_slice(&s.v);
+        self.w.copy_from_slice(&s.w);
+        self.a.copy_from_slice(&s.a);
+        self.alpha.copy_from_slice(&s.alpha);
+        self.drive.copy_from_slice(&s.drive);
+        self.base.copy_from_slice(&s.base);
+        self.disp.copy_from_slice(&s.disp);
+    }
+
     /// Buffers sized for `mech`, parts at their declared positions, time 0.
     pub fn new(mech: &Mechanism) -> Self {
         let np = mech.parts.len();
         let nc = 6 * (np - 1);
         let m = mech.equations.len();
-        let r: Vec<V3> = mech.parts.iter().enumerate().map(|(k, p)| if k == 0 { V3::zeros() } else { p.cm }).collect();
+        let r: Vec<V3> = mech
+            .parts
+            .iter()
+            .enumerate()
+            .map(|(k, p)| if k == 0 { V3::zeros() } else { p.cm })
+            .collect();
         Self {
             nc,
             time: 0.0,
@@ -98,6 +161,19 @@ impl MechanismData {
             drive: vec![[0.0; 3]; mech.motions.len()],
             base: vec![(0.0, 0.0, 0.0); mech.motions.len()],
             disp: vec![0.0; mech.joints.len()],
+            saved: Snapshot {
+                time: 0.0,
+                level: 0,
+                r: vec![V3::zeros(); np],
+                quat: vec![UnitQuaternion::identity(); np],
+                v: vec![V3::zeros(); np],
+                w: vec![V3::zeros(); np],
+                a: vec![V3::zeros(); np],
+                alpha: vec![V3::zeros(); np],
+                drive: vec![[0.0; 3]; mech.motions.len()],
+                base: vec![(0.0, 0.0, 0.0); mech.motions.len()],
+                disp: vec![0.0; mech.joints.len()],
+            },
         }
     }
 
@@ -161,7 +237,11 @@ pub fn get_marker_acceleration(mech: &Mechanism, data: &MechanismData, marker: M
 
 /// The joint's scalar displacement (rad or m, continuous over turns), if it has a
 /// freedom. Needs a position solve.
-pub fn get_joint_displacement(mech: &Mechanism, data: &MechanismData, joint: JointId) -> Option<f64> {
+pub fn get_joint_displacement(
+    mech: &Mechanism,
+    data: &MechanismData,
+    joint: JointId,
+) -> Option<f64> {
     mech.joints[joint.0].freedom.map(|_| data.disp[joint.0])
 }
 
@@ -181,7 +261,11 @@ pub fn get_joint_reaction(mech: &Mechanism, data: &MechanismData, joint: JointId
     let j = &mech.joints[joint.0];
     let (mi, mj) = (&mech.markers[j.i.0], &mech.markers[j.j.0]);
     // Take the generalised force on whichever side moves; Newton's third law for the other.
-    let (part, sign) = if mi.part.0 != 0 { (mi.part.0, 1.0) } else { (mj.part.0, -1.0) };
+    let (part, sign) = if mi.part.0 != 0 {
+        (mi.part.0, 1.0)
+    } else {
+        (mj.part.0, -1.0)
+    };
     if part == 0 {
         return (V3::zeros(), V3::zeros());
     }

@@ -36,7 +36,10 @@ impl Equation {
             Source::Joint(j) => format!("joint `{}`: {}", mech.joints[j.0].name, self.label),
             Source::Motion(m) => {
                 let motion = &mech.motions[m.0];
-                format!("motion `{}` ({} of joint `{}`)", motion.name, self.label, mech.joints[motion.joint.0].name)
+                format!(
+                    "motion `{}` ({} of joint `{}`)",
+                    motion.name, self.label, mech.joints[motion.joint.0].name
+                )
             }
         }
     }
@@ -47,13 +50,31 @@ impl Equation {
 #[derive(Debug, Clone)]
 pub(crate) enum Primitive {
     /// `(P_I - P_J) . e_axis`: one world component of the origin separation.
-    Point { i: usize, si: V3, j: usize, sj: V3, axis: usize },
+    Point {
+        i: usize,
+        si: V3,
+        j: usize,
+        sj: V3,
+        axis: usize,
+    },
     /// `a_i . b_j`: two part-fixed directions perpendicular.
     Dot1 { i: usize, a: V3, j: usize, b: V3 },
     /// `(P_I - P_J) . b_j`: separation perpendicular to a direction fixed on j.
-    Dot2 { i: usize, si: V3, j: usize, sj: V3, b: V3 },
+    Dot2 {
+        i: usize,
+        si: V3,
+        j: usize,
+        sj: V3,
+        b: V3,
+    },
     /// Angle from x_J to x_I about z_J: `atan2(x_I . y_J, x_I . x_J)`.
-    Angle { i: usize, xi: V3, j: usize, xj: V3, yj: V3 },
+    Angle {
+        i: usize,
+        xi: V3,
+        j: usize,
+        xj: V3,
+        yj: V3,
+    },
 }
 
 /// The state the primitives read, indexed by part (ground included, at rest at the origin).
@@ -216,12 +237,23 @@ pub(crate) struct MarkerGeom {
 }
 
 /// The equations of one joint, in ADAMS order (position, then orientation).
-pub(crate) fn joint_equations(kind: JointType, id: JointId, mi: &MarkerGeom, mj: &MarkerGeom) -> Vec<Equation> {
+pub(crate) fn joint_equations(
+    kind: JointType,
+    id: JointId,
+    mi: &MarkerGeom,
+    mj: &MarkerGeom,
+) -> Vec<Equation> {
     let (i, j) = (mi.part, mj.part);
     let point = |axis: usize, label| Equation {
         source: Source::Joint(id),
         label,
-        prim: Primitive::Point { i, si: mi.pos, j, sj: mj.pos, axis },
+        prim: Primitive::Point {
+            i,
+            si: mi.pos,
+            j,
+            sj: mj.pos,
+            axis,
+        },
     };
     let dot1 = |a: V3, b: V3, label| Equation {
         source: Source::Joint(id),
@@ -231,9 +263,21 @@ pub(crate) fn joint_equations(kind: JointType, id: JointId, mi: &MarkerGeom, mj:
     let dot2 = |b: V3, label| Equation {
         source: Source::Joint(id),
         label,
-        prim: Primitive::Dot2 { i, si: mi.pos, j, sj: mj.pos, b },
+        prim: Primitive::Dot2 {
+            i,
+            si: mi.pos,
+            j,
+            sj: mj.pos,
+            b,
+        },
     };
-    let points = || vec![point(0, "x position"), point(1, "y position"), point(2, "z position")];
+    let points = || {
+        vec![
+            point(0, "x position"),
+            point(1, "y position"),
+            point(2, "z position"),
+        ]
+    };
     let parallel = || vec![dot1(mi.z, mj.x, "z_i . x_j"), dot1(mi.z, mj.y, "z_i . y_j")];
     let mut eqs = Vec::new();
     match kind {
@@ -272,9 +316,25 @@ pub(crate) fn joint_equations(kind: JointType, id: JointId, mi: &MarkerGeom, mj:
 }
 
 /// The primitive measuring a joint's scalar displacement along `freedom`.
-pub(crate) fn displacement_primitive(freedom: Freedom, mi: &MarkerGeom, mj: &MarkerGeom) -> Primitive {
+pub(crate) fn displacement_primitive(
+    freedom: Freedom,
+    mi: &MarkerGeom,
+    mj: &MarkerGeom,
+) -> Primitive {
     match freedom {
-        Freedom::Rotational => Primitive::Angle { i: mi.part, xi: mi.x, j: mj.part, xj: mj.x, yj: mj.y },
-        Freedom::Translational => Primitive::Dot2 { i: mi.part, si: mi.pos, j: mj.part, sj: mj.pos, b: mj.z },
+        Freedom::Rotational => Primitive::Angle {
+            i: mi.part,
+            xi: mi.x,
+            j: mj.part,
+            xj: mj.x,
+            yj: mj.y,
+        },
+        Freedom::Translational => Primitive::Dot2 {
+            i: mi.part,
+            si: mi.pos,
+            j: mj.part,
+            sj: mj.pos,
+            b: mj.z,
+        },
     }
 }

@@ -26,14 +26,21 @@ pub struct MotionFunction {
 
 impl fmt::Debug for MotionFunction {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("MotionFunction").field("source", &self.source).field("scale", &self.scale).finish()
+        f.debug_struct("MotionFunction")
+            .field("source", &self.source)
+            .field("scale", &self.scale)
+            .finish()
     }
 }
 
 impl MotionFunction {
     /// Wraps a function; its values are multiplied by `scale` (file unit to SI).
     pub fn new(source: impl Into<String>, scale: f64, func: Arc<dyn TimeFunction>) -> Self {
-        Self { source: source.into(), scale, func }
+        Self {
+            source: source.into(),
+            scale,
+            func,
+        }
     }
 
     /// The constant zero (used for generated motions).
@@ -66,7 +73,9 @@ impl TimeFunction for crate::expr::DriveFunction {
         Ok([s.value, s.d1, s.d2])
     }
     fn value(&self, time: f64) -> Result<f64, String> {
-        crate::expr::DriveFunction::value(self).eval(time).map_err(|e| e.to_string())
+        crate::expr::DriveFunction::value(self)
+            .eval(time)
+            .map_err(|e| e.to_string())
     }
 }
 
@@ -137,7 +146,14 @@ fn panel(f: &MotionFunction, a: f64, b: f64, end: f64) -> Result<(f64, f64), Str
 /// adaptive Gauss-Legendre panels (the second integral advances an acceleration motion:
 /// `x(b) = x(a) + v(a) (b - a) + integral (b - t) f dt`).
 pub(crate) fn integrate(f: &MotionFunction, a: f64, b: f64) -> Result<(f64, f64), String> {
-    fn rec(f: &MotionFunction, a: f64, b: f64, end: f64, whole: (f64, f64), depth: u32) -> Result<(f64, f64), String> {
+    fn rec(
+        f: &MotionFunction,
+        a: f64,
+        b: f64,
+        end: f64,
+        whole: (f64, f64),
+        depth: u32,
+    ) -> Result<(f64, f64), String> {
         let m = 0.5 * (a + b);
         let l = panel(f, a, m, end)?;
         let r = panel(f, m, b, end)?;
@@ -167,7 +183,11 @@ mod tests {
         let f = MotionFunction::new(
             "sin",
             1.0,
-            Arc::new(ClosureFunction { f: f64::sin, d1: f64::cos, d2: |t: f64| -t.sin() }),
+            Arc::new(ClosureFunction {
+                f: f64::sin,
+                d1: f64::cos,
+                d2: |t: f64| -t.sin(),
+            }),
         );
         let (i0, i1) = integrate(&f, 0.3, 2.0).unwrap();
         assert!((i0 - (0.3f64.cos() - 2.0f64.cos())).abs() < 1e-14);

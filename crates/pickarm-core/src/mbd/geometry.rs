@@ -30,8 +30,15 @@ impl Geometry {
     /// Volume (m^3).
     pub fn volume(&self) -> f64 {
         match self {
-            Geometry::Cylinder { from, to, radius, inner_radius } => {
-                std::f64::consts::PI * (radius * radius - inner_radius * inner_radius) * (to - from).norm()
+            Geometry::Cylinder {
+                from,
+                to,
+                radius,
+                inner_radius,
+            } => {
+                std::f64::consts::PI
+                    * (radius * radius - inner_radius * inner_radius)
+                    * (to - from).norm()
             }
             Geometry::Cuboid { size, .. } => size.x * size.y * size.z,
         }
@@ -41,7 +48,12 @@ impl Geometry {
     pub fn mass_properties(&self, density: f64) -> MassProperties {
         let mass = density * self.volume();
         let inertia = match self {
-            Geometry::Cylinder { from, to, radius, inner_radius } => {
+            Geometry::Cylinder {
+                from,
+                to,
+                radius,
+                inner_radius,
+            } => {
                 let axis = to - from;
                 let len = axis.norm();
                 let u = if len > 0.0 { axis / len } else { V3::z() };
@@ -57,7 +69,11 @@ impl Geometry {
                 rotation * body * rotation.transpose()
             }
         };
-        MassProperties { mass, cm: self.centroid(), inertia }
+        MassProperties {
+            mass,
+            cm: self.centroid(),
+            inertia,
+        }
     }
 
     /// The shape moved by the rigid displacement `d` (`d.transform_point` applied to
@@ -65,13 +81,22 @@ impl Geometry {
     /// shape at a simulated instant.
     pub fn transformed(&self, d: &Pose) -> Geometry {
         match self {
-            Geometry::Cylinder { from, to, radius, inner_radius } => Geometry::Cylinder {
+            Geometry::Cylinder {
+                from,
+                to,
+                radius,
+                inner_radius,
+            } => Geometry::Cylinder {
                 from: d.transform_point(from),
                 to: d.transform_point(to),
                 radius: *radius,
                 inner_radius: *inner_radius,
             },
-            Geometry::Cuboid { center, size, rotation } => Geometry::Cuboid {
+            Geometry::Cuboid {
+                center,
+                size,
+                rotation,
+            } => Geometry::Cuboid {
                 center: d.transform_point(center),
                 size: *size,
                 rotation: d.rotation * rotation,
@@ -82,7 +107,9 @@ impl Geometry {
     /// The lowest world z of the shape (the solid, not only its axis).
     pub fn lowest_z(&self) -> f64 {
         match self {
-            Geometry::Cylinder { from, to, radius, .. } => {
+            Geometry::Cylinder {
+                from, to, radius, ..
+            } => {
                 let axis = to - from;
                 let len = axis.norm();
                 // The lowest point of a cylinder lies on one of its end circles.
@@ -90,7 +117,11 @@ impl Geometry {
                 let drop = radius * (1.0 - uz * uz).max(0.0).sqrt();
                 from.z.min(to.z) - drop
             }
-            Geometry::Cuboid { center, size, rotation } => {
+            Geometry::Cuboid {
+                center,
+                size,
+                rotation,
+            } => {
                 let half = size * 0.5;
                 let mut low = f64::INFINITY;
                 for k in 0..8 {
@@ -113,11 +144,18 @@ mod tests {
 
     #[test]
     fn tube_inertia_matches_the_textbook() {
-        let g = Geometry::Cylinder { from: V3::zeros(), to: V3::new(0.35, 0.0, 0.0), radius: 0.03, inner_radius: 0.026 };
+        let g = Geometry::Cylinder {
+            from: V3::zeros(),
+            to: V3::new(0.35, 0.0, 0.0),
+            radius: 0.03,
+            inner_radius: 0.026,
+        };
         let mp = g.mass_properties(2700.0);
         let m = 2700.0 * std::f64::consts::PI * (0.03f64.powi(2) - 0.026f64.powi(2)) * 0.35;
         assert!((mp.mass - m).abs() < 1e-12);
-        assert!((mp.inertia[(0, 0)] - m * (0.03f64.powi(2) + 0.026f64.powi(2)) / 2.0).abs() < 1e-15);
+        assert!(
+            (mp.inertia[(0, 0)] - m * (0.03f64.powi(2) + 0.026f64.powi(2)) / 2.0).abs() < 1e-15
+        );
         let it = m * (3.0 * (0.03f64.powi(2) + 0.026f64.powi(2)) + 0.35 * 0.35) / 12.0;
         assert!((mp.inertia[(1, 1)] - it).abs() < 1e-15 && (mp.inertia[(2, 2)] - it).abs() < 1e-15);
         assert!((g.lowest_z() + 0.03).abs() < 1e-15);

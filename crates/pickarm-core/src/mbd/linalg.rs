@@ -41,11 +41,24 @@ impl DenseLu {
         }
         let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let tiny = rel_tol * scale.max(f64::MIN_POSITIVE);
+        // Column range of each row's nonzeros (elimination only widens it to the right).
+        for (r, row) in self.lu.chunks_exact(n).enumerate() {
+            self.l_start[r] = row.iter().position(|x| *x != 0.0).unwrap_or(n);
+            self.u_end[r] = row.iter().rposition(|x| *x != 0.0).map_or(0, |c| c + 1);
+        }
+        let (first, last) = (&mut self.l_start, &mut self.u_end);
         let lu = &mut self.lu;
         for k in 0..n {
             let mut p = k;
-            let mut best = lu[k * n + k].abs();
+            let mut best = if first[k] <= k {
+                lu[k * n + k].abs()
+            } else {
+                0.0
+            };
             for r in k + 1..n {
+                if first[r] > k {
+                    continue;
+                }
                 let v = lu[r * n + k].abs();
                 if v > best {
                     best = v;
@@ -59,14 +72,16 @@ impl DenseLu {
                 let (top, bottom) = lu.split_at_mut(p * n);
                 top[k * n..(k + 1) * n].swap_with_slice(&mut bottom[..n]);
                 self.perm.swap(k, p);
+                first.swap(k, p);
+                last.swap(k, p);
             }
-            let row_k = &lu[k * n..(k + 1) * n];
-            let end = row_k.iter().rposition(|x| *x != 0.0).map_or(k + 1, |c| c + 1).max(k + 1);
-            let pivot = row_k[k];
+            let end = last[k].max(k + 1);
             let (top, bottom) = lu.split_at_mut((k + 1) * n);
+            let pivot = top[k * n + k];
             let pivot_tail = &top[k * n + k + 1..k * n + end];
-            for row in bottom.chunks_exact_mut(n) {
-                if row[k] == 0.0 {
+            for (r, row) in bottom.chunks_exact_mut(n).enumerate() {
+                let r = r + k + 1;
+                if first[r] > k || row[k] == 0.0 {
                     continue;
                 }
                 let f = row[k] / pivot;
@@ -74,11 +89,13 @@ impl DenseLu {
                 for (x, &p) in row[k + 1..end].iter_mut().zip(pivot_tail) {
                     *x -= f * p;
                 }
+                last[r] = last[r].max(end);
             }
         }
-        for (i, row) in self.lu.chunks_exact(n).enumerate() {
-            self.l_start[i] = row[..i].iter().position(|x| *x != 0.0).unwrap_or(i);
-            self.u_end[i] = row[i + 1..].iter().rposition(|x| *x != 0.0).map_or(i + 1, |c| i + 2 + c);
+        // The tracked ranges bound the nonzeros of L (left of the diagonal) and U.
+        for i in 0..n {
+            self.l_start[i] = self.l_start[i].min(i);
+            self.u_end[i] = self.u_end[i].max(i + 1);
         }
         Ok(())
     }
@@ -97,7 +114,11 @@ impl DenseLu {
         }
         for (i, row) in self.lu.chunks_exact(n).enumerate().rev() {
             let u = self.u_end[i];
-            let s: f64 = row[i + 1..u].iter().zip(&y[i + 1..u]).map(|(a, x)| a * x).sum();
+            let s: f64 = row[i + 1..u]
+                .iter()
+                .zip(&y[i + 1..u])
+                .map(|(a, x)| a * x)
+                .sum();
             y[i] = (y[i] - s) / row[i];
         }
         b[..n].copy_from_slice(y);
@@ -195,7 +216,10 @@ mod tests {
             assert!((b[i] - x[i]).abs() < 1e-14);
             assert!((bt[i] - x[i]).abs() < 1e-14);
         }
-        assert!(lu.factor(&[1.0, 2.0, 0.0, 2.0, 4.0, 0.0, 0.0, 0.0, 1.0], 1e-12).is_err());
+        assert!(
+            lu.factor(&[1.0, 2.0, 0.0, 2.0, 4.0, 0.0, 0.0, 0.0, 1.0], 1e-12)
+                .is_err()
+        );
     }
 
     #[test]

@@ -420,7 +420,10 @@ impl Mechanism {
     }
     /// The marker called `name`.
     pub fn marker_id(&self, name: &str) -> Option<MarkerId> {
-        self.markers.iter().position(|m| m.name == name).map(MarkerId)
+        self.markers
+            .iter()
+            .position(|m| m.name == name)
+            .map(MarkerId)
     }
     /// The joint called `name`.
     pub fn joint_id(&self, name: &str) -> Option<JointId> {
@@ -428,11 +431,16 @@ impl Mechanism {
     }
     /// The motion driving `joint`, if any.
     pub fn motion_of(&self, joint: JointId) -> Option<MotionId> {
-        self.motions.iter().position(|m| m.joint == joint).map(MotionId)
+        self.motions
+            .iter()
+            .position(|m| m.joint == joint)
+            .map(MotionId)
     }
     /// `world_from_marker` at the declared positions.
     pub fn declared_marker_pose(&self, id: MarkerId) -> Pose {
         let m = &self.markers[id.0];
-        self.parts[m.part.0].declared_pose().compose(&m.part_from_marker)
+        self.parts[m.part.0]
+            .declared_pose()
+            .compose(&m.part_from_marker)
     }
 }

@@ -38,6 +38,7 @@
 
 mod build;
 mod compile;
+mod compile_parts;
 mod crosscheck;
 mod data;
 mod equations;
@@ -48,27 +49,32 @@ mod linalg;
 mod mechanism;
 mod simulate;
 mod solve;
+mod stages;
+#[cfg(test)]
+mod tests;
 mod verify;
 mod violations;
 
 pub use build::{ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_dh};
-pub use crosscheck::{CrosscheckReport, crosscheck};
 pub use compile::{compile_mechanism, load_mechanism, load_mechanism_str};
+pub use crosscheck::{CrosscheckReport, crosscheck};
 pub use data::{
-    MechanismData, SolverOptions, get_driver_force, get_joint_displacement, get_joint_reaction, get_marker_acceleration,
-    get_marker_pose, get_marker_velocity, get_part_pose, get_part_velocity,
+    MechanismData, SolverOptions, get_driver_force, get_joint_displacement, get_joint_reaction,
+    get_marker_acceleration, get_marker_pose, get_marker_velocity, get_part_pose,
+    get_part_velocity,
 };
 pub use error::MbdError;
 pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
 pub use geometry::MassProperties;
 pub use mechanism::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId, MotionType, Part,
-    PartId, SimulationSettings,
-};
-pub use solve::{
-    Assembly, assemble, compute_constraint_jacobian, compute_residuals, displace, get_joint_rates, get_residuals,
-    solve_acceleration, solve_forces, solve_position, solve_velocity,
+    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId,
+    MotionType, Part, PartId, SimulationSettings,
 };
 pub use simulate::{JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate};
+pub use solve::{Assembly, assemble, solve_position};
+pub use stages::{
+    compute_constraint_jacobian, compute_residuals, displace, get_joint_rates, get_residuals,
+    solve_acceleration, solve_forces, solve_velocity,
+};
 pub use verify::{RedundantEquation, VerifyOptions, VerifyReport, verify};
 pub use violations::{FLOOR_TOLERANCE, FloorSubject, LIMIT_TOLERANCE, Violation};

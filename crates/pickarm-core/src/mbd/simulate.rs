@@ -3,12 +3,13 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::data::{
-    MechanismData, SolverOptions, get_driver_force, get_joint_reaction, get_marker_acceleration, get_marker_pose,
-    get_marker_velocity, get_part_pose,
+    MechanismData, SolverOptions, get_driver_force, get_joint_reaction, get_marker_acceleration,
+    get_marker_pose, get_marker_velocity, get_part_pose,
 };
 use super::error::MbdError;
 use super::mechanism::{Freedom, Geometry, JointId, JointType, MarkerId, Mechanism, PartId};
-use super::solve::{assemble, get_joint_rates, solve_acceleration, solve_forces, solve_position, solve_velocity};
+use super::solve::{assemble, solve_position};
+use super::stages::{get_joint_rates, solve_acceleration, solve_forces, solve_velocity};
 use super::violations::{Tracker, Violation};
 use crate::model::DisplayUnits;
 use crate::spatial::Pose;
@@ -30,7 +31,12 @@ pub struct SimulationOptions {
 
 impl Default for SimulationOptions {
     fn default() -> Self {
-        Self { end: None, steps: None, solver: SolverOptions::default(), check_violations: true }
+        Self {
+            end: None,
+            steps: None,
+            solver: SolverOptions::default(),
+            check_violations: true,
+        }
     }
 }
 
@@ -129,7 +135,9 @@ impl SimulationResults {
 
     /// The shape of moving part `p` at step `k`, in world coordinates.
     pub fn part_shape(&self, k: usize, p: usize) -> Option<Geometry> {
-        self.part_geometry[p].as_ref().map(|g| g.transformed(&self.part_displacement(k, p)))
+        self.part_geometry[p]
+            .as_ref()
+            .map(|g| g.transformed(&self.part_displacement(k, p)))
     }
 
     /// The series of the joint called `name`.
@@ -144,14 +152,21 @@ impl SimulationResults {
 }
 
 /// Checks simulation options against a mechanism: `(end, steps)`.
-pub(crate) fn grid(mech: &Mechanism, options: &SimulationOptions) -> Result<(f64, usize), MbdError> {
+pub(crate) fn grid(
+    mech: &Mechanism,
+    options: &SimulationOptions,
+) -> Result<(f64, usize), MbdError> {
     let end = options.end.unwrap_or(mech.simulation.end);
     let steps = options.steps.unwrap_or(mech.simulation.steps);
     if !(end.is_finite() && end > 0.0) {
-        return Err(MbdError::Options(format!("end time must be a positive number of seconds, got {end}")));
+        return Err(MbdError::Options(format!(
+            "end time must be a positive number of seconds, got {end}"
+        )));
     }
     if steps == 0 || steps > 100_000_000 {
-        return Err(MbdError::Options(format!("steps must be 1 to 100000000, got {steps}")));
+        return Err(MbdError::Options(format!(
+            "steps must be 1 to 100000000, got {steps}"
+        )));
     }
     Ok((end, steps))
 }
@@ -161,7 +176,10 @@ pub(crate) fn grid(mech: &Mechanism, options: &SimulationOptions) -> Result<(f64
 /// records every joint, the output markers and the part poses, and looks for
 /// joint-limit and floor violations (first crossings found by root-finding between
 /// steps). Needs 0 degrees of freedom ([`MbdError::NotKinematic`] otherwise).
-pub fn simulate(mech: &Mechanism, options: &SimulationOptions) -> Result<SimulationResults, MbdError> {
+pub fn simulate(
+    mech: &Mechanism,
+    options: &SimulationOptions,
+) -> Result<SimulationResults, MbdError> {
     let (end, steps) = grid(mech, options)?;
     let opts = &options.solver;
     let n = steps + 1;
@@ -172,11 +190,21 @@ pub fn simulate(mech: &Mechanism, options: &SimulationOptions) -> Result<Simulat
     }
     let mut warnings: Vec<String> = mech.warnings.clone();
     for &k in &assembly.redundant {
-        warnings.push(format!("redundant equation dropped: {}", mech.equation_name(k)));
+        warnings.push(format!(
+            "redundant equation dropped: {}",
+            mech.equation_name(k)
+        ));
     }
-    let massless: Vec<&str> = mech.parts[1..].iter().filter(|p| p.mass.is_none()).map(|p| p.name.as_str()).collect();
+    let massless: Vec<&str> = mech.parts[1..]
+        .iter()
+        .filter(|p| p.mass.is_none())
+        .map(|p| p.name.as_str())
+        .collect();
     if !massless.is_empty() {
-        warnings.push(format!("parts without mass (their inertia is left out of the torques): {}", massless.join(", ")));
+        warnings.push(format!(
+            "parts without mass (their inertia is left out of the torques): {}",
+            massless.join(", ")
+        ));
     }
 
     let mut joints: Vec<JointSeries> = mech
@@ -215,11 +243,17 @@ pub fn simulate(mech: &Mechanism, options: &SimulationOptions) -> Result<Simulat
     let np = mech.parts.len() - 1;
     let mut part_poses: Vec<Vec<Pose>> = (0..n).map(|_| Vec::with_capacity(np)).collect();
     let mut times = Vec::with_capacity(n);
-    let motion_of: Vec<Option<usize>> = (0..mech.joints.len()).map(|k| mech.motion_of(JointId(k)).map(|m| m.0)).collect();
+    let motion_of: Vec<Option<usize>> = (0..mech.joints.len())
+        .map(|k| mech.motion_of(JointId(k)).map(|m| m.0))
+        .collect();
     let mut tracker = options.check_violations.then(|| Tracker::new(mech, &data));
 
     for (k, poses) in part_poses.iter_mut().enumerate() {
-        let t = if k == steps { end } else { end * k as f64 / steps as f64 };
+        let t = if k == steps {
+            end
+        } else {
+            end * k as f64 / steps as f64
+        };
         if k > 0 {
             if let Some(tr) = tracker.as_mut() {
                 tr.snapshot(&data);
@@ -237,7 +271,9 @@ pub fn simulate(mech: &Mechanism, options: &SimulationOptions) -> Result<Simulat
                 s.displacement.push(data.disp[j]);
                 s.velocity.push(v);
                 s.acceleration.push(a);
-                s.torque.push(motion_of[j].map_or(0.0, |m| get_driver_force(mech, &data, super::MotionId(m))));
+                s.torque.push(
+                    motion_of[j].map_or(0.0, |m| get_driver_force(mech, &data, super::MotionId(m))),
+                );
             }
             let (f, tq) = get_joint_reaction(mech, &data, id);
             s.reaction_force.push(f);

@@ -8,6 +8,7 @@ use super::error::MbdError;
 use super::function::integrate;
 use super::linalg::{DenseLu, independent_rows};
 use super::mechanism::{Freedom, Mechanism, MotionType};
+use super::stages::{solve_acceleration, solve_velocity};
 use crate::kinematics::wrap_angle;
 
 type V3 = Vector3<f64>;
@@ -25,7 +26,7 @@ pub struct Assembly {
     pub residual: f64,
 }
 
-fn driver_index(mech: &Mechanism, eq: usize) -> Option<usize> {
+pub(super) fn driver_index(mech: &Mechanism, eq: usize) -> Option<usize> {
     let first = mech.equations.len() - mech.motions.len();
     (eq >= first).then(|| eq - first)
 }
@@ -40,7 +41,11 @@ pub(crate) fn update_rotations(data: &mut MechanismData) {
 /// integrating velocity and acceleration motions from their last committed state.
 fn update_drives(mech: &Mechanism, data: &mut MechanismData, time: f64) -> Result<(), MbdError> {
     for (k, m) in mech.motions.iter().enumerate() {
-        let err = |message: String| MbdError::Function { motion: m.name.clone(), time, message };
+        let err = |message: String| MbdError::Function {
+            motion: m.name.clone(),
+            time,
+            message,
+        };
         let f = &m.function;
         data.drive[k] = match m.kind {
             MotionType::Displacement => f.eval(time).map_err(err)?,
@@ -68,8 +73,13 @@ fn commit_drives(data: &mut MechanismData, time: f64) {
 }
 
 /// Fills `phi` with every equation's residual.
-fn eval_phi(mech: &Mechanism, data: &mut MechanismData) {
-    let st = State { r: &data.r, rot: &data.rot, v: &data.v, w: &data.w };
+pub(super) fn eval_phi(mech: &Mechanism, data: &mut MechanismData) {
+    let st = State {
+        r: &data.r,
+        rot: &data.rot,
+        v: &data.v,
+        w: &data.w,
+    };
     for (k, eq) in mech.equations.iter().enumerate() {
         let v = eq.prim.value(&st);
         data.phi[k] = match eq.source {
@@ -86,8 +96,13 @@ fn eval_phi(mech: &Mechanism, data: &mut MechanismData) {
 }
 
 /// Fills `jac` (every equation x 6 per moving part).
-fn eval_jacobian(mech: &Mechanism, data: &mut MechanismData) {
-    let st = State { r: &data.r, rot: &data.rot, v: &data.v, w: &data.w };
+pub(super) fn eval_jacobian(mech: &Mechanism, data: &mut MechanismData) {
+    let st = State {
+        r: &data.r,
+        rot: &data.rot,
+        v: &data.v,
+        w: &data.w,
+    };
     data.jac.iter_mut().for_each(|x| *x = 0.0);
     let nc = data.nc;
     for (k, eq) in mech.equations.iter().enumerate() {
@@ -100,14 +115,15 @@ fn residual(data: &MechanismData) -> (f64, usize) {
     let mut worst = (0.0, data.rows.first().copied().unwrap_or(0));
     for &k in &data.rows {
         let v = data.phi[k].abs();
-        if !(v <= worst.0) {
+        // NaN counts as the worst.
+        if v > worst.0 || v.is_nan() {
             worst = (v, k);
         }
     }
     worst
 }
 
-fn apply_step(data: &mut MechanismData, dx: &[f64], scale: f64) {
+pub(super) fn apply_step(data: &mut MechanismData, dx: &[f64], scale: f64) {
     for p in 1..data.r.len() {
         let c = 6 * (p - 1);
         data.r[p] += V3::new(dx[c], dx[c + 1], dx[c + 2]) * scale;
@@ -119,15 +135,27 @@ fn apply_step(data: &mut MechanismData, dx: &[f64], scale: f64) {
 }
 
 fn column_scale(mech: &Mechanism, nc: usize) -> Vec<f64> {
-    let l = mech.markers.iter().map(|m| m.part_from_marker.translation.norm()).fold(1e-6, f64::max);
-    (0..nc).map(|c| if c % 6 < 3 { 1.0 } else { 1.0 / l }).collect()
+    let l = mech
+        .markers
+        .iter()
+        .map(|m| m.part_from_marker.translation.norm())
+        .fold(1e-6, f64::max);
+    (0..nc)
+        .map(|c| if c % 6 < 3 { 1.0 } else { 1.0 / l })
+        .collect()
 }
 
 /// Splits the equations into independent and redundant rows at the current positions.
 fn analyse(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions) {
     eval_jacobian(mech, data);
     let m = mech.equations.len();
-    let (kept, redundant) = independent_rows(&data.jac, m, data.nc, &column_scale(mech, data.nc), opts.rank_tolerance);
+    let (kept, redundant) = independent_rows(
+        &data.jac,
+        m,
+        data.nc,
+        &column_scale(mech, data.nc),
+        opts.rank_tolerance,
+    );
     data.rows = band_order(mech, kept);
     data.redundant = redundant;
 }
@@ -161,15 +189,26 @@ fn first_dependent(mech: &Mechanism, data: &MechanismData, opts: &SolverOptions)
 }
 
 /// Factorises the square Jacobian of the kept rows at the current positions.
-fn factor(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions) -> Result<(), MbdError> {
+fn factor(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    opts: &SolverOptions,
+) -> Result<(), MbdError> {
     eval_jacobian(mech, data);
     let nc = data.nc;
     for (i, &k) in data.rows.iter().enumerate() {
         data.square[i * nc..(i + 1) * nc].copy_from_slice(&data.jac[k * nc..(k + 1) * nc]);
     }
     data.lu_valid = false;
-    if data.lu.factor(&data.square, opts.singular_tolerance).is_err() {
-        return Err(MbdError::LockUp { time: data.time, equation: first_dependent(mech, data, opts) });
+    if data
+        .lu
+        .factor(&data.square, opts.singular_tolerance)
+        .is_err()
+    {
+        return Err(MbdError::LockUp {
+            time: data.time,
+            equation: first_dependent(mech, data, opts),
+        });
     }
     data.lu_valid = true;
     Ok(())
@@ -177,14 +216,29 @@ fn factor(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions) -> R
 
 fn not_converged(mech: &Mechanism, data: &MechanismData, time: f64, iterations: usize) -> MbdError {
     let (res, k) = residual(data);
-    MbdError::NotConverged { time, iterations, residual: res, equation: mech.equation_name(k) }
+    MbdError::NotConverged {
+        time,
+        iterations,
+        residual: res,
+        equation: mech.equation_name(k),
+    }
 }
 
-fn check_redundant(mech: &Mechanism, data: &MechanismData, time: f64, opts: &SolverOptions) -> Result<(), MbdError> {
+fn check_redundant(
+    mech: &Mechanism,
+    data: &MechanismData,
+    time: f64,
+    opts: &SolverOptions,
+) -> Result<(), MbdError> {
     let limit = (100.0 * opts.tolerance).max(1e-8);
     for &k in &data.redundant {
-        if !(data.phi[k].abs() <= limit) {
-            return Err(MbdError::Inconsistent { time, equation: mech.equation_name(k), residual: data.phi[k].abs() });
+        let r = data.phi[k].abs();
+        if r > limit || r.is_nan() {
+            return Err(MbdError::Inconsistent {
+                time,
+                equation: mech.equation_name(k),
+                residual: data.phi[k].abs(),
+            });
         }
     }
     Ok(())
@@ -192,9 +246,16 @@ fn check_redundant(mech: &Mechanism, data: &MechanismData, time: f64, opts: &Sol
 
 /// Measures every joint displacement, continuous over turns.
 fn update_displacements(mech: &Mechanism, data: &mut MechanismData) {
-    let st = State { r: &data.r, rot: &data.rot, v: &data.v, w: &data.w };
+    let st = State {
+        r: &data.r,
+        rot: &data.rot,
+        v: &data.v,
+        w: &data.w,
+    };
     for (j, joint) in mech.joints.iter().enumerate() {
-        let Some(prim) = &mech.measures[j] else { continue };
+        let Some(prim) = &mech.measures[j] else {
+            continue;
+        };
         let v = prim.value(&st);
         data.disp[j] = match joint.freedom {
             Some(Freedom::Rotational) => {
@@ -211,7 +272,11 @@ fn update_displacements(mech: &Mechanism, data: &mut MechanismData) {
 
 /// Newton-Raphson on the kept rows (minimum-norm steps when there are fewer rows than
 /// coordinates), with step halving; used to assemble.
-fn newton_assembly(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions) -> Result<usize, MbdError> {
+fn newton_assembly(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    opts: &SolverOptions,
+) -> Result<usize, MbdError> {
     let (nc, nr) = (data.nc, data.rows.len());
     let max_iter = 4 * opts.max_iterations;
     let mut normal = DenseLu::new(nr);
@@ -231,12 +296,19 @@ fn newton_assembly(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOpti
         let row = |k: usize| &data.jac[k * nc..(k + 1) * nc];
         for a in 0..nr {
             for b in 0..nr {
-                jjt[a * nr + b] = row(data.rows[a]).iter().zip(row(data.rows[b])).map(|(x, z)| x * z).sum();
+                jjt[a * nr + b] = row(data.rows[a])
+                    .iter()
+                    .zip(row(data.rows[b]))
+                    .map(|(x, z)| x * z)
+                    .sum();
             }
             y[a] = -data.phi[data.rows[a]];
         }
         if normal.factor(&jjt, 1e-14).is_err() {
-            return Err(MbdError::LockUp { time: data.time, equation: first_dependent(mech, data, opts) });
+            return Err(MbdError::LockUp {
+                time: data.time,
+                equation: first_dependent(mech, data, opts),
+            });
         }
         normal.solve(&mut y);
         dx.iter_mut().for_each(|x| *x = 0.0);
@@ -271,19 +343,42 @@ fn newton_assembly(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOpti
 /// solves the independent ones (with the motions at that time), checks that the
 /// redundant ones hold too, and measures the joint displacements. Works for any number
 /// of degrees of freedom (minimum-norm Newton steps); velocity and later stages need 0.
-pub fn assemble(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions) -> Result<Assembly, MbdError> {
+pub fn assemble(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    opts: &SolverOptions,
+) -> Result<Assembly, MbdError> {
     let time = data.time;
     update_rotations(data);
     // Velocity and acceleration motions start from `initial`, else from the displacement
     // at the declared positions.
-    let st = State { r: &data.r, rot: &data.rot, v: &data.v, w: &data.w };
+    let st = State {
+        r: &data.r,
+        rot: &data.rot,
+        v: &data.v,
+        w: &data.w,
+    };
     for (k, m) in mech.motions.iter().enumerate() {
-        let measured = || mech.measures[m.joint.0].as_ref().map_or(0.0, |p| p.value(&st));
-        let err = |message: String| MbdError::Function { motion: m.name.clone(), time, message };
+        let measured = || {
+            mech.measures[m.joint.0]
+                .as_ref()
+                .map_or(0.0, |p| p.value(&st))
+        };
+        let err = |message: String| MbdError::Function {
+            motion: m.name.clone(),
+            time,
+            message,
+        };
         data.base[k] = match m.kind {
             MotionType::Displacement => (time, 0.0, 0.0),
-            MotionType::Velocity => (time, m.initial.unwrap_or_else(measured), m.function.value(time).map_err(err)?),
-            MotionType::Acceleration => (time, m.initial.unwrap_or_else(measured), m.initial_velocity),
+            MotionType::Velocity => (
+                time,
+                m.initial.unwrap_or_else(measured),
+                m.function.value(time).map_err(err)?,
+            ),
+            MotionType::Acceleration => {
+                (time, m.initial.unwrap_or_else(measured), m.initial_velocity)
+            }
         };
     }
     update_drives(mech, data, time)?;
@@ -307,7 +402,12 @@ pub fn assemble(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions
     if data.dof() == 0 {
         factor(mech, data, opts)?;
     }
-    Ok(Assembly { dof: data.dof(), redundant: data.redundant.clone(), iterations, residual: res })
+    Ok(Assembly {
+        dof: data.dof(),
+        redundant: data.redundant.clone(),
+        iterations,
+        residual: res,
+    })
 }
 
 /// Solves the positions at `time` (s) by Newton-Raphson from the current state, with a
@@ -315,9 +415,42 @@ pub fn assemble(mech: &Mechanism, data: &mut MechanismData, opts: &SolverOptions
 /// Jacobian factors of the last solve (refreshed when convergence slows). Needs
 /// [`assemble`] first and 0 degrees of freedom. Leaves the Jacobian factored at the
 /// solution for [`solve_velocity`], [`solve_acceleration`] and [`solve_forces`].
-pub fn solve_position(mech: &Mechanism, data: &mut MechanismData, time: f64, opts: &SolverOptions) -> Result<(), MbdError> {
-    newton_position(mech, data, time, opts)?;
+///
+/// When Newton does not converge over a long step, the step is retried as two halves
+/// (down to 1/1024 of it), velocities and accelerations refreshed in between.
+pub fn solve_position(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    time: f64,
+    opts: &SolverOptions,
+) -> Result<(), MbdError> {
+    position_in_steps(mech, data, time, opts, 0)?;
     factor(mech, data, opts)
+}
+
+fn position_in_steps(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    time: f64,
+    opts: &SolverOptions,
+    depth: u32,
+) -> Result<(), MbdError> {
+    let t0 = data.time;
+    data.save();
+    match newton_position(mech, data, time, opts) {
+        Err(MbdError::NotConverged { .. })
+            if depth < 10 && time != t0 && data.assembled && data.dof() == 0 =>
+        {
+            data.restore();
+            let mid = 0.5 * (t0 + time);
+            position_in_steps(mech, data, mid, opts, depth + 1)?;
+            factor(mech, data, opts)?;
+            solve_velocity(mech, data)?;
+            solve_acceleration(mech, data)?;
+            position_in_steps(mech, data, time, opts, depth + 1)
+        }
+        other => other,
+    }
 }
 
 /// [`solve_position`] without the final factorisation (the LU stays the chord
@@ -329,7 +462,9 @@ pub(crate) fn newton_position(
     opts: &SolverOptions,
 ) -> Result<(), MbdError> {
     if !data.assembled {
-        return Err(MbdError::Options("solve_position needs `assemble` first".into()));
+        return Err(MbdError::Options(
+            "solve_position needs `assemble` first".into(),
+        ));
     }
     if data.dof() > 0 {
         return Err(MbdError::NotKinematic { dof: data.dof() });
@@ -358,7 +493,6 @@ pub(crate) fn newton_position(
     data.level = 0;
     let nc = data.nc;
     let mut prev = f64::INFINITY;
-    let mut fresh = false;
     for iter in 0..=opts.max_iterations {
         eval_phi(mech, data);
         let (res, _) = residual(data);
@@ -368,9 +502,9 @@ pub(crate) fn newton_position(
         if iter == opts.max_iterations || !res.is_finite() {
             return Err(not_converged(mech, data, time, iter));
         }
-        if !data.lu_valid || (!fresh && res > 0.25 * prev) || (fresh && res > prev) {
+        // Chord steps with the last factors while they converge fast; Newton otherwise.
+        if !data.lu_valid || res > 0.25 * prev {
             factor(mech, data, opts)?;
-            fresh = true;
         }
         for (i, &k) in data.rows.iter().enumerate() {
             data.rhs[i] = -data.phi[k];
@@ -385,118 +519,4 @@ pub(crate) fn newton_position(
     update_displacements(mech, data);
     commit_drives(data, time);
     Ok(())
-}
-
-/// Velocities from `J v = nu` (nu: the drives' exact time derivatives). Needs
-/// [`solve_position`] (or [`assemble`] with 0 DOF) at the current time.
-pub fn solve_velocity(mech: &Mechanism, data: &mut MechanismData) -> Result<(), MbdError> {
-    if !data.lu_valid || data.dof() > 0 {
-        return Err(MbdError::NotKinematic { dof: data.dof() });
-    }
-    let nc = data.nc;
-    for (i, &k) in data.rows.iter().enumerate() {
-        data.rhs[i] = driver_index(mech, k).map_or(0.0, |m| data.drive[m][1]);
-    }
-    let mut rhs = std::mem::take(&mut data.rhs);
-    data.lu.solve(&mut rhs[..nc]);
-    for p in 1..data.r.len() {
-        let c = 6 * (p - 1);
-        data.v[p] = V3::new(rhs[c], rhs[c + 1], rhs[c + 2]);
-        data.w[p] = V3::new(rhs[c + 3], rhs[c + 4], rhs[c + 5]);
-    }
-    data.rhs = rhs;
-    data.level = 1;
-    Ok(())
-}
-
-/// Accelerations from `J a = gamma` (quadratic velocity terms plus the drives' second
-/// derivatives). Needs [`solve_velocity`] at the current time.
-pub fn solve_acceleration(mech: &Mechanism, data: &mut MechanismData) -> Result<(), MbdError> {
-    if data.level < 1 {
-        return Err(MbdError::Options("solve_acceleration needs solve_velocity first".into()));
-    }
-    let nc = data.nc;
-    {
-        let st = State { r: &data.r, rot: &data.rot, v: &data.v, w: &data.w };
-        for (i, &k) in data.rows.iter().enumerate() {
-            let g = mech.equations[k].prim.gamma(&st);
-            data.rhs[i] = g + driver_index(mech, k).map_or(0.0, |m| data.drive[m][2]);
-        }
-    }
-    let mut rhs = std::mem::take(&mut data.rhs);
-    data.lu.solve(&mut rhs[..nc]);
-    for p in 1..data.r.len() {
-        let c = 6 * (p - 1);
-        data.a[p] = V3::new(rhs[c], rhs[c + 1], rhs[c + 2]);
-        data.alpha[p] = V3::new(rhs[c + 3], rhs[c + 4], rhs[c + 5]);
-    }
-    data.rhs = rhs;
-    data.level = 2;
-    Ok(())
-}
-
-/// Inverse dynamics of the prescribed motion: the Lagrange multipliers from
-/// `J^T lambda = Q - M a` (Newton-Euler per part at its centre of mass, world axes:
-/// gravity, `m a`, `I alpha + omega x I omega`). Parts without mass contribute no
-/// inertia. Redundant equations carry no force. Needs [`solve_acceleration`].
-pub fn solve_forces(mech: &Mechanism, data: &mut MechanismData) -> Result<(), MbdError> {
-    if data.level < 2 {
-        return Err(MbdError::Options("solve_forces needs solve_acceleration first".into()));
-    }
-    let nc = data.nc;
-    let g = mech.gravity;
-    for p in 1..data.r.len() {
-        let part = &mech.parts[p];
-        let c = 6 * (p - 1);
-        let m = part.mass.unwrap_or(0.0);
-        let f = (g - data.a[p]) * m;
-        let inertia = data.rot[p] * part.inertia * data.rot[p].transpose();
-        let w = data.w[p];
-        let t = -w.cross(&(inertia * w)) - inertia * data.alpha[p];
-        data.rhs[c..c + 3].copy_from_slice(f.as_slice());
-        data.rhs[c + 3..c + 6].copy_from_slice(t.as_slice());
-    }
-    let mut rhs = std::mem::take(&mut data.rhs);
-    data.lu.solve_transpose(&mut rhs[..nc]);
-    data.lambda.iter_mut().for_each(|x| *x = 0.0);
-    for (i, &k) in data.rows.iter().enumerate() {
-        data.lambda[k] = rhs[i];
-    }
-    data.rhs = rhs;
-    data.level = 3;
-    Ok(())
-}
-
-/// The scalar displacement velocity and acceleration of joint `j` (rad/s, rad/s^2 or
-/// m/s, m/s^2). Needs [`solve_acceleration`].
-pub fn get_joint_rates(mech: &Mechanism, data: &MechanismData, joint: super::JointId) -> Option<(f64, f64)> {
-    let prim = mech.measures[joint.0].as_ref()?;
-    let st = State { r: &data.r, rot: &data.rot, v: &data.v, w: &data.w };
-    Some(prim.rates(&st, &data.a, &data.alpha))
-}
-
-/// Evaluates every residual at the current state (for checks); returns the largest
-/// over all equations, redundant included.
-pub fn compute_residuals(mech: &Mechanism, data: &mut MechanismData) -> f64 {
-    eval_phi(mech, data);
-    data.phi.iter().fold(0.0, |m, x| m.max(x.abs()))
-}
-
-/// The full constraint Jacobian at the current positions: row-major, one row per
-/// equation, 6 columns per moving part (`dr`, then the world rotation `dpi`).
-pub fn compute_constraint_jacobian<'a>(mech: &Mechanism, data: &'a mut MechanismData) -> &'a [f64] {
-    eval_jacobian(mech, data);
-    &data.jac
-}
-
-/// Residuals of every equation at the current state (after [`compute_residuals`]).
-pub fn get_residuals(data: &MechanismData) -> &[f64] {
-    &data.phi
-}
-
-/// Moves every part by the virtual displacement `dx` (6 per moving part, as the
-/// Jacobian's columns): positions add, orientations turn by `exp(dpi)` (for tests and
-/// finite differences).
-pub fn displace(data: &mut MechanismData, dx: &[f64]) {
-    apply_step(data, dx, 1.0);
 }

@@ -60,7 +60,12 @@ pub struct VerifyReport {
 /// Verifies a mechanism (assembles a fresh [`MechanismData`] at t = 0).
 pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
     let moving = mech.moving_parts();
-    let removed: usize = mech.joints.iter().map(|j| j.kind.constraint_count()).sum::<usize>() + mech.motions.len();
+    let removed: usize = mech
+        .joints
+        .iter()
+        .map(|j| j.kind.constraint_count())
+        .sum::<usize>()
+        + mech.motions.len();
     let gruebler = 6 * moving as i64 - removed as i64;
     let joints = JointType::ALL
         .iter()
@@ -81,7 +86,10 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         .map(|&k| {
             let eq = &mech.equations[k];
             match eq.source {
-                Source::Joint(j) => RedundantEquation { joint: mech.joints[j.0].name.clone(), equation: eq.label.to_string() },
+                Source::Joint(j) => RedundantEquation {
+                    joint: mech.joints[j.0].name.clone(),
+                    equation: eq.label.to_string(),
+                },
                 Source::Motion(m) => RedundantEquation {
                     joint: mech.joints[mech.motions[m.0].joint.0].name.clone(),
                     equation: format!("motion {}", eq.label),
@@ -102,15 +110,30 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         failures.push(format!("the model does not assemble: {e}"));
     }
     if !unconnected_parts.is_empty() {
-        failures.push(format!("parts not connected to ground: {}", unconnected_parts.join(", ")));
+        failures.push(format!(
+            "parts not connected to ground: {}",
+            unconnected_parts.join(", ")
+        ));
     }
     if dof > 0 {
+        let hint = if mech.from_dh && mech.motions.is_empty() {
+            let names: Vec<&str> = mech.joints.iter().map(|j| j.name.as_str()).collect();
+            format!(
+                "; the mechanism is generated from the D-H rows: add a [[mechanism.motions]] for each of {}",
+                names.join(", ")
+            )
+        } else {
+            String::new()
+        };
         failures.push(format!(
-            "{dof} degree(s) of freedom remain: a kinematic simulation needs 0 (add a motion for each free joint coordinate)"
+            "{dof} degree(s) of freedom remain: a kinematic simulation needs 0 (add a motion for each free joint coordinate){hint}"
         ));
     }
     if options.dynamics && !massless_parts.is_empty() {
-        failures.push(format!("parts without mass (dynamics asked for): {}", massless_parts.join(", ")));
+        failures.push(format!(
+            "parts without mass (dynamics asked for): {}",
+            massless_parts.join(", ")
+        ));
     }
     VerifyReport {
         gruebler,
@@ -146,5 +169,8 @@ fn unconnected(mech: &Mechanism) -> Vec<String> {
             }
         }
     }
-    (1..n).filter(|&k| !reached[k]).map(|k| mech.parts[k].name.clone()).collect()
+    (1..n)
+        .filter(|&k| !reached[k])
+        .map(|k| mech.parts[k].name.clone())
+        .collect()
 }

@@ -3,7 +3,8 @@
 use super::data::{MechanismData, SolverOptions, get_marker_pose, get_part_pose};
 use super::error::MbdError;
 use super::mechanism::{JointId, MarkerId, Mechanism, PartId};
-use super::solve::{get_joint_rates, newton_position};
+use super::solve::newton_position;
+use super::stages::get_joint_rates;
 
 /// Depth below the floor (m) tolerated before a clearance violation is reported.
 pub const FLOOR_TOLERANCE: f64 = 1e-9;
@@ -43,6 +44,8 @@ pub enum Violation {
         subject: FloorSubject,
         /// Its name.
         name: String,
+        /// The part (the marker's part, or the part itself).
+        part: String,
         /// First time below the floor (root-found between steps).
         time: f64,
         /// Greatest depth below the floor over the run (m).
@@ -128,7 +131,9 @@ fn lowest(mech: &Mechanism, data: &MechanismData, s: Subject) -> f64 {
         Subject::Part(p) => {
             let part = &mech.parts[p.0];
             let d = get_part_pose(data, p).compose(&part.declared_pose().inverse());
-            part.geometry.as_ref().map_or(f64::INFINITY, |g| g.transformed(&d).lowest_z())
+            part.geometry
+                .as_ref()
+                .map_or(f64::INFINITY, |g| g.transformed(&d).lowest_z())
         }
     }
 }
@@ -141,22 +146,40 @@ impl Tracker {
                 let j = &mech.joints[k];
                 j.freedom.is_some() && (j.limits[0].is_finite() || j.limits[1].is_finite())
             })
-            .map(|k| JointTrack { joint: JointId(k), first: None, extreme: (0.0, 0.0, 0.0, 0.0, 0.0) })
+            .map(|k| JointTrack {
+                joint: JointId(k),
+                first: None,
+                extreme: (0.0, 0.0, 0.0, 0.0, 0.0),
+            })
             .collect();
         let mut floors = Vec::new();
         if mech.floor.is_some() {
             for p in 1..mech.parts.len() {
                 if mech.parts[p].geometry.is_some() {
-                    floors.push(FloorTrack { subject: Subject::Part(PartId(p)), first: None, deepest: (0.0, 0.0) });
+                    floors.push(FloorTrack {
+                        subject: Subject::Part(PartId(p)),
+                        first: None,
+                        deepest: (0.0, 0.0),
+                    });
                 }
             }
             for (k, m) in mech.markers.iter().enumerate() {
                 if m.part != PartId::GROUND {
-                    floors.push(FloorTrack { subject: Subject::Marker(MarkerId(k)), first: None, deepest: (0.0, 0.0) });
+                    floors.push(FloorTrack {
+                        subject: Subject::Marker(MarkerId(k)),
+                        first: None,
+                        deepest: (0.0, 0.0),
+                    });
                 }
             }
         }
-        Self { scratch: data.clone(), snap: data.clone(), joints, floors, step: 0.0 }
+        Self {
+            scratch: data.clone(),
+            snap: data.clone(),
+            joints,
+            floors,
+            step: 0.0,
+        }
     }
 
     /// Remembers the state of the last step (call before advancing `data`).
@@ -165,7 +188,13 @@ impl Tracker {
     }
 
     /// Finds the first time in `(snap.time, t1]` where `g` turns positive.
-    fn crossing<G>(&mut self, mech: &Mechanism, t1: f64, opts: &SolverOptions, g: G) -> Result<f64, MbdError>
+    fn crossing<G>(
+        &mut self,
+        mech: &Mechanism,
+        t1: f64,
+        opts: &SolverOptions,
+        g: G,
+    ) -> Result<f64, MbdError>
     where
         G: Fn(&Mechanism, &MechanismData) -> f64,
     {
@@ -211,7 +240,13 @@ impl Tracker {
     }
 
     /// Looks at step `k` (data solved through forces at its time).
-    pub(crate) fn check(&mut self, mech: &Mechanism, data: &MechanismData, k: usize, opts: &SolverOptions) -> Result<(), MbdError> {
+    pub(crate) fn check(
+        &mut self,
+        mech: &Mechanism,
+        data: &MechanismData,
+        k: usize,
+        opts: &SolverOptions,
+    ) -> Result<(), MbdError> {
         let t = data.time;
         if k > 0 {
             self.step = t - self.snap.time;
@@ -220,7 +255,13 @@ impl Tracker {
             let jid = self.joints[idx].joint;
             let [lo, hi] = mech.joints[jid.0].limits;
             let x = data.disp[jid.0];
-            let excess = if x > hi { x - hi } else if x < lo { lo - x } else { 0.0 };
+            let excess = if x > hi {
+                x - hi
+            } else if x < lo {
+                lo - x
+            } else {
+                0.0
+            };
             if excess <= LIMIT_TOLERANCE {
                 continue;
             }
@@ -230,7 +271,9 @@ impl Tracker {
                     t
                 } else {
                     let sign = if x > hi { 1.0 } else { -1.0 };
-                    self.crossing(mech, t, opts, move |_, d| sign * (d.disp[jid.0] - limit) - LIMIT_TOLERANCE)?
+                    self.crossing(mech, t, opts, move |_, d| {
+                        sign * (d.disp[jid.0] - limit) - LIMIT_TOLERANCE
+                    })?
                 };
                 self.joints[idx].first = Some((time, limit));
             }
@@ -250,7 +293,9 @@ impl Tracker {
                     let time = if k == 0 {
                         t
                     } else {
-                        self.crossing(mech, t, opts, move |m, d| floor - lowest(m, d, s) - FLOOR_TOLERANCE)?
+                        self.crossing(mech, t, opts, move |m, d| {
+                            floor - lowest(m, d, s) - FLOOR_TOLERANCE
+                        })?
                     };
                     self.floors[idx].first = Some(time);
                 }
@@ -267,7 +312,9 @@ impl Tracker {
     pub(crate) fn finish(self, mech: &Mechanism) -> Vec<Violation> {
         let mut out = Vec::new();
         for j in &self.joints {
-            let Some((time, limit)) = j.first else { continue };
+            let Some((time, limit)) = j.first else {
+                continue;
+            };
             let (_, x, t, v, a) = j.extreme;
             let (mut extreme, mut extreme_time) = (x, t);
             if a != 0.0 {
@@ -277,15 +324,39 @@ impl Tracker {
                     extreme_time = t + tau;
                 }
             }
-            out.push(Violation::JointLimit { joint: mech.joints[j.joint.0].name.clone(), time, limit, extreme, extreme_time });
+            out.push(Violation::JointLimit {
+                joint: mech.joints[j.joint.0].name.clone(),
+                time,
+                limit,
+                extreme,
+                extreme_time,
+            });
         }
         for f in &self.floors {
             let Some(time) = f.first else { continue };
-            let (subject, name) = match f.subject {
-                Subject::Part(p) => (FloorSubject::Part, mech.parts[p.0].name.clone()),
-                Subject::Marker(m) => (FloorSubject::Marker, mech.markers[m.0].name.clone()),
+            let (subject, name, part) = match f.subject {
+                Subject::Part(p) => (
+                    FloorSubject::Part,
+                    mech.parts[p.0].name.clone(),
+                    mech.parts[p.0].name.clone(),
+                ),
+                Subject::Marker(m) => {
+                    let mk = &mech.markers[m.0];
+                    (
+                        FloorSubject::Marker,
+                        mk.name.clone(),
+                        mech.parts[mk.part.0].name.clone(),
+                    )
+                }
             };
-            out.push(Violation::Floor { subject, name, time, depth: f.deepest.0, deepest_time: f.deepest.1 });
+            out.push(Violation::Floor {
+                subject,
+                name,
+                part,
+                time,
+                depth: f.deepest.0,
+                deepest_time: f.deepest.1,
+            });
         }
         out.sort_by(|a, b| a.time().total_cmp(&b.time()));
         out

@@ -1,0 +1,44 @@
+//! `pickarm animate`: animated GIF and glTF of a simulation run.
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Result, bail};
+
+use super::common::ModelArg;
+use crate::post::animation::AnimationOptions;
+use crate::post::study::{simulate_model, write_animation};
+
+/// Arguments of `pickarm animate`.
+#[derive(clap::Args, Debug)]
+pub struct AnimateArgs {
+    #[command(flatten)]
+    model: ModelArg,
+    /// Output folder (created if missing; other files in it are kept).
+    #[arg(long, short, default_value = "pickarm-out")]
+    out: PathBuf,
+    /// Frame width in pixels.
+    #[arg(long, default_value_t = 640)]
+    width: u16,
+    /// Frame height in pixels.
+    #[arg(long, default_value_t = 480)]
+    height: u16,
+    /// Frames per second.
+    #[arg(long, default_value_t = 25.0)]
+    fps: f64,
+}
+
+/// Runs `pickarm animate`.
+pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
+    if args.width < 16 || args.height < 16 || args.width > 4096 || args.height > 4096 {
+        bail!("--width and --height must be 16 to 4096 pixels");
+    }
+    if !(args.fps > 0.0 && args.fps <= 100.0) {
+        bail!("--fps must be in (0, 100]");
+    }
+    let (mech, results) = simulate_model(&args.model.model)?;
+    let options = AnimationOptions { width: args.width, height: args.height, fps: args.fps, ..AnimationOptions::default() };
+    for p in write_animation(&args.out, &mech, &results, &options)? {
+        println!("wrote {}", p.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,362 @@
+//! `pickarm simulate`: kinematic simulation, results table and violation report.
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use pickarm_core::mbd::{
+    FloorSubject, Freedom, SimulationOptions, SimulationResults, Violation, load_mechanism,
+    simulate,
+};
+use pickarm_core::model::DisplayUnits;
+use pickarm_core::spatial::rpy_from_rotation;
+use serde_json::json;
+
+use super::common::{ModelArg, trim_num};
+
+/// Arguments of `pickarm simulate`.
+#[derive(clap::Args, Debug)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    model: ModelArg,
+    /// End time in s (default: the model's `[simulation] end`, else 5).
+    #[arg(long)]
+    end: Option<f64>,
+    /// Number of steps (default: the model's `[simulation] steps`, else 500).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// Output directory for `results.csv` (created if missing).
+    #[arg(long, default_value = "pickarm-out")]
+    out: PathBuf,
+    /// Print a JSON summary instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs `pickarm simulate`.
+pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
+    let mech = load_mechanism(&args.model.model)?;
+    let options = SimulationOptions {
+        end: args.end,
+        steps: args.steps,
+        ..Default::default()
+    };
+    let res = simulate(&mech, &options)?;
+    let csv = write_results(&args.out, &res)?;
+    if args.json {
+        let summary = json!({
+            "model": res.name,
+            "steps": res.steps(),
+            "end_time": res.times.last(),
+            "csv": csv.display().to_string(),
+            "violations": res.violations.iter().map(|v| violation_json(v, &res)).collect::<Vec<_>>(),
+            "start": reading_json(&res, 0),
+            "end": reading_json(&res, res.steps()),
+            "warnings": res.warnings,
+        });
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else {
+        print!("{}", describe(&res, &csv));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
+    match freedom {
+        Freedom::Rotational => (display.angle.from_si(), display.angle.symbol()),
+        Freedom::Translational => (display.length.from_si(), display.length.symbol()),
+    }
+}
+
+/// The CSV table: one row per instant.
+pub fn results_csv(res: &SimulationResults) -> String {
+    let d = res.display;
+    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
+    let (asc, asym) = (d.angle.from_si(), d.angle.symbol());
+    let mut header = vec!["time [s]".to_string()];
+    for j in &res.joints {
+        let Some(f) = j.freedom else { continue };
+        let (_, u) = units(d, f);
+        let force = if f == Freedom::Rotational {
+            "torque [N*m]"
+        } else {
+            "force [N]"
+        };
+        header.push(format!("{}.displacement [{u}]", j.name));
+        header.push(format!("{}.velocity [{u}/s]", j.name));
+        header.push(format!("{}.acceleration [{u}/s^2]", j.name));
+        header.push(format!("{}.{force}", j.name));
+    }
+    for m in &res.markers {
+        for (q, u) in [
+            ("", lsym.to_string()),
+            ("v", format!("{lsym}/s")),
+            ("a", format!("{lsym}/s^2")),
+        ] {
+            for c in ["x", "y", "z"] {
+                header.push(format!("{}.{q}{c} [{u}]", m.name));
+            }
+        }
+        for c in ["roll", "pitch", "yaw"] {
+            header.push(format!("{}.{c} [{asym}]", m.name));
+        }
+    }
+    let mut out = String::with_capacity(res.times.len() * header.len() * 20);
+    out.push_str(
+        &header
+            .iter()
+            .map(|h| csv_field(h))
+            .collect::<Vec<_>>()
+            .join(","),
+    );
+    out.push('\n');
+    for (k, t) in res.times.iter().enumerate() {
+        let _ = write!(out, "{t}");
+        for j in &res.joints {
+            let Some(f) = j.freedom else { continue };
+            let (s, _) = units(d, f);
+            let _ = write!(
+                out,
+                ",{},{},{},{}",
+                j.displacement[k] * s,
+                j.velocity[k] * s,
+                j.acceleration[k] * s,
+                j.torque[k]
+            );
+        }
+        for m in &res.markers {
+            for v in [m.position[k], m.velocity[k], m.acceleration[k]] {
+                let _ = write!(out, ",{},{},{}", v.x * ls, v.y * ls, v.z * ls);
+            }
+            let rpy = rpy_from_rotation(&m.orientation[k]);
+            let _ = write!(out, ",{},{},{}", rpy[0] * asc, rpy[1] * asc, rpy[2] * asc);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Writes `dir/results.csv` through a temporary file in the same directory and a
+/// rename, so a reader never sees a partial file. Creates `dir` if missing.
+fn write_results(dir: &Path, res: &SimulationResults) -> Result<PathBuf> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create output directory {}", dir.display()))?;
+    let path = dir.join("results.csv");
+    let tmp = dir.join(format!(".results.csv.{}.tmp", std::process::id()));
+    let text = results_csv(res);
+    let written = (|| -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(text.as_bytes())?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, &path)
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e).with_context(|| format!("cannot write {}", path.display()));
+    }
+    Ok(path)
+}
+
+fn violation_json(v: &Violation, res: &SimulationResults) -> serde_json::Value {
+    let d = res.display;
+    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
+    match v {
+        Violation::JointLimit {
+            joint,
+            time,
+            limit,
+            extreme,
+            extreme_time,
+        } => {
+            let (s, u) = res
+                .joint(joint)
+                .and_then(|j| j.freedom)
+                .map_or((1.0, ""), |f| units(d, f));
+            json!({
+                "kind": v.kind(), "joint": joint, "time": time, "value": extreme * s, "unit": u,
+                "limit": limit * s, "extreme_time": extreme_time,
+            })
+        }
+        Violation::Floor {
+            subject,
+            name,
+            part,
+            time,
+            depth,
+            deepest_time,
+        } => {
+            let mut o = json!({
+                "kind": v.kind(), "part": part, "time": time, "value": depth * ls, "unit": lsym,
+                "deepest_time": deepest_time,
+            });
+            if *subject == FloorSubject::Marker {
+                o["marker"] = json!(name);
+            }
+            o
+        }
+    }
+}
+
+fn reading_json(res: &SimulationResults, k: usize) -> serde_json::Value {
+    let d = res.display;
+    let (ls, asc) = (d.length.from_si(), d.angle.from_si());
+    let markers: serde_json::Map<String, serde_json::Value> = res
+        .markers
+        .iter()
+        .map(|m| {
+            let (p, v, a) = (
+                m.position[k] * ls,
+                m.velocity[k] * ls,
+                m.acceleration[k] * ls,
+            );
+            let rpy = rpy_from_rotation(&m.orientation[k]).map(|x| x * asc);
+            (
+                m.name.clone(),
+                json!({ "position": [p.x, p.y, p.z], "velocity": [v.x, v.y, v.z],
+                        "acceleration": [a.x, a.y, a.z], "rpy": rpy }),
+            )
+        })
+        .collect();
+    json!({ "time": res.times[k], "length_unit": d.length.symbol(), "angle_unit": d.angle.symbol(), "markers": markers })
+}
+
+/// The text report: violations, then the marker readings at the start and end.
+pub fn describe(res: &SimulationResults, csv: &Path) -> String {
+    let d = res.display;
+    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
+    let mut s = String::new();
+    let end = res.times.last().copied().unwrap_or(0.0);
+    let _ = writeln!(
+        s,
+        "model: {}, 0 to {} s in {} steps",
+        res.name,
+        trim_num(end),
+        res.steps()
+    );
+    let _ = writeln!(s, "results: {} ({} rows)", csv.display(), res.times.len());
+    for w in &res.warnings {
+        let _ = writeln!(s, "warning: {w}");
+    }
+    let limits: Vec<&Violation> = res
+        .violations
+        .iter()
+        .filter(|v| matches!(v, Violation::JointLimit { .. }))
+        .collect();
+    let floors: Vec<&Violation> = res
+        .violations
+        .iter()
+        .filter(|v| matches!(v, Violation::Floor { .. }))
+        .collect();
+    let _ = writeln!(s);
+    if limits.is_empty() {
+        let _ = writeln!(s, "joint limits: respected");
+    } else {
+        let _ = writeln!(s, "joint-limit violations:");
+    }
+    for v in limits {
+        if let Violation::JointLimit {
+            joint,
+            time,
+            limit,
+            extreme,
+            extreme_time,
+        } = v
+        {
+            let series = res.joint(joint);
+            let (sc, u) = series
+                .and_then(|j| j.freedom)
+                .map_or((1.0, ""), |f| units(d, f));
+            let _ = writeln!(
+                s,
+                "  {joint}: passes its limit {} {u} at t = {time:.6} s; extreme {} {u} at t = {:.4} s",
+                trim_num(limit * sc),
+                trim_num(extreme * sc),
+                extreme_time
+            );
+        }
+    }
+    match res.floor {
+        None => {}
+        Some(_) if floors.is_empty() => {
+            let _ = writeln!(s, "floor clearance: kept");
+        }
+        Some(z) => {
+            let _ = writeln!(
+                s,
+                "floor-clearance violations (floor z = {} {lsym}):",
+                trim_num(z * ls)
+            );
+        }
+    }
+    for v in floors {
+        if let Violation::Floor {
+            subject,
+            name,
+            part,
+            time,
+            depth,
+            deepest_time,
+        } = v
+        {
+            let what = match subject {
+                FloorSubject::Part => format!("part {name}"),
+                FloorSubject::Marker => format!("marker {name} (on {part})"),
+            };
+            let _ = writeln!(
+                s,
+                "  {what}: below the floor from t = {time:.6} s, deepest {:.3} {lsym} at t = {:.4} s",
+                depth * ls,
+                deepest_time
+            );
+        }
+    }
+    let _ = writeln!(s);
+    for (label, k) in [("start", 0), ("end", res.steps())] {
+        for m in &res.markers {
+            // `+ 0.0` turns -0 into 0 for printing.
+            let (p, v) = (
+                m.position[k] * ls + nalgebra::Vector3::repeat(0.0),
+                m.velocity[k] * ls + nalgebra::Vector3::repeat(0.0),
+            );
+            let _ = writeln!(
+                s,
+                "{m} at t = {} s ({label}): position [{:.3}, {:.3}, {:.3}] {lsym}, velocity [{:.3}, {:.3}, {:.3}] {lsym}/s",
+                trim_num(res.times[k]),
+                p.x,
+                p.y,
+                p.z,
+                v.x,
+                v.y,
+                v.z,
+                m = m.name
+            );
+        }
+    }
+    for j in res.joints.iter().filter(|j| j.driven) {
+        let (k, tq) = j.torque.iter().enumerate().fold((0, 0.0f64), |b, (k, t)| {
+            if t.abs() > b.1.abs() { (k, *t) } else { b }
+        });
+        let unit = if j.freedom == Some(Freedom::Translational) {
+            "N"
+        } else {
+            "N*m"
+        };
+        let _ = writeln!(
+            s,
+            "peak driver {}: {} {tq:.4} {unit} at t = {} s",
+            if unit == "N" { "force" } else { "torque" },
+            j.name,
+            trim_num(res.times[k])
+        );
+    }
+    s
+}

@@ -1,0 +1,166 @@
+//! Reading back the `results.csv` that `pickarm simulate` writes (so figures can be
+//! redrawn from a saved run): columns are recognised by name (`time [s]`,
+//! `JOINT.displacement [deg]`, `MARKER.x [mm]`, ...) and converted to SI by the unit in
+//! brackets.
+use std::collections::BTreeMap;
+
+use anyhow::{Result, anyhow, bail};
+use nalgebra::{Matrix3, Vector3};
+use pickarm_core::mbd::{Freedom, JointSeries, JointType, MarkerSeries, SimulationResults};
+use pickarm_core::model::{AngleUnit, DisplayUnits, LengthUnit};
+use pickarm_core::spatial::rotation_from_rpy;
+
+/// SI factor of a unit written in a column name, and whether it is an angle unit.
+fn unit_factor(unit: &str) -> Option<(f64, Option<bool>)> {
+    let base = unit.split('/').next().unwrap_or("");
+    Some(match base {
+        "s" => (1.0, None),
+        "mm" => (1e-3, Some(false)),
+        "m" => (1.0, Some(false)),
+        "deg" => (std::f64::consts::PI / 180.0, Some(true)),
+        "rad" => (1.0, Some(true)),
+        "N*m" | "N" => (1.0, None),
+        _ => return None,
+    })
+}
+
+/// Parses a results CSV (`file` names it in errors) into simulation results with
+/// unlimited joint ranges (a CSV carries no limits) and no part poses.
+pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines.next().ok_or_else(|| anyhow!("{file}: empty file"))?;
+    let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+    if names.first().map(String::as_str) != Some("time [s]") {
+        bail!("{file}:1:1: the first column must be `time [s]`, found `{}`", names.first().map_or("", |s| s.as_str()));
+    }
+    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    for (i, line) in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        if cells.len() != names.len() {
+            bail!("{file}:{}: expected {} values, found {}", i + 1, names.len(), cells.len());
+        }
+        let mut col = 1;
+        for (k, c) in cells.iter().enumerate() {
+            let v: f64 = c.trim().parse().map_err(|_| anyhow!("{file}:{}:{col}: `{}` is not a number", i + 1, c.trim()))?;
+            columns[k].push(v);
+            col += c.len() + 1;
+        }
+    }
+    // (object, quantity) -> (column, SI factor).
+    let mut display = DisplayUnits { length: LengthUnit::Metre, angle: AngleUnit::Radian };
+    let mut fields: BTreeMap<(String, String), (usize, f64, Option<bool>)> = BTreeMap::new();
+    let mut order: Vec<String> = Vec::new();
+    for (k, name) in names.iter().enumerate().skip(1) {
+        let (head, unit) = name
+            .rsplit_once(" [")
+            .and_then(|(h, u)| u.strip_suffix(']').map(|u| (h, u)))
+            .ok_or_else(|| anyhow!("{file}:1: column `{name}` has no [unit]"))?;
+        let (object, quantity) = head.rsplit_once('.').ok_or_else(|| anyhow!("{file}:1: column `{name}` is not OBJECT.QUANTITY [unit]"))?;
+        let (factor, angle) = unit_factor(unit).ok_or_else(|| anyhow!("{file}:1: unknown unit `{unit}` in column `{name}`"))?;
+        match (angle, unit.split('/').next()) {
+            (Some(false), Some("mm")) => display.length = LengthUnit::Millimetre,
+            (Some(true), Some("deg")) => display.angle = AngleUnit::Degree,
+            _ => {}
+        }
+        if !order.iter().any(|o| o == object) {
+            order.push(object.to_string());
+        }
+        fields.insert((object.to_string(), quantity.to_string()), (k, factor, angle));
+    }
+    let get = |object: &str, q: &str| fields.get(&(object.to_string(), q.to_string())).map(|&(k, f, _)| columns[k].iter().map(|v| v * f).collect::<Vec<f64>>());
+    let mut joints = Vec::new();
+    let mut markers = Vec::new();
+    for object in &order {
+        if let Some(&(_, _, angle)) = fields.get(&(object.clone(), "displacement".into())) {
+            let rotational = angle == Some(true);
+            let torque = get(object, "torque").or_else(|| get(object, "force")).unwrap_or_default();
+            joints.push(JointSeries {
+                name: object.clone(),
+                kind: if rotational { JointType::Revolute } else { JointType::Translational },
+                freedom: Some(if rotational { Freedom::Rotational } else { Freedom::Translational }),
+                limits: [f64::NEG_INFINITY, f64::INFINITY],
+                driven: torque.iter().any(|&v| v != 0.0),
+                displacement: get(object, "displacement").unwrap_or_default(),
+                velocity: get(object, "velocity").unwrap_or_default(),
+                acceleration: get(object, "acceleration").unwrap_or_default(),
+                torque,
+                reaction_force: Vec::new(),
+                reaction_torque: Vec::new(),
+            });
+        } else if fields.contains_key(&(object.clone(), "x".into())) {
+            let vec3 = |a: &str, b: &str, c: &str| -> Vec<Vector3<f64>> {
+                match (get(object, a), get(object, b), get(object, c)) {
+                    (Some(x), Some(y), Some(z)) => x.iter().zip(&y).zip(&z).map(|((x, y), z)| Vector3::new(*x, *y, *z)).collect(),
+                    _ => Vec::new(),
+                }
+            };
+            let rpy = vec3("roll", "pitch", "yaw");
+            markers.push(MarkerSeries {
+                name: object.clone(),
+                part: String::new(),
+                position: vec3("x", "y", "z"),
+                velocity: vec3("vx", "vy", "vz"),
+                acceleration: vec3("ax", "ay", "az"),
+                orientation: rpy.iter().map(|v| rotation_from_rpy([v.x, v.y, v.z])).collect::<Vec<Matrix3<f64>>>(),
+            });
+        }
+    }
+    let name = std::path::Path::new(file).file_stem().map_or("results".into(), |s| s.to_string_lossy().into_owned());
+    Ok(SimulationResults {
+        name,
+        times: columns[0].clone(),
+        joints,
+        markers,
+        part_names: Vec::new(),
+        part_geometry: Vec::new(),
+        part_declared: Vec::new(),
+        part_poses: Vec::new(),
+        violations: Vec::new(),
+        warnings: Vec::new(),
+        floor: None,
+        display,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_of_the_paper_run() {
+        let mech = pickarm_core::mbd::load_mechanism("eggplant").unwrap();
+        let opts = pickarm_core::mbd::SimulationOptions { steps: Some(50), ..Default::default() };
+        let res = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
+        let text = crate::cli::simulate::results_csv(&res);
+        let back = results_from_csv(&text, "results.csv").unwrap();
+        assert_eq!(back.times, res.times);
+        assert_eq!(back.display, res.display);
+        let scalar: Vec<_> = res.joints.iter().filter(|j| j.freedom.is_some()).collect();
+        assert_eq!(back.joints.len(), scalar.len());
+        for (a, b) in back.joints.iter().zip(scalar) {
+            assert_eq!(a.name, b.name);
+            for (x, y) in a.displacement.iter().zip(&b.displacement) {
+                assert!((x - y).abs() < 1e-12, "{x} vs {y}");
+            }
+            for (x, y) in a.torque.iter().zip(&b.torque) {
+                assert!((x - y).abs() < 1e-9 * y.abs().max(1.0));
+            }
+        }
+        let (m, n) = (&back.markers[0], &res.markers[0]);
+        assert_eq!(m.name, n.name);
+        for (x, y) in m.position.iter().zip(&n.position) {
+            assert!((x - y).norm() < 1e-12);
+        }
+        for (x, y) in m.orientation.iter().zip(&n.orientation) {
+            assert!((x - y).amax() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn errors_name_the_line_and_column() {
+        let e = results_from_csv("time [s],a.x [mm],a.y [mm],a.z [mm]\n0,1,2,3\n0.1,1,x,3\n", "r.csv").unwrap_err();
+        assert!(e.to_string().starts_with("r.csv:3:7: `x` is not a number"), "{e}");
+        let e = results_from_csv("t,a\n", "r.csv").unwrap_err();
+        assert!(e.to_string().contains("first column must be `time [s]`"), "{e}");
+    }
+}

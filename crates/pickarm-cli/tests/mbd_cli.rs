@@ -1,0 +1,207 @@
+//! `pickarm verify`, `simulate` and `crosscheck` end to end (issue 4).
+use crate::run::{pickarm, stderr, stdout, temp_dir};
+
+fn json(out: &std::process::Output) -> serde_json::Value {
+    serde_json::from_str(&stdout(out)).unwrap_or_else(|e| panic!("bad JSON ({e}): {}", stdout(out)))
+}
+
+/// The built-in eggplant model without its wrist motion (1 degree of freedom left).
+fn under_driven(dir: &std::path::Path) -> String {
+    let text = stdout(&pickarm(&["model", "eggplant"]));
+    let cut = text
+        .find("[[mechanism.motions]]\njoint = \"wrist\"")
+        .expect("wrist motion in the model");
+    let end = cut + text[cut..].find("\n\n").unwrap();
+    let path = dir.join("under.toml");
+    std::fs::write(&path, format!("{}{}", &text[..cut], &text[end..])).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn verify_paper_model_succeeds_with_zero_dof() {
+    let out = pickarm(&["verify"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.trim_end().ends_with("Model verified successfully"),
+        "{text}"
+    );
+    assert!(text.contains("Gruebler count:      0"), "{text}");
+    let out = pickarm(&["verify", "--json"]);
+    let v = json(&out);
+    assert_eq!(v["gruebler"], 0);
+    assert_eq!(v["dof"], 0);
+    assert_eq!(v["moving_parts"], 5);
+    assert_eq!(v["joints"]["fixed"], 1);
+    assert_eq!(v["joints"]["revolute"], 4);
+    assert_eq!(v["motions"], 4);
+    assert_eq!(v["redundant"].as_array().unwrap().len(), 0);
+    assert_eq!(v["verified"], true);
+}
+
+#[test]
+fn verify_under_driven_model_fails_with_exit_1() {
+    let dir = temp_dir("mbd-under");
+    let model = under_driven(&dir);
+    let out = pickarm(&["verify", "--model", &model, "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v = json(&out);
+    assert_eq!(
+        (
+            v["dof"].as_i64(),
+            v["gruebler"].as_i64(),
+            v["verified"].as_bool()
+        ),
+        (Some(1), Some(1), Some(false))
+    );
+    let out = pickarm(&["verify", "--model", &model]);
+    assert!(
+        stdout(&out).contains("Model verification failed"),
+        "{}",
+        stdout(&out)
+    );
+    // And a kinematic run is refused with a clear message (exit 2).
+    let out = pickarm(&[
+        "simulate",
+        "--model",
+        &model,
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).starts_with("error: the mechanism has 1 degree(s) of freedom"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(!dir.join("o").join("results.csv").exists());
+}
+
+#[test]
+fn simulate_writes_results_and_reports_the_paper_violations() {
+    let dir = temp_dir("mbd-sim");
+    let out_dir = dir.join("nested").join("out");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    std::fs::write(out_dir.join("notes.txt"), "mine").unwrap();
+    let out = pickarm(&["simulate", "--out", out_dir.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let v = json(&out);
+    assert_eq!(v["steps"], 500);
+    let violations = v["violations"].as_array().unwrap();
+    let joint_time = |name: &str| {
+        violations
+            .iter()
+            .find(|x| x["kind"] == "joint_limit" && x["joint"] == name)
+            .map(|x| x["time"].as_f64().unwrap())
+    };
+    assert!((joint_time("waist").unwrap() - 1.2).abs() < 1e-6);
+    assert!((joint_time("wrist").unwrap() - 120.0 / 145.0).abs() < 1e-6);
+    assert!(
+        violations
+            .iter()
+            .any(|x| x["kind"] == "floor" && x["part"] == "end_effector")
+    );
+    let start = &v["start"]["markers"]["mark_21"]["position"];
+    assert!(
+        (start[0].as_f64().unwrap() - 790.0).abs() < 1e-9
+            && (start[2].as_f64().unwrap() - 340.0).abs() < 1e-9
+    );
+    assert!(
+        v["end"]["markers"]["mark_21"]["position"][2]
+            .as_f64()
+            .unwrap()
+            < -449.0
+    );
+
+    let csv = std::fs::read_to_string(out_dir.join("results.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for col in [
+        "time [s]",
+        "waist.displacement [deg]",
+        "shoulder.torque [N*m]",
+        "mark_21.x [mm]",
+        "mark_21.vz [mm/s]",
+        "mark_21.yaw [deg]",
+    ] {
+        assert!(header.contains(&col), "missing column {col}: {header:?}");
+    }
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 501);
+    assert!(rows.iter().all(|r| r.split(',').count() == header.len()));
+    let last: Vec<f64> = rows[500].split(',').map(|x| x.parse().unwrap()).collect();
+    assert_eq!(last[0], 5.0);
+    // No temporary file left; the user's file untouched.
+    let names: Vec<String> = std::fs::read_dir(&out_dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("notes.txt")).unwrap(),
+        "mine"
+    );
+
+    // The text report names the violations and the marker readings.
+    let out = pickarm(&[
+        "simulate",
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--steps",
+        "100",
+    ]);
+    let text = stdout(&out);
+    assert!(
+        text.contains("waist: passes its limit 180 deg at t = 1.200000 s"),
+        "{text}"
+    );
+    assert!(
+        text.contains("wrist: passes its limit 120 deg at t = 0.827586 s"),
+        "{text}"
+    );
+    assert!(
+        text.contains("mark_21 at t = 0 s (start)") && text.contains("mark_21 at t = 5 s (end)"),
+        "{text}"
+    );
+}
+
+#[test]
+fn crosscheck_paper_model_agrees_to_a_nanometre() {
+    let out = pickarm(&["crosscheck", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let v = json(&out);
+    assert!(v["max_position_error_m"].as_f64().unwrap() <= 1e-9, "{v}");
+    assert!(
+        v["max_orientation_error_rad"].as_f64().unwrap() <= 1e-9,
+        "{v}"
+    );
+    assert_eq!(v["pass"], true);
+    let out = pickarm(&["crosscheck"]);
+    assert!(
+        stdout(&out).contains("largest position difference"),
+        "{}",
+        stdout(&out)
+    );
+}
+
+#[test]
+fn mechanism_file_errors_are_located_and_exit_2() {
+    let dir = temp_dir("mbd-bad");
+    let text = stdout(&pickarm(&["model", "eggplant"]))
+        .replace("j = \"forearm_at_wrist\"", "j = \"forearm_at_wirst\"");
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, &text).unwrap();
+    let line = text
+        .lines()
+        .position(|l| l.contains("forearm_at_wirst"))
+        .unwrap()
+        + 1;
+    let out = pickarm(&["verify", "--model", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.starts_with(&format!("error: {}:{line}:", path.display())),
+        "{err}"
+    );
+    assert!(err.contains("unknown marker `forearm_at_wirst`"), "{err}");
+}

@@ -1,0 +1,334 @@
+//! Parts, markers and joints of a `[mechanism]` section: checks and conversion to SI.
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+use toml::Spanned;
+
+use super::build::Draft;
+use super::compile::{Loc, Units, finite3, point, positive, suggest};
+use super::mechanism::{Freedom, Geometry, Joint, JointType, Part, PartId};
+use crate::model::{GeometrySpec, MechanismSpec, Model, ModelError};
+use crate::spatial::{Pose, rotation_from_rpy};
+
+type V3 = Vector3<f64>;
+
+fn compile_geometry(
+    loc: &Loc,
+    g: &Spanned<GeometrySpec>,
+    part: &str,
+    u: Units,
+) -> Result<Geometry, ModelError> {
+    let spec = g.get_ref();
+    match (&spec.cylinder, &spec.cuboid) {
+        (Some(c), None) => {
+            let c = c.get_ref();
+            let from = point(loc, &c.from, &format!("part `{part}`: cylinder from"), u)?;
+            let to = point(loc, &c.to, &format!("part `{part}`: cylinder to"), u)?;
+            if (to - from).norm() == 0.0 {
+                return Err(loc.at(
+                    c.to.span(),
+                    format!("part `{part}`: cylinder has zero length"),
+                ));
+            }
+            let radius = positive(
+                loc,
+                &c.radius,
+                &format!("part `{part}`: radius"),
+                u.ls,
+                false,
+            )?;
+            let inner_radius = match &c.inner_radius {
+                None => 0.0,
+                Some(r) => {
+                    let ri = positive(loc, r, &format!("part `{part}`: inner_radius"), u.ls, true)?;
+                    if ri >= radius {
+                        return Err(loc.at(
+                            r.span(),
+                            format!("part `{part}`: inner_radius must be below radius"),
+                        ));
+                    }
+                    ri
+                }
+            };
+            Ok(Geometry::Cylinder {
+                from,
+                to,
+                radius,
+                inner_radius,
+            })
+        }
+        (None, Some(b)) => {
+            let b = b.get_ref();
+            let center = point(loc, &b.center, &format!("part `{part}`: box center"), u)?;
+            let size = finite3(loc, &b.size, &format!("part `{part}`: box size"))?;
+            if size.iter().any(|s| *s <= 0.0) {
+                return Err(loc.at(
+                    b.size.span(),
+                    format!("part `{part}`: box size must be positive"),
+                ));
+            }
+            let rpy = match &b.rpy {
+                None => [0.0; 3],
+                Some(r) => finite3(loc, r, &format!("part `{part}`: box rpy"))?.map(|x| x * u.as_),
+            };
+            Ok(Geometry::Cuboid {
+                center,
+                size: V3::from(size) * u.ls,
+                rotation: rotation_from_rpy(rpy),
+            })
+        }
+        _ => Err(loc.at(
+            g.span(),
+            format!("part `{part}`: geometry needs exactly one of `cylinder` or `box`"),
+        )),
+    }
+}
+
+pub(super) fn compile_parts(
+    loc: &Loc,
+    m: &MechanismSpec,
+    u: Units,
+    d: &mut Draft,
+) -> Result<(), ModelError> {
+    for ps in &m.parts {
+        let p = ps.get_ref();
+        let name = p.name.get_ref().trim().to_string();
+        if name.is_empty() || name == "ground" {
+            return Err(loc.at(
+                p.name.span(),
+                "part name must be non-empty and not `ground` (ground exists implicitly)",
+            ));
+        }
+        if d.parts.iter().any(|q| q.name == name) {
+            return Err(loc.at(p.name.span(), format!("duplicate part name `{name}`")));
+        }
+        let geometry = p
+            .geometry
+            .as_ref()
+            .map(|g| compile_geometry(loc, g, &name, u))
+            .transpose()?;
+        let (mass, cm, inertia) = if let Some(rho) = &p.density {
+            let rho = positive(loc, rho, &format!("part `{name}`: density"), 1.0, false)?;
+            let Some(g) = &geometry else {
+                return Err(loc.at(
+                    ps.span(),
+                    format!("part `{name}`: density needs a geometry"),
+                ));
+            };
+            for (given, field) in [
+                (p.mass.is_some(), "mass"),
+                (p.cm.is_some(), "cm"),
+                (p.inertia.is_some(), "inertia"),
+            ] {
+                if given {
+                    return Err(loc.at(ps.span(), format!("part `{name}`: `{field}` conflicts with `density` (which computes it from the geometry)")));
+                }
+            }
+            let mp = g.mass_properties(rho);
+            (Some(mp.mass), mp.cm, mp.inertia)
+        } else {
+            let mass = p
+                .mass
+                .as_ref()
+                .map(|x| positive(loc, x, &format!("part `{name}`: mass"), 1.0, true))
+                .transpose()?;
+            let cm = match (&p.cm, &geometry) {
+                (Some(c), _) => point(loc, c, &format!("part `{name}`: cm"), u)?,
+                (None, Some(g)) => g.centroid(),
+                (None, None) => {
+                    let own: Vec<V3> = m
+                        .markers
+                        .iter()
+                        .filter(|mk| mk.get_ref().part.get_ref() == &name)
+                        .filter_map(|mk| {
+                            mk.get_ref()
+                                .position
+                                .as_ref()
+                                .map(|x| V3::from(*x.get_ref()) * u.ls)
+                        })
+                        .collect();
+                    if own.is_empty() {
+                        V3::zeros()
+                    } else {
+                        own.iter().sum::<V3>() / own.len() as f64
+                    }
+                }
+            };
+            let inertia = match &p.inertia {
+                None => Matrix3::zeros(),
+                Some(i) => {
+                    let v = *i.get_ref();
+                    let s = u.ls * u.ls;
+                    let t = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]) * s;
+                    let ok = v.iter().all(|x| x.is_finite())
+                        && SymmetricEigen::new(t)
+                            .eigenvalues
+                            .iter()
+                            .all(|e| *e >= -1e-12 * t.trace().abs().max(1e-300));
+                    if !ok {
+                        return Err(loc.at(
+                            i.span(),
+                            format!(
+                                "part `{name}`: inertia must be finite and positive semi-definite"
+                            ),
+                        ));
+                    }
+                    t
+                }
+            };
+            (mass, cm, inertia)
+        };
+        d.parts.push(Part {
+            name,
+            mass,
+            cm,
+            inertia,
+            geometry,
+        });
+    }
+    Ok(())
+}
+
+pub(super) fn compile_markers(
+    loc: &Loc,
+    m: &MechanismSpec,
+    u: Units,
+    d: &mut Draft,
+) -> Result<(), ModelError> {
+    for ms in &m.markers {
+        let mk = ms.get_ref();
+        let name = mk.name.get_ref().trim().to_string();
+        if name.is_empty() {
+            return Err(loc.at(mk.name.span(), "marker name is empty"));
+        }
+        if d.marker_id(&name).is_some() {
+            return Err(loc.at(mk.name.span(), format!("duplicate marker name `{name}`")));
+        }
+        let part = d
+            .parts
+            .iter()
+            .position(|p| &p.name == mk.part.get_ref())
+            .map(PartId)
+            .ok_or_else(|| {
+                loc.at(
+                    mk.part.span(),
+                    format!(
+                        "marker `{name}`: unknown part `{}`{}",
+                        mk.part.get_ref(),
+                        suggest(mk.part.get_ref(), d.parts.iter().map(|p| p.name.as_str()))
+                    ),
+                )
+            })?;
+        let pos = mk
+            .position
+            .as_ref()
+            .map(|p| point(loc, p, &format!("marker `{name}`: position"), u))
+            .transpose()?
+            .unwrap_or_default();
+        let rpy = match &mk.rpy {
+            None => [0.0; 3],
+            Some(r) => finite3(loc, r, &format!("marker `{name}`: rpy"))?.map(|x| x * u.as_),
+        };
+        d.markers
+            .push((name, part, Pose::new(rotation_from_rpy(rpy), pos)));
+    }
+    Ok(())
+}
+
+pub(super) fn compile_joints(
+    loc: &Loc,
+    m: &MechanismSpec,
+    u: Units,
+    robot: Option<&Model>,
+    d: &mut Draft,
+) -> Result<(), ModelError> {
+    for js in &m.joints {
+        let j = js.get_ref();
+        let name = j.name.get_ref().trim().to_string();
+        if name.is_empty() {
+            return Err(loc.at(j.name.span(), "joint name is empty"));
+        }
+        if d.joints.iter().any(|x| x.name == name) {
+            return Err(loc.at(j.name.span(), format!("duplicate joint name `{name}`")));
+        }
+        let kind = JointType::parse(j.kind.get_ref()).ok_or_else(|| {
+            let all: Vec<&str> = JointType::ALL.iter().map(|t| t.name()).collect();
+            loc.at(
+                j.kind.span(),
+                format!(
+                    "joint `{name}`: unknown type `{}` (expected one of {})",
+                    j.kind.get_ref(),
+                    all.join(", ")
+                ),
+            )
+        })?;
+        let marker = |s: &Spanned<String>| {
+            d.marker_id(s.get_ref()).ok_or_else(|| {
+                loc.at(
+                    s.span(),
+                    format!(
+                        "joint `{name}`: unknown marker `{}`{}",
+                        s.get_ref(),
+                        suggest(s.get_ref(), d.markers.iter().map(|m| m.0.as_str()))
+                    ),
+                )
+            })
+        };
+        let (i, jm) = (marker(&j.i)?, marker(&j.j)?);
+        if d.markers[i.0].1 == d.markers[jm.0].1 {
+            return Err(loc.at(
+                j.j.span(),
+                format!(
+                    "joint `{name}`: markers `{}` and `{}` are on the same part",
+                    j.i.get_ref(),
+                    j.j.get_ref()
+                ),
+            ));
+        }
+        let freedom = kind.natural_freedom();
+        let scale = match freedom {
+            Some(Freedom::Translational) => u.ls,
+            _ => u.as_,
+        };
+        let limits = match (&j.limits, freedom) {
+            (Some(l), Some(_)) => {
+                let [lo, hi] = *l.get_ref();
+                if lo.is_nan() || hi.is_nan() || lo > hi {
+                    return Err(loc.at(
+                        l.span(),
+                        format!(
+                            "joint `{name}`: limits must be [lower, upper] with lower <= upper"
+                        ),
+                    ));
+                }
+                [lo * scale, hi * scale]
+            }
+            (Some(l), None) => {
+                return Err(loc.at(
+                    l.span(),
+                    format!(
+                        "joint `{name}`: a {} joint has no scalar displacement to limit",
+                        kind.name()
+                    ),
+                ));
+            }
+            (None, _) => robot
+                .and_then(|r| r.joint_index(&name).map(|k| &r.joints()[k]))
+                .filter(|rj| {
+                    let rk = match rj.kind() {
+                        crate::model::JointKind::Revolute => Freedom::Rotational,
+                        crate::model::JointKind::Prismatic => Freedom::Translational,
+                    };
+                    Some(rk) == freedom
+                })
+                .map_or([f64::NEG_INFINITY, f64::INFINITY], |rj| rj.limits()),
+        };
+        d.joints.push(Joint {
+            name,
+            kind,
+            i,
+            j: jm,
+            freedom,
+            limits,
+        });
+    }
+    Ok(())
+}
