@@ -1,6 +1,7 @@
 //! End-to-end tests of the `pickarm` binary: JSON contracts, exit codes, error messages.
 //! One test binary, one module per command family.
 mod kinematics_cli;
+mod mbd_cli;
 mod post_cli;
 mod workspace_cli;
 
@@ -9,7 +10,10 @@ pub mod run {
 
     /// Runs `pickarm` with `args` in `dir` (default: a fresh temporary folder).
     pub fn pickarm(args: &[&str]) -> Output {
-        Command::new(env!("CARGO_BIN_EXE_pickarm")).args(args).output().expect("run pickarm")
+        Command::new(env!("CARGO_BIN_EXE_pickarm"))
+            .args(args)
+            .output()
+            .expect("run pickarm")
     }
 
     /// stdout as text.
@@ -30,4 +34,3 @@ pub mod run {
         dir
     }
 }
-mod mbd_cli;

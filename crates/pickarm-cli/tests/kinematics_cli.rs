@@ -14,7 +14,12 @@ fn fk_json_contract_at_zero_and_a_bent_pose() {
     let v = json(&o);
     assert_eq!(v["model"], "eggplant");
     assert_eq!(v["length_unit"], "mm");
-    let p: Vec<f64> = v["tool"]["position"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let p: Vec<f64> = v["tool"]["position"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
     assert!((p[0] - 880.0).abs() < 1e-9 && p[1].abs() < 1e-9 && (p[2] - 340.0).abs() < 1e-9);
     let m = v["tool"]["matrix"].as_array().unwrap();
     assert_eq!(m.len(), 4);
@@ -24,7 +29,9 @@ fn fk_json_contract_at_zero_and_a_bent_pose() {
     let o = pickarm(&["fk", "--joints", "0,30d,-45d,-40d", "--json", "--frames"]);
     let v = json(&o);
     let z = v["tool"]["position"][2].as_f64().unwrap();
-    let expected = 340.0 + 350.0 * 30f64.to_radians().sin() + 350.0 * (-15f64).to_radians().sin()
+    let expected = 340.0
+        + 350.0 * 30f64.to_radians().sin()
+        + 350.0 * (-15f64).to_radians().sin()
         + 180.0 * (-55f64).to_radians().sin();
     assert!((z - expected).abs() < 1e-9, "{z} vs {expected}");
     let q1 = v["joints"][1].as_f64().unwrap();
@@ -37,7 +44,15 @@ fn fk_json_contract_at_zero_and_a_bent_pose() {
 
 #[test]
 fn ik_json_contract_reachable() {
-    let o = pickarm(&["ik", "--position", "519.6152422706632,300,500", "--pitch", "0d", "--all", "--json"]);
+    let o = pickarm(&[
+        "ik",
+        "--position",
+        "519.6152422706632,300,500",
+        "--pitch",
+        "0d",
+        "--all",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["reachable"], true);
@@ -45,11 +60,19 @@ fn ik_json_contract_reachable() {
     assert_eq!(sols.len(), 4);
     let chosen = v["chosen"].as_u64().unwrap() as usize;
     assert_eq!(sols[chosen]["within_limits"], true);
-    assert!(sols.iter().all(|s| s["branch"]["waist"].is_string() && s["violations"].is_array()));
+    assert!(
+        sols.iter()
+            .all(|s| s["branch"]["waist"].is_string() && s["violations"].is_array())
+    );
     // Waist 30 deg on the front branch.
     assert!((sols[0]["joints"][0].as_f64().unwrap() - 30f64.to_radians()).abs() < 1e-9);
     // Round trip through fk: the chosen solution puts the gripper on the target.
-    let q: Vec<String> = sols[chosen]["joints"].as_array().unwrap().iter().map(|x| x.to_string()).collect();
+    let q: Vec<String> = sols[chosen]["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.to_string())
+        .collect();
     let f = json(&pickarm(&["fk", "--joints", &q.join(","), "--json"]));
     let p = &f["tool"]["position"];
     assert!((p[0].as_f64().unwrap() - 519.6152422706632).abs() < 1e-6);
@@ -64,22 +87,55 @@ fn ik_unreachable_exits_1_with_json_and_a_reason() {
     assert_eq!(v["reachable"], false);
     assert_eq!(v["chosen"], Value::Null);
     assert!(v["solutions"].as_array().unwrap().is_empty());
-    assert!(stderr(&o).contains("outside the reachable annulus"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("outside the reachable annulus"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn ik_approach_out_of_plane_says_by_how_much() {
-    let o = pickarm(&["ik", "--position", "600,0,500", "--approach", "0.9848077530122081,0.17364817766693033,0"]);
+    let o = pickarm(&[
+        "ik",
+        "--position",
+        "600,0,500",
+        "--approach",
+        "0.9848077530122081,0.17364817766693033,0",
+    ]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("10.0000 deg out of the arm's vertical plane"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("10.0000 deg out of the arm's vertical plane"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn ik_numeric_on_a_6dof_arm() {
     // Target from fk of the PUMA 560, then numeric full-pose IK back.
-    let f = json(&pickarm(&["fk", "--model", "puma560", "--joints", "0.3,0.5,-0.4,0.2,0.6,-0.1", "--json"]));
-    let p: Vec<String> = f["tool"]["position"].as_array().unwrap().iter().map(|x| x.to_string()).collect();
-    let o = pickarm(&["ik", "--model", "puma560", "--position", &p.join(","), "--json"]);
+    let f = json(&pickarm(&[
+        "fk",
+        "--model",
+        "puma560",
+        "--joints",
+        "0.3,0.5,-0.4,0.2,0.6,-0.1",
+        "--json",
+    ]));
+    let p: Vec<String> = f["tool"]["position"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.to_string())
+        .collect();
+    let o = pickarm(&[
+        "ik",
+        "--model",
+        "puma560",
+        "--position",
+        &p.join(","),
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["solver"], "numeric");
@@ -90,13 +146,25 @@ fn ik_numeric_on_a_6dof_arm() {
 fn bad_arguments_exit_2_naming_the_argument() {
     let o = pickarm(&["fk", "--joints", "0,30d,abc,0"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--joints value 3 (elbow): `abc` is not a number"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--joints value 3 (elbow): `abc` is not a number"),
+        "{}",
+        stderr(&o)
+    );
     let o = pickarm(&["fk", "--joints", "0,0,0"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("expected 4 comma-separated values"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("expected 4 comma-separated values"),
+        "{}",
+        stderr(&o)
+    );
     let o = pickarm(&["fk", "--model", "nope", "--joints", "0"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("built-in models: eggplant"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("built-in models: eggplant"),
+        "{}",
+        stderr(&o)
+    );
     let o = pickarm(&["frobnicate"]);
     assert_eq!(o.status.code(), Some(2));
 }
@@ -110,16 +178,35 @@ fn broken_model_file_reports_file_line_and_column() {
     // Reverse the shoulder's limits.
     let bad = text.replacen("limits = [-90, 90]", "limits = [90, -90]", 1);
     std::fs::write(&path, &bad).unwrap();
-    let line = bad.lines().position(|l| l.contains("limits = [90, -90]")).unwrap() + 1;
+    let line = bad
+        .lines()
+        .position(|l| l.contains("limits = [90, -90]"))
+        .unwrap()
+        + 1;
     let o = pickarm(&["info", "--model", path.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    let expected = format!("{}:{line}:10: link `shoulder`: limits reversed", path.display());
-    assert!(stderr(&o).contains(&expected), "{} (expected {expected})", stderr(&o));
+    let expected = format!(
+        "{}:{line}:10: link `shoulder`: limits reversed",
+        path.display()
+    );
+    assert!(
+        stderr(&o).contains(&expected),
+        "{} (expected {expected})",
+        stderr(&o)
+    );
     // Unknown unit.
-    std::fs::write(&path, text.replace("length = \"mm\"", "length = \"furlong\"")).unwrap();
+    std::fs::write(
+        &path,
+        text.replace("length = \"mm\"", "length = \"furlong\""),
+    )
+    .unwrap();
     let o = pickarm(&["info", "--model", path.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("unknown length unit `furlong`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("unknown length unit `furlong`"),
+        "{}",
+        stderr(&o)
+    );
     // The printed model itself loads and matches the built-in.
     std::fs::write(&path, &text).unwrap();
     let o = pickarm(&["info", "--model", path.to_str().unwrap()]);

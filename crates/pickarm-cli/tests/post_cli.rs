@@ -2,7 +2,11 @@
 use crate::run::{stderr, stdout, temp_dir};
 
 fn run_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_pickarm")).args(args).current_dir(dir).output().unwrap()
+    std::process::Command::new(env!("CARGO_BIN_EXE_pickarm"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
 }
 
 #[test]
@@ -14,15 +18,40 @@ fn demo_runs_the_whole_study_into_the_default_folder() {
     let o = run_in(&dir, &["demo"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = dir.join("pickarm-out");
-    assert_eq!(std::fs::read_to_string(out.join("notes.txt")).unwrap(), "mine");
-    for f in ["report.html", "report.md", "results.csv", "animation.gif", "mechanism.glb", "figures/mark_21_displacement.svg", "figures/mark_21_velocity.png", "figures/joint_angles.svg", "figures/workspace_section.svg"] {
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    for f in [
+        "report.html",
+        "report.md",
+        "results.csv",
+        "animation.gif",
+        "mechanism.glb",
+        "figures/mark_21_displacement.svg",
+        "figures/mark_21_velocity.png",
+        "figures/joint_angles.svg",
+        "figures/workspace_section.svg",
+    ] {
         assert!(out.join(f).exists(), "{f} missing");
     }
     // No temporary files left behind.
-    assert!(std::fs::read_dir(&out).unwrap().all(|e| !e.unwrap().file_name().to_string_lossy().contains(".tmp-")));
+    assert!(
+        std::fs::read_dir(&out).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .contains(".tmp-"))
+    );
     let s = stdout(&o);
-    assert!(s.contains("position p = [880.0000, 0.0000, 340.0000] mm"), "{s}");
-    assert!(s.contains("4 solution(s) (analytic)") && s.contains("CHOSEN"), "{s}");
+    assert!(
+        s.contains("position p = [880.0000, 0.0000, 340.0000] mm"),
+        "{s}"
+    );
+    assert!(
+        s.contains("4 solution(s) (analytic)") && s.contains("CHOSEN"),
+        "{s}"
+    );
     assert!(s.contains("verify: 0 DOF, Gruebler 0, verified"), "{s}");
     assert!(s.contains("report: pickarm-out/report.html"), "{s}");
 
@@ -49,7 +78,11 @@ fn demo_runs_the_whole_study_into_the_default_folder() {
     // Every section has content.
     for part in md.split("\n## ").skip(1) {
         let body = part.split_once('\n').map_or("", |x| x.1).trim();
-        assert!(!body.is_empty(), "empty section: {}", part.lines().next().unwrap_or(""));
+        assert!(
+            !body.is_empty(),
+            "empty section: {}",
+            part.lines().next().unwrap_or("")
+        );
     }
     // HTML: self-contained, figures inlined.
     assert!(html.contains("<svg") && !html.contains("src=\"http") && !html.contains("<script"));
@@ -61,16 +94,26 @@ fn plot_from_a_saved_results_file_and_animate() {
     let dir = temp_dir("plot");
     let o = run_in(&dir, &["simulate", "--steps", "100", "--out", "run"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let o = run_in(&dir, &["plot", "--results", "run/results.csv", "--out", "figs"]);
+    let o = run_in(
+        &dir,
+        &["plot", "--results", "run/results.csv", "--out", "figs"],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let svg = std::fs::read_to_string(dir.join("figs/figures/mark_21_displacement.svg")).unwrap();
     roxmltree::Document::parse(&svg).expect("SVG parses as XML");
     assert!(svg.contains("mark_21 displacement"));
     let png = std::fs::read(dir.join("figs/figures/joint_speeds.png")).unwrap();
-    let reader = png::Decoder::new(std::io::Cursor::new(png)).read_info().unwrap();
+    let reader = png::Decoder::new(std::io::Cursor::new(png))
+        .read_info()
+        .unwrap();
     assert_eq!((reader.info().width, reader.info().height), (900, 560));
 
-    let o = run_in(&dir, &["animate", "--out", "anim", "--width", "200", "--height", "150", "--fps", "10"]);
+    let o = run_in(
+        &dir,
+        &[
+            "animate", "--out", "anim", "--width", "200", "--height", "150", "--fps", "10",
+        ],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let gif = std::fs::read(dir.join("anim/animation.gif")).unwrap();
     let mut d = gif::DecodeOptions::new().read_info(gif.as_slice()).unwrap();
@@ -86,9 +129,17 @@ fn plot_from_a_saved_results_file_and_animate() {
 #[test]
 fn bad_results_file_is_a_located_error() {
     let dir = temp_dir("badcsv");
-    std::fs::write(dir.join("r.csv"), "time [s],m.x [mm],m.y [mm],m.z [mm]\n0,1,2,3\n1,1,oops,3\n").unwrap();
+    std::fs::write(
+        dir.join("r.csv"),
+        "time [s],m.x [mm],m.y [mm],m.z [mm]\n0,1,2,3\n1,1,oops,3\n",
+    )
+    .unwrap();
     let o = run_in(&dir, &["plot", "--results", "r.csv", "--out", "f"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("r.csv:3:5: `oops` is not a number"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("r.csv:3:5: `oops` is not a number"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!dir.join("f").exists(), "no partial output");
 }

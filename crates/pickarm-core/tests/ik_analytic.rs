@@ -17,7 +17,9 @@ fn round_trip(model: &Model, samples: usize, seed: u64) {
     let mut max_pos_err: f64 = 0.0;
     for _ in 0..samples {
         // Joint values over a full turn (not only within limits): every branch is exercised.
-        let q: Vec<f64> = (0..4).map(|_| rng.uniform(-std::f64::consts::PI, std::f64::consts::PI)).collect();
+        let q: Vec<f64> = (0..4)
+            .map(|_| rng.uniform(-std::f64::consts::PI, std::f64::consts::PI))
+            .collect();
         let pose = gripper_pose(model, &q);
         let approach = pose.rotation.column(2).into_owned();
         let target = GripperTarget {

@@ -3,6 +3,6 @@ mod common;
 mod fk_jacobian;
 mod ik_analytic;
 mod ik_numeric;
+mod mbd;
 mod model_files;
 mod workspace;
-mod mbd;

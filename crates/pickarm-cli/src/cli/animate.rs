@@ -36,7 +36,12 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
         bail!("--fps must be in (0, 100]");
     }
     let (mech, results) = simulate_model(&args.model.model)?;
-    let options = AnimationOptions { width: args.width, height: args.height, fps: args.fps, ..AnimationOptions::default() };
+    let options = AnimationOptions {
+        width: args.width,
+        height: args.height,
+        fps: args.fps,
+        ..AnimationOptions::default()
+    };
     for p in write_animation(&args.out, &mech, &results, &options)? {
         println!("wrote {}", p.display());
     }

@@ -29,7 +29,9 @@ pub fn parse_number(text: &str, angle: bool, what: &str) -> Result<f64> {
     if degrees && !angle {
         bail!("{what}: `{t}` has a `d` (degrees) suffix but is not an angle");
     }
-    let v: f64 = body.parse().map_err(|_| anyhow!("{what}: `{t}` is not a number"))?;
+    let v: f64 = body
+        .parse()
+        .map_err(|_| anyhow!("{what}: `{t}` is not a number"))?;
     if !v.is_finite() {
         bail!("{what}: `{t}` is not a finite number");
     }
@@ -40,7 +42,10 @@ pub fn parse_number(text: &str, angle: bool, what: &str) -> Result<f64> {
 pub fn parse_list(text: &str, n: usize, what: &str) -> Result<Vec<String>> {
     let items: Vec<String> = text.split(',').map(|s| s.trim().to_string()).collect();
     if items.len() != n {
-        bail!("{what}: expected {n} comma-separated values, got {} (`{text}`)", items.len());
+        bail!(
+            "{what}: expected {n} comma-separated values, got {} (`{text}`)",
+            items.len()
+        );
     }
     Ok(items)
 }
@@ -93,7 +98,11 @@ pub fn joint_display(model: &Model, i: usize, q: f64) -> String {
     let units = model.display_units();
     match model.joints()[i].kind() {
         JointKind::Revolute => format!("{:.4} {}", q * units.angle.from_si(), units.angle.symbol()),
-        JointKind::Prismatic => format!("{:.3} {}", q * units.length.from_si(), units.length.symbol()),
+        JointKind::Prismatic => format!(
+            "{:.3} {}",
+            q * units.length.from_si(),
+            units.length.symbol()
+        ),
     }
 }
 

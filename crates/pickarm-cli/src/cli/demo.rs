@@ -73,21 +73,35 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     match solve_ik(&model, &request) {
         Ok(answer) => {
             print_answer(&model, &answer, true);
-            println!("  (the paper claims 8 solution sets; there are at most 4: 2 waist x 2 elbow branches)");
+            println!(
+                "  (the paper claims 8 solution sets; there are at most 4: 2 waist x 2 elbow branches)"
+            );
         }
         Err(e) => println!("  no solution: {e}"),
     }
 
-    println!("\n-- Full study: workspace, design, verify, simulation, figures, animation, report --");
-    let options = StudyOptions { out: args.out.clone(), ..StudyOptions::default() };
+    println!(
+        "\n-- Full study: workspace, design, verify, simulation, figures, animation, report --"
+    );
+    let options = StudyOptions {
+        out: args.out.clone(),
+        ..StudyOptions::default()
+    };
     let bar = progress_bar();
     let started = std::time::Instant::now();
-    let out = run_study(&options, &|stage, done, total| advance(&bar, stage, done, total))?;
+    let out = run_study(&options, &|stage, done, total| {
+        advance(&bar, stage, done, total)
+    })?;
     bar.finish_and_clear();
     for line in &out.summary {
         println!("  {line}");
     }
-    println!("  {} files in {} ({:.1} s)", out.files.len(), args.out.display(), started.elapsed().as_secs_f64());
+    println!(
+        "  {} files in {} ({:.1} s)",
+        out.files.len(),
+        args.out.display(),
+        started.elapsed().as_secs_f64()
+    );
     println!("\nreport: {}", out.report_html.display());
     Ok(ExitCode::SUCCESS)
 }

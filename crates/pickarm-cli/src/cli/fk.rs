@@ -2,7 +2,9 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::kinematics::{KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose};
+use pickarm_core::kinematics::{
+    KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose,
+};
 use pickarm_core::spatial::{Pose, rpy_from_rotation};
 use serde_json::json;
 
@@ -53,12 +55,25 @@ pub fn run(args: &FkArgs) -> Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     println!("model: {}", model.name());
-    let joints: Vec<String> = (0..q.len()).map(|i| format!("{} = {}", model.joints()[i].name(), joint_display(&model, i, q[i]))).collect();
+    let joints: Vec<String> = (0..q.len())
+        .map(|i| {
+            format!(
+                "{} = {}",
+                model.joints()[i].name(),
+                joint_display(&model, i, q[i])
+            )
+        })
+        .collect();
     println!("joints: {}", joints.join(", "));
     print_pose("gripper", &gripper, ls, lsym);
     if args.frames {
         for (i, name) in names.iter().enumerate() {
-            print_pose(&format!("frame {i} ({name})"), get_frame(&data, i), ls, lsym);
+            print_pose(
+                &format!("frame {i} ({name})"),
+                get_frame(&data, i),
+                ls,
+                lsym,
+            );
         }
     }
     Ok(ExitCode::SUCCESS)
@@ -71,8 +86,23 @@ pub fn print_pose(label: &str, pose: &Pose, ls: f64, lsym: &str) {
     let rpy = rpy_from_rotation(r).map(f64::to_degrees);
     println!("{label}:");
     println!("  position p = [{:.4}, {:.4}, {:.4}] {lsym}", p.x, p.y, p.z);
-    println!("  n (x axis) = [{:.6}, {:.6}, {:.6}]", r[(0, 0)], r[(1, 0)], r[(2, 0)]);
-    println!("  o (y axis) = [{:.6}, {:.6}, {:.6}]", r[(0, 1)], r[(1, 1)], r[(2, 1)]);
-    println!("  a (z axis, approach) = [{:.6}, {:.6}, {:.6}]", r[(0, 2)], r[(1, 2)], r[(2, 2)]);
+    println!(
+        "  n (x axis) = [{:.6}, {:.6}, {:.6}]",
+        r[(0, 0)],
+        r[(1, 0)],
+        r[(2, 0)]
+    );
+    println!(
+        "  o (y axis) = [{:.6}, {:.6}, {:.6}]",
+        r[(0, 1)],
+        r[(1, 1)],
+        r[(2, 1)]
+    );
+    println!(
+        "  a (z axis, approach) = [{:.6}, {:.6}, {:.6}]",
+        r[(0, 2)],
+        r[(1, 2)],
+        r[(2, 2)]
+    );
     println!("  rpy = [{:.4}, {:.4}, {:.4}] deg", rpy[0], rpy[1], rpy[2]);
 }

@@ -3,14 +3,16 @@ use std::process::ExitCode;
 
 use anyhow::{Result, bail};
 use pickarm_core::kinematics::ik::{
-    ElbowBranch, IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Selection, SolverUsed,
-    WaistBranch, solve_ik,
+    ElbowBranch, IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Selection,
+    SolverUsed, WaistBranch, solve_ik,
 };
 use pickarm_core::model::Model;
 use pickarm_core::spatial::rotation_from_rpy;
 use serde_json::{Value, json};
 
-use super::common::{ModelArg, joint_display, parse_joints, parse_list, parse_number, parse_position, parse_vector};
+use super::common::{
+    ModelArg, joint_display, parse_joints, parse_list, parse_number, parse_position, parse_vector,
+};
 
 /// How to pick the solution to print.
 #[derive(clap::ValueEnum, Debug, Clone, Copy)]
@@ -81,22 +83,39 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
     let request = build_request(&model, args)?;
     match solve_ik(&model, &request) {
         Ok(answer) => {
-            let code = if answer.chosen.is_some() { ExitCode::SUCCESS } else { ExitCode::from(1) };
+            let code = if answer.chosen.is_some() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            };
             if args.json {
-                println!("{}", serde_json::to_string_pretty(&answer_json(&model, &answer, None))?);
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&answer_json(&model, &answer, None))?
+                );
             } else {
                 print_answer(&model, &answer, args.all);
             }
             if answer.chosen.is_none() {
-                eprintln!("no solution within the joint limits ({} found outside them)", answer.solutions.len());
+                eprintln!(
+                    "no solution within the joint limits ({} found outside them)",
+                    answer.solutions.len()
+                );
             }
             Ok(code)
         }
         Err(e @ IkError::WrongJointCount { .. }) | Err(e @ IkError::NotInFamily { .. }) => bail!(e),
         Err(e) => {
             if args.json {
-                let empty = IkAnswer { solver: SolverUsed::Analytic, solutions: vec![], chosen: None };
-                println!("{}", serde_json::to_string_pretty(&answer_json(&model, &empty, Some(&e)))?);
+                let empty = IkAnswer {
+                    solver: SolverUsed::Analytic,
+                    solutions: vec![],
+                    chosen: None,
+                };
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&answer_json(&model, &empty, Some(&e)))?
+                );
             }
             eprintln!("no solution: {e}");
             Ok(ExitCode::from(1))
@@ -159,8 +178,18 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         MethodArg::Analytic => IkMethod::Analytic,
         MethodArg::Numeric => IkMethod::Numeric,
     };
-    let options = IkOptions { seed: args.seed, ..IkOptions::default() };
-    Ok(IkRequest { position, orientation, from, method, selection, options })
+    let options = IkOptions {
+        seed: args.seed,
+        ..IkOptions::default()
+    };
+    Ok(IkRequest {
+        position,
+        orientation,
+        from,
+        method,
+        selection,
+        options,
+    })
 }
 
 fn branch_json(b: Option<pickarm_core::kinematics::ik::Branch>) -> Value {
@@ -230,17 +259,29 @@ pub fn print_answer(model: &Model, answer: &IkAnswer, all: bool) {
             ),
             None => "numeric".into(),
         };
-        let joints: Vec<String> = (0..s.joints.len()).map(|k| joint_display(model, k, s.joints[k])).collect();
+        let joints: Vec<String> = (0..s.joints.len())
+            .map(|k| joint_display(model, k, s.joints[k]))
+            .collect();
         let limits = if s.within_limits {
             "within limits".to_string()
         } else {
             let v: Vec<String> = s
                 .violations
                 .iter()
-                .map(|v| format!("{} {} beyond its limit", model.joints()[v.joint].name(), joint_display(model, v.joint, v.excess.abs())))
+                .map(|v| {
+                    format!(
+                        "{} {} beyond its limit",
+                        model.joints()[v.joint].name(),
+                        joint_display(model, v.joint, v.excess.abs())
+                    )
+                })
                 .collect();
             format!("OUTSIDE limits: {}", v.join(", "))
         };
-        println!("  #{i} [{branch}]{}: {}  ({limits})", if chosen { " CHOSEN" } else { "" }, joints.join(", "));
+        println!(
+            "  #{i} [{branch}]{}: {}  ({limits})",
+            if chosen { " CHOSEN" } else { "" },
+            joints.join(", ")
+        );
     }
 }

@@ -29,7 +29,13 @@ pub fn describe(model: &Model) -> String {
     let asc = units.angle.from_si();
     let asym = units.angle.symbol();
     let mut s = String::new();
-    let _ = writeln!(s, "model: {} ({} D-H, {} DOF)", model.name(), model.convention().name(), model.dof());
+    let _ = writeln!(
+        s,
+        "model: {} ({} D-H, {} DOF)",
+        model.name(),
+        model.convention().name(),
+        model.dof()
+    );
     let _ = writeln!(s, "units: length {lsym}, angle {asym}");
     let _ = writeln!(s);
     let _ = writeln!(
@@ -60,13 +66,32 @@ pub fn describe(model: &Model) -> String {
     let b = model.world_from_base().translation * ls;
     let t = model.last_from_gripper().translation * ls;
     let _ = writeln!(s);
-    let _ = writeln!(s, "base translation: [{}, {}, {}] {lsym}", trim_num(b.x), trim_num(b.y), trim_num(b.z));
-    let _ = writeln!(s, "tool translation: [{}, {}, {}] {lsym}", trim_num(t.x), trim_num(t.y), trim_num(t.z));
-    let _ = writeln!(s, "reach (sum of link offsets from joint 1): {} {lsym}", trim_num(model.reach_bound() * ls));
+    let _ = writeln!(
+        s,
+        "base translation: [{}, {}, {}] {lsym}",
+        trim_num(b.x),
+        trim_num(b.y),
+        trim_num(b.z)
+    );
+    let _ = writeln!(
+        s,
+        "tool translation: [{}, {}, {}] {lsym}",
+        trim_num(t.x),
+        trim_num(t.y),
+        trim_num(t.z)
+    );
+    let _ = writeln!(
+        s,
+        "reach (sum of link offsets from joint 1): {} {lsym}",
+        trim_num(model.reach_bound() * ls)
+    );
     let family = match ArmGeometry::from_model(model) {
         Ok(_) => "yes (closed form, up to 4 solutions)".to_string(),
         Err(e) => format!("no: {e}; numeric IK is used"),
     };
-    let _ = writeln!(s, "analytic IK (waist-shoulder-elbow-wrist family): {family}");
+    let _ = writeln!(
+        s,
+        "analytic IK (waist-shoulder-elbow-wrist family): {family}"
+    );
     s
 }

@@ -15,7 +15,7 @@ mod model;
 mod optimize;
 mod plot;
 mod report;
-pub(crate) mod simulate;
+mod simulate;
 mod verify;
 mod workspace;
 

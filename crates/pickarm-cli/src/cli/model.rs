@@ -19,6 +19,10 @@ pub fn run(args: &ModelArgs) -> Result<ExitCode> {
             print!("{text}");
             Ok(ExitCode::SUCCESS)
         }
-        None => bail!("no built-in model `{}` (built-in models: {})", args.name, BUILTIN_NAMES.join(", ")),
+        None => bail!(
+            "no built-in model `{}` (built-in models: {})",
+            args.name,
+            BUILTIN_NAMES.join(", ")
+        ),
     }
 }

@@ -26,7 +26,8 @@ pub struct PlotArgs {
 pub fn run(args: &PlotArgs) -> Result<ExitCode> {
     let results = match &args.results {
         Some(path) => {
-            let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?;
             results_from_csv(&text, &path.display().to_string())?
         }
         None => simulate_model(&args.model.model)?.1,

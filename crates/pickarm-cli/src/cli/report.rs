@@ -19,9 +19,15 @@ pub struct ReportArgs {
 
 /// Runs `pickarm report`.
 pub fn run(args: &ReportArgs) -> Result<ExitCode> {
-    let options = StudyOptions { model: args.model.model.clone(), out: args.out.clone(), ..StudyOptions::default() };
+    let options = StudyOptions {
+        model: args.model.model.clone(),
+        out: args.out.clone(),
+        ..StudyOptions::default()
+    };
     let bar = super::demo::progress_bar();
-    let out = run_study(&options, &|stage, done, total| super::demo::advance(&bar, stage, done, total))?;
+    let out = run_study(&options, &|stage, done, total| {
+        super::demo::advance(&bar, stage, done, total)
+    })?;
     bar.finish_and_clear();
     for line in &out.summary {
         println!("{line}");

@@ -1,19 +1,19 @@
 //! `pickarm simulate`: kinematic simulation, results table and violation report.
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use pickarm_core::mbd::{
     FloorSubject, Freedom, SimulationOptions, SimulationResults, Violation, load_mechanism,
     simulate,
 };
-use pickarm_core::model::DisplayUnits;
 use pickarm_core::spatial::rpy_from_rotation;
 use serde_json::json;
 
 use super::common::{ModelArg, trim_num};
+use crate::post::csv::{results_csv, units};
+use crate::post::write_atomic;
 
 /// Arguments of `pickarm simulate`.
 #[derive(clap::Args, Debug)]
@@ -62,107 +62,11 @@ pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
-    match freedom {
-        Freedom::Rotational => (display.angle.from_si(), display.angle.symbol()),
-        Freedom::Translational => (display.length.from_si(), display.length.symbol()),
-    }
-}
-
-/// The CSV table: one row per instant.
-pub fn results_csv(res: &SimulationResults) -> String {
-    let d = res.display;
-    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
-    let (asc, asym) = (d.angle.from_si(), d.angle.symbol());
-    let mut header = vec!["time [s]".to_string()];
-    for j in &res.joints {
-        let Some(f) = j.freedom else { continue };
-        let (_, u) = units(d, f);
-        let force = if f == Freedom::Rotational {
-            "torque [N*m]"
-        } else {
-            "force [N]"
-        };
-        header.push(format!("{}.displacement [{u}]", j.name));
-        header.push(format!("{}.velocity [{u}/s]", j.name));
-        header.push(format!("{}.acceleration [{u}/s^2]", j.name));
-        header.push(format!("{}.{force}", j.name));
-    }
-    for m in &res.markers {
-        for (q, u) in [
-            ("", lsym.to_string()),
-            ("v", format!("{lsym}/s")),
-            ("a", format!("{lsym}/s^2")),
-        ] {
-            for c in ["x", "y", "z"] {
-                header.push(format!("{}.{q}{c} [{u}]", m.name));
-            }
-        }
-        for c in ["roll", "pitch", "yaw"] {
-            header.push(format!("{}.{c} [{asym}]", m.name));
-        }
-    }
-    let mut out = String::with_capacity(res.times.len() * header.len() * 20);
-    out.push_str(
-        &header
-            .iter()
-            .map(|h| csv_field(h))
-            .collect::<Vec<_>>()
-            .join(","),
-    );
-    out.push('\n');
-    for (k, t) in res.times.iter().enumerate() {
-        let _ = write!(out, "{t}");
-        for j in &res.joints {
-            let Some(f) = j.freedom else { continue };
-            let (s, _) = units(d, f);
-            let _ = write!(
-                out,
-                ",{},{},{},{}",
-                j.displacement[k] * s,
-                j.velocity[k] * s,
-                j.acceleration[k] * s,
-                j.torque[k]
-            );
-        }
-        for m in &res.markers {
-            for v in [m.position[k], m.velocity[k], m.acceleration[k]] {
-                let _ = write!(out, ",{},{},{}", v.x * ls, v.y * ls, v.z * ls);
-            }
-            let rpy = rpy_from_rotation(&m.orientation[k]);
-            let _ = write!(out, ",{},{},{}", rpy[0] * asc, rpy[1] * asc, rpy[2] * asc);
-        }
-        out.push('\n');
-    }
-    out
-}
-
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
 /// Writes `dir/results.csv` through a temporary file in the same directory and a
 /// rename, so a reader never sees a partial file. Creates `dir` if missing.
 fn write_results(dir: &Path, res: &SimulationResults) -> Result<PathBuf> {
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create output directory {}", dir.display()))?;
     let path = dir.join("results.csv");
-    let tmp = dir.join(format!(".results.csv.{}.tmp", std::process::id()));
-    let text = results_csv(res);
-    let written = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(text.as_bytes())?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, &path)
-    })();
-    if let Err(e) = written {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e).with_context(|| format!("cannot write {}", path.display()));
-    }
+    write_atomic(&path, results_csv(res).as_bytes())?;
     Ok(path)
 }
 

@@ -1,14 +1,98 @@
-//! Reading back the `results.csv` that `pickarm simulate` writes (so figures can be
-//! redrawn from a saved run): columns are recognised by name (`time [s]`,
+//! The `results.csv` of a simulation run: [`results_csv`] writes it, [`results_from_csv`]
+//! reads it back (so figures can be redrawn from a saved run). Columns are recognised by name (`time [s]`,
 //! `JOINT.displacement [deg]`, `MARKER.x [mm]`, ...) and converted to SI by the unit in
 //! brackets.
 use std::collections::BTreeMap;
+use std::fmt::Write as _;
 
 use anyhow::{Result, anyhow, bail};
 use nalgebra::{Matrix3, Vector3};
 use pickarm_core::mbd::{Freedom, JointSeries, JointType, MarkerSeries, SimulationResults};
 use pickarm_core::model::{AngleUnit, DisplayUnits, LengthUnit};
-use pickarm_core::spatial::rotation_from_rpy;
+use pickarm_core::spatial::{rotation_from_rpy, rpy_from_rotation};
+
+pub(crate) fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
+    match freedom {
+        Freedom::Rotational => (display.angle.from_si(), display.angle.symbol()),
+        Freedom::Translational => (display.length.from_si(), display.length.symbol()),
+    }
+}
+
+/// The CSV table: one row per instant.
+pub fn results_csv(res: &SimulationResults) -> String {
+    let d = res.display;
+    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
+    let (asc, asym) = (d.angle.from_si(), d.angle.symbol());
+    let mut header = vec!["time [s]".to_string()];
+    for j in &res.joints {
+        let Some(f) = j.freedom else { continue };
+        let (_, u) = units(d, f);
+        let force = if f == Freedom::Rotational {
+            "torque [N*m]"
+        } else {
+            "force [N]"
+        };
+        header.push(format!("{}.displacement [{u}]", j.name));
+        header.push(format!("{}.velocity [{u}/s]", j.name));
+        header.push(format!("{}.acceleration [{u}/s^2]", j.name));
+        header.push(format!("{}.{force}", j.name));
+    }
+    for m in &res.markers {
+        for (q, u) in [
+            ("", lsym.to_string()),
+            ("v", format!("{lsym}/s")),
+            ("a", format!("{lsym}/s^2")),
+        ] {
+            for c in ["x", "y", "z"] {
+                header.push(format!("{}.{q}{c} [{u}]", m.name));
+            }
+        }
+        for c in ["roll", "pitch", "yaw"] {
+            header.push(format!("{}.{c} [{asym}]", m.name));
+        }
+    }
+    let mut out = String::with_capacity(res.times.len() * header.len() * 20);
+    out.push_str(
+        &header
+            .iter()
+            .map(|h| csv_field(h))
+            .collect::<Vec<_>>()
+            .join(","),
+    );
+    out.push('\n');
+    for (k, t) in res.times.iter().enumerate() {
+        let _ = write!(out, "{t}");
+        for j in &res.joints {
+            let Some(f) = j.freedom else { continue };
+            let (s, _) = units(d, f);
+            let _ = write!(
+                out,
+                ",{},{},{},{}",
+                j.displacement[k] * s,
+                j.velocity[k] * s,
+                j.acceleration[k] * s,
+                j.torque[k]
+            );
+        }
+        for m in &res.markers {
+            for v in [m.position[k], m.velocity[k], m.acceleration[k]] {
+                let _ = write!(out, ",{},{},{}", v.x * ls, v.y * ls, v.z * ls);
+            }
+            let rpy = rpy_from_rotation(&m.orientation[k]);
+            let _ = write!(out, ",{},{},{}", rpy[0] * asc, rpy[1] * asc, rpy[2] * asc);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
 
 /// SI factor of a unit written in a column name, and whether it is an angle unit.
 fn unit_factor(unit: &str) -> Option<(f64, Option<bool>)> {
@@ -27,27 +111,47 @@ fn unit_factor(unit: &str) -> Option<(f64, Option<bool>)> {
 /// Parses a results CSV (`file` names it in errors) into simulation results with
 /// unlimited joint ranges (a CSV carries no limits) and no part poses.
 pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
     let (_, header) = lines.next().ok_or_else(|| anyhow!("{file}: empty file"))?;
-    let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+    let names: Vec<String> = header
+        .split(',')
+        .map(|s| s.trim().trim_matches('"').to_string())
+        .collect();
     if names.first().map(String::as_str) != Some("time [s]") {
-        bail!("{file}:1:1: the first column must be `time [s]`, found `{}`", names.first().map_or("", |s| s.as_str()));
+        bail!(
+            "{file}:1:1: the first column must be `time [s]`, found `{}`",
+            names.first().map_or("", |s| s.as_str())
+        );
     }
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     for (i, line) in lines {
         let cells: Vec<&str> = line.split(',').collect();
         if cells.len() != names.len() {
-            bail!("{file}:{}: expected {} values, found {}", i + 1, names.len(), cells.len());
+            bail!(
+                "{file}:{}: expected {} values, found {}",
+                i + 1,
+                names.len(),
+                cells.len()
+            );
         }
         let mut col = 1;
         for (k, c) in cells.iter().enumerate() {
-            let v: f64 = c.trim().parse().map_err(|_| anyhow!("{file}:{}:{col}: `{}` is not a number", i + 1, c.trim()))?;
+            let v: f64 = c
+                .trim()
+                .parse()
+                .map_err(|_| anyhow!("{file}:{}:{col}: `{}` is not a number", i + 1, c.trim()))?;
             columns[k].push(v);
             col += c.len() + 1;
         }
     }
     // (object, quantity) -> (column, SI factor).
-    let mut display = DisplayUnits { length: LengthUnit::Metre, angle: AngleUnit::Radian };
+    let mut display = DisplayUnits {
+        length: LengthUnit::Metre,
+        angle: AngleUnit::Radian,
+    };
     let mut fields: BTreeMap<(String, String), (usize, f64, Option<bool>)> = BTreeMap::new();
     let mut order: Vec<String> = Vec::new();
     for (k, name) in names.iter().enumerate().skip(1) {
@@ -55,8 +159,11 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
             .rsplit_once(" [")
             .and_then(|(h, u)| u.strip_suffix(']').map(|u| (h, u)))
             .ok_or_else(|| anyhow!("{file}:1: column `{name}` has no [unit]"))?;
-        let (object, quantity) = head.rsplit_once('.').ok_or_else(|| anyhow!("{file}:1: column `{name}` is not OBJECT.QUANTITY [unit]"))?;
-        let (factor, angle) = unit_factor(unit).ok_or_else(|| anyhow!("{file}:1: unknown unit `{unit}` in column `{name}`"))?;
+        let (object, quantity) = head
+            .rsplit_once('.')
+            .ok_or_else(|| anyhow!("{file}:1: column `{name}` is not OBJECT.QUANTITY [unit]"))?;
+        let (factor, angle) = unit_factor(unit)
+            .ok_or_else(|| anyhow!("{file}:1: unknown unit `{unit}` in column `{name}`"))?;
         match (angle, unit.split('/').next()) {
             (Some(false), Some("mm")) => display.length = LengthUnit::Millimetre,
             (Some(true), Some("deg")) => display.angle = AngleUnit::Degree,
@@ -65,19 +172,36 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         if !order.iter().any(|o| o == object) {
             order.push(object.to_string());
         }
-        fields.insert((object.to_string(), quantity.to_string()), (k, factor, angle));
+        fields.insert(
+            (object.to_string(), quantity.to_string()),
+            (k, factor, angle),
+        );
     }
-    let get = |object: &str, q: &str| fields.get(&(object.to_string(), q.to_string())).map(|&(k, f, _)| columns[k].iter().map(|v| v * f).collect::<Vec<f64>>());
+    let get = |object: &str, q: &str| {
+        fields
+            .get(&(object.to_string(), q.to_string()))
+            .map(|&(k, f, _)| columns[k].iter().map(|v| v * f).collect::<Vec<f64>>())
+    };
     let mut joints = Vec::new();
     let mut markers = Vec::new();
     for object in &order {
         if let Some(&(_, _, angle)) = fields.get(&(object.clone(), "displacement".into())) {
             let rotational = angle == Some(true);
-            let torque = get(object, "torque").or_else(|| get(object, "force")).unwrap_or_default();
+            let torque = get(object, "torque")
+                .or_else(|| get(object, "force"))
+                .unwrap_or_default();
             joints.push(JointSeries {
                 name: object.clone(),
-                kind: if rotational { JointType::Revolute } else { JointType::Translational },
-                freedom: Some(if rotational { Freedom::Rotational } else { Freedom::Translational }),
+                kind: if rotational {
+                    JointType::Revolute
+                } else {
+                    JointType::Translational
+                },
+                freedom: Some(if rotational {
+                    Freedom::Rotational
+                } else {
+                    Freedom::Translational
+                }),
                 limits: [f64::NEG_INFINITY, f64::INFINITY],
                 driven: torque.iter().any(|&v| v != 0.0),
                 displacement: get(object, "displacement").unwrap_or_default(),
@@ -90,7 +214,12 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         } else if fields.contains_key(&(object.clone(), "x".into())) {
             let vec3 = |a: &str, b: &str, c: &str| -> Vec<Vector3<f64>> {
                 match (get(object, a), get(object, b), get(object, c)) {
-                    (Some(x), Some(y), Some(z)) => x.iter().zip(&y).zip(&z).map(|((x, y), z)| Vector3::new(*x, *y, *z)).collect(),
+                    (Some(x), Some(y), Some(z)) => x
+                        .iter()
+                        .zip(&y)
+                        .zip(&z)
+                        .map(|((x, y), z)| Vector3::new(*x, *y, *z))
+                        .collect(),
                     _ => Vec::new(),
                 }
             };
@@ -101,11 +230,16 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
                 position: vec3("x", "y", "z"),
                 velocity: vec3("vx", "vy", "vz"),
                 acceleration: vec3("ax", "ay", "az"),
-                orientation: rpy.iter().map(|v| rotation_from_rpy([v.x, v.y, v.z])).collect::<Vec<Matrix3<f64>>>(),
+                orientation: rpy
+                    .iter()
+                    .map(|v| rotation_from_rpy([v.x, v.y, v.z]))
+                    .collect::<Vec<Matrix3<f64>>>(),
             });
         }
     }
-    let name = std::path::Path::new(file).file_stem().map_or("results".into(), |s| s.to_string_lossy().into_owned());
+    let name = std::path::Path::new(file)
+        .file_stem()
+        .map_or("results".into(), |s| s.to_string_lossy().into_owned());
     Ok(SimulationResults {
         name,
         times: columns[0].clone(),
@@ -129,9 +263,12 @@ mod tests {
     #[test]
     fn round_trip_of_the_paper_run() {
         let mech = pickarm_core::mbd::load_mechanism("eggplant").unwrap();
-        let opts = pickarm_core::mbd::SimulationOptions { steps: Some(50), ..Default::default() };
+        let opts = pickarm_core::mbd::SimulationOptions {
+            steps: Some(50),
+            ..Default::default()
+        };
         let res = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
-        let text = crate::cli::simulate::results_csv(&res);
+        let text = results_csv(&res);
         let back = results_from_csv(&text, "results.csv").unwrap();
         assert_eq!(back.times, res.times);
         assert_eq!(back.display, res.display);
@@ -158,9 +295,19 @@ mod tests {
 
     #[test]
     fn errors_name_the_line_and_column() {
-        let e = results_from_csv("time [s],a.x [mm],a.y [mm],a.z [mm]\n0,1,2,3\n0.1,1,x,3\n", "r.csv").unwrap_err();
-        assert!(e.to_string().starts_with("r.csv:3:7: `x` is not a number"), "{e}");
+        let e = results_from_csv(
+            "time [s],a.x [mm],a.y [mm],a.z [mm]\n0,1,2,3\n0.1,1,x,3\n",
+            "r.csv",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().starts_with("r.csv:3:7: `x` is not a number"),
+            "{e}"
+        );
         let e = results_from_csv("t,a\n", "r.csv").unwrap_err();
-        assert!(e.to_string().contains("first column must be `time [s]`"), "{e}");
+        assert!(
+            e.to_string().contains("first column must be `time [s]`"),
+            "{e}"
+        );
     }
 }

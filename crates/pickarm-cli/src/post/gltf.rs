@@ -349,5 +349,18 @@ mod tests {
         if let Some(report) = khronos_validate(&scene_to_glb(&sample_scene())) {
             assert_eq!(report["errors"], 0, "{report}");
         }
+        // The paper's mechanism from a real simulation run.
+        let mech = pickarm_core::mbd::load_mechanism("eggplant").unwrap();
+        let opts = pickarm_core::mbd::SimulationOptions {
+            steps: Some(100),
+            ..Default::default()
+        };
+        let results = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
+        let scene = crate::post::scene::scene_from_simulation(&mech, &results);
+        assert!(scene.bodies.iter().filter(|b| b.moving).count() >= 4);
+        if let Some(report) = khronos_validate(&scene_to_glb(&scene)) {
+            assert_eq!(report["errors"], 0, "{report}");
+            assert_eq!(report["warnings"], 0, "{report}");
+        }
     }
 }

@@ -1,5 +1,5 @@
 //! Post-processing: figures (SVG and PNG) and file exports. Generic helpers
-//! ([`Plot`], [`save_figure`], [`LineChart`], [`write_atomic`]) plus the workspace and
+//! ([`Plot`], [`save_figure`], [`write_atomic`]) plus the workspace and
 //! optimization figures.
 pub mod animation;
 pub mod csv;
@@ -73,22 +73,7 @@ pub fn encode_png(rgb: &[u8], size: (u32, u32)) -> Result<Vec<u8>> {
     Ok(out)
 }
 
-/// A simple line chart: named series of `(x, y)` points (for the simulation plots).
-#[allow(dead_code)]
-#[derive(Debug, Clone, Default)]
-pub struct LineChart {
-    /// Title.
-    pub title: String,
-    /// Horizontal axis label.
-    pub x_label: String,
-    /// Vertical axis label.
-    pub y_label: String,
-    /// `(name, points)`.
-    pub series: Vec<(String, Vec<(f64, f64)>)>,
-}
-
 /// The bounding range of values with a 5 % margin (a unit range when degenerate).
-#[allow(dead_code)]
 pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values.filter(|v| v.is_finite()) {
@@ -106,42 +91,5 @@ pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-impl Plot for LineChart {
-    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
-        let xs = padded_range(self.series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
-        let ys = padded_range(self.series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
-        let mut chart = ChartBuilder::on(area)
-            .caption(&self.title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(&self.x_label)
-            .y_desc(&self.y_label)
-            .draw()
-            .map_err(plot_err)?;
-        for (i, (name, pts)) in self.series.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
-                .map_err(plot_err)?
-                .label(name.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-        }
-        if self.series.len() > 1 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(plot_err)?;
-        }
-        Ok(())
-    }
-}
 pub mod study;
+pub mod study_sections;

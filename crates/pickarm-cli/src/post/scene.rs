@@ -219,24 +219,41 @@ pub fn scene_from_simulation(
         .map(|(p, name)| {
             let body_from_world = results.part_declared[p].inverse();
             let shapes = match &results.part_geometry[p] {
-                Some(Geometry::Cylinder { from, to, radius, .. }) => vec![Shape::Cylinder {
+                Some(Geometry::Cylinder {
+                    from, to, radius, ..
+                }) => vec![Shape::Cylinder {
                     from: body_from_world.transform_point(from),
                     to: body_from_world.transform_point(to),
                     radius: *radius,
                 }],
-                Some(Geometry::Cuboid { center, size, rotation }) => vec![Shape::Cuboid {
+                Some(Geometry::Cuboid {
+                    center,
+                    size,
+                    rotation,
+                }) => vec![Shape::Cuboid {
                     center: body_from_world.transform_point(center),
                     size: *size,
                     rotation: body_from_world.rotation * rotation,
                 }],
                 None => vec![],
             };
-            let moving = (0..results.times.len()).any(|k| results.part_poses[k][p] != results.part_poses[0][p]);
-            Body { name: name.clone(), shapes, color: BODY_COLORS[p % BODY_COLORS.len()], moving }
+            let moving = (0..results.times.len())
+                .any(|k| results.part_poses[k][p] != results.part_poses[0][p]);
+            Body {
+                name: name.clone(),
+                shapes,
+                color: BODY_COLORS[p % BODY_COLORS.len()],
+                moving,
+            }
         })
         .collect();
     // Moving part index of a part id (ground has none).
-    let index_of = |id: PartId| results.part_names.iter().position(|n| n == mech.part(id).name());
+    let index_of = |id: PartId| {
+        results
+            .part_names
+            .iter()
+            .position(|n| n == mech.part(id).name())
+    };
     let joints = (0..results.times.len())
         .map(|k| {
             mech.joints()
@@ -244,14 +261,19 @@ pub fn scene_from_simulation(
                 .map(|j| {
                     let m = mech.marker(j.i());
                     match index_of(m.part()) {
-                        Some(p) => results.part_poses[k][p].transform_point(&m.part_from_marker().translation),
+                        Some(p) => results.part_poses[k][p]
+                            .transform_point(&m.part_from_marker().translation),
                         None => mech.declared_marker_pose(j.i()).translation,
                     }
                 })
                 .collect()
         })
         .collect();
-    let trace = results.markers.first().map(|m| m.position.clone()).unwrap_or_default();
+    let trace = results
+        .markers
+        .first()
+        .map(|m| m.position.clone())
+        .unwrap_or_default();
     Scene {
         title: results.name.clone(),
         bodies,

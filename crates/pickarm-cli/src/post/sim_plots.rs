@@ -49,9 +49,18 @@ pub struct TimeChart {
     pub curves: Vec<Curve>,
 }
 
-const COLORS: [RGBColor; 4] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
+const COLORS: [RGBColor; 4] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+];
 
-fn draw_curve<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
+fn draw_curve<
+    'a,
+    DB: DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate<From = (f64, f64)>,
+>(
     chart: &mut ChartContext<'a, DB, CT>,
     curve: &Curve,
     color: RGBColor,
@@ -73,7 +82,12 @@ fn draw_curve<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<F
         Dash::Dotted => (1, 4),
     };
     anno.label(curve.name.as_str()).legend(move |(x, y)| {
-        let piece = |k: i32| PathElement::new(vec![(k * (seg + gap), 0), (k * (seg + gap) + seg, 0)], color.stroke_width(2));
+        let piece = |k: i32| {
+            PathElement::new(
+                vec![(k * (seg + gap), 0), (k * (seg + gap) + seg, 0)],
+                color.stroke_width(2),
+            )
+        };
         EmptyElement::at((x, y)) + piece(0) + piece(1) + piece(2)
     });
     Ok(())
@@ -81,8 +95,16 @@ fn draw_curve<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<F
 
 impl Plot for TimeChart {
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
-        let xs = padded_range(self.curves.iter().flat_map(|c| c.points.iter().map(|p| p.0)));
-        let ys = padded_range(self.curves.iter().flat_map(|c| c.points.iter().map(|p| p.1)));
+        let xs = padded_range(
+            self.curves
+                .iter()
+                .flat_map(|c| c.points.iter().map(|p| p.0)),
+        );
+        let ys = padded_range(
+            self.curves
+                .iter()
+                .flat_map(|c| c.points.iter().map(|p| p.1)),
+        );
         let mut chart = ChartBuilder::on(area)
             .caption(&self.title, ("sans-serif", 20))
             .margin(12)
@@ -90,7 +112,12 @@ impl Plot for TimeChart {
             .y_label_area_size(70)
             .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
             .map_err(plot_err)?;
-        chart.configure_mesh().x_desc("time [s]").y_desc(&self.y_label).draw().map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time [s]")
+            .y_desc(&self.y_label)
+            .draw()
+            .map_err(plot_err)?;
         for (k, c) in self.curves.iter().enumerate() {
             draw_curve(&mut chart, c, COLORS[k % COLORS.len()])?;
         }
@@ -141,8 +168,19 @@ impl Plot for LimitChart {
         let rows = n.div_ceil(cols);
         let cells = body.split_evenly((rows, cols));
         for (panel, cell) in self.panels.iter().zip(cells.iter()) {
-            let finite: Vec<f64> = panel.limits.iter().copied().filter(|v| v.is_finite()).collect();
-            let ys = padded_range(panel.points.iter().map(|p| p.1).chain(finite.iter().copied()));
+            let finite: Vec<f64> = panel
+                .limits
+                .iter()
+                .copied()
+                .filter(|v| v.is_finite())
+                .collect();
+            let ys = padded_range(
+                panel
+                    .points
+                    .iter()
+                    .map(|p| p.1)
+                    .chain(finite.iter().copied()),
+            );
             let xs = padded_range(panel.points.iter().map(|p| p.0));
             let mut chart = ChartBuilder::on(cell)
                 .caption(&panel.joint, ("sans-serif", 15))
@@ -160,27 +198,47 @@ impl Plot for LimitChart {
             let band = RGBColor(235, 120, 120).mix(0.25).filled();
             let [lo, hi] = panel.limits;
             if hi.is_finite() && hi < ys.1 {
-                chart.draw_series([Rectangle::new([(xs.0, hi), (xs.1, ys.1)], band)]).map_err(plot_err)?;
+                chart
+                    .draw_series([Rectangle::new([(xs.0, hi), (xs.1, ys.1)], band)])
+                    .map_err(plot_err)?;
             }
             if lo.is_finite() && lo > ys.0 {
-                chart.draw_series([Rectangle::new([(xs.0, ys.0), (xs.1, lo)], band)]).map_err(plot_err)?;
+                chart
+                    .draw_series([Rectangle::new([(xs.0, ys.0), (xs.1, lo)], band)])
+                    .map_err(plot_err)?;
             }
             chart
-                .draw_series(LineSeries::new(panel.points.iter().copied(), COLORS[0].stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    panel.points.iter().copied(),
+                    COLORS[0].stroke_width(2),
+                ))
                 .map_err(plot_err)?;
             // Beyond the limits by more than rounding (a drive that just reaches a limit,
             // like the paper's shoulder at -90 deg, is not marked).
             let tol = 1e-9 * (1.0 + lo.abs().min(hi.abs()).min(1e12));
-            let outside = panel.points.iter().filter(|p| p.1 < lo - tol || p.1 > hi + tol).step_by(5);
+            let outside = panel
+                .points
+                .iter()
+                .filter(|p| p.1 < lo - tol || p.1 > hi + tol)
+                .step_by(5);
             chart
                 .draw_series(outside.map(|&p| Circle::new(p, 2, COLORS[1].filled())))
                 .map_err(plot_err)?;
             if let Some(t) = panel.first_violation {
                 chart
-                    .draw_series(DashedLineSeries::new([(t, ys.0), (t, ys.1)], 5, 4, BLACK.stroke_width(1)))
+                    .draw_series(DashedLineSeries::new(
+                        [(t, ys.0), (t, ys.1)],
+                        5,
+                        4,
+                        BLACK.stroke_width(1),
+                    ))
                     .map_err(plot_err)?;
                 chart
-                    .draw_series([Text::new(format!("limit left at t = {t:.3} s"), (t, ys.1 - 0.02 * (ys.1 - ys.0)), ("sans-serif", 13))])
+                    .draw_series([Text::new(
+                        format!("limit left at t = {t:.3} s"),
+                        (t, ys.1 - 0.02 * (ys.1 - ys.0)),
+                        ("sans-serif", 13),
+                    )])
                     .map_err(plot_err)?;
             }
         }
@@ -222,7 +280,10 @@ pub struct NamedFigure {
 /// joint speeds; driver torques. Values in the model file's units (angles in degrees).
 pub fn simulation_figures(results: &pickarm_core::mbd::SimulationResults) -> Vec<NamedFigure> {
     use pickarm_core::mbd::{Freedom, Violation};
-    let (ls, lsym) = (results.display.length.from_si(), results.display.length.symbol());
+    let (ls, lsym) = (
+        results.display.length.from_si(),
+        results.display.length.symbol(),
+    );
     let t = &results.times;
     let mut out = Vec::new();
     for m in &results.markers {
@@ -242,7 +303,10 @@ pub fn simulation_figures(results: &pickarm_core::mbd::SimulationResults) -> Vec
                 .collect();
             out.push(NamedFigure {
                 name: format!("{}_{what}", m.name),
-                caption: format!("{}: {what} of marker {} (X solid, Y long dash, Z short dash)", results.name, m.name),
+                caption: format!(
+                    "{}: {what} of marker {} (X solid, Y long dash, Z short dash)",
+                    results.name, m.name
+                ),
                 figure: SimFigure::Time(TimeChart {
                     title: format!("{}: {} {what}", results.name, m.name),
                     y_label: format!("{what} [{unit}]"),
@@ -251,9 +315,19 @@ pub fn simulation_figures(results: &pickarm_core::mbd::SimulationResults) -> Vec
             });
         }
     }
-    let scalar: Vec<_> = results.joints.iter().filter(|j| !j.displacement.is_empty()).collect();
+    let scalar: Vec<_> = results
+        .joints
+        .iter()
+        .filter(|j| !j.displacement.is_empty())
+        .collect();
     let is_angle = |j: &pickarm_core::mbd::JointSeries| j.freedom == Some(Freedom::Rotational);
-    let value_scale = |j: &pickarm_core::mbd::JointSeries| if is_angle(j) { 180.0 / std::f64::consts::PI } else { ls };
+    let value_scale = |j: &pickarm_core::mbd::JointSeries| {
+        if is_angle(j) {
+            180.0 / std::f64::consts::PI
+        } else {
+            ls
+        }
+    };
     if !scalar.is_empty() {
         let first_violation = |name: &str| {
             results.violations.iter().find_map(|v| match v {
@@ -263,38 +337,59 @@ pub fn simulation_figures(results: &pickarm_core::mbd::SimulationResults) -> Vec
         };
         out.push(NamedFigure {
             name: "joint_angles".into(),
-            caption: format!("{}: joint displacements with their ranges (shaded: outside the limits)", results.name),
+            caption: format!(
+                "{}: joint displacements with their ranges (shaded: outside the limits)",
+                results.name
+            ),
             figure: SimFigure::Limits(LimitChart {
                 title: format!("{}: joint displacements and limits", results.name),
-                unit: if scalar.iter().all(|j| is_angle(j)) { "deg".into() } else { format!("deg | {lsym}") },
+                unit: if scalar.iter().all(|j| is_angle(j)) {
+                    "deg".into()
+                } else {
+                    format!("deg | {lsym}")
+                },
                 panels: scalar
                     .iter()
                     .map(|j| LimitPanel {
                         joint: j.name.clone(),
-                        points: t.iter().zip(&j.displacement).map(|(&t, &v)| (t, v * value_scale(j))).collect(),
+                        points: t
+                            .iter()
+                            .zip(&j.displacement)
+                            .map(|(&t, &v)| (t, v * value_scale(j)))
+                            .collect(),
                         limits: j.limits.map(|l| l * value_scale(j)),
                         first_violation: first_violation(&j.name),
                     })
                     .collect(),
             }),
         });
-        let joint_curves = |f: &dyn Fn(&pickarm_core::mbd::JointSeries) -> &Vec<f64>, scale: &dyn Fn(&pickarm_core::mbd::JointSeries) -> f64| {
-            scalar
-                .iter()
-                .enumerate()
-                .map(|(k, j)| Curve {
-                    name: j.name.clone(),
-                    points: t.iter().zip(f(j)).map(|(&t, &v)| (t, v * scale(j))).collect(),
-                    dash: Dash::nth(k),
-                })
-                .collect()
-        };
+        let joint_curves =
+            |f: &dyn Fn(&pickarm_core::mbd::JointSeries) -> &Vec<f64>,
+             scale: &dyn Fn(&pickarm_core::mbd::JointSeries) -> f64| {
+                scalar
+                    .iter()
+                    .enumerate()
+                    .map(|(k, j)| Curve {
+                        name: j.name.clone(),
+                        points: t
+                            .iter()
+                            .zip(f(j))
+                            .map(|(&t, &v)| (t, v * scale(j)))
+                            .collect(),
+                        dash: Dash::nth(k),
+                    })
+                    .collect()
+            };
         out.push(NamedFigure {
             name: "joint_speeds".into(),
             caption: format!("{}: joint speeds", results.name),
             figure: SimFigure::Time(TimeChart {
                 title: format!("{}: joint speeds", results.name),
-                y_label: if scalar.iter().all(|j| is_angle(j)) { "speed [deg/s]".into() } else { format!("speed [deg/s | {lsym}/s]") },
+                y_label: if scalar.iter().all(|j| is_angle(j)) {
+                    "speed [deg/s]".into()
+                } else {
+                    format!("speed [deg/s | {lsym}/s]")
+                },
                 curves: joint_curves(&|j| &j.velocity, &value_scale),
             }),
         });
@@ -347,7 +442,10 @@ pub(crate) mod tests {
                 .enumerate()
                 .map(|(k, n)| Curve {
                     name: n.to_string(),
-                    points: t.iter().map(|&t| (t, (t + k as f64).sin() * 100.0)).collect(),
+                    points: t
+                        .iter()
+                        .map(|&t| (t, (t + k as f64).sin() * 100.0))
+                        .collect(),
                     dash: Dash::nth(k),
                 })
                 .collect(),
@@ -355,8 +453,18 @@ pub(crate) mod tests {
         let files = crate::post::save_figure(&chart, &dir, "disp", (800, 500)).unwrap();
         let svg = std::fs::read_to_string(&files[0]).unwrap();
         let texts = svg_texts(&svg);
-        for needle in ["eggplant: mark_21 displacement", "X", "Y", "Z", "time [s]", "displacement [mm]"] {
-            assert!(texts.iter().any(|t| t == needle), "{needle} missing from {texts:?}");
+        for needle in [
+            "eggplant: mark_21 displacement",
+            "X",
+            "Y",
+            "Z",
+            "time [s]",
+            "displacement [mm]",
+        ] {
+            assert!(
+                texts.iter().any(|t| t == needle),
+                "{needle} missing from {texts:?}"
+            );
         }
         // Three curves (solid, long-dash, short-dash): at least three polylines with
         // about 100 points each (dashed series are drawn as many short polylines).
@@ -364,7 +472,12 @@ pub(crate) mod tests {
         let polyline_points: usize = doc
             .descendants()
             .filter(|n| n.has_tag_name("polyline"))
-            .map(|n| n.attribute("points").unwrap_or("").split_whitespace().count())
+            .map(|n| {
+                n.attribute("points")
+                    .unwrap_or("")
+                    .split_whitespace()
+                    .count()
+            })
             .sum();
         assert!(polyline_points >= 3 * 50, "{polyline_points}");
         let png = std::fs::read(&files[1]).unwrap();
@@ -384,7 +497,11 @@ pub(crate) mod tests {
         };
         let files = crate::post::save_figure(&limits, &dir, "limits", (800, 500)).unwrap();
         let svg = std::fs::read_to_string(&files[0]).unwrap();
-        assert!(svg_texts(&svg).iter().any(|t| t == "limit left at t = 2.500 s"));
+        assert!(
+            svg_texts(&svg)
+                .iter()
+                .any(|t| t == "limit left at t = 2.500 s")
+        );
         if std::env::var("PICKARM_KEEP_FIGURES").is_err() {
             let _ = std::fs::remove_dir_all(&dir);
         }

@@ -33,7 +33,9 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::error::DesignError;
-use crate::model::{FrameSpec, Model, ModelSpec, SourcePos, builtin_source, compile, parse_spec};
+use crate::model::{
+    FrameSpec, Model, ModelError, ModelSpec, SourcePos, builtin_source, compile, parse_spec,
+};
 use crate::rng::DEFAULT_SEED;
 use crate::workspace::{WorkspaceOptions, Zone, ZoneSpec, compile_zone};
 
@@ -235,7 +237,7 @@ pub fn load_study(name_or_path: &str) -> Result<Study, DesignError> {
     let path = Path::new(name_or_path);
     if path.exists() {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| DesignError::Io {
+        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
             file: file.clone(),
             message: e.to_string(),
         })?;
@@ -253,10 +255,12 @@ pub fn parse_study_str(
     file: &str,
     base_dir: Option<&Path>,
 ) -> Result<Study, DesignError> {
-    let at = |span: std::ops::Range<usize>, message: String| DesignError::Invalid {
-        file: file.to_string(),
-        pos: SourcePos::from_offset(text, span.start),
-        message,
+    let at = |span: std::ops::Range<usize>, message: String| {
+        DesignError::Model(ModelError::Invalid {
+            file: file.to_string(),
+            pos: SourcePos::from_offset(text, span.start),
+            message,
+        })
     };
     let spec: StudySpec = toml::from_str(text)
         .map_err(|e| at(e.span().unwrap_or(0..0), e.message().trim().to_string()))?;
@@ -513,7 +517,13 @@ impl Study {
     /// edited and compiled again (models are immutable).
     pub fn model_at(&self, x: &[f64]) -> Result<Model, DesignError> {
         let mut spec = self.spec.clone();
-        let robot = spec.robot.get_mut();
+        let Some(robot) = spec.robot.as_mut().map(Spanned::get_mut) else {
+            return Err(DesignError::Model(ModelError::Invalid {
+                file: self.file.clone(),
+                pos: SourcePos { line: 1, column: 1 },
+                message: "the study's model has no [robot] section".into(),
+            }));
+        };
         for (v, &value) in self.variables.iter().zip(x) {
             match (v.field, v.link) {
                 (VariableField::BaseZ, _) => {

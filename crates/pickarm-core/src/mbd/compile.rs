@@ -11,29 +11,13 @@ use super::function::MotionFunction;
 use super::mechanism::{Freedom, JointId, JointType, Mechanism, Motion, MotionType};
 use crate::expr::{DriveFunction, Expr, LintMode, SplineTables};
 use crate::model::{
-    AngleUnit, BUILTIN_NAMES, DisplayUnits, LengthUnit, MechanismFileSpec, MechanismSpec, Model,
-    ModelError, SourcePos, builtin_source, load_model_str,
+    BUILTIN_NAMES, DisplayUnits, MechanismSpec, Model, ModelError, ModelSpec, SourcePos,
+    builtin_source, compile, compile_units, parse_spec,
 };
 
 type V3 = Vector3<f64>;
 
-pub(super) struct Loc<'a> {
-    pub(super) file: &'a str,
-    pub(super) text: &'a str,
-}
-
-impl Loc<'_> {
-    pub(super) fn at(&self, span: Range<usize>, message: impl std::fmt::Display) -> ModelError {
-        self.at_offset(span.start, message)
-    }
-    pub(super) fn at_offset(&self, offset: usize, message: impl std::fmt::Display) -> ModelError {
-        ModelError::Invalid {
-            file: self.file.to_string(),
-            pos: SourcePos::from_offset(self.text, offset),
-            message: message.to_string(),
-        }
-    }
-}
+pub(super) use crate::model::Locator as Loc;
 
 /// A built-in model name or a model-file path (what `--model` takes), compiled with its
 /// mechanism: the file's `[mechanism]`, or the one generated from its D-H rows.
@@ -59,13 +43,9 @@ pub fn load_mechanism(name_or_path: &str) -> Result<Mechanism, ModelError> {
 /// Parses and compiles model-file text with its mechanism. The `[robot]` section is
 /// optional here (a file may hold only a mechanism). `file` names the source in errors.
 pub fn load_mechanism_str(text: &str, file: &str) -> Result<Mechanism, ModelError> {
-    let spec = toml::from_str::<MechanismFileSpec>(text).map_err(|e| ModelError::Invalid {
-        file: file.to_string(),
-        pos: SourcePos::from_offset(text, e.span().map_or(0, |s| s.start)),
-        message: e.message().trim().to_string(),
-    })?;
+    let spec = parse_spec(text, file)?;
     let robot = match spec.robot {
-        Some(_) => Some(load_model_str(text, file)?),
+        Some(_) => Some(compile(&spec, text, file)?),
         None => None,
     };
     compile_mechanism(&spec, robot, text, file)
@@ -75,25 +55,13 @@ pub fn load_mechanism_str(text: &str, file: &str) -> Result<Mechanism, ModelErro
 /// model, if any (it supplies joint limits by name, or the whole mechanism when
 /// `[mechanism]` lists no parts). `text` and `file` place errors.
 pub fn compile_mechanism(
-    spec: &MechanismFileSpec,
+    spec: &ModelSpec,
     robot: Option<Model>,
     text: &str,
     file: &str,
 ) -> Result<Mechanism, ModelError> {
     let loc = Loc { file, text };
-    let units = spec.units.get_ref();
-    let length = LengthUnit::parse(units.length.get_ref()).ok_or_else(|| {
-        loc.at(
-            units.length.span(),
-            "unknown length unit (expected \"mm\" or \"m\")",
-        )
-    })?;
-    let angle = AngleUnit::parse(units.angle.get_ref()).ok_or_else(|| {
-        loc.at(
-            units.angle.span(),
-            "unknown angle unit (expected \"deg\" or \"rad\")",
-        )
-    })?;
+    let DisplayUnits { length, angle } = compile_units(spec, &loc)?;
     let u = Units {
         ls: length.to_si(),
         as_: angle.to_si(),

@@ -54,10 +54,8 @@ pub fn load_model(name_or_path: &str) -> Result<Model, ModelError> {
     })
 }
 
-/// Checks a spec and converts it to an SI [`Model`]. `text` and `file` are the source
-/// the spec was parsed from, used to place errors.
-pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelError> {
-    let loc = Locator { file, text };
+/// The declared `[units]` of a spec, checked (errors point at the unit's value).
+pub(crate) fn compile_units(spec: &ModelSpec, loc: &Locator) -> Result<DisplayUnits, ModelError> {
     let units = spec.units.get_ref();
     let length = LengthUnit::parse(units.length.get_ref()).ok_or_else(|| {
         loc.at(
@@ -77,8 +75,22 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
             ),
         )
     })?;
+    Ok(DisplayUnits { length, angle })
+}
+
+/// Checks a spec and converts it to an SI [`Model`]. `text` and `file` are the source
+/// the spec was parsed from, used to place errors.
+pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelError> {
+    let loc = Locator { file, text };
+    let DisplayUnits { length, angle } = compile_units(spec, &loc)?;
     let (ls, as_) = (length.to_si(), angle.to_si());
-    let robot = spec.robot.get_ref();
+    let Some(robot_spec) = &spec.robot else {
+        return Err(loc.at(
+            0..0,
+            "no [robot] section: kinematics needs the arm's D-H rows ([[robot.links]])",
+        ));
+    };
+    let robot = robot_spec.get_ref();
 
     let convention = match &robot.convention {
         None => Convention::Standard,
@@ -114,7 +126,7 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
 
     if robot.links.is_empty() {
         return Err(loc.at(
-            spec.robot.span(),
+            robot_spec.span(),
             "robot has no links: add at least one [[robot.links]]",
         ));
     }

@@ -77,9 +77,13 @@ pub(crate) struct Locator<'a> {
 
 impl Locator<'_> {
     pub fn at(&self, span: std::ops::Range<usize>, message: impl fmt::Display) -> ModelError {
+        self.at_offset(span.start, message)
+    }
+
+    pub fn at_offset(&self, offset: usize, message: impl fmt::Display) -> ModelError {
         ModelError::Invalid {
             file: self.file.to_string(),
-            pos: SourcePos::from_offset(self.text, span.start),
+            pos: SourcePos::from_offset(self.text, offset),
             message: message.to_string(),
         }
     }

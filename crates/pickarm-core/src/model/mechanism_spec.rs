@@ -8,28 +8,6 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::spec::{RobotSpec, UnitsSpec};
-
-/// A model file read for its mechanism: the robot is optional, so a file may describe
-/// only a multibody mechanism (a four-bar, a slider-crank).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MechanismFileSpec {
-    /// Model name.
-    pub name: Spanned<String>,
-    /// Units every number in the file is written in.
-    pub units: Spanned<UnitsSpec>,
-    /// The serial arm, as D-H rows (optional here).
-    #[serde(default)]
-    pub robot: Option<Spanned<RobotSpec>>,
-    /// The multibody mechanism.
-    #[serde(default)]
-    pub mechanism: Option<Spanned<MechanismSpec>>,
-    /// Simulation settings.
-    #[serde(default)]
-    pub simulation: Option<Spanned<SimulationSpec>>,
-}
-
 /// `[mechanism]`: parts, markers, joints and motions.
 ///
 /// With no `parts`, the mechanism is generated from the robot's D-H rows and the

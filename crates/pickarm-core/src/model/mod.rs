@@ -18,11 +18,13 @@ mod spec;
 mod units;
 
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
+pub(crate) use compile::compile_units;
 pub use compile::{compile, load_model, load_model_file, load_model_str, parse_spec};
+pub(crate) use error::Locator;
 pub use error::{ModelError, SourcePos};
 pub use mechanism_spec::{
-    BoxSpec, CylinderSpec, GeometrySpec, MarkerSpec, MechanismFileSpec, MechanismJointSpec,
-    MechanismSpec, MotionSpec, PartSpec, SimulationSpec,
+    BoxSpec, CylinderSpec, GeometrySpec, MarkerSpec, MechanismJointSpec, MechanismSpec, MotionSpec,
+    PartSpec, SimulationSpec,
 };
 pub(crate) use robot::Twist;
 pub use robot::{Convention, Joint, JointKind, Model};

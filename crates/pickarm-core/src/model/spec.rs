@@ -25,8 +25,10 @@ pub struct ModelSpec {
     pub name: Spanned<String>,
     /// Units every number in the file is written in.
     pub units: Spanned<UnitsSpec>,
-    /// The serial arm, as D-H rows.
-    pub robot: Spanned<RobotSpec>,
+    /// The serial arm, as D-H rows. Required by [`compile`](super::compile) (kinematics);
+    /// a file that only describes a multibody mechanism (a four-bar) may leave it out.
+    #[serde(default)]
+    pub robot: Option<Spanned<RobotSpec>>,
     /// Multibody mechanism (parts, markers, joints, motions); compiled by the `mbd` module.
     #[serde(default)]
     pub mechanism: Option<Spanned<MechanismSpec>>,

@@ -4,24 +4,6 @@ use crate::model::{ModelError, SourcePos};
 /// Why a workspace analysis, a zone file or a coverage check failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum WorkspaceError {
-    /// A file could not be read.
-    #[error("{file}: cannot read: {message}")]
-    Io {
-        /// File name as given.
-        file: String,
-        /// The operating system's message.
-        message: String,
-    },
-    /// A zone file (or a points file) is not valid, with the place of the fault.
-    #[error("{file}:{}:{}: {message}", pos.line, pos.column)]
-    Invalid {
-        /// File name as given (or `<builtin:NAME>`).
-        file: String,
-        /// Where in the file.
-        pos: SourcePos,
-        /// What is wrong, in one sentence.
-        message: String,
-    },
     /// `--zone NAME` named neither a built-in zone nor an existing file.
     #[error("no built-in zone or file named `{name}` (built-in zones: {builtins})")]
     UnknownZone {
@@ -41,7 +23,8 @@ pub enum WorkspaceError {
     /// An option is out of its range.
     #[error("invalid workspace option: {0}")]
     InvalidOption(String),
-    /// The model could not be loaded.
+    /// A file could not be read or is not valid (file, line, column), or the model
+    /// could not be loaded: the same located errors as model files.
     #[error(transparent)]
     Model(#[from] ModelError),
 }
@@ -53,9 +36,9 @@ pub(crate) fn located(
     offset: usize,
     message: impl std::fmt::Display,
 ) -> WorkspaceError {
-    WorkspaceError::Invalid {
+    WorkspaceError::Model(ModelError::Invalid {
         file: file.to_string(),
         pos: SourcePos::from_offset(text, offset),
         message: message.to_string(),
-    }
+    })
 }

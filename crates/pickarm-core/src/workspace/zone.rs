@@ -19,7 +19,7 @@ use toml::Spanned;
 
 use super::error::{WorkspaceError, located};
 use super::reach::Approach;
-use crate::model::LengthUnit;
+use crate::model::{LengthUnit, ModelError};
 
 /// The required zone's shape, in SI units.
 #[derive(Debug, Clone, PartialEq)]
@@ -144,7 +144,7 @@ pub fn parse_zone_str(
 /// Reads a zone file (a relative `points` path is relative to the file).
 pub fn load_zone_file(path: &Path, default_unit: LengthUnit) -> Result<Zone, WorkspaceError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| WorkspaceError::Io {
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
         file: file.clone(),
         message: e.to_string(),
     })?;

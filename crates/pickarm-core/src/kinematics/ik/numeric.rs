@@ -276,7 +276,10 @@ pub fn solve_numeric(
 /// others are clamped to the limit they crossed.
 #[inline]
 fn project_into_limits(joint: &crate::model::Joint, q: f64, lo: f64, hi: f64) -> f64 {
-    if joint.kind() == JointKind::Revolute && hi - lo >= std::f64::consts::TAU - 1e-12 && !(lo..=hi).contains(&q) {
+    if joint.kind() == JointKind::Revolute
+        && hi - lo >= std::f64::consts::TAU - 1e-12
+        && !(lo..=hi).contains(&q)
+    {
         super::select::normalize_into_limits(q, [lo, hi], q)
     } else {
         q.clamp(lo, hi)
