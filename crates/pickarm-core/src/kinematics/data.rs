@@ -14,6 +14,8 @@ pub struct KinematicsData {
     pub(crate) gripper: Pose,
     /// Geometric Jacobian, 6 x n, rows (v; omega).
     pub(crate) jacobian: Matrix6xX<f64>,
+    /// `(sin, cos)` of every link's D-H angle.
+    pub(crate) sin_cos: Vec<(f64, f64)>,
     // Numeric-IK scratch.
     pub(crate) task_jacobian: Matrix6xX<f64>,
     pub(crate) q_trial: Vec<f64>,
@@ -31,6 +33,7 @@ impl KinematicsData {
             frames: vec![Pose::IDENTITY; n + 1],
             gripper: Pose::IDENTITY,
             jacobian: Matrix6xX::zeros(n),
+            sin_cos: vec![(0.0, 1.0); n],
             task_jacobian: Matrix6xX::zeros(n),
             q_trial: vec![0.0; n],
             q_best: vec![0.0; n],

@@ -5,75 +5,163 @@ use super::data::KinematicsData;
 use crate::model::{Convention, Joint, JointKind, Model, Twist};
 use crate::spatial::{Pose, sin_cos};
 
-/// Applies one D-H row to `pose` in place (`pose = pose * A_i(q)`), column by column:
-/// cheaper than forming `A_i` and multiplying 4 x 4 matrices.
+/// A frame as plain columns, passed by value so a chain of links stays in registers
+/// (a `Pose` updated in place through slices was spilled to the stack on every link,
+/// with store-forwarding stalls that cost more than the arithmetic).
+#[derive(Clone, Copy)]
+pub(crate) struct Columns {
+    x: [f64; 3],
+    y: [f64; 3],
+    z: [f64; 3],
+    p: [f64; 3],
+}
+
+impl Columns {
+    #[inline(always)]
+    pub(crate) fn from_pose(pose: &Pose) -> Self {
+        let m = pose.rotation.as_slice(); // column-major
+        let t = &pose.translation;
+        Self {
+            x: [m[0], m[1], m[2]],
+            y: [m[3], m[4], m[5]],
+            z: [m[6], m[7], m[8]],
+            p: [t.x, t.y, t.z],
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn to_pose(self) -> Pose {
+        let (x, y, z) = (self.x, self.y, self.z);
+        Pose {
+            rotation: Matrix3::new(x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]),
+            translation: Vector3::new(self.p[0], self.p[1], self.p[2]),
+        }
+    }
+}
+
+#[inline(always)]
+fn rot(u: [f64; 3], v: [f64; 3], c: f64, s: f64) -> [f64; 3] {
+    [
+        u[0] * c + v[0] * s,
+        u[1] * c + v[1] * s,
+        u[2] * c + v[2] * s,
+    ]
+}
+
+#[inline(always)]
+fn neg(u: [f64; 3]) -> [f64; 3] {
+    [-u[0], -u[1], -u[2]]
+}
+
+/// One D-H row applied to a frame (`f * A_i(q)`), column by column: cheaper than forming
+/// `A_i` and multiplying 4 x 4 matrices.
 ///
 /// Standard (seed paper eq. 3): `A = Rz(theta) Tz(d) Tx(a) Rx(alpha)`.
 /// Modified (Craig): `A = Rx(alpha) Tx(a) Rz(theta) Tz(d)`.
 #[inline(always)]
-pub(crate) fn apply_link(convention: Convention, joint: &Joint, q: f64, pose: &mut Pose) {
-    let (theta, d) = match joint.kind {
-        JointKind::Revolute => (joint.theta + q, joint.d),
-        JointKind::Prismatic => (joint.theta, joint.d + q),
+pub(crate) fn link_step(convention: Convention, joint: &Joint, q: f64, f: Columns) -> Columns {
+    let (st, ct) = sin_cos(link_theta(joint, q));
+    link_step_sc(convention, joint, q, (st, ct), f)
+}
+
+/// The D-H angle theta of a link at joint value `q`.
+#[inline(always)]
+fn link_theta(joint: &Joint, q: f64) -> f64 {
+    match joint.kind {
+        JointKind::Revolute => joint.theta + q,
+        JointKind::Prismatic => joint.theta,
+    }
+}
+
+/// [`link_step`] with `(sin theta, cos theta)` already computed.
+#[inline(always)]
+fn link_step_sc(
+    convention: Convention,
+    joint: &Joint,
+    q: f64,
+    (st, ct): (f64, f64),
+    f: Columns,
+) -> Columns {
+    let d = match joint.kind {
+        JointKind::Revolute => joint.d,
+        JointKind::Prismatic => joint.d + q,
     };
-    let (st, ct) = sin_cos(theta);
     let (ca, sa) = joint.cs_alpha();
-    // Plain scalar arithmetic on the columns: nalgebra's column views and
-    // `from_columns` cost more than the arithmetic itself at this size.
-    let m = pose.rotation.as_mut_slice(); // column-major: x = m[0..3], y = m[3..6], z = m[6..9]
-    let t = pose.translation.as_mut_slice();
-    let x = [m[0], m[1], m[2]];
-    let y = [m[3], m[4], m[5]];
-    let z = [m[6], m[7], m[8]];
-    let rot = |u: [f64; 3], v: [f64; 3], c: f64, s: f64| {
-        [
-            u[0] * c + v[0] * s,
-            u[1] * c + v[1] * s,
-            u[2] * c + v[2] * s,
-        ]
-    };
-    let neg = |u: [f64; 3]| [-u[0], -u[1], -u[2]];
+    // (u c + v s, v c - u s) for the twist angle, multiplications skipped at 0 / +-90.
     let twist = |u: [f64; 3], v: [f64; 3]| match joint.twist {
-        // (u c + v s, v c - u s) for the twist angle, multiplications skipped at 0 / +-90.
         Twist::Zero => (u, v),
         Twist::Plus90 => (v, neg(u)),
         Twist::Minus90 => (neg(v), u),
         Twist::General => (rot(u, v, ca, sa), rot(v, u, ca, -sa)),
     };
-    let (xn, yn, zn) = match convention {
+    let Columns { x, y, z, p } = f;
+    match convention {
         Convention::Standard => {
             let xn = rot(x, y, ct, st);
             let yp = rot(y, x, ct, -st);
-            for k in 0..3 {
-                t[k] += z[k] * d + xn[k] * joint.a;
-            }
+            let p = [
+                p[0] + z[0] * d + xn[0] * joint.a,
+                p[1] + z[1] * d + xn[1] * joint.a,
+                p[2] + z[2] * d + xn[2] * joint.a,
+            ];
             let (yn, zn) = twist(yp, z);
-            (xn, yn, zn)
+            Columns {
+                x: xn,
+                y: yn,
+                z: zn,
+                p,
+            }
         }
         Convention::Modified => {
             let (yp, zp) = twist(y, z);
             let xn = rot(x, yp, ct, st);
             let yn = rot(yp, x, ct, -st);
-            for k in 0..3 {
-                t[k] += x[k] * joint.a + zp[k] * d;
+            let p = [
+                p[0] + x[0] * joint.a + zp[0] * d,
+                p[1] + x[1] * joint.a + zp[1] * d,
+                p[2] + x[2] * joint.a + zp[2] * d,
+            ];
+            Columns {
+                x: xn,
+                y: yn,
+                z: zp,
+                p,
             }
-            (xn, yn, zp)
         }
-    };
-    m[..3].copy_from_slice(&xn);
-    m[3..6].copy_from_slice(&yn);
-    m[6..].copy_from_slice(&zn);
+    }
 }
 
 /// `world_from_gripper` at joint values `q` (rad for revolute, m for prismatic).
 /// Allocation-free; `q.len()` must equal `model.dof()` (checked in debug builds).
 pub fn gripper_pose(model: &Model, q: &[f64]) -> Pose {
     debug_assert_eq!(q.len(), model.dof());
-    let mut pose = model.world_from_base;
-    for (joint, &qi) in model.joints.iter().zip(q) {
-        apply_link(model.convention, joint, qi, &mut pose);
+    let f = Columns::from_pose(&model.world_from_base);
+    // Fixed-length chains unroll completely (the common 4- and 6-joint arms), so the
+    // independent sines and cosines and the serial frame updates interleave.
+    let last = match model.joints.len() {
+        4 => chain::<4>(model, q, f),
+        5 => chain::<5>(model, q, f),
+        6 => chain::<6>(model, q, f),
+        7 => chain::<7>(model, q, f),
+        _ => model.joints.iter().zip(q).fold(f, |f, (joint, &qi)| {
+            link_step(model.convention, joint, qi, f)
+        }),
+    };
+    attach_tool(model, &last.to_pose())
+}
+
+#[inline(always)]
+fn chain<const N: usize>(model: &Model, q: &[f64], mut f: Columns) -> Columns {
+    let joints: &[Joint; N] = model.joints[..N].try_into().expect("N joints");
+    let q: &[f64; N] = q[..N].try_into().expect("N joint values");
+    let mut sc = [(0.0, 1.0); N];
+    for k in 0..N {
+        sc[k] = sin_cos(link_theta(&joints[k], q[k]));
     }
-    attach_tool(model, &pose)
+    for k in 0..N {
+        f = link_step_sc(model.convention, &joints[k], q[k], sc[k], f);
+    }
+    f
 }
 
 /// `world_from_last * last_from_gripper`, as a column permutation when the tool
@@ -100,13 +188,17 @@ fn attach_tool(model: &Model, last: &Pose) -> Pose {
 pub fn compute_forward_kinematics(model: &Model, data: &mut KinematicsData, q: &[f64]) {
     assert_eq!(q.len(), model.dof(), "joint vector length");
     assert_eq!(data.dof(), model.dof(), "KinematicsData size");
-    let mut pose = model.world_from_base;
-    data.frames[0] = pose;
-    for (i, (joint, &qi)) in model.joints.iter().zip(q).enumerate() {
-        apply_link(model.convention, joint, qi, &mut pose);
-        data.frames[i + 1] = pose;
+    let mut f = Columns::from_pose(&model.world_from_base);
+    data.frames[0] = model.world_from_base;
+    // Sines and cosines first (independent, they pipeline), then the serial chain.
+    for (slot, (joint, &qi)) in data.sin_cos.iter_mut().zip(model.joints.iter().zip(q)) {
+        *slot = sin_cos(link_theta(joint, qi));
     }
-    data.gripper = attach_tool(model, &pose);
+    for (i, (joint, &qi)) in model.joints.iter().zip(q).enumerate() {
+        f = link_step_sc(model.convention, joint, qi, data.sin_cos[i], f);
+        data.frames[i + 1] = f.to_pose();
+    }
+    data.gripper = attach_tool(model, &data.frames[model.dof()]);
 }
 
 /// `world_from_frame_i` left by the last [`compute_forward_kinematics`] (or

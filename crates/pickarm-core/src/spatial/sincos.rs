@@ -42,11 +42,16 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let n = shifted - TOINT;
     let r = (x - n * PIO2_1) - n * PIO2_1T;
     let z = r * r;
-    let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    // Estrin's scheme (pairs, then powers z^2 and z^4) instead of Horner: the same
+    // polynomial with a third of the dependency chain, as the kernels of musl do.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let sin_poly = (S1 + z * S2) + z2 * (S3 + z * S4) + z4 * (S5 + z * S6);
+    let s = r + r * z * sin_poly;
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    let c =
-        w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+    let cos_poly = (C1 + z * C2) + z2 * (C3 + z * C4) + z4 * (C5 + z * C6);
+    let c = w + (((1.0 - w) - hz) + z2 * cos_poly);
     // Quadrant fix-up without branches (random joint angles would mispredict them):
     // odd quadrants swap sin and cos; sin is negated in quadrants 2, 3; cos in 1, 2.
     let swap = quadrant & 1 != 0;
