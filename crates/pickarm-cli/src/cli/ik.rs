@@ -117,9 +117,38 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
                     serde_json::to_string_pretty(&answer_json(&model, &empty, Some(&e)))?
                 );
             }
-            eprintln!("no solution: {e}");
+            eprintln!("no solution: {}", describe_error(&model, &e));
             Ok(ExitCode::from(1))
         }
+    }
+}
+
+/// The solver's message with lengths in the model's unit (the library speaks SI).
+fn describe_error(model: &Model, e: &IkError) -> String {
+    match e {
+        IkError::Unreachable {
+            kind,
+            distance_outside,
+        } => {
+            let (ls, lsym) = super::common::length_scale(model);
+            format!(
+                "target unreachable: {kind}, the wrist point is {:.3} {lsym} outside the reachable annulus",
+                distance_outside * ls
+            )
+        }
+        IkError::NotConverged {
+            iterations,
+            starts,
+            position_error,
+            orientation_error,
+        } => {
+            let (ls, lsym) = super::common::length_scale(model);
+            format!(
+                "numeric IK did not converge: best residual {:.3e} {lsym}, {orientation_error:.3e} rad after {iterations} iterations from {starts} starts",
+                position_error * ls
+            )
+        }
+        other => other.to_string(),
     }
 }
 
@@ -228,7 +257,7 @@ pub fn answer_json(model: &Model, answer: &IkAnswer, error: Option<&IkError>) ->
         "chosen": answer.chosen,
     });
     if let Some(e) = error {
-        out["error"] = json!(e.to_string());
+        out["error"] = json!(describe_error(model, e));
     }
     out
 }

@@ -343,12 +343,16 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
                 joints[k] = normalize_into_limits(raw[k] - geo.offsets[k], lim, 0.0);
                 within &= joints[k] >= lim[0] && joints[k] <= lim[1];
             }
-            let duplicate = out.as_slice().iter().any(|s| {
-                s.joints
-                    .iter()
-                    .zip(&joints)
-                    .all(|(a, b)| super::super::wrap_angle(a - b).abs() < 1e-12)
-            });
+            // Branches coincide only at the boundary of the workspace (elbow stretched or
+            // folded) or on the waist axis; elsewhere the four are distinct.
+            let degenerate = s3_abs < 1e-9 || rr < 1e-9 * axis_scale;
+            let duplicate = degenerate
+                && out.as_slice().iter().any(|s| {
+                    s.joints
+                        .iter()
+                        .zip(&joints)
+                        .all(|(a, b)| super::super::wrap_angle(a - b).abs() < 1e-12)
+                });
             if !duplicate {
                 out.push(ArmSolution {
                     joints,
