@@ -93,7 +93,7 @@ pub struct SearchOptions {
     pub seed: u64,
 }
 
-/// Minimises `eval` over the box `bounds` ([`super::search`] module docs for the method).
+/// Minimises `eval` over the box `bounds` (the `design` module docs describe the method).
 /// `eval` is called from several threads; errors abort the search.
 pub fn minimize(
     bounds: &[[f64; 2]],

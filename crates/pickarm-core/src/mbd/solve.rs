@@ -414,7 +414,7 @@ pub fn assemble(
 /// second-order Taylor predictor from the last velocities and accelerations and the
 /// Jacobian factors of the last solve (refreshed when convergence slows). Needs
 /// [`assemble`] first and 0 degrees of freedom. Leaves the Jacobian factored at the
-/// solution for [`solve_velocity`], [`solve_acceleration`] and [`solve_forces`].
+/// solution for [`solve_velocity`], [`solve_acceleration`] and [`solve_forces`](super::solve_forces).
 ///
 /// When Newton does not converge over a long step, the step is retried as two halves
 /// (down to 1/1024 of it), velocities and accelerations refreshed in between.

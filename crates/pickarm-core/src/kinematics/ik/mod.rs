@@ -9,8 +9,8 @@ mod select;
 mod solve;
 
 pub use analytic::{
-    ArmGeometry, ArmSolution, ArmSolutions, Branch, ElbowBranch, GripperTarget, TargetOrientation,
-    WaistBranch, solve_arm,
+    APPROACH_PLANE_TOLERANCE, ArmGeometry, ArmSolution, ArmSolutions, Branch, ElbowBranch,
+    GripperTarget, TargetOrientation, WaistBranch, solve_arm,
 };
 pub use error::{IkError, UnreachableKind};
 pub use numeric::{IkOptions, NumericIkReport, PoseTarget, TaskMask, solve_numeric};
