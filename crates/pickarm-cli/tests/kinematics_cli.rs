@@ -213,3 +213,27 @@ fn broken_model_file_reports_file_line_and_column() {
     assert!(o.status.success());
     assert!(stdout(&o).contains("reach (sum of link offsets from joint 1): 880 mm"));
 }
+
+#[test]
+fn numeric_ik_failure_is_reported_as_numeric() {
+    // A position the PUMA 560 reaches with an orientation its wrist limits forbid, or
+    // farther than its reach: either way no solution, from the numeric solver.
+    let o = pickarm(&[
+        "ik",
+        "--model",
+        "puma560",
+        "--position",
+        "2,0,0",
+        "--rpy",
+        "0,180d,0",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["solver"], "numeric");
+    assert_eq!(v["reachable"], false);
+    assert!(
+        v["error"].as_str().unwrap().contains("did not converge"),
+        "{v}"
+    );
+}

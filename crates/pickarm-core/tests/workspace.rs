@@ -61,6 +61,26 @@ fn planar_2r_full_range_section_area_is_the_annulus() {
     assert!((map.reach - (l1 + l2)).abs() < 1e-3);
 }
 
+#[test]
+fn few_samples_coarsen_the_grid_so_the_bound_still_holds() {
+    // A fine grid over few samples would leave holes and understate the area far beyond
+    // its bound; the grid is coarsened to about 16 samples per cell instead.
+    let (l1, l2) = (0.3, 0.2);
+    let model = planar_2r(l1, l2, [-180.0, 180.0], [-180.0, 180.0]);
+    let exact = PI * ((l1 + l2).powi(2) - (l1 - l2).powi(2));
+    for samples in [500, 2_000, 20_000] {
+        let a = compute_workspace(&model, &options(samples))
+            .unwrap()
+            .section_area();
+        assert!(
+            (a.value - exact).abs() <= a.error_bound,
+            "{samples} samples: {} vs {exact} +- {}",
+            a.value,
+            a.error_bound
+        );
+    }
+}
+
 /// Independent decision for the planar 2R arm: closed-form IK of (x, z) in its plane.
 fn reaches_2r(l1: f64, l2: f64, lim1: [f64; 2], lim2: [f64; 2], x: f64, y: f64) -> bool {
     let d2 = x * x + y * y;

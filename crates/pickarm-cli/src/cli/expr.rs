@@ -118,14 +118,16 @@ fn evaluate(args: &ExprArgs) -> Result<Evaluated> {
     };
     let mut samples = Vec::with_capacity(times.len());
     for t in times {
-        let s = drive
-            .eval(t)
-            .map_err(|e| anyhow!("at time {t} s: {}", e.render(src)))?;
+        // Each of value, d1 and d2 can fail on its own (SQRT(TIME) at 0 has a value but
+        // no finite derivative): say which one.
+        let at = |what: &str, r: Result<f64, pickarm_core::expr::ExprError>| {
+            r.map_err(|e| anyhow!("at time {t} s, the {what}: {}", e.render(src)))
+        };
         samples.push(Sample {
             time: t,
-            value: s.value,
-            d1: s.d1,
-            d2: s.d2,
+            value: at("value", drive.value().eval(t))?,
+            d1: at("first derivative", drive.d1().eval(t))?,
+            d2: at("second derivative", drive.d2().eval(t))?,
         });
     }
     let mode = match args.lint_as {
@@ -308,7 +310,15 @@ mod tests {
         a.at = Some(2.0);
         let e = evaluate(&a).err().unwrap().to_string();
         assert!(
-            e.starts_with("at time 2 s: SQRT of a negative number"),
+            e.starts_with("at time 2 s, the value: SQRT of a negative number"),
+            "{e}"
+        );
+        // The value of SQRT(TIME) exists at 0, its derivative does not: say which failed.
+        let mut a = args("sqrt(time)");
+        a.at = Some(0.0);
+        let e = evaluate(&a).err().unwrap().to_string();
+        assert!(
+            e.starts_with("at time 0 s, the first derivative: division by zero"),
             "{e}"
         );
         let mut a = args("akispl(time, 0, cam)");

@@ -4,7 +4,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use pickarm_core::kinematics::ik::{
     ElbowBranch, IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Selection,
-    SolverUsed, WaistBranch, solve_ik,
+    SolverUsed, WaistBranch, solve_ik, solver_for,
 };
 use pickarm_core::model::Model;
 use pickarm_core::spatial::rotation_from_rpy;
@@ -108,7 +108,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
         Err(e) => {
             if args.json {
                 let empty = IkAnswer {
-                    solver: SolverUsed::Analytic,
+                    solver: solver_for(&model, &request),
                     solutions: vec![],
                     chosen: None,
                 };

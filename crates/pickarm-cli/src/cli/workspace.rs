@@ -73,6 +73,8 @@ fn parse_approach(text: &str) -> Result<Approach> {
 pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let (ls, lsym) = length_scale(&model);
+    // Decimals for lengths: tenths of a millimetre, or tenths of a millimetre in metres.
+    let prec = crate::post::workspace_plots::length_decimals(ls);
     if !(args.tolerance.is_finite() && (0.0..=180.0).contains(&args.tolerance)) {
         bail!("--tolerance must be in [0, 180] degrees");
     }
@@ -207,12 +209,18 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         args.seed
     );
     println!(
-        "reach: {:.1} {lsym} from the base origin, {:.1} {lsym} from the waist axis",
+        "reach: {:.prec$} {lsym} from the base origin, {:.prec$} {lsym} from the waist axis",
         map.reach * ls,
         map.radial_reach * ls
     );
-    let b =
-        |v: nalgebra::Vector3<f64>| format!("[{:.1}, {:.1}, {:.1}]", v.x * ls, v.y * ls, v.z * ls);
+    let b = |v: nalgebra::Vector3<f64>| {
+        format!(
+            "[{:.prec$}, {:.prec$}, {:.prec$}]",
+            v.x * ls,
+            v.y * ls,
+            v.z * ls
+        )
+    };
     println!(
         "bounding box: {} .. {} {lsym}",
         b(map.bbox_min),
@@ -319,29 +327,9 @@ pub fn print_coverage(c: &CoverageReport, ls: f64, lsym: &str, rectangle: bool) 
         }
     );
     for u in &c.uncovered {
-        let range = if rectangle {
-            format!(
-                "r {:.1}..{:.1}, z {:.1}..{:.1} {lsym}",
-                u.min.x * ls,
-                u.max.x * ls,
-                u.min.y * ls,
-                u.max.y * ls
-            )
-        } else {
-            format!(
-                "x {:.1}..{:.1}, y {:.1}..{:.1}, z {:.1}..{:.1} {lsym}",
-                u.min.x * ls,
-                u.max.x * ls,
-                u.min.y * ls,
-                u.max.y * ls,
-                u.min.z * ls,
-                u.max.z * ls
-            )
-        };
         println!(
-            "  unreachable ({}): {} points, {range}",
-            u.reason.name(),
-            u.count
+            "  {}",
+            crate::post::workspace_plots::uncovered_text(u, rectangle, ls, lsym)
         );
     }
 }

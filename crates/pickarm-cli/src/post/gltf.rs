@@ -302,6 +302,11 @@ mod tests {
     pub(crate) fn khronos_validate(glb: &[u8]) -> Option<Value> {
         use std::process::Command;
         if Command::new("node").arg("--version").output().is_err() {
+            // CI must validate: there a missing Node.js is a failure, not a skip.
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI: Node.js is required for the glTF validator"
+            );
             eprintln!("SKIPPED glTF validation: Node.js (node) is not installed");
             return None;
         }

@@ -236,7 +236,7 @@ impl Plot for LimitChart {
                 chart
                     .draw_series([Text::new(
                         format!("limit left at t = {t:.3} s"),
-                        (t, ys.1 - 0.02 * (ys.1 - ys.0)),
+                        (t + 0.01 * (xs.1 - xs.0), ys.1 - 0.02 * (ys.1 - ys.0)),
                         ("sans-serif", 13),
                     )])
                     .map_err(plot_err)?;

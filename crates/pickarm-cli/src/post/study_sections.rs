@@ -178,22 +178,11 @@ pub(super) fn workspace_section(
             c.fraction * 100.0
         )));
         if !c.uncovered.is_empty() {
+            let rectangle = matches!(z.shape, ZoneShape::Rectangle { .. });
             blocks.push(Block::List(
                 c.uncovered
                     .iter()
-                    .map(|u| {
-                        format!(
-                            "{} point(s) not covered ({:?}), from [{}, {}, {}] to [{}, {}, {}] {lsym}",
-                            u.count,
-                            u.reason,
-                            fmt(u.min.x * ls, 0),
-                            fmt(u.min.y * ls, 0),
-                            fmt(u.min.z * ls, 0),
-                            fmt(u.max.x * ls, 0),
-                            fmt(u.max.y * ls, 0),
-                            fmt(u.max.z * ls, 0)
-                        )
-                    })
+                    .map(|u| super::workspace_plots::uncovered_text(u, rectangle, ls, lsym))
                     .collect(),
             ));
         }

@@ -323,3 +323,45 @@ pub fn cloud_ply(points: &[Vector3<f64>], scale: f64) -> Vec<u8> {
     }
     s.into_bytes()
 }
+
+/// One line on a part of a zone that is not covered: the reason, the number of check
+/// points and their extent (`r`/`z` for a section rectangle, else `x`/`y`/`z`), in the
+/// model's length unit (`ls` units per metre).
+pub fn uncovered_text(
+    u: &pickarm_core::workspace::UncoveredPart,
+    rectangle: bool,
+    ls: f64,
+    lsym: &str,
+) -> String {
+    let prec = length_decimals(ls);
+    let range = if rectangle {
+        format!(
+            "r {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
+            u.min.x * ls,
+            u.max.x * ls,
+            u.min.y * ls,
+            u.max.y * ls
+        )
+    } else {
+        format!(
+            "x {:.prec$}..{:.prec$}, y {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
+            u.min.x * ls,
+            u.max.x * ls,
+            u.min.y * ls,
+            u.max.y * ls,
+            u.min.z * ls,
+            u.max.z * ls
+        )
+    };
+    format!(
+        "unreachable ({}): {} points, {range}",
+        u.reason.name(),
+        u.count
+    )
+}
+
+/// Decimals that show lengths to 0.1 mm in a unit of `ls` units per metre (1 for mm,
+/// 4 for m).
+pub fn length_decimals(ls: f64) -> usize {
+    (4.0 - ls.log10()).round().clamp(0.0, 6.0) as usize
+}

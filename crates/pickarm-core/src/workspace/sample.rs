@@ -20,9 +20,11 @@ pub struct WorkspaceOptions {
     pub samples: u64,
     /// Seed of the low-discrepancy sequence's shift.
     pub seed: u64,
-    /// Cells of the section map along its height (the r axis gets the same cell size).
+    /// Cells of the section map along its height (the r axis gets the same cell size);
+    /// capped at sqrt(samples / 16) so the samples can fill the grid.
     pub section_cells: usize,
-    /// Voxels along each side of the 3-D grid's cube; 0 skips the voxel volume.
+    /// Voxels along each side of the 3-D grid's cube, capped at cbrt(samples / 16); 0
+    /// skips the voxel volume.
     pub voxel_cells: usize,
 }
 
@@ -160,7 +162,18 @@ pub fn compute_workspace_with_progress(
     let frame = SectionFrame::of_model(model);
     let base = model.world_from_base().translation;
     let reach = model.reach_bound().max(1e-6) * 1.02;
-    let cell = 2.0 * reach / options.section_cells as f64;
+    // Never more cells than the samples can fill: with about 16 samples per cell on
+    // average, a reachable cell is missed with negligible probability, so the stated
+    // discretisation bound holds (a fine grid over few samples would leave holes and
+    // understate the area far beyond its bound).
+    let per_cell = (options.samples / 16).max(1) as f64;
+    let section_cells = options.section_cells.min(per_cell.sqrt() as usize).max(4);
+    let voxel_cells = if options.voxel_cells == 0 {
+        0
+    } else {
+        options.voxel_cells.min(per_cell.cbrt() as usize).max(4)
+    };
+    let cell = 2.0 * reach / section_cells as f64;
     let z_axis = GridAxis::covering(base.z - reach, base.z + reach, cell);
     let offset = (base - frame.origin).xy().norm();
     let (r_axis, mirror) = match frame.kind {
@@ -171,8 +184,8 @@ pub fn compute_workspace_with_progress(
         ),
     };
     let slab = 0.5 * cell;
-    let voxels = (options.voxel_cells > 0).then(|| {
-        let v = 2.0 * reach / options.voxel_cells as f64;
+    let voxels = (voxel_cells > 0).then(|| {
+        let v = 2.0 * reach / voxel_cells as f64;
         VoxelGrid::new([0, 1, 2].map(|k| GridAxis::covering(base[k] - reach, base[k] + reach, v)))
     });
     let n_cells = r_axis.cells * z_axis.cells;

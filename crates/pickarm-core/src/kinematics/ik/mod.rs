@@ -20,4 +20,5 @@ pub use select::{
 };
 pub use solve::{
     IkAnswer, IkCandidate, IkMethod, IkRequest, OrientationGoal, Selection, SolverUsed, solve_ik,
+    solver_for,
 };

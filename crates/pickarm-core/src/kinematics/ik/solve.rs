@@ -115,19 +115,15 @@ pub fn solve_ik(model: &Model, request: &IkRequest) -> Result<IkAnswer, IkError>
         OrientationGoal::Pitch(p) => Some(TargetOrientation::Pitch(p)),
         _ => None,
     };
-    let use_analytic = match request.method {
-        IkMethod::Numeric => false,
-        IkMethod::Analytic => {
-            if analytic_goal.is_none() {
-                return Err(IkError::NotInFamily {
-                    reason: "the closed form needs an approach direction or a pitch".into(),
-                });
-            }
-            ArmGeometry::from_model(model)?;
-            true
+    if request.method == IkMethod::Analytic {
+        if analytic_goal.is_none() {
+            return Err(IkError::NotInFamily {
+                reason: "the closed form needs an approach direction or a pitch".into(),
+            });
         }
-        IkMethod::Auto => analytic_goal.is_some() && ArmGeometry::from_model(model).is_ok(),
-    };
+        ArmGeometry::from_model(model)?;
+    }
+    let use_analytic = solver_for(model, request) == SolverUsed::Analytic;
 
     let (solver, mut joint_sets, branches) = if use_analytic {
         let geo = ArmGeometry::from_model(model)?;
@@ -183,6 +179,24 @@ pub fn solve_ik(model: &Model, request: &IkRequest) -> Result<IkAnswer, IkError>
         solutions,
         chosen,
     })
+}
+
+/// The solver [`solve_ik`] uses for `request` on `model` (also when it then fails):
+/// the closed form for [`IkMethod::Analytic`], and for [`IkMethod::Auto`] when the model
+/// is in the waist-shoulder-elbow-wrist family and the goal is an approach or a pitch.
+pub fn solver_for(model: &Model, request: &IkRequest) -> SolverUsed {
+    let closed_form_goal = matches!(
+        request.orientation,
+        OrientationGoal::Approach(_) | OrientationGoal::Pitch(_)
+    );
+    match request.method {
+        IkMethod::Analytic => SolverUsed::Analytic,
+        IkMethod::Numeric => SolverUsed::Numeric,
+        IkMethod::Auto if closed_form_goal && ArmGeometry::from_model(model).is_ok() => {
+            SolverUsed::Analytic
+        }
+        IkMethod::Auto => SolverUsed::Numeric,
+    }
 }
 
 fn numeric_target(request: &IkRequest) -> Result<(PoseTarget, TaskMask), IkError> {
