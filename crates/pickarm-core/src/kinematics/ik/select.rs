@@ -20,10 +20,10 @@ pub fn normalize_into_limits(q: f64, limits: [f64; 2], reference: f64) -> f64 {
     // The first whole-turn shift toward the range; further shifts move away from the
     // reference, so this is the nearest in-range representative if any is.
     let (inside, beyond) = if base < lo {
-        let c = base + ((lo - base) / TAU).ceil() * TAU;
+        let c = base + ceil_nonneg((lo - base) / TAU) * TAU;
         (c, c - TAU)
     } else {
-        let c = base - ((base - hi) / TAU).ceil() * TAU;
+        let c = base - ceil_nonneg((base - hi) / TAU) * TAU;
         (c, c + TAU)
     };
     if inside >= lo && inside <= hi {
@@ -36,6 +36,15 @@ pub fn normalize_into_limits(q: f64, limits: [f64; 2], reference: f64) -> f64 {
     } else {
         beyond
     }
+}
+
+/// `ceil(v)` for `0 <= v < 2^51` without a libm call (baseline x86-64 has no rounding
+/// instruction): round to nearest by the `1.5 * 2^52` trick, then step up if below.
+#[inline]
+fn ceil_nonneg(v: f64) -> f64 {
+    const TOINT: f64 = 1.5 / f64::EPSILON;
+    let r = (v + TOINT) - TOINT;
+    if r < v { r + 1.0 } else { r }
 }
 
 /// A joint outside its range.
