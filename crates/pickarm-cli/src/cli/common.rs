@@ -18,6 +18,28 @@ impl ModelArg {
     }
 }
 
+/// The time grid of a simulation run (`--end`, `--steps`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct TimeGridArg {
+    /// End time in s (default: the model's `[simulation] end`, else 5).
+    #[arg(long)]
+    pub end: Option<f64>,
+    /// Number of steps (default: the model's `[simulation] steps`, else 500).
+    #[arg(long)]
+    pub steps: Option<usize>,
+}
+
+impl TimeGridArg {
+    /// Simulation options with this grid and the other settings at their defaults.
+    pub fn options(&self) -> pickarm_core::mbd::SimulationOptions {
+        pickarm_core::mbd::SimulationOptions {
+            end: self.end,
+            steps: self.steps,
+            ..Default::default()
+        }
+    }
+}
+
 /// Parses one number, with an optional `d` suffix meaning degrees (ADAMS convention).
 /// Returns the value in radians when `angle`, else the bare number.
 pub fn parse_number(text: &str, angle: bool, what: &str) -> Result<f64> {

@@ -5,19 +5,15 @@ use anyhow::Result;
 use pickarm_core::mbd::{SimulationOptions, crosscheck, load_mechanism};
 use serde_json::json;
 
-use super::common::{ModelArg, trim_num};
+use super::common::{ModelArg, TimeGridArg, trim_num};
 
 /// Arguments of `pickarm crosscheck`.
 #[derive(clap::Args, Debug)]
 pub struct CrosscheckArgs {
     #[command(flatten)]
     model: ModelArg,
-    /// End time in s (default: the model's `[simulation] end`).
-    #[arg(long)]
-    end: Option<f64>,
-    /// Number of steps (default: the model's `[simulation] steps`).
-    #[arg(long)]
-    steps: Option<usize>,
+    #[command(flatten)]
+    grid: TimeGridArg,
     /// Largest position difference accepted, as a fraction of the reach.
     #[arg(long, default_value_t = 1e-9)]
     tolerance: f64,
@@ -31,10 +27,8 @@ pub struct CrosscheckArgs {
 pub fn run(args: &CrosscheckArgs) -> Result<ExitCode> {
     let mech = load_mechanism(&args.model.model)?;
     let options = SimulationOptions {
-        end: args.end,
-        steps: args.steps,
         check_violations: false,
-        ..Default::default()
+        ..args.grid.options()
     };
     let r = crosscheck(&mech, &options)?;
     let relative = r.max_position_error / r.reach.max(f64::MIN_POSITIVE);

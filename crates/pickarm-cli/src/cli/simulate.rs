@@ -5,13 +5,12 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use pickarm_core::mbd::{
-    FloorSubject, Freedom, SimulationOptions, SimulationResults, Violation, load_mechanism,
-    simulate,
+    FloorSubject, Freedom, SimulationResults, Violation, load_mechanism, simulate,
 };
 use pickarm_core::spatial::rpy_from_rotation;
 use serde_json::json;
 
-use super::common::{ModelArg, trim_num};
+use super::common::{ModelArg, TimeGridArg, trim_num};
 use crate::post::csv::{results_csv, units};
 use crate::post::write_atomic;
 
@@ -20,12 +19,8 @@ use crate::post::write_atomic;
 pub struct SimulateArgs {
     #[command(flatten)]
     model: ModelArg,
-    /// End time in s (default: the model's `[simulation] end`, else 5).
-    #[arg(long)]
-    end: Option<f64>,
-    /// Number of steps (default: the model's `[simulation] steps`, else 500).
-    #[arg(long)]
-    steps: Option<usize>,
+    #[command(flatten)]
+    grid: TimeGridArg,
     /// Output directory for `results.csv` (created if missing).
     #[arg(long, default_value = "pickarm-out")]
     out: PathBuf,
@@ -37,11 +32,7 @@ pub struct SimulateArgs {
 /// Runs `pickarm simulate`.
 pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
     let mech = load_mechanism(&args.model.model)?;
-    let options = SimulationOptions {
-        end: args.end,
-        steps: args.steps,
-        ..Default::default()
-    };
+    let options = args.grid.options();
     let res = simulate(&mech, &options)?;
     let csv = write_results(&args.out, &res)?;
     if args.json {

@@ -11,7 +11,7 @@ use pickarm_core::workspace::{
 use serde_json::json;
 
 use super::common::{ModelArg, length_scale};
-use crate::post::workspace_plots::{SectionFigure, cloud_csv, cloud_ply};
+use crate::post::workspace_plots::{cloud_csv, cloud_ply, section_figures};
 use crate::post::{save_figure, write_atomic};
 
 /// Arguments of `pickarm workspace`.
@@ -129,32 +129,9 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     let v3 = ls * ls * ls;
 
     if let Some(dir) = &args.out {
-        let zone_rect = zone.as_ref().and_then(|z| match z.shape {
-            ZoneShape::Rectangle { r, z } => Some([r[0], r[1], z[0], z[1]]),
-            _ => None,
-        });
         let mut written = Vec::new();
-        let fig = SectionFigure {
-            title: format!(
-                "{}: workspace cross-section through the waist axis",
-                model.name()
-            ),
-            section: &map.section,
-            dexterity: Some(&dex),
-            zone: zone_rect,
-            unit: (ls, lsym),
-            heat: false,
-        };
+        let (fig, heat) = section_figures(&model, &map.section, &dex, zone.as_ref());
         written.extend(save_figure(&fig, dir, "section", (900, 900))?);
-        let heat = SectionFigure {
-            title: format!(
-                "{}: manipulability with the required approach (max {:.3e} m^3)",
-                model.name(),
-                dex.max_manipulability()
-            ),
-            heat: true,
-            ..fig
-        };
         written.extend(save_figure(&heat, dir, "manipulability", (900, 900))?);
         let cloud = point_cloud(&model, &map.sampler, args.cloud.min(args.samples));
         for (name, bytes) in [

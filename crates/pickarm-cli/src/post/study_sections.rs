@@ -53,9 +53,11 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
         results.display.length.from_si(),
         results.display.length.symbol(),
     );
-    let joint_scale = |name: &str| match results.joint(name).and_then(|j| j.freedom) {
-        Some(pickarm_core::mbd::Freedom::Rotational) => (180.0 / std::f64::consts::PI, "deg"),
-        _ => (ls, lsym),
+    let joint_scale = |name: &str| {
+        results
+            .joint(name)
+            .and_then(|j| j.freedom)
+            .map_or((ls, lsym), |f| super::csv::units(results.display, f))
     };
     match v {
         Violation::JointLimit {
@@ -104,7 +106,7 @@ pub(super) fn workspace_section(
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
 ) -> Result<Section> {
-    use super::workspace_plots::SectionFigure;
+    use super::workspace_plots::section_figures;
     use pickarm_core::workspace::{
         DexterityOptions, WorkspaceOptions, ZoneShape, compute_coverage, compute_dexterity,
         compute_workspace, load_zone, zone_requirement,
@@ -164,10 +166,6 @@ pub(super) fn workspace_section(
             rows
         },
     }];
-    let zone_rect = zone.as_ref().and_then(|z| match z.shape {
-        ZoneShape::Rectangle { r, z } => Some([r[0], r[1], z[0], z[1]]),
-        _ => None,
-    });
     if let Some(z) = &zone {
         let c = compute_coverage(model, z);
         blocks.push(Block::Paragraph(format!(
@@ -188,17 +186,7 @@ pub(super) fn workspace_section(
         }
         summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
     }
-    let fig = SectionFigure {
-        title: format!(
-            "{}: workspace cross-section through the waist axis",
-            model.name()
-        ),
-        section: &map.section,
-        dexterity: Some(&dex),
-        zone: zone_rect,
-        unit: (ls, lsym),
-        heat: false,
-    };
+    let (fig, heat) = section_figures(model, &map.section, &dex, zone.as_ref());
     blocks.push(figure_block(
         &fig,
         &options.out,
@@ -207,14 +195,6 @@ pub(super) fn workspace_section(
         (800, 800),
         files,
     )?);
-    let heat = SectionFigure {
-        title: format!(
-            "{}: manipulability with the required approach",
-            model.name()
-        ),
-        heat: true,
-        ..fig
-    };
     blocks.push(figure_block(
         &heat,
         &options.out,

@@ -59,8 +59,50 @@ pub fn ramp(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
+/// The section rectangle of a zone, `[r_min, r_max, z_min, z_max]` (m), to draw over a
+/// section figure; `None` for zones that are not a section rectangle.
+pub fn zone_rectangle(zone: &pickarm_core::workspace::Zone) -> Option<[f64; 4]> {
+    match zone.shape {
+        pickarm_core::workspace::ZoneShape::Rectangle { r, z } => Some([r[0], r[1], z[0], z[1]]),
+        _ => None,
+    }
+}
+
+/// The two workspace figures of a model: the reachable cross-section with the required
+/// zone (the paper's Fig. 1, computed), and the manipulability heat map.
+pub fn section_figures<'a>(
+    model: &pickarm_core::model::Model,
+    section: &'a OccupancyGrid,
+    dexterity: &'a DexterityMap,
+    zone: Option<&pickarm_core::workspace::Zone>,
+) -> (SectionFigure<'a>, SectionFigure<'a>) {
+    let u = model.display_units().length;
+    let fig = SectionFigure {
+        title: format!(
+            "{}: workspace cross-section through the waist axis",
+            model.name()
+        ),
+        section,
+        dexterity: Some(dexterity),
+        zone: zone.and_then(zone_rectangle),
+        unit: (u.from_si(), u.symbol()),
+        heat: false,
+    };
+    let heat = SectionFigure {
+        title: format!(
+            "{}: manipulability with the required approach (max {:.3e} m^3)",
+            model.name(),
+            dexterity.max_manipulability()
+        ),
+        heat: true,
+        ..fig.clone()
+    };
+    (fig, heat)
+}
+
 /// The section figure: reachable cells, cells reachable with the required approach,
 /// the boundary, and the required zone rectangle.
+#[derive(Clone)]
 pub struct SectionFigure<'a> {
     /// Title.
     pub title: String,
