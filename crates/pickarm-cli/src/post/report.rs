@@ -119,7 +119,7 @@ impl Report {
             s,
             "<h1>{}</h1>\n<p>{}</p>",
             esc(&self.title),
-            esc(&self.summary)
+            inline(&self.summary)
         );
         let _ = writeln!(s, "<nav><ol>");
         for (i, sec) in self.sections.iter().enumerate() {
@@ -131,7 +131,7 @@ impl Report {
             for b in &sec.blocks {
                 match b {
                     Block::Paragraph(p) => {
-                        let _ = writeln!(s, "<p>{}</p>", esc(p));
+                        let _ = writeln!(s, "<p>{}</p>", inline(p));
                     }
                     Block::List(items) => {
                         let _ = writeln!(
@@ -139,7 +139,7 @@ impl Report {
                             "<ul>{}</ul>",
                             items
                                 .iter()
-                                .map(|i| format!("<li>{}</li>", esc(i)))
+                                .map(|i| format!("<li>{}</li>", inline(i)))
                                 .collect::<String>()
                         );
                     }
@@ -186,7 +186,27 @@ impl Report {
 const CSS: &str = "body{font-family:sans-serif;max-width:980px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}\
 table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}\
 th{background:#eee}td:first-child,th:first-child{text-align:left}pre{background:#f6f6f6;padding:.8em;overflow-x:auto}\
-figure{margin:1em 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic;color:#555}nav ol{columns:2}";
+code{background:#f2f2f2;padding:0 .2em;font-size:.92em}figure{margin:1em 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic;color:#555}nav ol{columns:2}";
+
+/// Escapes text for HTML and turns Markdown code spans (`` `x` ``) into `<code>`, so
+/// the same text reads well in both renderings.
+pub fn inline(s: &str) -> String {
+    let parts: Vec<&str> = s.split('`').collect();
+    if parts.len() % 2 == 0 {
+        return esc(s); // an unpaired backtick: no code spans
+    }
+    parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            if i % 2 == 1 {
+                format!("<code>{}</code>", esc(p))
+            } else {
+                esc(p)
+            }
+        })
+        .collect()
+}
 
 /// Escapes text for HTML.
 pub fn esc(s: &str) -> String {
@@ -238,5 +258,7 @@ mod tests {
                 && !html.contains("<?xml")
         );
         assert!(html.contains("<title>T &lt;1&gt;</title>"));
+        assert_eq!(inline("run `a < b` now"), "run <code>a &lt; b</code> now");
+        assert_eq!(inline("odd ` tick"), "odd ` tick");
     }
 }
