@@ -6,11 +6,33 @@ use nalgebra::Vector3;
 use pickarm_core::design::ObjectiveMap;
 use pickarm_core::workspace::{DexterityMap, OccupancyGrid};
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::{Plot, plot_err};
 
 /// Horizontal runs of cells `(r0, r1, z0, z1, value)` of a grid, in display units.
+/// Fills the occupied cells of `grid` (scaled by `s`) in one colour, with a legend entry.
+fn draw_occupied<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    grid: &OccupancyGrid,
+    s: f64,
+    color: RGBColor,
+    label: &str,
+) -> Result<()> {
+    let cells = runs(grid, s, |ir, iz| grid.get(ir, iz).then_some(0.0));
+    chart
+        .draw_series(
+            cells
+                .iter()
+                .map(|&(a, b, c, e, _)| Rectangle::new([(a, c), (b, e)], color.filled())),
+        )
+        .map_err(plot_err)?
+        .label(label)
+        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], color.filled()));
+    Ok(())
+}
+
 fn runs(
     grid: &OccupancyGrid,
     scale: f64,
@@ -156,35 +178,16 @@ impl Plot for SectionFigure<'_> {
                     .map_err(plot_err)?;
             }
         } else {
-            let reach = runs(g, s, |ir, iz| g.get(ir, iz).then_some(0.0));
-            chart
-                .draw_series(reach.iter().map(|&(a, b, c, e, _)| {
-                    Rectangle::new([(a, c), (b, e)], RGBColor(190, 215, 240).filled())
-                }))
-                .map_err(plot_err)?
-                .label("reachable (any approach)")
-                .legend(|(x, y)| {
-                    Rectangle::new(
-                        [(x, y - 5), (x + 16, y + 5)],
-                        RGBColor(190, 215, 240).filled(),
-                    )
-                });
+            draw_occupied(
+                &mut chart,
+                g,
+                s,
+                RGBColor(190, 215, 240),
+                "reachable (any approach)",
+            )?;
             if let Some(d) = self.dexterity {
-                let cells = runs(&d.approach, s, |ir, iz| {
-                    d.approach.get(ir, iz).then_some(0.0)
-                });
-                chart
-                    .draw_series(cells.iter().map(|&(a, b, c, e, _)| {
-                        Rectangle::new([(a, c), (b, e)], RGBColor(70, 130, 180).filled())
-                    }))
-                    .map_err(plot_err)?
-                    .label("reachable with the required approach")
-                    .legend(|(x, y)| {
-                        Rectangle::new(
-                            [(x, y - 5), (x + 16, y + 5)],
-                            RGBColor(70, 130, 180).filled(),
-                        )
-                    });
+                let label = "reachable with the required approach";
+                draw_occupied(&mut chart, &d.approach, s, RGBColor(70, 130, 180), label)?;
             }
             let boundary = g.boundary_cells();
             let (dr, dz) = (g.r.cell * s, g.z.cell * s);
