@@ -36,11 +36,12 @@ fn values_are_converted_to_si_at_load() {
     assert_eq!(m.dof(), 2);
     let j = &m.joints()[1];
     assert_eq!(j.kind(), JointKind::Prismatic);
-    assert!((j.a() - 0.35).abs() < 1e-15);
+    let rows = m.dh_given().expect("a D-H file").rows();
+    assert!((rows[1].a() - 0.35).abs() < 1e-15);
     assert_eq!(j.limits(), [0.0, 0.2]);
     assert!((j.max_velocity().unwrap() - 0.1).abs() < 1e-15);
     let w = &m.joints()[0];
-    assert!((w.alpha() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    assert!((rows[0].alpha() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     assert!((w.limits()[1] - std::f64::consts::PI).abs() < 1e-15);
     assert!((m.world_from_base().translation.z - 0.34).abs() < 1e-15);
     // rpy yaw 90 deg turns x into y.

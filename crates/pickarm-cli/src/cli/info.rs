@@ -29,11 +29,18 @@ pub fn describe(model: &Model) -> String {
     let asc = units.angle.from_si();
     let asym = units.angle.symbol();
     let mut s = String::new();
+    let Some(table) = model.dh_given().or(model.dh()) else {
+        return format!(
+            "model: {} ({} DOF, no D-H form)\n",
+            model.name(),
+            model.dof()
+        );
+    };
     let _ = writeln!(
         s,
         "model: {} ({} D-H, {} DOF)",
         model.name(),
-        model.convention().name(),
+        table.convention().name(),
         model.dof()
     );
     let _ = writeln!(s, "units: length {lsym}, angle {asym}");
@@ -49,22 +56,22 @@ pub fn describe(model: &Model) -> String {
         format!("d [{lsym}]"),
         format!("theta [{asym}]"),
     );
-    for (i, j) in model.joints().iter().enumerate() {
+    for (i, (j, r)) in model.joints().iter().zip(table.rows()).enumerate() {
         let _ = writeln!(
             s,
             "{:>2}  {:<12} {:<10} {:>10} {:>10} {:>10} {:>10}  {}",
             i + 1,
             j.name(),
             j.kind().name(),
-            trim_num(j.a() * ls),
-            trim_num(j.alpha() * asc),
-            trim_num(j.d() * ls),
-            trim_num(j.theta() * asc),
+            trim_num(r.a() * ls),
+            trim_num(r.alpha() * asc),
+            trim_num(r.d() * ls),
+            trim_num(r.theta() * asc),
             limits_display(model, i)
         );
     }
-    let b = model.world_from_base().translation * ls;
-    let t = model.last_from_gripper().translation * ls;
+    let b = table.world_from_base().translation * ls;
+    let t = table.last_from_gripper().translation * ls;
     let _ = writeln!(s);
     let _ = writeln!(
         s,

@@ -36,7 +36,7 @@ pub fn run(args: &VerifyArgs) -> Result<ExitCode> {
         println!(
             "model: {}{}",
             mech.name(),
-            if mech.is_from_dh() {
+            if mech.is_generated() {
                 " (mechanism generated from the D-H rows)"
             } else {
                 ""

@@ -24,6 +24,15 @@ pub enum Shape {
         /// Box axes in the body frame.
         rotation: Matrix3<f64>,
     },
+    /// Sphere.
+    Sphere {
+        /// Centre.
+        center: Vector3<f64>,
+        /// Radius.
+        radius: f64,
+    },
+    /// Triangles (a loaded mesh), corners counter-clockwise seen from outside.
+    Triangles(Vec<[Vector3<f64>; 3]>),
 }
 
 /// One rigid body of the scene.
@@ -110,6 +119,49 @@ impl Mesh {
                 size,
                 rotation,
             } => self.add_cuboid(center, size, rotation),
+            Shape::Sphere { center, radius } => self.add_sphere(center, *radius, segments.max(6)),
+            Shape::Triangles(tris) => {
+                for [a, b, c] in tris {
+                    let n = (b - a).cross(&(c - a));
+                    if n.norm() > 0.0 {
+                        self.push_triangle(*a, *b, *c, n.normalize());
+                    }
+                }
+            }
+        }
+    }
+
+    fn add_sphere(&mut self, center: &Vector3<f64>, radius: f64, segments: usize) {
+        if radius <= 0.0 {
+            return;
+        }
+        let rings = segments / 2;
+        let point = |i: usize, j: usize| {
+            let theta = std::f64::consts::PI * i as f64 / rings as f64;
+            let phi = std::f64::consts::TAU * j as f64 / segments as f64;
+            Vector3::new(
+                theta.sin() * phi.cos(),
+                theta.sin() * phi.sin(),
+                theta.cos(),
+            )
+        };
+        for i in 0..rings {
+            for j in 0..segments {
+                let (a, b, c, d) = (
+                    point(i, j),
+                    point(i + 1, j),
+                    point(i + 1, j + 1),
+                    point(i, j + 1),
+                );
+                let n = (a + b + c + d).normalize();
+                let at = |u: Vector3<f64>| center + u * radius;
+                if i > 0 {
+                    self.push_triangle(at(a), at(b), at(d), n);
+                }
+                if i + 1 < rings {
+                    self.push_triangle(at(b), at(c), at(d), n);
+                }
+            }
         }
     }
 
@@ -204,6 +256,66 @@ const BODY_COLORS: [[f32; 3]; 8] = [
     [0.75, 0.30, 0.45],
 ];
 
+/// Scene shapes (in a body frame, `body_from_world`) of a part's world geometry.
+pub fn push_shapes(
+    g: &pickarm_core::mbd::Geometry,
+    body_from_world: &pickarm_core::spatial::Pose,
+    out: &mut Vec<Shape>,
+) {
+    use pickarm_core::mbd::Geometry;
+    match g {
+        Geometry::Cylinder {
+            from, to, radius, ..
+        } => out.push(Shape::Cylinder {
+            from: body_from_world.transform_point(from),
+            to: body_from_world.transform_point(to),
+            radius: *radius,
+        }),
+        Geometry::Cuboid {
+            center,
+            size,
+            rotation,
+        } => out.push(Shape::Cuboid {
+            center: body_from_world.transform_point(center),
+            size: *size,
+            rotation: body_from_world.rotation * rotation,
+        }),
+        Geometry::Sphere { center, radius } => out.push(Shape::Sphere {
+            center: body_from_world.transform_point(center),
+            radius: *radius,
+        }),
+        Geometry::Mesh { pose, scale, mesh } => {
+            let m = body_from_world.compose(pose);
+            let v = |p: &Vector3<f32>| {
+                m.transform_point(&Vector3::new(
+                    p.x as f64 * scale.x,
+                    p.y as f64 * scale.y,
+                    p.z as f64 * scale.z,
+                ))
+            };
+            // A negative scale mirrors the mesh: keep the triangles wound outward.
+            let mirrored = scale.x * scale.y * scale.z < 0.0;
+            out.push(Shape::Triangles(
+                mesh.triangles
+                    .iter()
+                    .map(|t| {
+                        if mirrored {
+                            [v(&t[0]), v(&t[2]), v(&t[1])]
+                        } else {
+                            [v(&t[0]), v(&t[1]), v(&t[2])]
+                        }
+                    })
+                    .collect(),
+            ));
+        }
+        Geometry::Compound(parts) => {
+            for g in parts {
+                push_shapes(g, body_from_world, out);
+            }
+        }
+    }
+}
+
 /// The animated scene of a simulation run: one body per moving part (its geometry in
 /// the part frame), the joint centres (marker i of every joint) and the path of the
 /// first output marker.
@@ -211,32 +323,17 @@ pub fn scene_from_simulation(
     mech: &pickarm_core::mbd::Mechanism,
     results: &pickarm_core::mbd::SimulationResults,
 ) -> Scene {
-    use pickarm_core::mbd::{Geometry, PartId};
-    let bodies: Vec<Body> = results
+    use pickarm_core::mbd::PartId;
+    let mut bodies: Vec<Body> = results
         .part_names
         .iter()
         .enumerate()
         .map(|(p, name)| {
             let body_from_world = results.part_declared[p].inverse();
-            let shapes = match &results.part_geometry[p] {
-                Some(Geometry::Cylinder {
-                    from, to, radius, ..
-                }) => vec![Shape::Cylinder {
-                    from: body_from_world.transform_point(from),
-                    to: body_from_world.transform_point(to),
-                    radius: *radius,
-                }],
-                Some(Geometry::Cuboid {
-                    center,
-                    size,
-                    rotation,
-                }) => vec![Shape::Cuboid {
-                    center: body_from_world.transform_point(center),
-                    size: *size,
-                    rotation: body_from_world.rotation * rotation,
-                }],
-                None => vec![],
-            };
+            let mut shapes = Vec::new();
+            if let Some(g) = &results.part_geometry[p] {
+                push_shapes(g, &body_from_world, &mut shapes);
+            }
             let moving = (0..results.times.len())
                 .any(|k| results.part_poses[k][p] != results.part_poses[0][p]);
             Body {
@@ -247,6 +344,22 @@ pub fn scene_from_simulation(
             }
         })
         .collect();
+    // Shapes fixed to ground (a URDF base link's visuals) as one still body, last.
+    let ground = mech.part(PartId::GROUND);
+    let mut poses = results.part_poses.clone();
+    if let Some(g) = ground.geometry() {
+        let mut shapes = Vec::new();
+        push_shapes(g, &pickarm_core::spatial::Pose::IDENTITY, &mut shapes);
+        bodies.push(Body {
+            name: "base".into(),
+            shapes,
+            color: BODY_COLORS[0],
+            moving: false,
+        });
+        for frame in &mut poses {
+            frame.push(pickarm_core::spatial::Pose::IDENTITY);
+        }
+    }
     // Moving part index of a part id (ground has none).
     let index_of = |id: PartId| {
         results
@@ -278,7 +391,7 @@ pub fn scene_from_simulation(
         title: results.name.clone(),
         bodies,
         times: results.times.clone(),
-        poses: results.part_poses.clone(),
+        poses,
         joints,
         trace,
         floor: results.floor.unwrap_or(0.0),

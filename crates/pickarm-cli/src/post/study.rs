@@ -178,7 +178,10 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     // 1. Structure and D-H parameters.
     progress("kinematics", 0, STAGES);
     let joints = model.joints();
-    let base = model.world_from_base().translation * ls;
+    let Some(table) = model.dh_given().or(model.dh()) else {
+        anyhow::bail!("model `{}` has no accurate D-H table", model.name());
+    };
+    let base = table.world_from_base().translation * ls;
     let s = report.section("Structure parameters");
     s.push(Block::Table {
         header: vec!["quantity".into(), "value".into()],
@@ -194,12 +197,18 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
                 format!("{} .. {} {u}", fmt(lo * sc, 1), fmt(hi * sc, 1)),
             ]
         }))
-        .chain(joints.iter().filter(|j| j.a() != 0.0).map(|j| {
-            vec![
-                format!("{} link length a", j.name()),
-                format!("{} {lsym}", fmt(j.a() * ls, 1)),
-            ]
-        }))
+        .chain(
+            joints
+                .iter()
+                .zip(table.rows())
+                .filter(|(_, r)| r.a() != 0.0)
+                .map(|(j, r)| {
+                    vec![
+                        format!("{} link length a", j.name()),
+                        format!("{} {lsym}", fmt(r.a() * ls, 1)),
+                    ]
+                }),
+        )
         .collect(),
     });
     let s = report.section("Denavit-Hartenberg parameters (Table 1)");
@@ -219,18 +228,19 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         .to_vec(),
         rows: joints
             .iter()
+            .zip(table.rows())
             .enumerate()
-            .map(|(i, j)| {
+            .map(|(i, (j, r))| {
                 let (sc, u) = joint_unit(&model, i);
                 let [lo, hi] = j.limits();
                 vec![
                     (i + 1).to_string(),
                     j.name().into(),
                     j.kind().name().into(),
-                    fmt(j.theta() * asc, 1),
-                    fmt(j.alpha() * asc, 1),
-                    fmt(j.a() * ls, 1),
-                    fmt(j.d() * ls, 1),
+                    fmt(r.theta() * asc, 1),
+                    fmt(r.alpha() * asc, 1),
+                    fmt(r.a() * ls, 1),
+                    fmt(r.d() * ls, 1),
                     format!("{} .. {} {u}", fmt(lo * sc, 1), fmt(hi * sc, 1)),
                 ]
             })
@@ -238,7 +248,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     });
     s.push(Block::Paragraph(format!(
         "{} convention; angles in {}, lengths in {lsym}. Base (world -> frame 0) translation [{}, {}, {}] {lsym}.",
-        model.convention().name(),
+        table.convention().name(),
         model.display_units().angle.symbol(),
         fmt(base.x, 1),
         fmt(base.y, 1),

@@ -493,12 +493,16 @@ impl Study {
     /// The design variables' values in the model as written (model length unit).
     pub fn initial_values(&self) -> Vec<f64> {
         let ls = self.base.display_units().length.from_si();
+        let table = self
+            .base
+            .dh_given()
+            .expect("a study's model is a D-H model file");
         self.variables
             .iter()
             .map(|v| match (v.field, v.link) {
-                (VariableField::A, Some(k)) => self.base.joints()[k].a() * ls,
-                (VariableField::D, Some(k)) => self.base.joints()[k].d() * ls,
-                _ => self.base.world_from_base().translation.z * ls,
+                (VariableField::A, Some(k)) => table.rows()[k].a() * ls,
+                (VariableField::D, Some(k)) => table.rows()[k].d() * ls,
+                _ => table.world_from_base().translation.z * ls,
             })
             .collect()
     }

@@ -2,7 +2,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::data::KinematicsData;
-use crate::model::{Convention, Joint, JointKind, Model, Twist};
+use crate::model::{Convention, DhRow, DhTable, JointKind, Kernel, Model, Twist};
 use crate::spatial::{Pose, sin_cos};
 
 /// A frame as plain columns, passed by value so a chain of links stays in registers
@@ -59,14 +59,14 @@ fn neg(u: [f64; 3]) -> [f64; 3] {
 /// Standard (seed paper eq. 3): `A = Rz(theta) Tz(d) Tx(a) Rx(alpha)`.
 /// Modified (Craig): `A = Rx(alpha) Tx(a) Rz(theta) Tz(d)`.
 #[inline(always)]
-pub(crate) fn link_step(convention: Convention, joint: &Joint, q: f64, f: Columns) -> Columns {
+pub(crate) fn link_step(convention: Convention, joint: &DhRow, q: f64, f: Columns) -> Columns {
     let (st, ct) = sin_cos(link_theta(joint, q));
     link_step_sc(convention, joint, q, (st, ct), f)
 }
 
 /// The D-H angle theta of a link at joint value `q`.
 #[inline(always)]
-fn link_theta(joint: &Joint, q: f64) -> f64 {
+fn link_theta(joint: &DhRow, q: f64) -> f64 {
     match joint.kind {
         JointKind::Revolute => joint.theta + q,
         JointKind::Prismatic => joint.theta,
@@ -77,7 +77,7 @@ fn link_theta(joint: &Joint, q: f64) -> f64 {
 #[inline(always)]
 fn link_step_sc(
     convention: Convention,
-    joint: &Joint,
+    joint: &DhRow,
     q: f64,
     (st, ct): (f64, f64),
     f: Columns,
@@ -92,6 +92,7 @@ fn link_step_sc(
         Twist::Zero => (u, v),
         Twist::Plus90 => (v, neg(u)),
         Twist::Minus90 => (neg(v), u),
+        Twist::Half => (neg(u), neg(v)),
         Twist::General => (rot(u, v, ca, sa), rot(v, u, ca, -sa)),
     };
     let Columns { x, y, z, p } = f;
@@ -135,31 +136,39 @@ fn link_step_sc(
 /// Allocation-free; `q.len()` must equal `model.dof()` (checked in debug builds).
 pub fn gripper_pose(model: &Model, q: &[f64]) -> Pose {
     debug_assert_eq!(q.len(), model.dof());
-    let f = Columns::from_pose(&model.world_from_base);
-    // Fixed-length chains unroll completely (the common 4- and 6-joint arms), so the
-    // independent sines and cosines and the serial frame updates interleave.
-    let last = match model.joints.len() {
-        4 => chain::<4>(model, q, f),
-        5 => chain::<5>(model, q, f),
-        6 => chain::<6>(model, q, f),
-        7 => chain::<7>(model, q, f),
-        _ => model.joints.iter().zip(q).fold(f, |f, (joint, &qi)| {
-            link_step(model.convention, joint, qi, f)
-        }),
-    };
-    attach_tool(model, &last.to_pose())
+    match &model.kernel {
+        Kernel::Dh(table) => dh_gripper_pose(table, q),
+        Kernel::Chain => model.gripper_pose_reference(q),
+    }
 }
 
 #[inline(always)]
-fn chain<const N: usize>(model: &Model, q: &[f64], mut f: Columns) -> Columns {
-    let joints: &[Joint; N] = model.joints[..N].try_into().expect("N joints");
+fn dh_gripper_pose(table: &DhTable, q: &[f64]) -> Pose {
+    let f = Columns::from_pose(&table.world_from_base);
+    // Fixed-length chains unroll completely (the common 4- and 6-joint arms), so the
+    // independent sines and cosines and the serial frame updates interleave.
+    let last = match table.rows.len() {
+        4 => chain::<4>(table, q, f),
+        5 => chain::<5>(table, q, f),
+        6 => chain::<6>(table, q, f),
+        7 => chain::<7>(table, q, f),
+        _ => table.rows.iter().zip(q).fold(f, |f, (joint, &qi)| {
+            link_step(table.convention, joint, qi, f)
+        }),
+    };
+    attach_tool(table, &last.to_pose())
+}
+
+#[inline(always)]
+fn chain<const N: usize>(table: &DhTable, q: &[f64], mut f: Columns) -> Columns {
+    let joints: &[DhRow; N] = table.rows[..N].try_into().expect("N joints");
     let q: &[f64; N] = q[..N].try_into().expect("N joint values");
     let mut sc = [(0.0, 1.0); N];
     for k in 0..N {
         sc[k] = sin_cos(link_theta(&joints[k], q[k]));
     }
     for k in 0..N {
-        f = link_step_sc(model.convention, &joints[k], q[k], sc[k], f);
+        f = link_step_sc(table.convention, &joints[k], q[k], sc[k], f);
     }
     f
 }
@@ -167,38 +176,52 @@ fn chain<const N: usize>(model: &Model, q: &[f64], mut f: Columns) -> Columns {
 /// `world_from_last * last_from_gripper`, as a column permutation when the tool
 /// rotation is one (no multiplications).
 #[inline(always)]
-fn attach_tool(model: &Model, last: &Pose) -> Pose {
-    match model.tool_axes {
+fn attach_tool(table: &DhTable, last: &Pose) -> Pose {
+    match table.tool_axes {
         Some(axes) => {
             let r = &last.rotation;
             let col = |k: usize| r.column(axes[k].0) * axes[k].1;
             Pose {
                 rotation: Matrix3::from_columns(&[col(0), col(1), col(2)]),
-                translation: last.rotation * model.last_from_gripper.translation + last.translation,
+                translation: last.rotation * table.last_from_gripper.translation + last.translation,
             }
         }
-        None => last.compose(&model.last_from_gripper),
+        None => last.compose(&table.last_from_gripper),
     }
 }
 
-/// Fills `data` with every joint frame and the gripper pose at `q`.
+/// Fills `data` with every frame and the gripper pose at `q`.
 ///
-/// Frame 0 is the base (`world_from_base`); frame i is the frame after D-H row i.
+/// Frame 0 is the base; for a model with a D-H table, frame i is the D-H frame after
+/// row i, otherwise the frame of joint i - 1 after its motion (the frame of body i).
 /// Panics if `q.len() != model.dof()` or `data` was made for another model size.
 pub fn compute_forward_kinematics(model: &Model, data: &mut KinematicsData, q: &[f64]) {
     assert_eq!(q.len(), model.dof(), "joint vector length");
     assert_eq!(data.dof(), model.dof(), "KinematicsData size");
-    let mut f = Columns::from_pose(&model.world_from_base);
-    data.frames[0] = model.world_from_base;
-    // Sines and cosines first (independent, they pipeline), then the serial chain.
-    for (slot, (joint, &qi)) in data.sin_cos.iter_mut().zip(model.joints.iter().zip(q)) {
-        *slot = sin_cos(link_theta(joint, qi));
+    match &model.kernel {
+        Kernel::Dh(table) => {
+            let mut f = Columns::from_pose(&table.world_from_base);
+            data.frames[0] = table.world_from_base;
+            // Sines and cosines first (independent, they pipeline), then the serial chain.
+            for (slot, (joint, &qi)) in data.sin_cos.iter_mut().zip(table.rows.iter().zip(q)) {
+                *slot = sin_cos(link_theta(joint, qi));
+            }
+            for (i, (joint, &qi)) in table.rows.iter().zip(q).enumerate() {
+                f = link_step_sc(table.convention, joint, qi, data.sin_cos[i], f);
+                data.frames[i + 1] = f.to_pose();
+            }
+            data.gripper = attach_tool(table, &data.frames[model.dof()]);
+        }
+        Kernel::Chain => {
+            let mut f = model.world_from_base;
+            data.frames[0] = f;
+            for (i, (j, &qi)) in model.joints.iter().zip(q).enumerate() {
+                f = f.compose(&j.parent_from_joint).compose(&j.motion(qi));
+                data.frames[i + 1] = f;
+            }
+            data.gripper = f.compose(&model.last_from_gripper);
+        }
     }
-    for (i, (joint, &qi)) in model.joints.iter().zip(q).enumerate() {
-        f = link_step_sc(model.convention, joint, qi, data.sin_cos[i], f);
-        data.frames[i + 1] = f.to_pose();
-    }
-    data.gripper = attach_tool(model, &data.frames[model.dof()]);
 }
 
 /// `world_from_frame_i` left by the last [`compute_forward_kinematics`] (or
@@ -213,16 +236,23 @@ pub fn get_gripper_pose(data: &KinematicsData) -> &Pose {
 }
 
 /// The axis of joint `i` and a point on it, in world coordinates, from frames filled
-/// by [`compute_forward_kinematics`]: `z_{i-1}` (standard D-H) or `z_i` (modified).
+/// by [`compute_forward_kinematics`]: `z_{i-1}` (standard D-H), `z_i` (modified), or the
+/// joint's own axis in its frame (chain kernel).
 #[inline]
 pub(crate) fn joint_axis(
     model: &Model,
     data: &KinematicsData,
     i: usize,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    let f = match model.convention {
-        Convention::Standard => &data.frames[i],
-        Convention::Modified => &data.frames[i + 1],
+    let f = match &model.kernel {
+        Kernel::Dh(t) => match t.convention {
+            Convention::Standard => &data.frames[i],
+            Convention::Modified => &data.frames[i + 1],
+        },
+        Kernel::Chain => {
+            let f = &data.frames[i + 1];
+            return (f.rotation * model.joints[i].axis, f.translation);
+        }
     };
     (f.rotation.column(2).into_owned(), f.translation)
 }

@@ -11,6 +11,7 @@ pub mod ik;
 mod jacobian;
 
 pub use data::KinematicsData;
+pub(crate) use fk::joint_axis;
 pub use fk::{compute_forward_kinematics, get_frame, get_gripper_pose, gripper_pose};
 pub use jacobian::{
     JacobianFrame, Manipulability, compute_jacobian, get_jacobian, manipulability, singular_values,

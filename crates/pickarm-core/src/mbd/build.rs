@@ -4,12 +4,13 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::equations::{MarkerGeom, Source, displacement_primitive, joint_equations};
 use super::function::MotionFunction;
+use super::mechanism::MassOrigin;
 use super::mechanism::{
     Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId,
     MotionType, Part, PartId, SimulationSettings,
 };
-use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose};
-use crate::model::{Convention, DisplayUnits, JointKind, Model};
+use crate::kinematics::gripper_pose;
+use crate::model::{DisplayUnits, JointKind, Model, Shape, Visual, rotation_z_to};
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
@@ -39,7 +40,7 @@ pub(crate) struct Settings {
     pub outputs: Option<Vec<MarkerId>>,
     pub display: DisplayUnits,
     pub robot: Option<Model>,
-    pub from_dh: bool,
+    pub generated: bool,
     pub warnings: Vec<String>,
 }
 
@@ -53,6 +54,7 @@ impl Draft {
                 cm: V3::zeros(),
                 inertia: Matrix3::zeros(),
                 geometry: None,
+                mass_origin: MassOrigin::Declared,
             }],
             ..Self::default()
         }
@@ -110,7 +112,7 @@ impl Draft {
         let outputs = s.outputs.unwrap_or_else(|| {
             match markers
                 .iter()
-                .position(|m| m.name == "gripper" && s.from_dh)
+                .position(|m| m.name == "gripper" && s.generated)
             {
                 Some(g) => vec![MarkerId(g)],
                 None => (0..markers.len())
@@ -134,7 +136,7 @@ impl Draft {
             },
             display: s.display,
             robot: s.robot,
-            from_dh: s.from_dh,
+            generated: s.generated,
             warnings: s.warnings,
             equations,
             measures,
@@ -142,29 +144,34 @@ impl Draft {
     }
 }
 
-/// The parts, markers and joints of a D-H robot at its zero configuration: one part
-/// per link (a solid aluminium cylinder from the joint's origin to the next joint's, or
-/// a short one along the axis when they coincide), markers `<joint>_i` / `<joint>_j`
-/// at each joint axis (z along the axis, x along the D-H x so the joint displacement
-/// equals the joint value), revolute or translational joints with the robot's limits,
-/// and a marker `gripper` at the tool frame. No motions.
-pub(crate) fn draft_from_dh(model: &Model) -> Draft {
+/// The parts, markers and joints of a robot chain at its zero configuration: one part
+/// per moving body, markers `<joint>_i` / `<joint>_j` at each joint (z along the joint
+/// axis, x fixed so the joint displacement equals the joint value), revolute or
+/// translational joints with the robot's limits, and a marker `gripper` at the tool
+/// frame. No motions.
+///
+/// A body's mass properties are its URDF `<inertial>` when it has one; otherwise the
+/// part is a solid aluminium cylinder from its joint to the next joint (or a short one
+/// along the axis when they coincide), marked [`MassOrigin::Default`]. Its shape is the
+/// body's visuals (a mesh that could not be loaded is replaced by that cylinder), else
+/// the cylinder. Returns the draft and the load warnings (stand-in shapes).
+pub(crate) fn draft_from_model(model: &Model) -> (Draft, Vec<String>) {
     let n = model.dof();
-    let mut kd = KinematicsData::new(model);
-    compute_forward_kinematics(model, &mut kd, &model.zero_configuration());
-    let axis_frame = |i: usize| -> Pose {
-        match model.convention() {
-            Convention::Standard => *get_frame(&kd, i),
-            Convention::Modified => *get_frame(&kd, i + 1),
-        }
-    };
-    let gripper = *get_gripper_pose(&kd);
+    let zero = model.zero_configuration();
+    let frames = model.joint_frames(&zero);
+    let gripper = gripper_pose(model, &zero);
     let radius = (model.reach_bound() / 40.0).clamp(0.005, 0.05);
     let mut draft = Draft::with_ground();
+    let mut stand_ins = 0usize;
+    let base_pose = *model.world_from_base();
+    let base_visuals =
+        visuals_geometry(&model.bodies()[0].visuals, &base_pose, None, &mut stand_ins);
+    draft.parts[0].geometry = base_visuals;
     for (i, joint) in model.joints().iter().enumerate() {
-        let at = axis_frame(i);
+        let jf = frames[i];
+        let at = Pose::new(jf.rotation * rotation_z_to(joint.axis()), jf.translation);
         let next = if i + 1 < n {
-            axis_frame(i + 1).translation
+            frames[i + 1].translation
         } else {
             gripper.translation
         };
@@ -174,19 +181,36 @@ pub(crate) fn draft_from_dh(model: &Model) -> Draft {
             let z = at.rotation.column(2).into_owned();
             (at.translation - z * radius, at.translation + z * radius)
         };
-        let geometry = Geometry::Cylinder {
+        let cylinder = Geometry::Cylinder {
             from,
             to,
             radius,
             inner_radius: 0.0,
         };
-        let mp = geometry.mass_properties(ALUMINIUM_DENSITY);
+        let body = &model.bodies()[i + 1];
+        let (mass, cm, inertia, mass_origin) = match &body.inertial {
+            Some(inertial) => {
+                let w = inertial.transformed(&jf);
+                (w.mass, w.cm, w.inertia, MassOrigin::Declared)
+            }
+            None => {
+                let mp = cylinder.mass_properties(ALUMINIUM_DENSITY);
+                (mp.mass, mp.cm, mp.inertia, MassOrigin::Default)
+            }
+        };
+        let geometry = visuals_geometry(&body.visuals, &jf, Some(&cylinder), &mut stand_ins)
+            .or(Some(cylinder));
         draft.parts.push(Part {
-            name: format!("{}_link", joint.name()),
-            mass: Some(mp.mass),
-            cm: mp.cm,
-            inertia: mp.inertia,
-            geometry: Some(geometry),
+            name: if model.bodies()[i + 1].name.is_empty() {
+                format!("{}_link", joint.name())
+            } else {
+                body.name.clone()
+            },
+            mass: Some(mass),
+            cm,
+            inertia,
+            geometry,
+            mass_origin,
         });
         let (part, parent) = (PartId(i + 1), PartId(i));
         let mi = MarkerId(draft.markers.len());
@@ -210,15 +234,79 @@ pub(crate) fn draft_from_dh(model: &Model) -> Draft {
         });
     }
     draft.markers.push(("gripper".into(), PartId(n), gripper));
-    draft
+    let mut warnings = Vec::new();
+    if stand_ins > 0 {
+        warnings.push(format!(
+            "{stand_ins} mesh{} could not be loaded (file not found, or not STL): drawn as {} stand-in cylinder{} along the link",
+            if stand_ins == 1 { "" } else { "es" },
+            if stand_ins == 1 { "a" } else { "" },
+            if stand_ins == 1 { "" } else { "s" },
+        ));
+    }
+    (draft, warnings)
 }
 
-/// The automatic mechanism of a D-H robot (see the module docs): parts, markers and
-/// joints generated from the rows, standard gravity, no floor, no motions (so it has
-/// as many degrees of freedom as the robot has joints until motions are added in the
-/// model file's `[mechanism]`), output marker `gripper`.
-pub fn mechanism_from_dh(model: &Model) -> Mechanism {
-    draft_from_dh(model).finish(Settings {
+/// The world-coordinate shape of a body's visuals at the declared positions
+/// (`world_from_body`); meshes that were not loaded become `stand_in` (counted).
+fn visuals_geometry(
+    visuals: &[Visual],
+    world_from_body: &Pose,
+    stand_in: Option<&Geometry>,
+    stand_ins: &mut usize,
+) -> Option<Geometry> {
+    let mut shapes = Vec::new();
+    for v in visuals {
+        let pose = world_from_body.compose(&v.origin);
+        let z = pose.rotation.column(2).into_owned();
+        match &v.shape {
+            Shape::Box { size } => shapes.push(Geometry::Cuboid {
+                center: pose.translation,
+                size: *size,
+                rotation: pose.rotation,
+            }),
+            Shape::Cylinder { radius, length } => shapes.push(Geometry::Cylinder {
+                from: pose.translation - z * (length / 2.0),
+                to: pose.translation + z * (length / 2.0),
+                radius: *radius,
+                inner_radius: 0.0,
+            }),
+            Shape::Sphere { radius } => shapes.push(Geometry::Sphere {
+                center: pose.translation,
+                radius: *radius,
+            }),
+            Shape::Mesh {
+                scale,
+                mesh: Some(mesh),
+                ..
+            } => shapes.push(Geometry::Mesh {
+                pose,
+                scale: *scale,
+                mesh: mesh.clone(),
+            }),
+            Shape::Mesh { mesh: None, .. } => {
+                *stand_ins += 1;
+                if let Some(g) = stand_in {
+                    if !shapes.contains(g) {
+                        shapes.push(g.clone());
+                    }
+                }
+            }
+        }
+    }
+    match shapes.len() {
+        0 => None,
+        1 => shapes.pop(),
+        _ => Some(Geometry::Compound(shapes)),
+    }
+}
+
+/// The automatic mechanism of a robot chain (see [`draft_from_model`]): parts, markers
+/// and joints generated from the chain, standard gravity, no floor, no motions (so it
+/// has as many degrees of freedom as the robot has joints until motions are added in
+/// the model file's `[mechanism]`), output marker `gripper`.
+pub fn mechanism_from_model(model: &Model) -> Mechanism {
+    let (draft, warnings) = draft_from_model(model);
+    draft.finish(Settings {
         name: model.name().to_string(),
         gravity: V3::from(STANDARD_GRAVITY),
         floor: None,
@@ -227,8 +315,8 @@ pub fn mechanism_from_dh(model: &Model) -> Mechanism {
         outputs: None,
         display: model.display_units(),
         robot: Some(model.clone()),
-        from_dh: true,
-        warnings: Vec::new(),
+        generated: true,
+        warnings,
     })
 }
 
@@ -283,7 +371,7 @@ fn rebuild(mech: Mechanism) -> Mechanism {
         outputs: Some(mech.simulation.outputs),
         display: mech.display,
         robot: mech.robot,
-        from_dh: mech.from_dh,
+        generated: mech.generated,
         warnings: mech.warnings,
     })
 }

@@ -5,7 +5,7 @@ use std::path::Path;
 use nalgebra::Vector3;
 use toml::Spanned;
 
-use super::build::{Draft, STANDARD_GRAVITY, Settings, draft_from_dh};
+use super::build::{Draft, STANDARD_GRAVITY, Settings, draft_from_model};
 use super::compile_parts;
 use super::function::MotionFunction;
 use super::mechanism::{Freedom, JointId, JointType, Mechanism, Motion, MotionType};
@@ -75,8 +75,9 @@ pub fn compile_mechanism(
         motions: Vec::new(),
     };
     let mspec = spec.mechanism.as_ref().map_or(&empty, |m| m.get_ref());
-    let from_dh = mspec.parts.is_empty();
-    let mut draft = if from_dh {
+    let generated = mspec.parts.is_empty();
+    let mut load_warnings = Vec::new();
+    let mut draft = if generated {
         let Some(robot) = robot.as_ref() else {
             let span = spec.mechanism.as_ref().map_or(0..0, |m| m.span());
             return Err(loc.at(
@@ -92,7 +93,9 @@ pub fn compile_mechanism(
         {
             return Err(loc.at(m, "markers and joints need [[mechanism.parts]] (without parts the mechanism is generated from the robot)"));
         }
-        draft_from_dh(robot)
+        let (d, w) = draft_from_model(robot);
+        load_warnings = w;
+        d
     } else {
         let mut d = Draft::with_ground();
         compile_parts::compile_parts(&loc, mspec, u, &mut d)?;
@@ -100,7 +103,8 @@ pub fn compile_mechanism(
         compile_parts::compile_joints(&loc, mspec, u, robot.as_ref(), &mut d)?;
         d
     };
-    let warnings = compile_motions(&loc, mspec, u, &mut draft)?;
+    let mut warnings = load_warnings;
+    warnings.extend(compile_motions(&loc, mspec, u, &mut draft)?);
 
     let gravity = match &mspec.gravity {
         None => V3::from(STANDARD_GRAVITY),
@@ -164,7 +168,7 @@ pub fn compile_mechanism(
         outputs,
         display: DisplayUnits { length, angle },
         robot,
-        from_dh,
+        generated,
         warnings,
     }))
 }

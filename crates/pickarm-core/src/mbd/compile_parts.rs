@@ -4,7 +4,7 @@ use toml::Spanned;
 
 use super::build::Draft;
 use super::compile::{Loc, Units, finite3, point, positive, suggest};
-use super::mechanism::{Freedom, Geometry, Joint, JointType, Part, PartId};
+use super::mechanism::{Freedom, Geometry, Joint, JointType, MassOrigin, Part, PartId};
 use crate::model::{GeometrySpec, MechanismSpec, Model, ModelError};
 use crate::spatial::{Pose, rotation_from_rpy};
 
@@ -105,7 +105,7 @@ pub(super) fn compile_parts(
             .as_ref()
             .map(|g| compile_geometry(loc, g, &name, u))
             .transpose()?;
-        let (mass, cm, inertia) = if let Some(rho) = &p.density {
+        let mass = if let Some(rho) = &p.density {
             let rho = positive(loc, rho, &format!("part `{name}`: density"), 1.0, false)?;
             let Some(g) = &geometry else {
                 return Err(loc.at(
@@ -123,7 +123,7 @@ pub(super) fn compile_parts(
                 }
             }
             let mp = g.mass_properties(rho);
-            (Some(mp.mass), mp.cm, mp.inertia)
+            (Some(mp.mass), mp.cm, mp.inertia, MassOrigin::Density)
         } else {
             let mass = p
                 .mass
@@ -174,14 +174,15 @@ pub(super) fn compile_parts(
                     t
                 }
             };
-            (mass, cm, inertia)
+            (mass, cm, inertia, MassOrigin::Declared)
         };
         d.parts.push(Part {
             name,
-            mass,
-            cm,
-            inertia,
+            mass: mass.0,
+            cm: mass.1,
+            inertia: mass.2,
             geometry,
+            mass_origin: mass.3,
         });
     }
     Ok(())

@@ -7,7 +7,7 @@ use super::simulate::{SimulationOptions, grid};
 use super::solve::{assemble, solve_position};
 use super::stages::{solve_acceleration, solve_velocity};
 use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame};
-use crate::model::{Convention, JointKind};
+use crate::model::JointKind;
 use crate::spatial::{Pose, rotation_log};
 
 /// What [`crosscheck`] found. Lengths in m, angles in rad.
@@ -106,7 +106,10 @@ pub fn crosscheck(
         .iter()
         .map(|&(m, l)| {
             if mech.markers[m.0].name == "gripper" && l == n - 1 {
-                *model.last_from_gripper()
+                // The kernel's own tool frame (exact, not re-derived from marker poses).
+                model
+                    .dh()
+                    .map_or(*model.last_from_gripper(), |t| *t.last_from_gripper())
             } else {
                 link_frame(&kd, l)
                     .inverse()
@@ -116,11 +119,7 @@ pub fn crosscheck(
         .collect();
     let (mut axis_offset, mut axis_angle) = (0.0f64, 0.0f64);
     for (k, &(jid, _, _)) in links.iter().enumerate() {
-        let f = match model.convention() {
-            Convention::Standard => *get_frame(&kd, k),
-            Convention::Modified => *get_frame(&kd, k + 1),
-        };
-        let (z_dh, p_dh) = (f.rotation.column(2).into_owned(), f.translation);
+        let (z_dh, p_dh) = crate::kinematics::joint_axis(model, &kd, k);
         let mj = get_marker_pose(mech, &data, mech.joint(jid).j);
         let z = mj.rotation.column(2).into_owned();
         axis_angle = axis_angle.max(z.cross(&z_dh).norm().atan2(z.dot(&z_dh)));

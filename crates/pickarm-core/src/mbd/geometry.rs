@@ -23,7 +23,8 @@ impl Geometry {
     pub fn centroid(&self) -> V3 {
         match self {
             Geometry::Cylinder { from, to, .. } => (from + to) * 0.5,
-            Geometry::Cuboid { center, .. } => *center,
+            Geometry::Cuboid { center, .. } | Geometry::Sphere { center, .. } => *center,
+            Geometry::Mesh { .. } | Geometry::Compound(_) => self.mass_properties(1.0).cm,
         }
     }
 
@@ -41,11 +42,39 @@ impl Geometry {
                     * (to - from).norm()
             }
             Geometry::Cuboid { size, .. } => size.x * size.y * size.z,
+            Geometry::Sphere { radius, .. } => 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3),
+            Geometry::Mesh { .. } | Geometry::Compound(_) => self.mass_properties(1.0).mass,
         }
     }
 
     /// Mass properties at `density` (kg/m^3).
     pub fn mass_properties(&self, density: f64) -> MassProperties {
+        match self {
+            Geometry::Mesh { pose, scale, mesh } => {
+                return mesh_mass_properties(pose, scale, mesh, density);
+            }
+            Geometry::Compound(parts) => {
+                let mut total = crate::model::Inertial {
+                    mass: 0.0,
+                    cm: V3::zeros(),
+                    inertia: Matrix3::zeros(),
+                };
+                for g in parts {
+                    let mp = g.mass_properties(density);
+                    total = total.combine(&crate::model::Inertial {
+                        mass: mp.mass,
+                        cm: mp.cm,
+                        inertia: mp.inertia,
+                    });
+                }
+                return MassProperties {
+                    mass: total.mass,
+                    cm: total.cm,
+                    inertia: total.inertia,
+                };
+            }
+            _ => {}
+        }
         let mass = density * self.volume();
         let inertia = match self {
             Geometry::Cylinder {
@@ -68,6 +97,8 @@ impl Geometry {
                 let body = Matrix3::from_diagonal(&V3::new(b + c, a + c, a + b)) * (mass / 12.0);
                 rotation * body * rotation.transpose()
             }
+            Geometry::Sphere { radius, .. } => Matrix3::identity() * (0.4 * mass * radius * radius),
+            Geometry::Mesh { .. } | Geometry::Compound(_) => unreachable!("handled above"),
         };
         MassProperties {
             mass,
@@ -101,6 +132,18 @@ impl Geometry {
                 size: *size,
                 rotation: d.rotation * rotation,
             },
+            Geometry::Sphere { center, radius } => Geometry::Sphere {
+                center: d.transform_point(center),
+                radius: *radius,
+            },
+            Geometry::Mesh { pose, scale, mesh } => Geometry::Mesh {
+                pose: d.compose(pose),
+                scale: *scale,
+                mesh: mesh.clone(),
+            },
+            Geometry::Compound(parts) => {
+                Geometry::Compound(parts.iter().map(|g| g.transformed(d)).collect())
+            }
         }
     }
 
@@ -134,13 +177,129 @@ impl Geometry {
                 }
                 low
             }
+            Geometry::Sphere { center, radius } => center.z - radius,
+            Geometry::Mesh { pose, scale, mesh } => {
+                let (r, t) = (pose.rotation.row(2), pose.translation.z);
+                mesh.triangles
+                    .iter()
+                    .flatten()
+                    .map(|v| {
+                        r[0] * scale.x * v.x as f64
+                            + r[1] * scale.y * v.y as f64
+                            + r[2] * scale.z * v.z as f64
+                            + t
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            }
+            Geometry::Compound(parts) => parts
+                .iter()
+                .map(Geometry::lowest_z)
+                .fold(f64::INFINITY, f64::min),
         }
+    }
+}
+
+/// Mass properties of a closed triangle mesh of uniform density: the sum over
+/// triangles of the signed tetrahedra they form with the origin (volume `a.(b x c)/6`,
+/// centroid `(a + b + c)/4`, second moment `V/20 (a a^T + b b^T + c c^T + s s^T)`
+/// with `s = a + b + c`), in world coordinates.
+fn mesh_mass_properties(
+    pose: &Pose,
+    scale: &V3,
+    mesh: &crate::model::TriangleMesh,
+    density: f64,
+) -> MassProperties {
+    let (mut vol, mut first, mut second) = (0.0, V3::zeros(), Matrix3::zeros());
+    let world = |v: &nalgebra::Vector3<f32>| {
+        pose.transform_point(&V3::new(
+            v.x as f64 * scale.x,
+            v.y as f64 * scale.y,
+            v.z as f64 * scale.z,
+        ))
+    };
+    for t in &mesh.triangles {
+        let (a, b, c) = (world(&t[0]), world(&t[1]), world(&t[2]));
+        let v = a.dot(&b.cross(&c)) / 6.0;
+        let s = a + b + c;
+        vol += v;
+        first += s * (v / 4.0);
+        second += (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose())
+            * (v / 20.0);
+    }
+    if vol.abs() < 1e-300 {
+        return MassProperties {
+            mass: 0.0,
+            cm: pose.translation,
+            inertia: Matrix3::zeros(),
+        };
+    }
+    let cm = first / vol;
+    let central = second - cm * cm.transpose() * vol;
+    let inertia = (Matrix3::identity() * central.trace() - central) * density;
+    MassProperties {
+        mass: density * vol,
+        cm,
+        inertia,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mesh_cube_matches_the_box_formula() {
+        use crate::model::TriangleMesh;
+        use nalgebra::Vector3 as V;
+        // A closed, outward-wound unit cube from 12 triangles.
+        let c = |x: f32, y: f32, z: f32| V::new(x, y, z);
+        let p = [
+            c(0., 0., 0.),
+            c(1., 0., 0.),
+            c(1., 1., 0.),
+            c(0., 1., 0.),
+            c(0., 0., 1.),
+            c(1., 0., 1.),
+            c(1., 1., 1.),
+            c(0., 1., 1.),
+        ];
+        let faces = [
+            [0, 3, 2],
+            [0, 2, 1],
+            [4, 5, 6],
+            [4, 6, 7],
+            [0, 1, 5],
+            [0, 5, 4],
+            [2, 3, 7],
+            [2, 7, 6],
+            [1, 2, 6],
+            [1, 6, 5],
+            [0, 4, 7],
+            [0, 7, 3],
+        ];
+        let mesh = TriangleMesh {
+            triangles: faces.iter().map(|f| [p[f[0]], p[f[1]], p[f[2]]]).collect(),
+        };
+        let pose = Pose::new(
+            *nalgebra::Rotation3::from_euler_angles(0.3, -0.2, 1.1).matrix(),
+            V3::new(0.5, -1.0, 2.0),
+        );
+        let g = Geometry::Mesh {
+            pose,
+            scale: V3::new(0.2, 0.4, 0.6),
+            mesh: std::sync::Arc::new(mesh),
+        };
+        let b = Geometry::Cuboid {
+            center: pose.transform_point(&V3::new(0.1, 0.2, 0.3)),
+            size: V3::new(0.2, 0.4, 0.6),
+            rotation: pose.rotation,
+        };
+        let (m1, m2) = (g.mass_properties(1000.0), b.mass_properties(1000.0));
+        assert!((m1.mass - m2.mass).abs() < 1e-9, "{} {}", m1.mass, m2.mass);
+        assert!((m1.cm - m2.cm).norm() < 1e-6);
+        assert!((m1.inertia - m2.inertia).norm() < 1e-6 * m2.inertia.norm());
+        assert!((g.lowest_z() - b.lowest_z()).abs() < 1e-6);
+    }
 
     #[test]
     fn tube_inertia_matches_the_textbook() {

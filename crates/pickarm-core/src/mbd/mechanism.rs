@@ -65,6 +65,37 @@ pub enum Geometry {
         /// Box axes (columns) in world coordinates.
         rotation: Matrix3<f64>,
     },
+    /// A sphere.
+    Sphere {
+        /// Centre.
+        center: Vector3<f64>,
+        /// Radius.
+        radius: f64,
+    },
+    /// A triangle mesh (URDF `<mesh>`), kept in its own frame.
+    Mesh {
+        /// `world_from_mesh`.
+        pose: Pose,
+        /// Scale per mesh axis, applied before `pose`.
+        scale: Vector3<f64>,
+        /// The triangles, in the mesh frame.
+        mesh: std::sync::Arc<crate::model::TriangleMesh>,
+    },
+    /// Several shapes of one part (a URDF link with several visuals).
+    Compound(Vec<Geometry>),
+}
+
+/// Where a part's mass properties came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MassOrigin {
+    /// Given in the file: mass, centre of mass, inertia (TOML, or a URDF `<inertial>`).
+    Declared,
+    /// Computed from the part's geometry and a declared density.
+    Density,
+    /// Made up: a solid aluminium cylinder along the link, because the file gave none.
+    /// Torques computed with such parts are estimates only.
+    Default,
 }
 
 /// A rigid part. Its body frame has its origin at the centre of mass and the world's
@@ -76,6 +107,7 @@ pub struct Part {
     pub(crate) cm: Vector3<f64>,
     pub(crate) inertia: Matrix3<f64>,
     pub(crate) geometry: Option<Geometry>,
+    pub(crate) mass_origin: MassOrigin,
 }
 
 impl Part {
@@ -99,6 +131,10 @@ impl Part {
     /// Shape at the declared positions (world, m).
     pub fn geometry(&self) -> Option<&Geometry> {
         self.geometry.as_ref()
+    }
+    /// Where the mass properties came from (declared, density, or made-up default).
+    pub fn mass_origin(&self) -> MassOrigin {
+        self.mass_origin
     }
     /// `world_from_part` at the declared positions (translation to the cm).
     pub fn declared_pose(&self) -> Pose {
@@ -333,7 +369,7 @@ pub struct Mechanism {
     pub(crate) simulation: SimulationSettings,
     pub(crate) display: DisplayUnits,
     pub(crate) robot: Option<Model>,
-    pub(crate) from_dh: bool,
+    pub(crate) generated: bool,
     pub(crate) warnings: Vec<String>,
     pub(crate) equations: Vec<Equation>,
     /// Per joint, the primitive measuring its displacement (when it has a freedom).
@@ -398,8 +434,8 @@ impl Mechanism {
         self.robot.as_ref()
     }
     /// Whether the parts, markers and joints were generated from the robot's D-H rows.
-    pub fn is_from_dh(&self) -> bool {
-        self.from_dh
+    pub fn is_generated(&self) -> bool {
+        self.generated
     }
     /// Warnings found while loading (likely unit mistakes in motion functions), each
     /// located `file:line:column`.

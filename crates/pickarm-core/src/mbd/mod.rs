@@ -2,7 +2,7 @@
 //! motions; model verify; kinematic simulation with driver torques.
 //!
 //! A mechanism comes from a model file's `[mechanism]` section ([`load_mechanism`]) or
-//! is generated from a D-H robot ([`mechanism_from_dh`]: one part per link, markers at
+//! is generated from a D-H robot ([`mechanism_from_model`]: one part per link, markers at
 //! the joint axes, revolute or translational joints). It compiles into an immutable
 //! [`Mechanism`]; state and scratch live in a [`MechanismData`].
 //!
@@ -55,7 +55,7 @@ mod tests;
 mod verify;
 mod violations;
 
-pub use build::{ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_dh};
+pub use build::{ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_model};
 pub use compile::{compile_mechanism, load_mechanism, load_mechanism_str};
 pub use crosscheck::{CrosscheckReport, crosscheck};
 pub use data::{
@@ -67,8 +67,8 @@ pub use error::MbdError;
 pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
 pub use geometry::MassProperties;
 pub use mechanism::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId,
-    MotionType, Part, PartId, SimulationSettings,
+    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Mechanism, Motion,
+    MotionId, MotionType, Part, PartId, SimulationSettings,
 };
 pub use simulate::{JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate};
 pub use solve::{Assembly, assemble, solve_position};

@@ -116,7 +116,7 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         ));
     }
     if dof > 0 {
-        let hint = if mech.from_dh && mech.motions.is_empty() {
+        let hint = if mech.generated && mech.motions.is_empty() {
             let names: Vec<&str> = mech.joints.iter().map(|j| j.name.as_str()).collect();
             format!(
                 "; the mechanism is generated from the D-H rows: add a [[mechanism.motions]] for each of {}",

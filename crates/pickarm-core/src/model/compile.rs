@@ -5,9 +5,14 @@ use toml::Spanned;
 
 use super::builtin::{BUILTIN_NAMES, builtin_source};
 use super::error::{Locator, ModelError, SourcePos};
-use super::robot::{Convention, Joint, JointKind, Model, Twist};
+use nalgebra::Vector3;
+
+use super::body::Body;
+use super::dh::{Convention, DhRow, DhTable, dh_from_chain};
+use super::robot::{Joint, JointKind, Kernel, Model, ModelFormat};
 use super::spec::{FrameSpec, ModelSpec};
 use super::units::{AngleUnit, DisplayUnits, LengthUnit};
+use crate::kinematics::ik::ArmGeometry;
 use crate::spatial::Pose;
 
 /// Parses model-file text into a spec (no checks beyond the schema).
@@ -130,14 +135,16 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
             "robot has no links: add at least one [[robot.links]]",
         ));
     }
+    let mut rows = Vec::with_capacity(robot.links.len());
     let mut joints = Vec::with_capacity(robot.links.len());
+    let mut seen = std::collections::HashSet::with_capacity(robot.links.len());
     for (i, link) in robot.links.iter().enumerate() {
         let l = link.get_ref();
         let name = l.name.get_ref().trim().to_string();
         if name.is_empty() {
             return Err(loc.at(l.name.span(), format!("link {} has an empty name", i + 1)));
         }
-        if joints.iter().any(|j: &Joint| j.name == name) {
+        if !seen.insert(name.clone()) {
             return Err(loc.at(l.name.span(), format!("duplicate link name `{name}`")));
         }
         let kind = match l.kind.as_ref().map(|k| k.get_ref().as_str()) {
@@ -187,80 +194,113 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
                 [lo * value_scale, hi * value_scale]
             }
         };
-        let max_velocity = match &l.max_velocity {
-            None => None,
-            Some(v) if v.get_ref().is_finite() && *v.get_ref() > 0.0 => {
-                Some(v.get_ref() * value_scale)
-            }
-            Some(v) => {
-                return Err(loc.at(
+        let rate = |v: &Option<Spanned<f64>>, field: &str| -> Result<Option<f64>, ModelError> {
+            match v {
+                None => Ok(None),
+                Some(v) if v.get_ref().is_finite() && *v.get_ref() > 0.0 => {
+                    Ok(Some(v.get_ref() * value_scale))
+                }
+                Some(v) => Err(loc.at(
                     v.span(),
                     format!(
-                        "link `{name}`: max_velocity must be a positive finite number, got {}",
+                        "link `{name}`: {field} must be a positive finite number, got {}",
                         v.get_ref()
                     ),
-                ));
+                )),
             }
         };
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
-        // Snap the twist's sine and cosine so 90 deg gives exact zeros (keeps eq. 4 exact).
-        let snap = |x: f64| {
-            if x.abs() < 1e-15 {
-                0.0
-            } else if (x.abs() - 1.0).abs() < 1e-15 {
-                x.signum()
-            } else {
-                x
-            }
-        };
-        let (cos_alpha, sin_alpha) = (snap(cos_alpha), snap(sin_alpha));
-        joints.push(Joint {
-            name,
-            kind,
-            a,
-            alpha,
-            d,
-            theta,
-            limits,
-            max_velocity,
-            cos_alpha,
-            sin_alpha,
-            twist: Twist::classify(cos_alpha, sin_alpha),
-        });
+        rows.push(DhRow::new(kind, a, alpha, d, theta));
+        let (max_velocity, max_acceleration, max_jerk) = (
+            rate(&l.max_velocity, "max_velocity")?,
+            rate(&l.max_acceleration, "max_acceleration")?,
+            rate(&l.max_jerk, "max_jerk")?,
+        );
+        let mut joint = Joint::new(name, kind, Pose::IDENTITY, Vector3::z(), limits);
+        joint.max_velocity = max_velocity;
+        joint.max_acceleration = max_acceleration;
+        joint.max_jerk = max_jerk;
+        joints.push(joint);
     }
 
-    Ok(Model {
+    let table = DhTable::new(convention, rows, world_from_base, last_from_gripper);
+    let (placements, chain_tool) = table.chain();
+    for (j, p) in joints.iter_mut().zip(placements) {
+        j.parent_from_joint = p;
+    }
+    let bodies = (0..=joints.len())
+        .map(|k| Body {
+            name: if k == 0 {
+                "base".to_string()
+            } else {
+                format!("{}_link", joints[k - 1].name)
+            },
+            ..Body::default()
+        })
+        .collect();
+    Ok(assemble_model(ModelParts {
         name: spec.name.get_ref().clone(),
-        convention,
+        format: ModelFormat::Toml,
         world_from_base,
-        tool_axes: signed_permutation(&last_from_gripper.rotation),
-        last_from_gripper,
         joints,
+        last_from_gripper: chain_tool,
+        bodies,
+        base_link: "base".into(),
+        tip_link: "gripper".into(),
+        dh_given: Some(table),
         display: DisplayUnits { length, angle },
-    })
+    }))
 }
 
-/// `Some([(index, sign); 3])` when every column of `r` is +-1 times a unit axis (to
-/// 1e-15), else `None`.
-fn signed_permutation(r: &nalgebra::Matrix3<f64>) -> Option<[(usize, f64); 3]> {
-    let mut out = [(0, 0.0); 3];
-    for (k, slot) in out.iter_mut().enumerate() {
-        let col = r.column(k);
-        let (i, v) = col
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
-        if (v.abs() - 1.0).abs() > 1e-15
-            || col
-                .iter()
-                .enumerate()
-                .any(|(j, x)| j != i && x.abs() > 1e-15)
-        {
-            return None;
-        }
-        *slot = (i, v.signum());
+/// Everything a [`Model`] is compiled from, whatever the file format.
+pub(crate) struct ModelParts {
+    pub name: String,
+    pub format: ModelFormat,
+    pub world_from_base: Pose,
+    pub joints: Vec<Joint>,
+    pub last_from_gripper: Pose,
+    pub bodies: Vec<Body>,
+    pub base_link: String,
+    pub tip_link: String,
+    pub dh_given: Option<DhTable>,
+    pub display: DisplayUnits,
+}
+
+/// Finishes a model: the forward-kinematics kernel (the given D-H rows, else rows
+/// converted from the chain, else the chain itself) and the closed-form classification.
+pub(crate) fn assemble_model(p: ModelParts) -> Model {
+    let kernel = match &p.dh_given {
+        Some(t) => Kernel::Dh(t.clone()),
+        None => match dh_from_chain(
+            &p.world_from_base,
+            &p.joints,
+            &p.last_from_gripper,
+            Convention::Standard,
+            false,
+        ) {
+            Ok(c) => Kernel::Dh(c.table),
+            Err(_) => Kernel::Chain,
+        },
+    };
+    let (arm, arm_reason) =
+        match ArmGeometry::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
+            Ok(g) => (Some(g), String::new()),
+            Err(reason) => (None, reason),
+        };
+    Model {
+        name: p.name,
+        format: p.format,
+        world_from_base: p.world_from_base,
+        joints: p.joints,
+        last_from_gripper: p.last_from_gripper,
+        bodies: p.bodies,
+        base_link: p.base_link,
+        tip_link: p.tip_link,
+        kernel,
+        dh_given: p.dh_given,
+        arm,
+        arm_reason,
+        display: p.display,
     }
-    Some(out)
 }
 
 fn finite3(

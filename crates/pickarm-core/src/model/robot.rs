@@ -1,33 +1,18 @@
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+
+use super::body::Body;
+use super::dh::DhTable;
 use super::units::DisplayUnits;
+use crate::kinematics::ik::ArmGeometry;
 use crate::spatial::Pose;
 
-/// Which Denavit-Hartenberg convention the rows follow.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Convention {
-    /// Standard (distal) D-H: `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`; joint i
-    /// moves about / along `z_{i-1}` (the seed paper's eq. 3).
-    Standard,
-    /// Modified (proximal, Craig) D-H: `A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)`,
-    /// with row i holding `a_{i-1}, alpha_{i-1}, d_i, theta_i`; joint i moves about `z_i`.
-    Modified,
-}
-
-impl Convention {
-    /// The name used in model files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Standard => "standard",
-            Self::Modified => "modified",
-        }
-    }
-}
-
 /// Revolute or prismatic.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum JointKind {
-    /// Rotation about the joint axis; the joint value is added to theta.
+    /// Rotation about the joint axis (URDF `revolute`, or `continuous` without limits).
     Revolute,
-    /// Translation along the joint axis; the joint value is added to d.
+    /// Translation along the joint axis.
     Prismatic,
 }
 
@@ -41,44 +26,44 @@ impl JointKind {
     }
 }
 
-/// One joint and its D-H row, in SI units (m, rad). Read-only after compile.
+/// One joint of a serial chain, in SI units (m, rad), after Pinocchio's joint model: a
+/// placement (parent joint frame -> this joint's frame at q = 0) and an axis in the
+/// joint frame. At joint value q the child body's frame is
+/// `parent_from_joint * motion(axis, q)` in the parent's. Read-only after compile.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Joint {
     pub(crate) name: String,
     pub(crate) kind: JointKind,
-    pub(crate) a: f64,
-    pub(crate) alpha: f64,
-    pub(crate) d: f64,
-    pub(crate) theta: f64,
+    pub(crate) parent_from_joint: Pose,
+    pub(crate) axis: Vector3<f64>,
     pub(crate) limits: [f64; 2],
     pub(crate) max_velocity: Option<f64>,
-    pub(crate) cos_alpha: f64,
-    pub(crate) sin_alpha: f64,
-    pub(crate) twist: Twist,
-}
-
-/// The twist angle classified once at compile so forward kinematics can skip the
-/// multiplications of the common 0 and +-90 deg cases.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Twist {
-    Zero,
-    Plus90,
-    Minus90,
-    General,
-}
-
-impl Twist {
-    pub(crate) fn classify(cos_alpha: f64, sin_alpha: f64) -> Self {
-        match (cos_alpha, sin_alpha) {
-            (1.0, 0.0) => Self::Zero,
-            (0.0, 1.0) => Self::Plus90,
-            (0.0, -1.0) => Self::Minus90,
-            _ => Self::General,
-        }
-    }
+    pub(crate) max_acceleration: Option<f64>,
+    pub(crate) max_jerk: Option<f64>,
+    pub(crate) max_effort: Option<f64>,
 }
 
 impl Joint {
+    /// A joint with no speed limits; `axis` is normalised.
+    pub fn new(
+        name: impl Into<String>,
+        kind: JointKind,
+        parent_from_joint: Pose,
+        axis: Vector3<f64>,
+        limits: [f64; 2],
+    ) -> Self {
+        Self {
+            name: name.into(),
+            kind,
+            parent_from_joint,
+            axis: axis.normalize(),
+            limits,
+            max_velocity: None,
+            max_acceleration: None,
+            max_jerk: None,
+            max_effort: None,
+        }
+    }
     /// The joint's name.
     pub fn name(&self) -> &str {
         &self.name
@@ -87,29 +72,38 @@ impl Joint {
     pub fn kind(&self) -> JointKind {
         self.kind
     }
-    /// Link length a (m).
-    pub fn a(&self) -> f64 {
-        self.a
+    /// Parent joint frame (the chain's base frame for the first joint) -> this joint's
+    /// frame at joint value 0.
+    pub fn parent_from_joint(&self) -> &Pose {
+        &self.parent_from_joint
     }
-    /// Link twist alpha (rad).
-    pub fn alpha(&self) -> f64 {
-        self.alpha
-    }
-    /// Link offset d (m).
-    pub fn d(&self) -> f64 {
-        self.d
-    }
-    /// Joint offset theta (rad): the D-H angle is `q + theta` for a revolute joint.
-    pub fn theta(&self) -> f64 {
-        self.theta
+    /// Unit axis of rotation or translation, in the joint frame.
+    pub fn axis(&self) -> &Vector3<f64> {
+        &self.axis
     }
     /// `[lower, upper]` joint range in rad or m; infinite when the file gave none.
     pub fn limits(&self) -> [f64; 2] {
         self.limits
     }
+    /// Whether the joint has no range limits (URDF `continuous` for a revolute joint).
+    pub fn is_unlimited(&self) -> bool {
+        self.limits[0] == f64::NEG_INFINITY && self.limits[1] == f64::INFINITY
+    }
     /// Speed limit (rad/s or m/s), if the file gave one.
     pub fn max_velocity(&self) -> Option<f64> {
         self.max_velocity
+    }
+    /// Acceleration limit (rad/s^2 or m/s^2), if the file gave one.
+    pub fn max_acceleration(&self) -> Option<f64> {
+        self.max_acceleration
+    }
+    /// Jerk limit (rad/s^3 or m/s^3), if the file gave one.
+    pub fn max_jerk(&self) -> Option<f64> {
+        self.max_jerk
+    }
+    /// Effort limit (N m or N, URDF `effort`), if the file gave one.
+    pub fn max_effort(&self) -> Option<f64> {
+        self.max_effort
     }
     /// Whether `q` is inside the joint range (inclusive).
     pub fn within_limits(&self, q: f64) -> bool {
@@ -125,26 +119,76 @@ impl Joint {
             0.0
         }
     }
-    /// `(cos alpha, sin alpha)`, precomputed.
-    #[inline]
-    pub(crate) fn cs_alpha(&self) -> (f64, f64) {
-        (self.cos_alpha, self.sin_alpha)
+    /// The joint's own motion at value `q`: a rotation about or a translation along the
+    /// axis.
+    pub fn motion(&self, q: f64) -> Pose {
+        match self.kind {
+            JointKind::Revolute => Pose::new(
+                *Rotation3::from_axis_angle(&Unit::new_unchecked(self.axis), q).matrix(),
+                Vector3::zeros(),
+            ),
+            JointKind::Prismatic => Pose::from_translation(self.axis * q),
+        }
     }
+}
+
+/// `world_from_gripper` of a chain by plain products of placements and motions (the
+/// reference the fast kernels are checked against).
+pub(crate) fn chain_gripper_pose(
+    world_from_base: &Pose,
+    joints: &[Joint],
+    last_from_gripper: &Pose,
+    q: &[f64],
+) -> Pose {
+    let mut f = *world_from_base;
+    for (j, &qi) in joints.iter().zip(q) {
+        f = f.compose(&j.parent_from_joint).compose(&j.motion(qi));
+    }
+    f.compose(last_from_gripper)
+}
+
+/// Where a model came from.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelFormat {
+    /// A TOML model file (or a built-in one) with D-H rows.
+    Toml,
+    /// A URDF file.
+    Urdf,
+}
+
+/// How a model's fast forward kinematics is computed.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Kernel {
+    /// D-H rows, column by column (the rows of the file, or converted from the chain).
+    Dh(DhTable),
+    /// Placements and axes (when no accurate D-H table exists).
+    Chain,
 }
 
 /// A compiled serial-arm model, SI units, immutable (`Send + Sync`, no interior
 /// mutability). Mutable state and scratch live in
 /// [`KinematicsData`](crate::kinematics::KinematicsData).
+///
+/// The chain is general (joint placements and axes, as URDF and Pinocchio write it);
+/// a D-H model's rows compile into it, and every model also carries a D-H table (the
+/// file's rows, or converted from the chain) that forward kinematics runs on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
     pub(crate) name: String,
-    pub(crate) convention: Convention,
+    pub(crate) format: ModelFormat,
     pub(crate) world_from_base: Pose,
-    pub(crate) last_from_gripper: Pose,
-    /// `Some` when the tool rotation is a signed permutation of axes (e.g. the seed
-    /// paper's Rot(y, 90 deg)): gripper column k = sign_k * last-frame column index_k.
-    pub(crate) tool_axes: Option<[(usize, f64); 3]>,
     pub(crate) joints: Vec<Joint>,
+    pub(crate) last_from_gripper: Pose,
+    pub(crate) bodies: Vec<Body>,
+    pub(crate) base_link: String,
+    pub(crate) tip_link: String,
+    pub(crate) kernel: Kernel,
+    /// The D-H rows as the model file gave them (None for URDF models).
+    pub(crate) dh_given: Option<DhTable>,
+    /// The closed-form family geometry, classified once at compile.
+    pub(crate) arm: Option<ArmGeometry>,
+    pub(crate) arm_reason: String,
     pub(crate) display: DisplayUnits,
 }
 
@@ -153,21 +197,34 @@ impl Model {
     pub fn name(&self) -> &str {
         &self.name
     }
-    /// D-H convention of the rows.
-    pub fn convention(&self) -> Convention {
-        self.convention
+    /// TOML (D-H) or URDF.
+    pub fn format(&self) -> &ModelFormat {
+        &self.format
     }
-    /// World -> frame 0 (the robot's `base`).
+    /// World -> the chain's base frame (the frame the first joint's placement is in).
     pub fn world_from_base(&self) -> &Pose {
         &self.world_from_base
     }
-    /// Last D-H frame -> gripper (the robot's `tool`).
+    /// Last joint's frame -> gripper (the tool frame, or URDF tip link).
     pub fn last_from_gripper(&self) -> &Pose {
         &self.last_from_gripper
     }
     /// Joints, base first.
     pub fn joints(&self) -> &[Joint] {
         &self.joints
+    }
+    /// The rigid bodies: body 0 is fixed to the base, body k is moved by joint k - 1.
+    /// Each carries the inertial and visuals a URDF gave (D-H models have none).
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+    /// The name of the base frame (URDF base link; `base` for D-H models).
+    pub fn base_link(&self) -> &str {
+        &self.base_link
+    }
+    /// The name of the gripper frame (URDF tip link; `gripper` for D-H models).
+    pub fn tip_link(&self) -> &str {
+        &self.tip_link
     }
     /// Number of joints (degrees of freedom of the chain).
     pub fn dof(&self) -> usize {
@@ -181,10 +238,30 @@ impl Model {
     pub fn joint_index(&self, name: &str) -> Option<usize> {
         self.joints.iter().position(|j| j.name == name)
     }
-    /// An upper bound of the distance from the first joint axis origin to the gripper
-    /// centre: the sum of every fixed offset, plus the prismatic travel (m).
+    /// The D-H table forward kinematics runs on: the file's rows for a D-H model, the
+    /// converted rows for a URDF chain; `None` when the chain has no accurate D-H form.
+    pub fn dh(&self) -> Option<&DhTable> {
+        match &self.kernel {
+            Kernel::Dh(t) => Some(t),
+            Kernel::Chain => None,
+        }
+    }
+    /// The D-H rows exactly as the model file gave them (`None` for URDF models).
+    pub fn dh_given(&self) -> Option<&DhTable> {
+        self.dh_given.as_ref()
+    }
+    /// The closed-form (waist-shoulder-elbow-wrist) geometry, when the arm is of that
+    /// family; classified once at compile from the joint axes.
+    pub fn arm_geometry(&self) -> Option<&ArmGeometry> {
+        self.arm.as_ref()
+    }
+    /// Why the arm is not of the closed-form family (empty when it is).
+    pub fn arm_family_reason(&self) -> &str {
+        &self.arm_reason
+    }
+    /// An upper bound of the distance from the base origin to the gripper centre: the
+    /// sum of every fixed offset, plus the prismatic travel (m).
     pub fn reach_bound(&self) -> f64 {
-        let tool = self.last_from_gripper.translation.norm();
         self.joints
             .iter()
             .map(|j| {
@@ -192,15 +269,61 @@ impl Model {
                     JointKind::Prismatic => j.limits[0].abs().max(j.limits[1].abs()),
                     JointKind::Revolute => 0.0,
                 };
-                (j.a * j.a + (j.d.abs() + travel).powi(2)).sqrt()
+                j.parent_from_joint.translation.norm() + travel
             })
             .sum::<f64>()
-            + tool
+            + self.last_from_gripper.translation.norm()
     }
-    /// A joint vector with every joint at 0 (the assembled pose of the D-H table).
+    /// A joint vector with every joint at 0 (the assembled pose).
     pub fn zero_configuration(&self) -> Vec<f64> {
         vec![0.0; self.joints.len()]
     }
+    /// World frames of every joint at `q` (joint k's frame after its motion, i.e. the
+    /// frame of body k + 1), by plain products: `out[k]`. Allocates; for reports and
+    /// model building, not hot loops.
+    pub fn joint_frames(&self, q: &[f64]) -> Vec<Pose> {
+        let mut f = self.world_from_base;
+        self.joints
+            .iter()
+            .zip(q)
+            .map(|(j, &qi)| {
+                f = f.compose(&j.parent_from_joint).compose(&j.motion(qi));
+                f
+            })
+            .collect()
+    }
+    /// The axis line of joint `k` at `q` in world coordinates: `(unit direction, point)`.
+    pub fn joint_axis_world(&self, q: &[f64], k: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let frames = self.joint_frames(q);
+        let f = &frames[k];
+        (f.rotation * self.joints[k].axis, f.translation)
+    }
+    /// `world_from_gripper` by plain products of the chain (the reference the fast
+    /// kernel is tested against).
+    pub fn gripper_pose_reference(&self, q: &[f64]) -> Pose {
+        chain_gripper_pose(
+            &self.world_from_base,
+            &self.joints,
+            &self.last_from_gripper,
+            q,
+        )
+    }
+}
+
+/// The rotation that turns z into the unit vector `axis` (the shortest one; a half turn
+/// about x for -z).
+pub fn rotation_z_to(axis: &Vector3<f64>) -> Matrix3<f64> {
+    let z = Vector3::z();
+    let a = axis.normalize();
+    let c = z.dot(&a);
+    if c > 1.0 - 1e-15 {
+        return Matrix3::identity();
+    }
+    if c < -1.0 + 1e-15 {
+        return Matrix3::new(1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0);
+    }
+    let v = z.cross(&a);
+    *Rotation3::from_axis_angle(&Unit::new_normalize(v), c.clamp(-1.0, 1.0).acos()).matrix()
 }
 
 #[cfg(test)]
@@ -211,5 +334,19 @@ mod tests {
     fn model_is_send_and_sync() {
         fn check<T: Send + Sync>() {}
         check::<Model>();
+    }
+
+    #[test]
+    fn rotation_z_to_maps_z_onto_the_axis() {
+        for a in [
+            Vector3::new(0.0, 1.0, 0.0),
+            Vector3::new(0.0, 0.0, -1.0),
+            Vector3::new(1.0, -2.0, 0.5),
+            Vector3::z(),
+        ] {
+            let r = rotation_z_to(&a);
+            assert!((r * Vector3::z() - a.normalize()).norm() < 1e-15);
+            assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-15);
+        }
     }
 }

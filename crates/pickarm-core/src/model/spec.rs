@@ -105,4 +105,10 @@ pub struct LinkSpec {
     /// Speed limit (angle or length unit per second), used to time motions.
     #[serde(default)]
     pub max_velocity: Option<Spanned<f64>>,
+    /// Acceleration limit (angle or length unit per second squared), used to time motions.
+    #[serde(default)]
+    pub max_acceleration: Option<Spanned<f64>>,
+    /// Jerk limit (angle or length unit per second cubed), used to time motions.
+    #[serde(default)]
+    pub max_jerk: Option<Spanned<f64>>,
 }

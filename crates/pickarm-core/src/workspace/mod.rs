@@ -27,7 +27,6 @@
 mod coverage;
 mod dexterity;
 mod error;
-mod fastpath;
 mod grid;
 mod reach;
 mod sample;

@@ -5,7 +5,6 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 
 use super::error::WorkspaceError;
-use super::fastpath::FamilyFk;
 use super::grid::{Estimate, GridAxis, OccupancyGrid, VoxelGrid};
 use super::section::{SectionFrame, SectionKind};
 use super::sequence::JointSampler;
@@ -193,9 +192,10 @@ pub fn compute_workspace_with_progress(
     let chunks = options.samples.div_ceil(CHUNK);
     let done = AtomicU64::new(0);
     let dof = model.dof();
-    let family = FamilyFk::new(model);
-    let position = |q: &[f64]| match &family {
-        Some(f) => f.position(q),
+    // The closed-form family's position kinematics when the arm is exactly of it.
+    let family = model.arm_geometry().filter(|g| g.is_exact());
+    let position = |q: &[f64]| match family {
+        Some(g) => g.gripper_position(q),
         None => gripper_pose(model, q).translation,
     };
     let inv = 1.0 / cell;

@@ -1,8 +1,8 @@
 //! The vertical cross-section plane of a model's workspace.
 use nalgebra::Vector3;
 
-use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame, gripper_pose};
-use crate::model::{Convention, JointKind, Model};
+use crate::kinematics::gripper_pose;
+use crate::model::{JointKind, Model};
 
 /// How world points map to the section's `(r, z)` coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,15 +36,8 @@ pub struct SectionFrame {
 impl SectionFrame {
     /// The section frame of `model`.
     pub fn of_model(model: &Model) -> Self {
-        let mut data = KinematicsData::new(model);
         let q0 = model.zero_configuration();
-        compute_forward_kinematics(model, &mut data, &q0);
-        let axis_frame = match model.convention() {
-            Convention::Standard => *get_frame(&data, 0),
-            Convention::Modified => *get_frame(&data, 1),
-        };
-        let axis = axis_frame.rotation.column(2).into_owned();
-        let origin = axis_frame.translation;
+        let (axis, origin) = model.joint_axis_world(&q0, 0);
         let first = &model.joints()[0];
         let waist = first.kind() == JointKind::Revolute && axis.x.hypot(axis.y) < 1e-9;
         let tip = gripper_pose(model, &q0).translation - origin;

@@ -87,7 +87,7 @@ fn a_dh_robot_gets_a_mechanism_automatically() {
          [[mechanism.motions]]\njoint = \"wrist\"\nfunction = \"10d*time\"\n"
     );
     let mech = load_mechanism_str(&text, "auto.toml").unwrap();
-    assert!(mech.is_from_dh());
+    assert!(mech.is_generated());
     assert_eq!(verify(&mech, &VerifyOptions::default()).dof, 0);
     let c = crosscheck(
         &mech,

@@ -19,14 +19,12 @@ use nalgebra::Vector3;
 
 use super::error::{IkError, UnreachableKind};
 use super::select::normalize_into_limits;
-use crate::model::{Convention, JointKind, Model};
-use crate::spatial::{Pose, atan2};
+use crate::model::{Convention, Joint, JointKind, Model, dh_from_chain};
+use crate::spatial::{Pose, atan2, sin_cos};
 
 /// Largest angle (rad) by which a requested approach may leave the arm plane before
 /// [`solve_arm`] refuses it; smaller deviations are projected into the plane.
 pub const APPROACH_PLANE_TOLERANCE: f64 = 1e-6;
-
-const GEOMETRY_TOLERANCE: f64 = 1e-12;
 
 /// Waist branch: facing the target, or turned 180 deg and reaching over backwards.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,82 +127,146 @@ impl ArmSolutions {
     }
 }
 
-/// The geometry the closed form needs, extracted once from a [`Model`] after checking
-/// that it belongs to the family: 4 revolute joints, standard D-H, alpha = (90, 0, 0, 90)
-/// deg, L2, L3 > 0, and a tool whose approach axis lies in the arm plane.
+/// The geometry the closed form needs, classified once at compile from the joint axes
+/// (not from names or the file's D-H rows): 4 revolute joints, the waist axis
+/// perpendicular to the shoulder axis, shoulder, elbow and wrist axes parallel, upper
+/// arm and forearm of non-zero length, and a tool whose approach axis lies in the arm
+/// plane. The numbers come from the chain's canonical standard D-H form
+/// ([`dh_from_chain`] with parallel axes aligned), so a URDF arm of the family gets the
+/// closed form as the D-H one does.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmGeometry {
+    world_from_base: Pose,
     base_from_world: Pose,
     a1: f64,
     d1: f64,
     l2: f64,
     l3: f64,
-    /// Wrist-point-to-gripper offset in the arm plane, in frame-4 terms (along x4, along -z4).
+    /// Wrist-point-to-gripper offset in the arm plane: along the last link and across it.
     wx: f64,
     wz: f64,
-    /// Lateral offset of the arm plane along z1 (m).
+    /// Lateral offset of the arm plane along the shoulder axis (m).
     delta: f64,
-    /// Angle of the tool's approach axis from x4 in the arm plane, and its cos / sin.
+    /// Angle of the tool's approach axis from the last link in the arm plane, cos / sin.
     beta: f64,
     cos_beta: f64,
     sin_beta: f64,
+    /// Canonical D-H angle of joint k = `signs[k] * q_k + offsets[k]`.
     offsets: [f64; 4],
+    signs: [f64; 4],
     limits: [[f64; 2]; 4],
+    /// Whether the geometry is exactly of the family (to 1e-13); otherwise closed-form
+    /// answers are polished on the true model.
+    exact: bool,
 }
 
+/// How far (rad, or relative length) an arm may be from the family's geometry and still
+/// be classified into it; answers are then polished by Newton steps on the true model.
+pub const FAMILY_TOLERANCE: f64 = 1e-6;
+
 impl ArmGeometry {
-    /// Checks the family conditions and extracts the geometry.
+    /// The closed-form geometry of `model`, or why it is not of the family.
     pub fn from_model(model: &Model) -> Result<Self, IkError> {
-        let fail = |reason: String| Err(IkError::NotInFamily { reason });
-        if model.dof() != 4 {
-            return fail(format!("it has {} joints, the family has 4", model.dof()));
+        model.arm.clone().ok_or_else(|| IkError::NotInFamily {
+            reason: model.arm_reason.clone(),
+        })
+    }
+
+    /// Classifies a chain (see the type docs); `Err` says why it is not of the family.
+    pub(crate) fn classify(
+        world_from_base: &Pose,
+        joints: &[Joint],
+        last_from_gripper: &Pose,
+    ) -> Result<Self, String> {
+        if joints.len() != 4 {
+            return Err(format!("it has {} joints, the family has 4", joints.len()));
         }
-        if model.convention() != Convention::Standard {
-            return fail(
-                "it uses modified D-H; the closed form is written for standard D-H".into(),
-            );
+        if let Some(p) = joints.iter().find(|j| j.kind() != JointKind::Revolute) {
+            return Err(format!("joint `{}` is prismatic", p.name()));
         }
-        let j = model.joints();
-        if let Some(p) = j.iter().find(|j| j.kind() != JointKind::Revolute) {
-            return fail(format!("joint `{}` is prismatic", p.name()));
-        }
-        let expect = [(1.0, 0.0), (0.0, 1.0), (0.0, 1.0), (1.0, 0.0)]; // (sin, cos) of 90, 0, 0, 90
-        for (k, (joint, (s, c))) in j.iter().zip(expect).enumerate() {
-            let (ca, sa) = joint.cs_alpha();
-            if (sa - s).abs() > GEOMETRY_TOLERANCE || (ca - c).abs() > GEOMETRY_TOLERANCE {
-                return fail(format!(
-                    "alpha{} = {:.6} deg, the family needs alpha = (90, 0, 0, 90) deg",
-                    k + 1,
-                    joint.alpha().to_degrees()
+        let c = dh_from_chain(
+            world_from_base,
+            joints,
+            last_from_gripper,
+            Convention::Standard,
+            true,
+        )
+        .map_err(|e| e.to_string())?;
+        let rows = c.table.rows();
+        let mut deviation = 0.0f64;
+        let mut check = |value: f64, want: f64, what: &str| -> Result<(), String> {
+            let dev = (value - want).abs();
+            if dev > FAMILY_TOLERANCE {
+                return Err(format!(
+                    "{what} is {:.6} deg, the family needs {:.0} deg",
+                    value.to_degrees(),
+                    want.to_degrees()
                 ));
             }
+            deviation = deviation.max(dev);
+            Ok(())
+        };
+        check(
+            rows[0].alpha(),
+            std::f64::consts::FRAC_PI_2,
+            &format!(
+                "the angle between the `{}` and `{}` axes",
+                joints[0].name(),
+                joints[1].name()
+            ),
+        )?;
+        for k in 1..3 {
+            check(
+                rows[k].alpha(),
+                0.0,
+                &format!(
+                    "the angle between the `{}` and `{}` axes",
+                    joints[k].name(),
+                    joints[k + 1].name()
+                ),
+            )?;
         }
-        if j[1].a() <= 0.0 || j[2].a() <= 0.0 {
-            return fail("upper arm and forearm lengths a2, a3 must be positive".into());
+        let scale = rows
+            .iter()
+            .map(|r| r.a().abs() + r.d().abs())
+            .sum::<f64>()
+            .max(1e-9);
+        if rows[1].a().abs() <= 1e-9 * scale || rows[2].a().abs() <= 1e-9 * scale {
+            return Err("upper arm and forearm lengths a2, a3 must not be zero".into());
         }
-        let tool = model.last_from_gripper();
-        let u = tool.rotation.column(2);
-        if u.y.abs() > GEOMETRY_TOLERANCE {
-            return fail(
-                "the tool's approach axis is not in the arm plane (its y4 component is not 0)"
-                    .into(),
-            );
+        // Everything after the wrist joint's rotation, in that rotated frame 3: x along
+        // the last link, y across it in the arm plane, z along the wrist axis.
+        let f = rows[3]
+            .fixed(Convention::Standard)
+            .compose(c.table.last_from_gripper());
+        let u = f.rotation.column(2);
+        if u.z.abs() > FAMILY_TOLERANCE {
+            return Err(format!(
+                "the tool's approach axis leaves the arm plane by {:.6} deg",
+                u.z.clamp(-1.0, 1.0).asin().to_degrees()
+            ));
         }
-        let t = tool.translation;
+        deviation = deviation.max(u.z.abs());
+        let h = u.x.hypot(u.y);
+        let base = *c.table.world_from_base();
+        let limits = [0, 1, 2, 3].map(|k| joints[k].limits());
         Ok(Self {
-            base_from_world: model.world_from_base().inverse(),
-            a1: j[0].a(),
-            d1: j[0].d(),
-            l2: j[1].a(),
-            l3: j[2].a(),
-            wx: j[3].a() + t.x,
-            wz: -t.z,
-            delta: j[1].d() + j[2].d() + j[3].d() + t.y,
-            beta: (-u.z).atan2(u.x),
-            cos_beta: u.x / u.x.hypot(u.z),
-            sin_beta: -u.z / u.x.hypot(u.z),
-            offsets: [j[0].theta(), j[1].theta(), j[2].theta(), j[3].theta()],
-            limits: [j[0].limits(), j[1].limits(), j[2].limits(), j[3].limits()],
+            world_from_base: base,
+            base_from_world: base.inverse(),
+            a1: rows[0].a(),
+            d1: rows[0].d(),
+            l2: rows[1].a(),
+            l3: rows[2].a(),
+            wx: f.translation.x,
+            wz: f.translation.y,
+            delta: rows[1].d() + rows[2].d() + f.translation.z,
+            beta: u.y.atan2(u.x),
+            cos_beta: u.x / h,
+            sin_beta: u.y / h,
+            offsets: [0, 1, 2, 3].map(|k| rows[k].theta()),
+            signs: [0, 1, 2, 3].map(|k| c.signs[k]),
+            limits,
+            exact: deviation < 1e-13,
         })
     }
 
@@ -215,6 +277,33 @@ impl ArmGeometry {
     /// Forearm length L3 (m).
     pub fn forearm(&self) -> f64 {
         self.l3
+    }
+    /// Whether the arm is exactly of the family (no polishing needed).
+    pub fn is_exact(&self) -> bool {
+        self.exact
+    }
+
+    /// Gripper centre in world coordinates at `q`, by the family's closed-form position
+    /// kinematics: four `sin_cos` of angle sums instead of four frame updates. With
+    /// `R = a1 + a2 C2 + a3 C23 + wx C234 - wz S234`, `Z = d1 + a2 S2 + a3 S23 + wx S234
+    /// + wz C234` and the lateral offset `L`, the point in the base frame is
+    /// `(R C1 + L S1, R S1 - L C1, Z)`. Exact for an exact family member.
+    #[inline(always)]
+    pub fn gripper_position(&self, q: &[f64]) -> Vector3<f64> {
+        let s = &self.signs;
+        let o = &self.offsets;
+        let t1 = s[0] * q[0] + o[0];
+        let t2 = s[1] * q[1] + o[1];
+        let t23 = t2 + s[2] * q[2] + o[2];
+        let t234 = t23 + s[3] * q[3] + o[3];
+        let (s1, c1) = sin_cos(t1);
+        let (s2, c2) = sin_cos(t2);
+        let (s23, c23) = sin_cos(t23);
+        let (s234, c234) = sin_cos(t234);
+        let r = self.a1 + self.l2 * c2 + self.l3 * c23 + self.wx * c234 - self.wz * s234;
+        let z = self.d1 + self.l2 * s2 + self.l3 * s23 + self.wx * s234 + self.wz * c234;
+        let p = Vector3::new(r * c1 + self.delta * s1, r * s1 - self.delta * c1, z);
+        self.world_from_base.transform_point(&p)
     }
 }
 
@@ -340,7 +429,8 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
             let mut within = true;
             for k in 0..4 {
                 let lim = geo.limits[k];
-                joints[k] = normalize_into_limits(raw[k] - geo.offsets[k], lim, 0.0);
+                joints[k] =
+                    normalize_into_limits(geo.signs[k] * (raw[k] - geo.offsets[k]), lim, 0.0);
                 within &= joints[k] >= lim[0] && joints[k] <= lim[1];
             }
             // Branches coincide only at the boundary of the workspace (elbow stretched or
@@ -374,4 +464,41 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::gripper_pose;
+    use crate::rng::SplitMix64;
+
+    #[test]
+    fn family_position_kinematics_matches_general_fk() {
+        let offset = crate::model::load_model_str(
+            "name = \"g\"\n[units]\nlength = \"mm\"\nangle = \"deg\"\n[robot]\nbase = { translation = [100, -50, 300], rpy = [0, 0, 25] }\n\
+             tool = { translation = [20, 7, 15], rpy = [0, 70, 0] }\n\
+             [[robot.links]]\nname = \"w\"\na = 40\nalpha = 90\nd = 120\ntheta = 10\n\
+             [[robot.links]]\nname = \"s\"\na = 420\nd = 30\ntheta = -5\n\
+             [[robot.links]]\nname = \"e\"\na = 310\nd = -12\ntheta = 20\n\
+             [[robot.links]]\nname = \"r\"\na = 150\nalpha = 90\nd = 8\n",
+            "g.toml",
+        )
+        .unwrap();
+        for model in [crate::model::builtin_model("eggplant").unwrap(), offset] {
+            let geo = model.arm_geometry().expect("family");
+            assert!(geo.is_exact());
+            let mut rng = SplitMix64::new(11);
+            for _ in 0..1000 {
+                let q: Vec<f64> = (0..4).map(|_| rng.uniform(-3.0, 3.0)).collect();
+                let d = (geo.gripper_position(&q) - gripper_pose(&model, &q).translation).norm();
+                assert!(d < 1e-12, "{d}");
+            }
+        }
+        assert!(
+            crate::model::builtin_model("ur5")
+                .unwrap()
+                .arm_geometry()
+                .is_none()
+        );
+    }
 }

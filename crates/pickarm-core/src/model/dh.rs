@@ -1,0 +1,682 @@
+//! Denavit-Hartenberg tables: the rows a model file gives, the fast forward-kinematics
+//! kernel they compile into, and the conversion of any serial chain (joint placements
+//! and axes, as URDF writes them) into D-H rows.
+//!
+//! # From a chain to D-H rows ([`dh_from_chain`])
+//!
+//! The joint axes at the zero configuration are lines `(o_k, z_k)`. Between consecutive
+//! axes k and k+1 the rows need a common normal `x_k`, which this module chooses as
+//! follows (the choice matters only where the normal is not unique):
+//!
+//! * **skew or intersecting axes**: `x_k = (z_k x z_{k+1}) / |z_k x z_{k+1}|`, through the
+//!   closest points of the two lines. The twist `alpha` is then always in `(0, 180)` deg
+//!   and the link length `a` carries the sign (as in the published UR D-H tables);
+//! * **parallel axes**: the normal through the point where the previous normal meets
+//!   axis k (so `d = 0` for that row), pointing from axis k to axis k+1; for
+//!   coincident axes the previous `x` is kept (`a = 0`, `theta = 0`);
+//! * **frame 0** lies on the first axis at the foot of the perpendicular from the chain's
+//!   base origin, with `x_0 = x_1` (so the first joint offset is 0); the base transform
+//!   carries the rest;
+//! * **the last frame** is the frame of the last joint itself (standard: the last row is
+//!   `a = alpha = d = theta = 0`; modified: `theta_n = d_n = 0`); the tool transform
+//!   carries the rest.
+//!
+//! Each z axis points along its joint axis, so the table's joint values are the chain's
+//! (an anti-parallel pair gets `alpha = 180` deg). Nearly parallel axes (the angle below
+//! about 1e-6 rad but not zero) put the common normal far away, where D-H loses
+//! precision; the conversion checks its forward kinematics against the chain's and
+//! refuses a table that disagrees by more than [`DH_TOLERANCE`].
+use nalgebra::{Matrix3, Vector3};
+
+use super::robot::{Joint, JointKind};
+use crate::rng::SplitMix64;
+use crate::spatial::Pose;
+
+type V3 = Vector3<f64>;
+
+/// Largest position disagreement (m, relative to the arm's size above 1 m) allowed
+/// between a converted D-H table and the chain it came from.
+pub const DH_TOLERANCE: f64 = 1e-12;
+
+/// Which Denavit-Hartenberg convention the rows follow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Convention {
+    /// Standard (distal) D-H: `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`; joint i
+    /// moves about / along `z_{i-1}` (the seed paper's eq. 3).
+    Standard,
+    /// Modified (proximal, Craig) D-H: `A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)`,
+    /// with row i holding `a_{i-1}, alpha_{i-1}, d_i, theta_i`; joint i moves about `z_i`.
+    Modified,
+}
+
+impl Convention {
+    /// The name used in model files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Standard => "standard",
+            Self::Modified => "modified",
+        }
+    }
+}
+
+/// The twist angle classified once at compile so forward kinematics can skip the
+/// multiplications of the common 0, +-90 and 180 deg cases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Twist {
+    Zero,
+    Plus90,
+    Minus90,
+    Half,
+    General,
+}
+
+impl Twist {
+    pub(crate) fn classify(cos_alpha: f64, sin_alpha: f64) -> Self {
+        match (cos_alpha, sin_alpha) {
+            (1.0, 0.0) => Self::Zero,
+            (0.0, 1.0) => Self::Plus90,
+            (0.0, -1.0) => Self::Minus90,
+            (-1.0, 0.0) => Self::Half,
+            _ => Self::General,
+        }
+    }
+}
+
+/// One D-H row (SI: m, rad) and the kind of joint it carries.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DhRow {
+    pub(crate) kind: JointKind,
+    pub(crate) a: f64,
+    pub(crate) alpha: f64,
+    pub(crate) d: f64,
+    pub(crate) theta: f64,
+    pub(crate) cos_alpha: f64,
+    pub(crate) sin_alpha: f64,
+    pub(crate) twist: Twist,
+}
+
+impl DhRow {
+    /// A row; the twist's sine and cosine are snapped so 90 deg gives exact zeros.
+    pub fn new(kind: JointKind, a: f64, alpha: f64, d: f64, theta: f64) -> Self {
+        let (s, c) = alpha.sin_cos();
+        let snap = |x: f64| {
+            if x.abs() < 1e-15 {
+                0.0
+            } else if (x.abs() - 1.0).abs() < 1e-15 {
+                x.signum()
+            } else {
+                x
+            }
+        };
+        let (cos_alpha, sin_alpha) = (snap(c), snap(s));
+        Self {
+            kind,
+            a,
+            alpha,
+            d,
+            theta,
+            cos_alpha,
+            sin_alpha,
+            twist: Twist::classify(cos_alpha, sin_alpha),
+        }
+    }
+    /// Revolute or prismatic.
+    pub fn kind(&self) -> JointKind {
+        self.kind
+    }
+    /// Link length a (m).
+    pub fn a(&self) -> f64 {
+        self.a
+    }
+    /// Link twist alpha (rad).
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+    /// Link offset d (m); for a prismatic joint, the offset at joint value 0.
+    pub fn d(&self) -> f64 {
+        self.d
+    }
+    /// Joint offset theta (rad): the D-H angle is `q + theta` for a revolute joint.
+    pub fn theta(&self) -> f64 {
+        self.theta
+    }
+    /// `(cos alpha, sin alpha)`, precomputed.
+    #[inline]
+    pub(crate) fn cs_alpha(&self) -> (f64, f64) {
+        (self.cos_alpha, self.sin_alpha)
+    }
+
+    /// The row's transform at joint value 0 with the joint's own motion left out:
+    /// `A_i(q) = motion(q) * fixed` (standard) or `fixed * motion(q)` (modified), with the
+    /// motion a rotation about or translation along z.
+    pub fn fixed(&self, convention: Convention) -> Pose {
+        let rz = Pose::new(rot_z(self.theta), V3::zeros());
+        let tz = Pose::from_translation(V3::new(0.0, 0.0, self.d));
+        let tx = Pose::from_translation(V3::new(self.a, 0.0, 0.0));
+        let (c, s) = self.cs_alpha();
+        let rx = Pose::new(
+            Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+            V3::zeros(),
+        );
+        match convention {
+            Convention::Standard => rz * tz * tx * rx,
+            Convention::Modified => rx * tx * rz * tz,
+        }
+    }
+}
+
+fn rot_z(t: f64) -> Matrix3<f64> {
+    let (s, c) = t.sin_cos();
+    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// A D-H table: rows, base (world -> frame 0) and tool (frame n -> gripper). The fast
+/// forward-kinematics kernel of a [`Model`](super::Model).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DhTable {
+    pub(crate) convention: Convention,
+    pub(crate) rows: Vec<DhRow>,
+    pub(crate) world_from_base: Pose,
+    pub(crate) last_from_gripper: Pose,
+    /// `Some` when the tool rotation is a signed permutation of axes (e.g. the seed
+    /// paper's Rot(y, 90 deg)): gripper column k = sign_k * last-frame column index_k.
+    pub(crate) tool_axes: Option<[(usize, f64); 3]>,
+}
+
+impl DhTable {
+    /// A table from its parts.
+    pub fn new(
+        convention: Convention,
+        rows: Vec<DhRow>,
+        world_from_base: Pose,
+        last_from_gripper: Pose,
+    ) -> Self {
+        Self {
+            convention,
+            rows,
+            world_from_base,
+            tool_axes: signed_permutation(&last_from_gripper.rotation),
+            last_from_gripper,
+        }
+    }
+    /// The convention of the rows.
+    pub fn convention(&self) -> Convention {
+        self.convention
+    }
+    /// The rows, base first.
+    pub fn rows(&self) -> &[DhRow] {
+        &self.rows
+    }
+    /// World -> D-H frame 0.
+    pub fn world_from_base(&self) -> &Pose {
+        &self.world_from_base
+    }
+    /// D-H frame n -> gripper.
+    pub fn last_from_gripper(&self) -> &Pose {
+        &self.last_from_gripper
+    }
+
+    /// The general chain of this table: `(placements, axes, last_from_gripper)` with every
+    /// joint frame the D-H frame its joint moves (standard: frame i-1 turned by q_i;
+    /// modified: frame i), axes along z. The base stays `world_from_base`.
+    pub(crate) fn chain(&self) -> (Vec<Pose>, Pose) {
+        let n = self.rows.len();
+        let mut placements = Vec::with_capacity(n);
+        match self.convention {
+            Convention::Standard => {
+                placements.push(Pose::IDENTITY);
+                for row in &self.rows[..n.saturating_sub(1)] {
+                    placements.push(row.fixed(self.convention));
+                }
+                let last = self
+                    .rows
+                    .last()
+                    .map_or(Pose::IDENTITY, |r| r.fixed(self.convention));
+                (placements, last.compose(&self.last_from_gripper))
+            }
+            Convention::Modified => {
+                for row in &self.rows {
+                    placements.push(row.fixed(self.convention));
+                }
+                (placements, self.last_from_gripper)
+            }
+        }
+    }
+
+    /// Gripper pose at `q` by plain 4 x 4 products of the rows (the reference the fast
+    /// kernel is tested against). `signs[i]` multiplies joint i's value (all 1 for a
+    /// table read from a file).
+    pub fn gripper_pose_plain(&self, q: &[f64], signs: &[f64]) -> Pose {
+        let mut f = self.world_from_base;
+        for (i, row) in self.rows.iter().enumerate() {
+            let v = q[i] * signs.get(i).copied().unwrap_or(1.0);
+            let motion = match row.kind {
+                JointKind::Revolute => Pose::new(rot_z(v), V3::zeros()),
+                JointKind::Prismatic => Pose::from_translation(V3::new(0.0, 0.0, v)),
+            };
+            let fixed = row.fixed(self.convention);
+            f = match self.convention {
+                Convention::Standard => f * motion * fixed,
+                Convention::Modified => f * fixed * motion,
+            };
+        }
+        f.compose(&self.last_from_gripper)
+    }
+}
+
+/// `Some([(index, sign); 3])` when every column of `r` is +-1 times a unit axis (to
+/// 1e-15), else `None`.
+pub(crate) fn signed_permutation(r: &Matrix3<f64>) -> Option<[(usize, f64); 3]> {
+    let mut out = [(0, 0.0); 3];
+    for (k, slot) in out.iter_mut().enumerate() {
+        let col = r.column(k);
+        let (i, v) = col
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+        if (v.abs() - 1.0).abs() > 1e-15
+            || col
+                .iter()
+                .enumerate()
+                .any(|(j, x)| j != i && x.abs() > 1e-15)
+        {
+            return None;
+        }
+        *slot = (i, v.signum());
+    }
+    Some(out)
+}
+
+/// Why a chain has no accurate D-H table.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DhConversionError {
+    /// The converted table's forward kinematics disagrees with the chain's.
+    #[error(
+        "no accurate D-H table: forward kinematics of the rows differs from the chain's by {error:.3e} m \
+         (joint axes `{first}` and `{second}` are nearly but not exactly parallel, {angle:.3e} rad apart, \
+         so their common normal is {distance:.3e} m away)"
+    )]
+    Inaccurate {
+        /// Largest position difference found (m).
+        error: f64,
+        /// The joint pair with the worst-conditioned common normal.
+        first: String,
+        /// Its partner.
+        second: String,
+        /// The angle between their axes (rad).
+        angle: f64,
+        /// How far along the axes the common normal lies (m).
+        distance: f64,
+    },
+    /// The chain has no joints.
+    #[error("the chain has no joints")]
+    Empty,
+}
+
+/// A joint axis line at the zero configuration, in the chain's base coordinates.
+#[derive(Debug, Clone, Copy)]
+struct AxisLine {
+    point: V3,
+    dir: V3,
+}
+
+/// Sines below this count as parallel axes.
+const PARALLEL_SINE: f64 = 1e-12;
+
+/// A common normal between two axis lines: its feet on each and its direction.
+struct Normal {
+    on_first: V3,
+    on_second: V3,
+    x: V3,
+    /// Distance of the feet from the reference point along the first axis (conditioning).
+    reach: f64,
+}
+
+fn common_normal(l0: &AxisLine, l1: &AxisLine, reference: V3, previous_x: V3) -> Normal {
+    let n = l0.dir.cross(&l1.dir);
+    let s = n.norm();
+    if s < PARALLEL_SINE {
+        let w = l1.point - reference;
+        let v = w - l0.dir * w.dot(&l0.dir);
+        if v.norm() <= 1e-12 {
+            return Normal {
+                on_first: reference,
+                on_second: reference,
+                x: previous_x,
+                reach: 0.0,
+            };
+        }
+        return Normal {
+            on_first: reference,
+            on_second: reference + v,
+            x: v / v.norm(),
+            reach: 0.0,
+        };
+    }
+    let x = n / s;
+    let w = l0.point - l1.point;
+    let b = l0.dir.dot(&l1.dir);
+    let d = l0.dir.dot(&w);
+    let e = l1.dir.dot(&w);
+    let denom = s * s;
+    let t0 = (b * e - d) / denom;
+    let t1 = (e - b * d) / denom;
+    let on_first = l0.point + l0.dir * t0;
+    Normal {
+        on_first,
+        on_second: l1.point + l1.dir * t1,
+        x,
+        reach: (on_first - reference).norm(),
+    }
+}
+
+/// A right-handed frame with origin `o`, z axis `z` and x axis `x` (re-orthogonalised).
+fn frame(o: V3, z: V3, x: V3) -> Pose {
+    let x = (x - z * x.dot(&z)).normalize();
+    let y = z.cross(&x);
+    Pose::new(Matrix3::from_columns(&[x, y, z]), o)
+}
+
+/// Any unit vector perpendicular to `z`, preferring the projection of `hint`.
+fn perpendicular(z: V3, hint: V3) -> V3 {
+    for h in [hint, V3::x(), V3::y()] {
+        let v = h - z * h.dot(&z);
+        if v.norm() > 1e-6 {
+            return v.normalize();
+        }
+    }
+    unreachable!("x and y cannot both be parallel to a unit z")
+}
+
+/// Rounds rounding noise to exact values: |x| below 1e-14 to 0.
+fn clean(x: f64) -> f64 {
+    if x.abs() < 1e-14 { 0.0 } else { x }
+}
+
+/// Rounds an angle within 1e-14 rad of a multiple of 90 deg to that multiple.
+fn clean_angle(x: f64) -> f64 {
+    use std::f64::consts::FRAC_PI_2;
+    let k = (x / FRAC_PI_2).round();
+    if (x - k * FRAC_PI_2).abs() < 1e-14 {
+        k * FRAC_PI_2
+    } else {
+        x
+    }
+}
+
+/// The row between two consecutive D-H frames (`prev_from_next`), for a joint of `kind`.
+fn row_between(convention: Convention, t: &Pose, kind: JointKind) -> DhRow {
+    let r = &t.rotation;
+    let p = &t.translation;
+    let (a, alpha, d, theta) = match convention {
+        Convention::Standard => {
+            let theta = r[(1, 0)].atan2(r[(0, 0)]);
+            let alpha = r[(2, 1)].atan2(r[(2, 2)]);
+            let (s, c) = theta.sin_cos();
+            (p.x * c + p.y * s, alpha, p.z, theta)
+        }
+        Convention::Modified => {
+            let theta = (-r[(0, 1)]).atan2(r[(0, 0)]);
+            let alpha = (-r[(1, 2)]).atan2(r[(2, 2)]);
+            let (s, c) = alpha.sin_cos();
+            (p.x, alpha, -s * p.y + c * p.z, theta)
+        }
+    };
+    DhRow::new(
+        kind,
+        clean(a),
+        clean_angle(alpha),
+        clean(d),
+        clean_angle(clean(theta)),
+    )
+}
+
+/// A D-H table converted from a chain, with the joint-value signs it needs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConvertedDh {
+    /// The table.
+    pub table: DhTable,
+    /// `+1` or `-1` per joint: the table's joint value is `sign * q`. All `+1` unless the
+    /// conversion was asked to align parallel axes.
+    pub signs: Vec<f64>,
+    /// Largest position difference from the chain's forward kinematics found in the
+    /// check (m).
+    pub max_error: f64,
+}
+
+/// Converts a serial chain (`world_from_base`, joints with placements and axes,
+/// `last_from_gripper`) into a D-H table of `convention` whose forward kinematics equals
+/// the chain's (see the module docs for the choices made). With `align_parallel`,
+/// an axis anti-parallel to its predecessor is turned around (its sign becomes -1) so
+/// parallel axes get `alpha = 0`: the canonical form the closed-form IK classifies.
+pub fn dh_from_chain(
+    world_from_base: &Pose,
+    joints: &[Joint],
+    last_from_gripper: &Pose,
+    convention: Convention,
+    align_parallel: bool,
+) -> Result<ConvertedDh, DhConversionError> {
+    let n = joints.len();
+    if n == 0 {
+        return Err(DhConversionError::Empty);
+    }
+    // Joint frames at q = 0 in base coordinates, and their axis lines.
+    let mut frames = Vec::with_capacity(n);
+    let mut f = Pose::IDENTITY;
+    for j in joints {
+        f = f.compose(&j.parent_from_joint);
+        frames.push(f);
+    }
+    let gripper = f.compose(last_from_gripper);
+    let mut signs = vec![1.0; n];
+    let mut lines: Vec<AxisLine> = frames
+        .iter()
+        .zip(joints)
+        .map(|(f, j)| AxisLine {
+            point: f.translation,
+            dir: (f.rotation * j.axis).normalize(),
+        })
+        .collect();
+    if align_parallel {
+        for k in 1..n {
+            let (prev, cur) = (lines[k - 1].dir, lines[k].dir);
+            if prev.cross(&cur).norm() < PARALLEL_SINE && prev.dot(&cur) < 0.0 {
+                lines[k].dir = -cur;
+                signs[k] = -1.0;
+            }
+        }
+    }
+
+    // Frame 0's origin: the foot of the perpendicular from the base origin on axis 1.
+    let l0 = lines[0];
+    let origin0 = l0.point - l0.dir * l0.point.dot(&l0.dir);
+    let mut normals = Vec::with_capacity(n.saturating_sub(1));
+    let mut reference = origin0;
+    let mut previous_x = perpendicular(l0.dir, frames[0].rotation.column(0).into_owned());
+    for k in 0..n - 1 {
+        let nk = common_normal(&lines[k], &lines[k + 1], reference, previous_x);
+        reference = nk.on_second;
+        previous_x = nk.x;
+        normals.push(nk);
+    }
+    let first_x = normals.first().map_or(previous_x, |nk| nk.x);
+
+    // D-H frames in base coordinates.
+    let dh_frames: Vec<Pose> = match convention {
+        Convention::Standard => {
+            let mut fs = vec![frame(origin0, l0.dir, first_x)];
+            for (k, nk) in normals.iter().enumerate() {
+                fs.push(frame(nk.on_second, lines[k + 1].dir, nk.x));
+            }
+            let last = *fs.last().expect("frame 0");
+            fs.push(last);
+            fs
+        }
+        Convention::Modified => {
+            let mut fs = Vec::with_capacity(n + 1);
+            for (k, nk) in normals.iter().enumerate() {
+                fs.push(frame(nk.on_first, lines[k].dir, nk.x));
+            }
+            fs.push(frame(reference, lines[n - 1].dir, previous_x));
+            let first = fs[0];
+            fs.insert(0, first);
+            fs
+        }
+    };
+    let rows: Vec<DhRow> = (0..n)
+        .map(|k| {
+            let t = dh_frames[k].inverse().compose(&dh_frames[k + 1]);
+            row_between(convention, &t, joints[k].kind)
+        })
+        .collect();
+    let table = DhTable::new(
+        convention,
+        rows,
+        world_from_base.compose(&dh_frames[0]),
+        dh_frames[n].inverse().compose(&gripper),
+    );
+
+    // Check: the table against the chain at the zero configuration and seeded random ones.
+    let scale = 1.0f64.max(
+        frames
+            .iter()
+            .map(|f| f.translation.norm())
+            .fold(gripper.translation.norm(), f64::max),
+    );
+    let mut rng = SplitMix64::new(0xD4_7AB1E);
+    let mut q = vec![0.0; n];
+    let mut max_error = 0.0f64;
+    for trial in 0..8 {
+        for (qi, j) in q.iter_mut().zip(joints) {
+            *qi = if trial == 0 {
+                0.0
+            } else {
+                match j.kind {
+                    JointKind::Revolute => rng.uniform(-3.0, 3.0),
+                    JointKind::Prismatic => rng.uniform(-0.5, 0.5) * scale,
+                }
+            };
+        }
+        let chain =
+            super::robot::chain_gripper_pose(world_from_base, joints, last_from_gripper, &q);
+        let dh = table.gripper_pose_plain(&q, &signs);
+        let e = (chain.translation - dh.translation).norm()
+            + (chain.rotation - dh.rotation).abs().max() * scale;
+        max_error = max_error.max(e);
+    }
+    if !(max_error <= DH_TOLERANCE * scale) {
+        let (k, worst) = normals
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.reach.total_cmp(&b.1.reach))
+            .map(|(k, nk)| (k, nk.reach))
+            .unwrap_or((0, 0.0));
+        let angle = if n > 1 {
+            lines[k].dir.cross(&lines[k + 1].dir).norm().asin()
+        } else {
+            0.0
+        };
+        return Err(DhConversionError::Inaccurate {
+            error: max_error,
+            first: joints[k].name.clone(),
+            second: joints[(k + 1).min(n - 1)].name.clone(),
+            angle,
+            distance: worst,
+        });
+    }
+    Ok(ConvertedDh {
+        table,
+        signs,
+        max_error,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::gripper_pose;
+    use crate::model::builtin_model;
+
+    /// Every built-in converted to both conventions (with and without aligned parallel
+    /// axes) has the forward kinematics of the file's rows.
+    #[test]
+    fn builtins_round_trip_through_both_conventions() {
+        for name in crate::model::BUILTIN_NAMES {
+            let model = builtin_model(name).unwrap();
+            for convention in [Convention::Standard, Convention::Modified] {
+                for align in [false, true] {
+                    let c = dh_from_chain(
+                        model.world_from_base(),
+                        model.joints(),
+                        model.last_from_gripper(),
+                        convention,
+                        align,
+                    )
+                    .unwrap();
+                    let mut rng = SplitMix64::new(5);
+                    for _ in 0..200 {
+                        let q: Vec<f64> =
+                            (0..model.dof()).map(|_| rng.uniform(-4.0, 4.0)).collect();
+                        let a = gripper_pose(&model, &q);
+                        let b = c.table.gripper_pose_plain(&q, &c.signs);
+                        assert!(
+                            (a.translation - b.translation).norm() < 1e-12
+                                && (a.rotation - b.rotation).abs().max() < 1e-12,
+                            "{name} {convention:?} align={align}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// The eggplant chain converts back to the rows of its model file.
+    #[test]
+    fn eggplant_rows_are_recovered() {
+        let model = builtin_model("eggplant").unwrap();
+        let c = dh_from_chain(
+            model.world_from_base(),
+            model.joints(),
+            model.last_from_gripper(),
+            Convention::Standard,
+            false,
+        )
+        .unwrap();
+        let rows = c.table.rows();
+        let given = model.dh_given().unwrap().rows();
+        for k in 0..3 {
+            assert!((rows[k].a() - given[k].a()).abs() < 1e-15, "a{k}");
+            assert!(
+                (rows[k].alpha() - given[k].alpha()).abs() < 1e-15,
+                "alpha{k}"
+            );
+            assert!(rows[k].d().abs() < 1e-15 && rows[k].theta().abs() < 1e-15);
+        }
+        assert!((c.table.world_from_base().translation.z - 0.34).abs() < 1e-15);
+    }
+
+    /// Nearly parallel axes (1e-9 rad apart) have no accurate D-H table: refused, named.
+    #[test]
+    fn nearly_parallel_axes_are_refused_with_the_joint_names() {
+        let axis_y = V3::y();
+        let tilt = Pose::new(
+            *nalgebra::Rotation3::from_axis_angle(&V3::z_axis(), 1e-9).matrix(),
+            V3::new(0.4, 0.0, 0.0),
+        );
+        let joints = vec![
+            Joint::new(
+                "a",
+                JointKind::Revolute,
+                Pose::IDENTITY,
+                axis_y,
+                [-1.0, 1.0],
+            ),
+            Joint::new("b", JointKind::Revolute, tilt, axis_y, [-1.0, 1.0]),
+        ];
+        let tool = Pose::from_translation(V3::new(0.3, 0.0, 0.0));
+        let e = dh_from_chain(&Pose::IDENTITY, &joints, &tool, Convention::Standard, false)
+            .unwrap_err();
+        assert!(e.to_string().contains("`a` and `b`"), "{e}");
+    }
+}
