@@ -211,7 +211,7 @@ fn broken_model_file_reports_file_line_and_column() {
     std::fs::write(&path, &text).unwrap();
     let o = pickarm(&["info", "--model", path.to_str().unwrap()]);
     assert!(o.status.success());
-    assert!(stdout(&o).contains("reach (sum of link offsets from joint 1): 880 mm"));
+    assert!(stdout(&o).contains("reach (sum of link offsets from the base): 880 mm"));
 }
 
 #[test]

@@ -20,6 +20,7 @@
 //! they compute, after MuJoCo and Pinocchio.
 #![warn(missing_docs)]
 
+pub mod convert;
 pub mod design;
 pub mod expr;
 pub mod kinematics;

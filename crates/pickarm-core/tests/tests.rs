@@ -5,4 +5,5 @@ mod ik_analytic;
 mod ik_numeric;
 mod mbd;
 mod model_files;
+mod urdf;
 mod workspace;

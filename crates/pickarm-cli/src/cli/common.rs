@@ -1,20 +1,62 @@
 //! Helpers shared by the subcommands: model lookup, value parsing, unit formatting.
 use anyhow::{Context, Result, anyhow, bail};
 use nalgebra::Vector3;
-use pickarm_core::model::{JointKind, Model, load_model};
+use pickarm_core::model::{JointKind, Model, UrdfOptions, load_model_with};
 
-/// The `--model` argument: a built-in name or a path.
+/// The `--model` argument: a built-in name or a path, and for URDF files the chain.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ModelArg {
-    /// Built-in model name or path to a model file (TOML).
+    /// Built-in model name, or a path to a model file (TOML) or a URDF file (.urdf).
     #[arg(long, short, default_value = "eggplant")]
     pub model: String,
+    /// URDF: the end link of the chain (default: the only end link of the longest chain
+    /// of movable joints).
+    #[arg(long, value_name = "LINK")]
+    pub tip: Option<String>,
+    /// URDF: the base link of the chain (default: the root link).
+    #[arg(long, value_name = "LINK")]
+    pub base: Option<String>,
+    /// URDF: a directory `package://PKG/...` mesh names are found in (as DIR/PKG/...);
+    /// may be repeated.
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_path: Vec<std::path::PathBuf>,
 }
 
 impl ModelArg {
-    /// Loads and compiles the model.
+    /// The URDF chain options of these arguments.
+    pub fn urdf_options(&self) -> UrdfOptions {
+        UrdfOptions {
+            tip: self.tip.clone(),
+            base: self.base.clone(),
+            package_paths: self.package_path.clone(),
+        }
+    }
+
+    /// Loads and compiles the model; load warnings go to stderr.
     pub fn load(&self) -> Result<Model> {
-        Ok(load_model(&self.model)?)
+        let (model, warnings) = load_model_with(&self.model, &self.urdf_options())?;
+        for w in warnings {
+            eprintln!("warning: {w}");
+        }
+        Ok(model)
+    }
+
+    /// Loads the model's mechanism (its `[mechanism]`, or generated from the chain).
+    pub fn load_mechanism(&self) -> Result<pickarm_core::mbd::Mechanism> {
+        Ok(pickarm_core::mbd::load_mechanism_with(
+            &self.model,
+            &self.urdf_options(),
+        )?)
+    }
+
+    /// The mechanism to simulate: a generated one without motions gets the default
+    /// drive, with a note on stderr.
+    pub fn load_driven_mechanism(&self) -> Result<pickarm_core::mbd::Mechanism> {
+        let (mech, note) = pickarm_core::mbd::with_default_drive(self.load_mechanism()?);
+        if let Some(n) = note {
+            eprintln!("note: {n}");
+        }
+        Ok(mech)
     }
 }
 

@@ -2,7 +2,7 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::mbd::{SimulationOptions, crosscheck, load_mechanism};
+use pickarm_core::mbd::{SimulationOptions, crosscheck};
 use serde_json::json;
 
 use super::common::{ModelArg, TimeGridArg, trim_num};
@@ -25,7 +25,7 @@ pub struct CrosscheckArgs {
 /// Runs `pickarm crosscheck`: exit 0 when the position difference is within
 /// `--tolerance` of the reach and the orientation difference within `--tolerance` rad.
 pub fn run(args: &CrosscheckArgs) -> Result<ExitCode> {
-    let mech = load_mechanism(&args.model.model)?;
+    let mech = args.model.load_driven_mechanism()?;
     let options = SimulationOptions {
         check_violations: false,
         ..args.grid.options()

@@ -47,7 +47,14 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     let (ls, lsym) = length_scale(&model);
     println!("== pickarm demo: the eggplant picking arm of the seed paper ==\n");
     println!("-- Structure and D-H parameters (Table 1) --");
-    print!("{}", describe(&model));
+    let mech = pickarm_core::mbd::load_mechanism("eggplant")?;
+    print!(
+        "{}",
+        describe(
+            &model,
+            &pickarm_core::model::model_info(&model, Some(&mech))
+        )
+    );
     println!("\n-- Forward kinematics at the zero configuration (eq. 4, corrected a_y sign) --");
     let q0 = model.zero_configuration();
     print_pose("gripper", &gripper_pose(&model, &q0), ls, lsym);

@@ -43,6 +43,7 @@ pub fn run(args: &FkArgs) -> Result<ExitCode> {
             "model": model.name(),
             "length_unit": lsym,
             "joints": q,
+            "joint_names": model.joints().iter().map(|j| j.name()).collect::<Vec<_>>(),
             "tool": { "position": [p.x, p.y, p.z], "matrix": gripper.to_rows(ls) },
         });
         if args.frames {

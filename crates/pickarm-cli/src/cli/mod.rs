@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 
 mod animate;
 mod common;
+mod convert;
 mod crosscheck;
 mod demo;
 mod expr;
@@ -35,6 +36,8 @@ enum Command {
     Info(info::InfoArgs),
     /// Print a built-in model (eggplant, puma560, ur5) as a model file, to start your own from.
     Model(model::ModelArgs),
+    /// Convert a model (built-in, TOML or URDF) to URDF or to a D-H model file, checking its FK.
+    Convert(convert::ConvertArgs),
     /// Forward kinematics: gripper pose (and every joint frame) at given joint values.
     Fk(fk::FkArgs),
     /// Inverse kinematics: joint values that put the gripper at a target.
@@ -66,6 +69,7 @@ pub fn main() -> ExitCode {
         Command::Demo(a) => demo::run(a),
         Command::Info(a) => info::run(a),
         Command::Model(a) => model::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Fk(a) => fk::run(a),
         Command::Ik(a) => ik::run(a),
         Command::Expr(a) => expr::run(a),

@@ -21,6 +21,7 @@ pub struct ReportArgs {
 pub fn run(args: &ReportArgs) -> Result<ExitCode> {
     let options = StudyOptions {
         model: args.model.model.clone(),
+        urdf: args.model.urdf_options(),
         out: args.out.clone(),
         ..StudyOptions::default()
     };

@@ -4,9 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::mbd::{
-    FloorSubject, Freedom, SimulationResults, Violation, load_mechanism, simulate,
-};
+use pickarm_core::mbd::{FloorSubject, Freedom, SimulationResults, Violation, simulate};
 use pickarm_core::spatial::rpy_from_rotation;
 use serde_json::json;
 
@@ -31,7 +29,7 @@ pub struct SimulateArgs {
 
 /// Runs `pickarm simulate`.
 pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
-    let mech = load_mechanism(&args.model.model)?;
+    let mech = args.model.load_driven_mechanism()?;
     let options = args.grid.options();
     let res = simulate(&mech, &options)?;
     let csv = write_results(&args.out, &res)?;

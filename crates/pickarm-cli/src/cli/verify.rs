@@ -2,7 +2,7 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::mbd::{VerifyOptions, VerifyReport, load_mechanism, verify};
+use pickarm_core::mbd::{VerifyOptions, VerifyReport, verify};
 use serde_json::json;
 
 use super::common::ModelArg;
@@ -22,7 +22,7 @@ pub struct VerifyArgs {
 
 /// Runs `pickarm verify`: exit 0 when verified, 1 when not.
 pub fn run(args: &VerifyArgs) -> Result<ExitCode> {
-    let mech = load_mechanism(&args.model.model)?;
+    let mech = args.model.load_mechanism()?;
     let report = verify(
         &mech,
         &VerifyOptions {

@@ -47,6 +47,8 @@ pub struct StudyOutput {
 pub struct StudyOptions {
     /// Built-in model name or path.
     pub model: String,
+    /// The chain of a URDF model (`--tip`, `--base`, `--package-path`).
+    pub urdf: pickarm_core::model::UrdfOptions,
     /// Output folder (created; existing files other than the study's are kept).
     pub out: PathBuf,
     /// Animation settings.
@@ -61,6 +63,7 @@ impl Default for StudyOptions {
     fn default() -> Self {
         Self {
             model: "eggplant".into(),
+            urdf: Default::default(),
             out: PathBuf::from("pickarm-out"),
             animation: AnimationOptions::default(),
             workspace_samples: 4_000_000,
@@ -79,8 +82,11 @@ pub(super) fn fmt(x: f64, digits: usize) -> String {
 }
 
 /// Simulates the model's mechanism (as [`mbd::simulate`] with the file's settings).
-pub fn simulate_model(model: &str) -> Result<(Mechanism, SimulationResults)> {
-    let mech = mbd::load_mechanism(model)?;
+pub fn simulate_model(
+    model: &str,
+    urdf: &pickarm_core::model::UrdfOptions,
+) -> Result<(Mechanism, SimulationResults)> {
+    let (mech, _) = mbd::with_default_drive(mbd::load_mechanism_with(model, urdf)?);
     let results = mbd::simulate(&mech, &SimulationOptions::default())?;
     Ok((mech, results))
 }
@@ -156,7 +162,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     const STAGES: u64 = 8;
     let dir = &options.out;
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let model = pickarm_core::model::load_model(&options.model)?;
+    let (model, _) = pickarm_core::model::load_model_with(&options.model, &options.urdf)?;
     let (ls, lsym) = (
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
@@ -367,7 +373,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
 
     // 5. Verify.
     progress("verify", 3, STAGES);
-    let mech = mbd::load_mechanism(&options.model)?;
+    let mech = mbd::load_mechanism_with(&options.model, &options.urdf)?;
     let verify = mbd::verify(&mech, &VerifyOptions::default());
     let s = report.section("Model verify");
     s.push(Block::Pre(verify_text(&verify)));
@@ -385,6 +391,12 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     // 6. Simulation (a mechanism with free coordinates cannot run kinematically: the
     // report then says why and skips the simulation parts).
     progress("simulation", 4, STAGES);
+    let (mech, drive_note) = mbd::with_default_drive(mech);
+    if let Some(note) = drive_note {
+        report
+            .section("Simulation")
+            .push(Block::Paragraph(format!("Note: {note}.")));
+    }
     match mbd::simulate(&mech, &SimulationOptions::default()) {
         Ok(results) => simulation_sections(
             &mut report,

@@ -154,7 +154,7 @@ impl Draft {
 /// part is a solid aluminium cylinder from its joint to the next joint (or a short one
 /// along the axis when they coincide), marked [`MassOrigin::Default`]. Its shape is the
 /// body's visuals (a mesh that could not be loaded is replaced by that cylinder), else
-/// the cylinder. Returns the draft and the load warnings (stand-in shapes).
+/// the cylinder. Returns the draft and its warnings.
 pub(crate) fn draft_from_model(model: &Model) -> (Draft, Vec<String>) {
     let n = model.dof();
     let zero = model.zero_configuration();
@@ -234,15 +234,8 @@ pub(crate) fn draft_from_model(model: &Model) -> (Draft, Vec<String>) {
         });
     }
     draft.markers.push(("gripper".into(), PartId(n), gripper));
-    let mut warnings = Vec::new();
-    if stand_ins > 0 {
-        warnings.push(format!(
-            "{stand_ins} mesh{} could not be loaded (file not found, or not STL): drawn as {} stand-in cylinder{} along the link",
-            if stand_ins == 1 { "" } else { "es" },
-            if stand_ins == 1 { "a" } else { "" },
-            if stand_ins == 1 { "" } else { "s" },
-        ));
-    }
+    // The loader already warned about the meshes it could not load.
+    let warnings = Vec::new();
     (draft, warnings)
 }
 
@@ -339,6 +332,94 @@ pub fn hold_still(mech: &Mechanism) -> Mechanism {
         })
         .collect();
     rebuild(out)
+}
+
+/// A rest-to-rest cosine move from 0 to `amplitude` over `duration` seconds, then held:
+/// `f = A (1 - cos(pi t / T)) / 2` (zero velocity at both ends).
+#[derive(Debug, Clone, Copy)]
+struct CosineMove {
+    amplitude: f64,
+    duration: f64,
+}
+
+impl super::function::TimeFunction for CosineMove {
+    fn eval(&self, time: f64) -> Result<[f64; 3], String> {
+        let (a, t) = (self.amplitude, self.duration);
+        if time >= t {
+            return Ok([a, 0.0, 0.0]);
+        }
+        let w = std::f64::consts::PI / t;
+        let (s, c) = (w * time.max(0.0)).sin_cos();
+        Ok([a * (1.0 - c) / 2.0, a * w * s / 2.0, a * w * w * c / 2.0])
+    }
+}
+
+/// The default drive of a generated mechanism that has no motions: every joint moves
+/// from its zero value by a smooth rest-to-rest cosine move over `duration` seconds, to
+/// 45 deg (revolute) or 0.1 m (prismatic) toward its farther limit, at most 90 % of the
+/// way to it. Used by `simulate` so a URDF or D-H arm without drives can be simulated.
+pub fn sweep_motions(mech: &Mechanism, duration: f64) -> Mechanism {
+    let mut out = mech.clone();
+    out.motions = (0..mech.joints.len())
+        .filter_map(|k| {
+            let j = &mech.joints[k];
+            let freedom = j.freedom?;
+            let step = match freedom {
+                Freedom::Rotational => std::f64::consts::FRAC_PI_4,
+                Freedom::Translational => 0.1,
+            };
+            let [lo, hi] = j.limits;
+            let (room, sign) = if hi.max(0.0) >= (-lo).max(0.0) {
+                (hi.max(0.0), 1.0)
+            } else {
+                ((-lo).max(0.0), -1.0)
+            };
+            let amplitude = sign * step.min(0.9 * room);
+            let unit = match freedom {
+                Freedom::Rotational => "rad",
+                Freedom::Translational => "m",
+            };
+            Some(Motion {
+                name: format!("{}_motion", j.name),
+                joint: JointId(k),
+                kind: MotionType::Displacement,
+                freedom,
+                function: MotionFunction::new(
+                    format!("{amplitude:.6} {unit} * (1 - cos(pi*time/{duration}))/2"),
+                    1.0,
+                    std::sync::Arc::new(CosineMove {
+                        amplitude,
+                        duration,
+                    }),
+                ),
+                initial: None,
+                initial_velocity: 0.0,
+            })
+        })
+        .collect();
+    rebuild(out)
+}
+
+/// A mechanism ready to simulate: a robot's mechanism without motions (generated, or
+/// with parts whose joints are the robot's) gets the [`sweep_motions`] over its run's
+/// end time, with a note saying so; any other one is returned as it is.
+pub fn with_default_drive(mech: Mechanism) -> (Mechanism, Option<String>) {
+    let chain_joints = mech.robot.as_ref().is_some_and(|robot| {
+        mech.joints
+            .iter()
+            .filter(|j| j.freedom.is_some())
+            .all(|j| robot.joint_index(&j.name).is_some())
+    });
+    if !(mech.motions.is_empty() && chain_joints) {
+        return (mech, None);
+    }
+    let end = mech.simulation.end;
+    let driven = sweep_motions(&mech, end);
+    let note = format!(
+        "the model has no motions: every joint is driven by a smooth rest-to-rest move over {end} s \
+         (45 deg or 0.1 m toward its farther limit); add [[mechanism.motions]] or use `traj` for your own"
+    );
+    (driven, Some(note))
 }
 
 /// Recompiles the equations of a mechanism whose motions changed.

@@ -1,6 +1,5 @@
 //! Model file -> [`Mechanism`]: checks, units to SI, errors located `file:line:column`.
 use std::ops::Range;
-use std::path::Path;
 
 use nalgebra::Vector3;
 use toml::Spanned;
@@ -11,8 +10,8 @@ use super::function::MotionFunction;
 use super::mechanism::{Freedom, JointId, JointType, Mechanism, Motion, MotionType};
 use crate::expr::{DriveFunction, Expr, LintMode, SplineTables};
 use crate::model::{
-    BUILTIN_NAMES, DisplayUnits, MechanismSpec, Model, ModelError, ModelSpec, SourcePos,
-    builtin_source, compile, compile_units, parse_spec,
+    DisplayUnits, MechanismSpec, Model, ModelError, ModelSpec, SourcePos, UrdfOptions,
+    check_toml_options, compile, compile_units, load_urdf_str, parse_spec, resolve_model_source,
 };
 
 type V3 = Vector3<f64>;
@@ -20,24 +19,27 @@ type V3 = Vector3<f64>;
 pub(super) use crate::model::Locator as Loc;
 
 /// A built-in model name or a model-file path (what `--model` takes), compiled with its
-/// mechanism: the file's `[mechanism]`, or the one generated from its D-H rows.
+/// mechanism: the file's `[mechanism]`, or the one generated from its robot chain.
 pub fn load_mechanism(name_or_path: &str) -> Result<Mechanism, ModelError> {
-    if let Some(text) = builtin_source(name_or_path) {
-        return load_mechanism_str(text, &format!("<builtin:{name_or_path}>"));
+    load_mechanism_with(name_or_path, &UrdfOptions::default())
+}
+
+/// [`load_mechanism`] with the URDF chain options; a URDF model's mechanism is generated
+/// from its chain (parts with the URDF's inertials), with the load warnings.
+pub fn load_mechanism_with(
+    name_or_path: &str,
+    options: &UrdfOptions,
+) -> Result<Mechanism, ModelError> {
+    let source = resolve_model_source(name_or_path)?;
+    check_toml_options(&source, options)?;
+    if source.urdf {
+        let (model, warnings) =
+            load_urdf_str(&source.text, &source.file, source.dir.as_deref(), options)?;
+        let mut mech = super::build::mechanism_from_model(&model);
+        mech.warnings.splice(0..0, warnings);
+        return Ok(mech);
     }
-    let path = Path::new(name_or_path);
-    if !path.exists() {
-        return Err(ModelError::UnknownModel {
-            name: name_or_path.to_string(),
-            builtins: BUILTIN_NAMES.join(", "),
-        });
-    }
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
-        file: file.clone(),
-        message: e.to_string(),
-    })?;
-    load_mechanism_str(&text, &file)
+    load_mechanism_str(&source.text, &source.file)
 }
 
 /// Parses and compiles model-file text with its mechanism. The `[robot]` section is

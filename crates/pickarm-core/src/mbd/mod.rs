@@ -46,6 +46,7 @@ mod error;
 mod function;
 mod geometry;
 mod linalg;
+mod mass;
 mod mechanism;
 mod simulate;
 mod solve;
@@ -55,8 +56,11 @@ mod tests;
 mod verify;
 mod violations;
 
-pub use build::{ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_model};
-pub use compile::{compile_mechanism, load_mechanism, load_mechanism_str};
+pub use build::{
+    ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_model, sweep_motions,
+    with_default_drive,
+};
+pub use compile::{compile_mechanism, load_mechanism, load_mechanism_str, load_mechanism_with};
 pub use crosscheck::{CrosscheckReport, crosscheck};
 pub use data::{
     MechanismData, SolverOptions, get_driver_force, get_joint_displacement, get_joint_reaction,
@@ -66,6 +70,7 @@ pub use data::{
 pub use error::MbdError;
 pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
 pub use geometry::MassProperties;
+pub use mass::{PartMassProperties, has_default_masses, mass_properties_table};
 pub use mechanism::{
     Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Mechanism, Motion,
     MotionId, MotionType, Part, PartId, SimulationSettings,

@@ -12,6 +12,7 @@ use super::dh::{Convention, DhRow, DhTable, dh_from_chain};
 use super::robot::{Joint, JointKind, Kernel, Model, ModelFormat};
 use super::spec::{FrameSpec, ModelSpec};
 use super::units::{AngleUnit, DisplayUnits, LengthUnit};
+use super::urdf::{UrdfOptions, load_urdf_str};
 use crate::kinematics::ik::ArmGeometry;
 use crate::spatial::Pose;
 
@@ -34,29 +35,143 @@ pub fn load_model_str(text: &str, file: &str) -> Result<Model, ModelError> {
     compile(&spec, text, file)
 }
 
-/// Reads, checks and compiles a model file.
-pub fn load_model_file(path: &Path) -> Result<Model, ModelError> {
+/// Largest model, zone, study or scenario file read (bytes).
+pub const MAX_MODEL_FILE_BYTES: u64 = 64 << 20;
+
+/// Reads a text file of at most [`MAX_MODEL_FILE_BYTES`]: a larger file (or a device that
+/// never ends) and a file that is not UTF-8 are errors naming the file (and the line and
+/// column of the first bad byte).
+pub fn read_model_text(path: &Path) -> Result<String, ModelError> {
+    use std::io::Read;
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+    let io = |e: std::io::Error| ModelError::Io {
         file: file.clone(),
         message: e.to_string(),
-    })?;
+    };
+    let f = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    f.take(MAX_MODEL_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_MODEL_FILE_BYTES {
+        return Err(ModelError::Io {
+            file,
+            message: format!("larger than the {MAX_MODEL_FILE_BYTES}-byte limit for model files"),
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let good = e.utf8_error().valid_up_to();
+        let prefix = String::from_utf8_lossy(&e.as_bytes()[..good]).into_owned();
+        ModelError::Invalid {
+            file: file.clone(),
+            pos: SourcePos::from_offset(&prefix, good),
+            message: "not UTF-8 text".into(),
+        }
+    })
+}
+
+/// Reads, checks and compiles a model file (TOML).
+pub fn load_model_file(path: &Path) -> Result<Model, ModelError> {
+    let file = path.display().to_string();
+    let text = read_model_text(path)?;
     load_model_str(&text, &file)
 }
 
-/// A built-in model by name, else a model file by path (what `--model` takes).
+/// A built-in model by name, else a model file by path (what `--model` takes): TOML, or
+/// URDF when the file name ends in `.urdf` (`.xml`) or the text starts with `<`.
 pub fn load_model(name_or_path: &str) -> Result<Model, ModelError> {
+    load_model_with(name_or_path, &UrdfOptions::default()).map(|(m, _)| m)
+}
+
+/// The text of a model, found by [`resolve_model_source`]: a built-in, a TOML file or a
+/// URDF file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelSource {
+    /// The file's text.
+    pub text: String,
+    /// The name errors give: the path as written, or `<builtin:NAME>`.
+    pub file: String,
+    /// The folder relative paths in the file are resolved against (None for built-ins).
+    pub dir: Option<std::path::PathBuf>,
+    /// Whether the text is URDF (else a TOML model file).
+    pub urdf: bool,
+}
+
+/// The one resolver for "a built-in name or a path" that every loader uses (models,
+/// mechanisms, studies, scenarios): a built-in model's text, else the file's text (at
+/// most [`MAX_MODEL_FILE_BYTES`], UTF-8). A file is URDF when its name ends in `.urdf`
+/// (or `.xml`) or its text starts with `<`.
+pub fn resolve_model_source(name_or_path: &str) -> Result<ModelSource, ModelError> {
     if let Some(text) = builtin_source(name_or_path) {
-        return load_model_str(text, &format!("<builtin:{name_or_path}>"));
+        return Ok(ModelSource {
+            text: text.to_string(),
+            file: format!("<builtin:{name_or_path}>"),
+            dir: None,
+            urdf: false,
+        });
     }
     let path = Path::new(name_or_path);
-    if path.exists() {
-        return load_model_file(path);
+    if path.is_file() {
+        let text = read_model_text(path)?;
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        let urdf =
+            matches!(ext.as_deref(), Some("urdf" | "xml")) || text.trim_start().starts_with('<');
+        return Ok(ModelSource {
+            text,
+            file: name_or_path.to_string(),
+            dir: path.parent().map(Path::to_path_buf),
+            urdf,
+        });
+    }
+    if std::fs::symlink_metadata(path).is_ok() {
+        // A directory, a dangling link or a link loop: say what the OS says.
+        let message = match std::fs::metadata(path) {
+            Err(e) => e.to_string(),
+            Ok(m) if m.is_dir() => "is a directory, not a model file".to_string(),
+            Ok(_) => "not a regular file".to_string(),
+        };
+        return Err(ModelError::Io {
+            file: name_or_path.to_string(),
+            message,
+        });
     }
     Err(ModelError::UnknownModel {
         name: name_or_path.to_string(),
         builtins: BUILTIN_NAMES.join(", "),
     })
+}
+
+/// `--tip` / `--base` given for a TOML model: an error.
+pub(crate) fn check_toml_options(
+    source: &ModelSource,
+    options: &UrdfOptions,
+) -> Result<(), ModelError> {
+    if !source.urdf && (options.tip.is_some() || options.base.is_some()) {
+        return Err(ModelError::Options {
+            message: format!(
+                "--tip and --base choose a chain in a URDF file; `{}` is a TOML model",
+                source.file
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// [`load_model`] with the URDF chain options (`--tip`, `--base`, `--package-path`);
+/// returns the model and its load warnings. The options are errors for TOML models.
+pub fn load_model_with(
+    name_or_path: &str,
+    options: &UrdfOptions,
+) -> Result<(Model, Vec<String>), ModelError> {
+    let source = resolve_model_source(name_or_path)?;
+    check_toml_options(&source, options)?;
+    if source.urdf {
+        return load_urdf_str(&source.text, &source.file, source.dir.as_deref(), options);
+    }
+    Ok((load_model_str(&source.text, &source.file)?, Vec::new()))
 }
 
 /// The declared `[units]` of a spec, checked (errors point at the unit's value).

@@ -565,7 +565,7 @@ pub fn dh_from_chain(
             + (chain.rotation - dh.rotation).abs().max() * scale;
         max_error = max_error.max(e);
     }
-    if !(max_error <= DH_TOLERANCE * scale) {
+    if max_error.is_nan() || max_error > DH_TOLERANCE * scale {
         let (k, worst) = normals
             .iter()
             .enumerate()

@@ -49,6 +49,21 @@ pub enum ModelError {
         /// What is wrong, in one sentence.
         message: String,
     },
+    /// The chain asked for does not exist in the file (unknown link, several end links,
+    /// no movable joint).
+    #[error("{file}: {message}")]
+    Chain {
+        /// File name as given.
+        file: String,
+        /// What is wrong, and the choices there are.
+        message: String,
+    },
+    /// An option does not apply to this kind of model file (`--tip` for a TOML model).
+    #[error("{message}")]
+    Options {
+        /// What is wrong.
+        message: String,
+    },
     /// `--model NAME` named neither a built-in model nor an existing file.
     #[error("no built-in model or file named `{name}` (built-in models: {builtins})")]
     UnknownModel {

@@ -14,27 +14,35 @@ mod builtin;
 mod compile;
 mod dh;
 mod error;
+mod info;
 mod mechanism_spec;
 mod robot;
 mod spec;
 mod units;
+pub mod urdf;
 
 pub use body::{Body, Inertial, Shape, TriangleMesh, Visual};
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
+pub(crate) use compile::check_toml_options;
 pub(crate) use compile::compile_units;
+pub use compile::{
+    MAX_MODEL_FILE_BYTES, ModelSource, compile, load_model, load_model_file, load_model_str,
+    load_model_with, parse_spec, read_model_text, resolve_model_source,
+};
 pub(crate) use compile::{ModelParts, assemble_model};
-pub use compile::{compile, load_model, load_model_file, load_model_str, parse_spec};
 pub(crate) use dh::Twist;
 pub use dh::{
     Convention, ConvertedDh, DH_TOLERANCE, DhConversionError, DhRow, DhTable, dh_from_chain,
 };
 pub(crate) use error::Locator;
 pub use error::{ModelError, SourcePos};
+pub use info::{DhInfo, DhRowInfo, JointInfo, ModelInfo, TransformInfo, model_info};
 pub use mechanism_spec::{
     BoxSpec, CylinderSpec, GeometrySpec, MarkerSpec, MechanismJointSpec, MechanismSpec, MotionSpec,
     PartSpec, SimulationSpec,
 };
+pub(crate) use robot::Kernel;
 pub use robot::{Joint, JointKind, Model, ModelFormat, rotation_z_to};
-pub(crate) use robot::{Kernel, chain_gripper_pose};
 pub use spec::{FrameSpec, LinkSpec, ModelSpec, RobotSpec, UnitsSpec};
 pub use units::{AngleUnit, DisplayUnits, LengthUnit};
+pub use urdf::{UrdfOptions, load_urdf_file, load_urdf_str};

@@ -159,6 +159,7 @@ pub enum ModelFormat {
 
 /// How a model's fast forward kinematics is computed.
 #[derive(Debug, Clone, PartialEq)]
+#[allow(clippy::large_enum_variant)] // one per model, read in every FK call: no box
 pub(crate) enum Kernel {
     /// D-H rows, column by column (the rows of the file, or converted from the chain).
     Dh(DhTable),

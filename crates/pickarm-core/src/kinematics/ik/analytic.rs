@@ -468,7 +468,6 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::kinematics::gripper_pose;
     use crate::rng::SplitMix64;
 

@@ -1,0 +1,119 @@
+//! `pickarm convert`: a model to URDF or to a D-H model file, with the forward
+//! kinematics of the result checked against the source.
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Result, bail};
+use pickarm_core::convert::{fk_agreement, model_to_toml, model_to_urdf};
+use pickarm_core::model::{Convention, Model, UrdfOptions, load_model_str, load_urdf_str};
+
+use super::common::ModelArg;
+use crate::post::write_atomic;
+
+/// The formats `convert` writes.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// URDF (links with inertials, joints, the gripper frame as a link).
+    Urdf,
+    /// A D-H model file (TOML) with the parts as `[mechanism]`.
+    Toml,
+}
+
+/// D-H convention of a written model file.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConventionArg {
+    /// Standard (distal) D-H.
+    Standard,
+    /// Modified (proximal, Craig) D-H.
+    Modified,
+}
+
+/// Arguments of `pickarm convert`.
+#[derive(clap::Args, Debug)]
+pub struct ConvertArgs {
+    /// Built-in model name, or a model file (TOML) or URDF file.
+    #[arg(value_name = "MODEL")]
+    source: String,
+    /// URDF: the end link of the chain.
+    #[arg(long, value_name = "LINK")]
+    tip: Option<String>,
+    /// URDF: the base link of the chain.
+    #[arg(long, value_name = "LINK")]
+    base: Option<String>,
+    /// URDF: a directory `package://` mesh names are found in; may be repeated.
+    #[arg(long = "package-path", value_name = "DIR")]
+    package_path: Vec<PathBuf>,
+    /// The format to write.
+    #[arg(long)]
+    to: Format,
+    /// D-H convention of a model file (`--to toml`).
+    #[arg(long, value_enum, default_value = "standard")]
+    convention: ConventionArg,
+    /// Write here instead of standard output.
+    #[arg(long, short)]
+    out: Option<PathBuf>,
+}
+
+/// Configurations the written model's forward kinematics is compared at.
+const CHECK_SAMPLES: usize = 1000;
+
+/// Largest FK disagreement accepted (m, and rotation-matrix entries).
+const CHECK_TOLERANCE: f64 = 1e-9;
+
+/// Runs `pickarm convert`.
+pub fn run(args: &ConvertArgs) -> Result<ExitCode> {
+    let arg = ModelArg {
+        model: args.source.clone(),
+        tip: args.tip.clone(),
+        base: args.base.clone(),
+        package_path: args.package_path.clone(),
+    };
+    let model = arg.load()?;
+    let mech = arg.load_mechanism().ok();
+    let (text, back, warnings) = match args.to {
+        Format::Urdf => {
+            let e = model_to_urdf(&model, mech.as_ref());
+            let options = UrdfOptions {
+                tip: Some(e.tip_link.clone()),
+                ..UrdfOptions::default()
+            };
+            let (back, _) = load_urdf_str(&e.text, "<converted>", None, &options)?;
+            (e.text, back, e.warnings)
+        }
+        Format::Toml => {
+            let convention = match args.convention {
+                ConventionArg::Standard => Convention::Standard,
+                ConventionArg::Modified => Convention::Modified,
+            };
+            let (text, warnings) = model_to_toml(&model, mech.as_ref(), convention)?;
+            let back: Model = load_model_str(&text, "<converted>")?;
+            (text, back, warnings)
+        }
+    };
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    let fk = fk_agreement(
+        &model,
+        &back,
+        CHECK_SAMPLES,
+        pickarm_core::rng::DEFAULT_SEED,
+    );
+    eprintln!(
+        "FK agreement with the source over {} configurations: position {:.2e} m, rotation {:.2e}",
+        fk.samples, fk.max_position_error, fk.max_rotation_error
+    );
+    if !(fk.max_position_error <= CHECK_TOLERANCE && fk.max_rotation_error <= CHECK_TOLERANCE) {
+        bail!(
+            "the converted model's forward kinematics differs from the source's by more than {CHECK_TOLERANCE:e}: nothing written"
+        );
+    }
+    match &args.out {
+        Some(path) => {
+            write_atomic(path, text.as_bytes())?;
+            eprintln!("wrote {}", path.display());
+        }
+        None => print!("{text}"),
+    }
+    Ok(ExitCode::SUCCESS)
+}

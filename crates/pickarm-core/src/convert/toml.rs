@@ -1,0 +1,288 @@
+//! Any model as a D-H model file: the rows (converted from the chain with the documented
+//! choice of common normals, see [`crate::model::dh_from_chain`]), base and tool, limits,
+//! and the parts' mass properties as a `[mechanism]`, under a comment block with the
+//! table in the paper's form.
+use std::fmt::Write;
+
+use super::links::{Attachment, axis_frame, export_links};
+use super::urdf::num;
+use crate::mbd::{MassOrigin, Mechanism};
+use crate::model::{
+    AngleUnit, Convention, DhConversionError, JointKind, LengthUnit, Model, ModelFormat,
+    dh_from_chain,
+};
+use crate::spatial::{Pose, rpy_from_rotation};
+
+fn frame(p: &Pose, ls: f64, asc: f64) -> String {
+    let t = p.translation * ls;
+    let r = rpy_from_rotation(&p.rotation).map(|a| a * asc);
+    format!(
+        "{{ translation = [{}, {}, {}], rpy = [{}, {}, {}] }}",
+        num(t.x),
+        num(t.y),
+        num(t.z),
+        num(r[0]),
+        num(r[1]),
+        num(r[2])
+    )
+}
+
+fn quote(s: &str) -> String {
+    format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
+}
+
+/// The model file text (D-H rows of `convention`) of `model`. Lengths are written in the
+/// model's length unit (metres for URDF), angles in degrees. `mech` supplies the parts
+/// as for [`model_to_urdf`](super::model_to_urdf). Errors when the chain has no accurate
+/// D-H form (nearly parallel axes).
+pub fn model_to_toml(
+    model: &Model,
+    mech: Option<&Mechanism>,
+    convention: Convention,
+) -> Result<(String, Vec<String>), DhConversionError> {
+    let c = dh_from_chain(
+        model.world_from_base(),
+        model.joints(),
+        model.last_from_gripper(),
+        convention,
+        false,
+    )?;
+    let length = match model.format() {
+        ModelFormat::Urdf => LengthUnit::Metre,
+        ModelFormat::Toml => model.display_units().length,
+    };
+    let angle = AngleUnit::Degree;
+    let (ls, asc) = (length.from_si(), angle.from_si());
+    let (lsym, asym) = (length.symbol(), "°");
+    let mut out = String::new();
+    let source = match model.format() {
+        ModelFormat::Urdf => format!(
+            "the URDF chain {} -> {} of `{}`",
+            model.base_link(),
+            model.tip_link(),
+            model.name()
+        ),
+        ModelFormat::Toml => format!("the model `{}`", model.name()),
+    };
+    let _ = writeln!(
+        out,
+        "# D-H model of {source}, written by pickarm {} ({} convention).",
+        env!("CARGO_PKG_VERSION"),
+        convention.name()
+    );
+    let _ = writeln!(out, "#");
+    let _ = writeln!(
+        out,
+        "# | i | joint | theta | alpha | a [{lsym}] | d [{lsym}] | range |"
+    );
+    let _ = writeln!(out, "# |---|---|---|---|---|---|---|");
+    for (i, (j, r)) in model.joints().iter().zip(c.table.rows()).enumerate() {
+        let range = if j.is_unlimited() {
+            "unlimited".to_string()
+        } else {
+            let s = match j.kind() {
+                JointKind::Revolute => asc,
+                JointKind::Prismatic => ls,
+            };
+            let u = if j.kind() == JointKind::Revolute {
+                asym
+            } else {
+                lsym
+            };
+            format!("{:.4} .. {:.4} {u}", j.limits()[0] * s, j.limits()[1] * s)
+        };
+        let theta = match j.kind() {
+            JointKind::Revolute => format!("q{} + {:.4}{asym}", i + 1, r.theta() * asc),
+            JointKind::Prismatic => format!("{:.4}{asym}", r.theta() * asc),
+        };
+        let d = match j.kind() {
+            JointKind::Revolute => format!("{:.6}", r.d() * ls),
+            JointKind::Prismatic => format!("q{} + {:.6}", i + 1, r.d() * ls),
+        };
+        let _ = writeln!(
+            out,
+            "# | {} | {} | {theta} | {:.4}{asym} | {:.6} | {d} | {range} |",
+            i + 1,
+            j.name(),
+            r.alpha() * asc,
+            r.a() * ls
+        );
+    }
+    let _ = writeln!(out, "#");
+    let _ = writeln!(
+        out,
+        "# Common normals: between skew or intersecting axes x_i = z_(i-1) x z_i (alpha in (0, 180) deg,\n\
+         # a signed); between parallel axes the normal through the previous one's foot (d = 0);\n\
+         # frame 0 on the first axis under the base origin with x_0 = x_1; the last frame is the last\n\
+         # joint's own, the tool transform carries the rest. FK of these rows equals the source's."
+    );
+    let _ = writeln!(out, "name = {}", quote(model.name()));
+    let _ = writeln!(out);
+    let _ = writeln!(out, "[units]");
+    let _ = writeln!(out, "length = {}", quote(lsym));
+    let _ = writeln!(out, "angle = \"deg\"");
+    let _ = writeln!(out);
+    let _ = writeln!(out, "[robot]");
+    let _ = writeln!(out, "convention = {}", quote(convention.name()));
+    let _ = writeln!(out, "base = {}", frame(c.table.world_from_base(), ls, asc));
+    let _ = writeln!(
+        out,
+        "tool = {}",
+        frame(c.table.last_from_gripper(), ls, asc)
+    );
+    for (j, r) in model.joints().iter().zip(c.table.rows()) {
+        let vs = match j.kind() {
+            JointKind::Revolute => asc,
+            JointKind::Prismatic => ls,
+        };
+        let _ = writeln!(out);
+        let _ = writeln!(out, "[[robot.links]]");
+        let _ = writeln!(out, "name = {}", quote(j.name()));
+        let _ = writeln!(out, "type = {}", quote(j.kind().name()));
+        let _ = writeln!(out, "a = {}", num(r.a() * ls));
+        let _ = writeln!(out, "alpha = {}", num(r.alpha() * asc));
+        let _ = writeln!(out, "d = {}", num(r.d() * ls));
+        let _ = writeln!(out, "theta = {}", num(r.theta() * asc));
+        let [lo, hi] = j.limits();
+        if lo.is_finite() || hi.is_finite() {
+            let f = |x: f64| {
+                if x.is_finite() {
+                    num(x * vs)
+                } else if x > 0.0 {
+                    "inf".into()
+                } else {
+                    "-inf".into()
+                }
+            };
+            let _ = writeln!(out, "limits = [{}, {}]", f(lo), f(hi));
+        }
+        for (key, v) in [
+            ("max_velocity", j.max_velocity()),
+            ("max_acceleration", j.max_acceleration()),
+            ("max_jerk", j.max_jerk()),
+        ] {
+            if let Some(v) = v {
+                let _ = writeln!(out, "{key} = {}", num(v * vs));
+            }
+        }
+    }
+    let warnings = write_mechanism(&mut out, model, mech, ls, asc);
+    Ok((out, warnings))
+}
+
+/// `[mechanism]`: the parts (declared mass properties), the joint markers (z along the
+/// axes) and joints, and the gripper marker; no motions.
+fn write_mechanism(
+    out: &mut String,
+    model: &Model,
+    mech: Option<&Mechanism>,
+    ls: f64,
+    asc: f64,
+) -> Vec<String> {
+    let (links, warnings) = export_links(model, mech);
+    // Made-up masses are not written: without parts the model gets the same defaults.
+    let declared = links
+        .iter()
+        .any(|l| matches!(l.mass_origin, Some(o) if o != MassOrigin::Default));
+    if !declared {
+        return warnings;
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "# Parts with their mass properties (kg; centre of mass and inertia in world axes at\n\
+         # the zero configuration, kg*{}^2), joints between markers on the joint axes.",
+        if ls > 1.0 { "mm" } else { "m" }
+    );
+    let _ = writeln!(out, "[mechanism]");
+    let point = |v: nalgebra::Vector3<f64>| {
+        format!("[{}, {}, {}]", num(v.x * ls), num(v.y * ls), num(v.z * ls))
+    };
+    for l in links.iter().skip(1).filter(|l| l.part.is_some()) {
+        let _ = writeln!(out);
+        let _ = writeln!(out, "[[mechanism.parts]]");
+        let _ = writeln!(out, "name = {}", quote(&l.name));
+        if l.mass_origin == Some(MassOrigin::Default) {
+            let _ = writeln!(
+                out,
+                "# made up by pickarm: a solid aluminium cylinder along the link"
+            );
+        }
+        let Some(i) = &l.inertial else { continue };
+        let w = i.transformed(&l.frame);
+        let t = w.inertia * (ls * ls);
+        let _ = writeln!(out, "mass = {}", num(w.mass));
+        let _ = writeln!(out, "cm = {}", point(w.cm));
+        let _ = writeln!(
+            out,
+            "inertia = [{}, {}, {}, {}, {}, {}]",
+            num(t[(0, 0)]),
+            num(t[(1, 1)]),
+            num(t[(2, 2)]),
+            num(t[(0, 1)]),
+            num(t[(0, 2)]),
+            num(t[(1, 2)])
+        );
+    }
+    let part_of = |k: usize| -> String {
+        if k == 0 || links[k].part.is_none() {
+            "ground".into()
+        } else {
+            links[k].name.clone()
+        }
+    };
+    let marker = |name: &str, part: &str, pose: &Pose| {
+        let r = rpy_from_rotation(&pose.rotation).map(|a| a * asc);
+        format!(
+            "\n[[mechanism.markers]]\nname = {}\npart = {}\nposition = {}\nrpy = [{}, {}, {}]\n",
+            quote(name),
+            quote(part),
+            point(pose.translation),
+            num(r[0]),
+            num(r[1]),
+            num(r[2])
+        )
+    };
+    let mut joints = String::new();
+    for (idx, l) in links.iter().enumerate() {
+        let Some(parent) = l.parent else { continue };
+        match l.attachment {
+            Attachment::Chain(k) => {
+                let f = axis_frame(model, k);
+                let j = &model.joints()[k];
+                out.push_str(&marker(&format!("{}_i", j.name()), &part_of(idx), &f));
+                out.push_str(&marker(&format!("{}_j", j.name()), &part_of(parent), &f));
+                let kind = match j.kind() {
+                    JointKind::Revolute => "revolute",
+                    JointKind::Prismatic => "translational",
+                };
+                let _ = write!(
+                    joints,
+                    "\n[[mechanism.joints]]\nname = {}\ntype = \"{kind}\"\ni = {}\nj = {}\n",
+                    quote(j.name()),
+                    quote(&format!("{}_i", j.name())),
+                    quote(&format!("{}_j", j.name()))
+                );
+            }
+            Attachment::Fixed if l.part.is_some() => {
+                let name = format!("{}_fix", l.name);
+                out.push_str(&marker(&format!("{name}_i"), &part_of(idx), &l.frame));
+                out.push_str(&marker(&format!("{name}_j"), &part_of(parent), &l.frame));
+                let _ = write!(
+                    joints,
+                    "\n[[mechanism.joints]]\nname = {}\ntype = \"fixed\"\ni = {}\nj = {}\n",
+                    quote(&name),
+                    quote(&format!("{name}_i")),
+                    quote(&format!("{name}_j"))
+                );
+            }
+            _ => {}
+        }
+    }
+    let last = links.len() - 1;
+    let tip_parent = links[last].parent.expect("the gripper link has a parent");
+    out.push_str(&marker("gripper", &part_of(tip_parent), &links[last].frame));
+    out.push_str(&joints);
+    let _ = writeln!(out, "\n[simulation]\noutputs = [\"gripper\"]");
+    warnings
+}

@@ -1,0 +1,357 @@
+//! The serial chain of a URDF tree: base link -> tip link, fixed joints merged into
+//! placements, bodies with merged inertials and visuals.
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::mesh::{read_stl, resolve_mesh};
+use super::parse::{UrdfGeometry, UrdfJoint, UrdfJointType, UrdfRobot, UrdfShape};
+use crate::model::error::{Locator, ModelError};
+use crate::model::{
+    AngleUnit, Body, DisplayUnits, Inertial, Joint, JointKind, LengthUnit, Model, ModelFormat,
+    ModelParts, Shape, Visual, assemble_model,
+};
+use crate::spatial::Pose;
+
+/// How to cut a chain out of a URDF tree, and where its meshes are.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct UrdfOptions {
+    /// The end link (default: the only end link of the longest chain of movable joints).
+    pub tip: Option<String>,
+    /// The base link (default: the root link).
+    pub base: Option<String>,
+    /// Directories `package://PKG/...` mesh names are looked up in (as `DIR/PKG/...`,
+    /// then `DIR/...`).
+    pub package_paths: Vec<PathBuf>,
+}
+
+fn is_movable(kind: UrdfJointType) -> bool {
+    matches!(
+        kind,
+        UrdfJointType::Revolute | UrdfJointType::Continuous | UrdfJointType::Prismatic
+    )
+}
+
+/// Builds the model of the chain `options` selects. Returns it with load warnings.
+pub(crate) fn urdf_model(
+    robot: &UrdfRobot,
+    loc: &Locator,
+    urdf_dir: Option<&Path>,
+    options: &UrdfOptions,
+) -> Result<(Model, Vec<String>), ModelError> {
+    let chain_err = |message: String| ModelError::Chain {
+        file: loc.file.to_string(),
+        message,
+    };
+    let link_names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+    let link_index: HashMap<&str, usize> = link_names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (*n, i))
+        .collect();
+    // Tree structure: each link's parent joint, each link's child joints.
+    let mut parent_joint: Vec<Option<usize>> = vec![None; robot.links.len()];
+    let mut child_joints: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
+    for (k, j) in robot.joints.iter().enumerate() {
+        let c = link_index[j.child.as_str()];
+        if let Some(other) = parent_joint[c] {
+            return Err(loc.at_offset(
+                j.offset,
+                format!(
+                    "link `{}` has two parent joints, `{}` and `{}` (a URDF is a tree)",
+                    j.child, robot.joints[other].name, j.name
+                ),
+            ));
+        }
+        parent_joint[c] = Some(k);
+        child_joints[link_index[j.parent.as_str()]].push(k);
+    }
+    let roots: Vec<&str> = (0..robot.links.len())
+        .filter(|&l| parent_joint[l].is_none())
+        .map(|l| link_names[l])
+        .collect();
+    let root = match roots.as_slice() {
+        [r] => *r,
+        [] => return Err(chain_err("the links form a loop: no root link".into())),
+        many => {
+            return Err(chain_err(format!(
+                "several root links ({}): a URDF has one",
+                many.join(", ")
+            )));
+        }
+    };
+    let unknown = |what: &str, name: &str| {
+        chain_err(format!(
+            "no link `{name}` in the URDF ({what}); links: {}",
+            link_names.join(", ")
+        ))
+    };
+    let base = match &options.base {
+        Some(b) => *link_index
+            .get(b.as_str())
+            .ok_or_else(|| unknown("--base", b))?,
+        None => link_index[root],
+    };
+    // Movable-joint depth of every link below the base.
+    let mut depth: Vec<Option<usize>> = vec![None; robot.links.len()];
+    let mut stack = vec![(base, 0usize)];
+    while let Some((l, d)) = stack.pop() {
+        depth[l] = Some(d);
+        for &j in &child_joints[l] {
+            let joint = &robot.joints[j];
+            stack.push((
+                link_index[joint.child.as_str()],
+                d + usize::from(is_movable(joint.kind)),
+            ));
+        }
+    }
+    let tip = match &options.tip {
+        Some(t) => {
+            let t = *link_index
+                .get(t.as_str())
+                .ok_or_else(|| unknown("--tip", t))?;
+            if depth[t].is_none() {
+                return Err(chain_err(format!(
+                    "link `{}` is not below the base link `{}`",
+                    link_names[t], link_names[base]
+                )));
+            }
+            t
+        }
+        None => {
+            let leaves: Vec<usize> = (0..robot.links.len())
+                .filter(|&l| depth[l].is_some() && child_joints[l].is_empty())
+                .collect();
+            let best = leaves.iter().filter_map(|&l| depth[l]).max().unwrap_or(0);
+            let candidates: Vec<usize> = leaves
+                .iter()
+                .copied()
+                .filter(|&l| depth[l] == Some(best))
+                .collect();
+            match candidates.as_slice() {
+                [one] => *one,
+                many => {
+                    return Err(chain_err(format!(
+                        "several end links are {best} movable joints from `{}`: choose one with --tip ({})",
+                        link_names[base],
+                        many.iter()
+                            .map(|&l| link_names[l])
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )));
+                }
+            }
+        }
+    };
+    // The path base -> tip as joint indices.
+    let mut path = Vec::new();
+    let mut l = tip;
+    while l != base {
+        let j = parent_joint[l].expect("the tip is below the base");
+        path.push(j);
+        l = link_index[robot.joints[j].parent.as_str()];
+    }
+    path.reverse();
+
+    // Joints: fixed ones merged into the next placement (or the tool).
+    let mut joints = Vec::new();
+    let mut pending = Pose::IDENTITY;
+    let mut on_chain = vec![false; robot.joints.len()];
+    for &j in &path {
+        let uj = &robot.joints[j];
+        on_chain[j] = true;
+        match uj.kind {
+            UrdfJointType::Fixed => pending = pending.compose(&uj.origin),
+            UrdfJointType::Floating | UrdfJointType::Planar => {
+                return Err(loc.at_offset(
+                    uj.offset,
+                    format!(
+                        "joint `{}` on the chain is {}: pickarm models serial chains of revolute and prismatic joints",
+                        uj.name,
+                        if uj.kind == UrdfJointType::Floating { "floating" } else { "planar" }
+                    ),
+                ));
+            }
+            _ if uj.mimic => {
+                return Err(loc.at_offset(
+                    uj.offset,
+                    format!(
+                        "joint `{}` on the chain is a mimic joint: choose a --tip whose chain has independent joints only",
+                        uj.name
+                    ),
+                ));
+            }
+            kind => {
+                joints.push(chain_joint(uj, kind, pending.compose(&uj.origin)));
+                pending = Pose::IDENTITY;
+            }
+        }
+    }
+    if joints.is_empty() {
+        return Err(chain_err(format!(
+            "no movable joint between `{}` and `{}`",
+            link_names[base], link_names[tip]
+        )));
+    }
+    let last_from_gripper = pending;
+
+    // Bodies: every link below the base belongs to the body of the last chain joint
+    // above it; its pose in that body's frame follows the joints held at 0.
+    let n = joints.len();
+    let mut bodies: Vec<Body> = (0..=n).map(|_| Body::default()).collect();
+    let mut held = Vec::new();
+    let mut warnings = Vec::new();
+    let mut missing_meshes = Vec::new();
+    let mut stack = vec![(base, 0usize, Pose::IDENTITY)];
+    let mut movable_seen = 0usize;
+    let mut body_of_joint: HashMap<usize, usize> = HashMap::new();
+    for &j in &path {
+        if is_movable(robot.joints[j].kind) {
+            movable_seen += 1;
+            body_of_joint.insert(j, movable_seen);
+        }
+    }
+    while let Some((l, b, body_from_link)) = stack.pop() {
+        let link = &robot.links[l];
+        let body = &mut bodies[b];
+        if body.name.is_empty() {
+            body.name = link.name.clone();
+        }
+        body.links.push(link.name.clone());
+        if let Some(i) = &link.inertial {
+            let pose = body_from_link.compose(&i.origin);
+            let part = Inertial {
+                mass: i.mass,
+                cm: pose.translation,
+                inertia: pose.rotation * i.inertia * pose.rotation.transpose(),
+            };
+            body.inertial = Some(match &body.inertial {
+                None => part,
+                Some(prev) => prev.combine(&part),
+            });
+        }
+        for (shapes, out) in [
+            (&link.visuals, &mut body.visuals),
+            (&link.collisions, &mut body.collisions),
+        ] {
+            for s in shapes {
+                out.push(visual(
+                    s,
+                    &body_from_link,
+                    urdf_dir,
+                    options,
+                    &mut missing_meshes,
+                ));
+            }
+        }
+        for &j in &child_joints[l] {
+            let uj = &robot.joints[j];
+            let c = link_index[uj.child.as_str()];
+            match body_of_joint.get(&j) {
+                Some(&nb) => stack.push((c, nb, Pose::IDENTITY)),
+                None => {
+                    if is_movable(uj.kind) && !on_chain[j] {
+                        held.push(uj.name.clone());
+                    }
+                    stack.push((c, b, body_from_link.compose(&uj.origin)));
+                }
+            }
+        }
+    }
+    if !held.is_empty() {
+        held.sort();
+        warnings.push(format!(
+            "joints off the chain are held at 0 and move with their bodies: {}",
+            held.join(", ")
+        ));
+    }
+    if !missing_meshes.is_empty() {
+        missing_meshes.sort();
+        missing_meshes.dedup();
+        let shown: Vec<&str> = missing_meshes.iter().take(3).map(String::as_str).collect();
+        warnings.push(format!(
+            "{} mesh file{} not loaded ({}{}): replaced by primitive stand-ins",
+            missing_meshes.len(),
+            if missing_meshes.len() == 1 { "" } else { "s" },
+            shown.join(", "),
+            if missing_meshes.len() > 3 {
+                ", ..."
+            } else {
+                ""
+            }
+        ));
+    }
+    let model = assemble_model(ModelParts {
+        name: robot.name.clone(),
+        format: ModelFormat::Urdf,
+        world_from_base: Pose::IDENTITY,
+        joints,
+        last_from_gripper,
+        bodies,
+        base_link: link_names[base].to_string(),
+        tip_link: link_names[tip].to_string(),
+        dh_given: None,
+        display: DisplayUnits {
+            length: LengthUnit::Metre,
+            angle: AngleUnit::Radian,
+        },
+    });
+    Ok((model, warnings))
+}
+
+fn chain_joint(uj: &UrdfJoint, kind: UrdfJointType, placement: Pose) -> Joint {
+    let (jk, limits) = match kind {
+        UrdfJointType::Continuous => (JointKind::Revolute, [f64::NEG_INFINITY, f64::INFINITY]),
+        UrdfJointType::Prismatic => {
+            let l = uj.limit.as_ref().expect("checked at parse");
+            (JointKind::Prismatic, [l.lower, l.upper])
+        }
+        _ => {
+            let l = uj.limit.as_ref().expect("checked at parse");
+            (JointKind::Revolute, [l.lower, l.upper])
+        }
+    };
+    let mut joint = Joint::new(uj.name.clone(), jk, placement, uj.axis, limits);
+    if let Some(l) = &uj.limit {
+        joint.max_velocity = (l.velocity > 0.0).then_some(l.velocity);
+        joint.max_effort = (l.effort > 0.0).then_some(l.effort);
+    }
+    joint
+}
+
+fn visual(
+    s: &UrdfShape,
+    body_from_link: &Pose,
+    urdf_dir: Option<&Path>,
+    options: &UrdfOptions,
+    missing: &mut Vec<String>,
+) -> Visual {
+    let shape = match &s.geometry {
+        UrdfGeometry::Box(size) => Shape::Box { size: *size },
+        UrdfGeometry::Cylinder { radius, length } => Shape::Cylinder {
+            radius: *radius,
+            length: *length,
+        },
+        UrdfGeometry::Sphere(radius) => Shape::Sphere { radius: *radius },
+        UrdfGeometry::Mesh { filename, scale } => {
+            let stl = filename.to_ascii_lowercase().ends_with(".stl");
+            let mesh = resolve_mesh(filename, urdf_dir, &options.package_paths)
+                .filter(|_| stl)
+                .and_then(|p| read_stl(&p).ok())
+                .map(Arc::new);
+            if mesh.is_none() {
+                missing.push(filename.clone());
+            }
+            Shape::Mesh {
+                filename: filename.clone(),
+                scale: *scale,
+                mesh,
+            }
+        }
+    };
+    Visual {
+        origin: body_from_link.compose(&s.origin),
+        shape,
+        color: s.color,
+    }
+}

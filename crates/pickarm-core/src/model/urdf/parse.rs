@@ -1,0 +1,473 @@
+//! URDF text -> a plain tree of links and joints, every element with its source offset.
+//!
+//! Read with `roxmltree` (positions for every node and attribute, so each error names
+//! the line and column); the URDF semantics are ours. Only the direct children of
+//! `<robot>` count (`<transmission>` blocks also contain `<joint>` tags). Ignored, as
+//! kinematics does not need them: `<transmission>`, `<gazebo>`, `<dynamics>`,
+//! `<calibration>`, `<safety_controller>`, collision `<material>`s.
+use std::collections::HashMap;
+
+use nalgebra::{Matrix3, Vector3};
+use roxmltree::{Document, Node};
+
+use crate::model::error::{Locator, ModelError, SourcePos};
+use crate::spatial::Pose;
+
+type V3 = Vector3<f64>;
+
+/// A URDF `<geometry>` as written.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum UrdfGeometry {
+    Box(V3),
+    Cylinder { radius: f64, length: f64 },
+    Sphere(f64),
+    Mesh { filename: String, scale: V3 },
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct UrdfShape {
+    pub origin: Pose,
+    pub geometry: UrdfGeometry,
+    pub color: Option<[f32; 4]>,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct UrdfInertial {
+    /// Link frame -> inertial frame.
+    pub origin: Pose,
+    pub mass: f64,
+    /// About the centre of mass, inertial-frame axes.
+    pub inertia: Matrix3<f64>,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct UrdfLink {
+    pub name: String,
+    pub inertial: Option<UrdfInertial>,
+    pub visuals: Vec<UrdfShape>,
+    pub collisions: Vec<UrdfShape>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum UrdfJointType {
+    Revolute,
+    Continuous,
+    Prismatic,
+    Fixed,
+    Floating,
+    Planar,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct UrdfLimit {
+    pub lower: f64,
+    pub upper: f64,
+    pub velocity: f64,
+    pub effort: f64,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct UrdfJoint {
+    pub name: String,
+    pub offset: usize,
+    pub kind: UrdfJointType,
+    pub parent: String,
+    pub child: String,
+    /// Parent link frame -> joint frame.
+    pub origin: Pose,
+    pub axis: V3,
+    pub limit: Option<UrdfLimit>,
+    pub mimic: bool,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct UrdfRobot {
+    pub name: String,
+    pub links: Vec<UrdfLink>,
+    pub joints: Vec<UrdfJoint>,
+}
+
+/// Parses URDF text. `loc` names the file in errors.
+pub(crate) fn parse_urdf(loc: &Locator) -> Result<UrdfRobot, ModelError> {
+    let doc = Document::parse(loc.text).map_err(|e| {
+        let p = e.pos();
+        ModelError::Invalid {
+            file: loc.file.to_string(),
+            pos: SourcePos {
+                line: p.row as usize,
+                column: p.col as usize,
+            },
+            message: format!("malformed XML: {e}"),
+        }
+    })?;
+    let root = doc.root_element();
+    if root.tag_name().name() != "robot" {
+        return Err(loc.at_offset(
+            root.range().start,
+            format!(
+                "the root element is <{}>, a URDF's is <robot>",
+                root.tag_name().name()
+            ),
+        ));
+    }
+    let r = Reader { loc };
+    let name = root.attribute("name").unwrap_or("robot").to_string();
+    let mut materials = HashMap::new();
+    for m in root.children().filter(|n| n.has_tag_name("material")) {
+        if let (Some(name), Some(c)) = (m.attribute("name"), r.color(m)?) {
+            materials.insert(name.to_string(), c);
+        }
+    }
+    let mut links: Vec<UrdfLink> = Vec::new();
+    let mut link_index: HashMap<String, usize> = HashMap::new();
+    for l in root.children().filter(|n| n.has_tag_name("link")) {
+        let link = r.link(l, &materials)?;
+        if link_index.insert(link.name.clone(), links.len()).is_some() {
+            return Err(loc.at_offset(
+                l.range().start,
+                format!("duplicate link name `{}`", link.name),
+            ));
+        }
+        links.push(link);
+    }
+    let mut joints = Vec::new();
+    let mut joint_names = HashMap::new();
+    for j in root.children().filter(|n| n.has_tag_name("joint")) {
+        let joint = r.joint(j)?;
+        if joint_names.insert(joint.name.clone(), ()).is_some() {
+            return Err(loc.at_offset(
+                j.range().start,
+                format!("duplicate joint name `{}`", joint.name),
+            ));
+        }
+        for (role, link) in [("parent", &joint.parent), ("child", &joint.child)] {
+            if !link_index.contains_key(link) {
+                return Err(loc.at_offset(
+                    j.range().start,
+                    format!(
+                        "joint `{}`: {role} link `{link}` is not defined",
+                        joint.name
+                    ),
+                ));
+            }
+        }
+        joints.push(joint);
+    }
+    if links.is_empty() {
+        return Err(loc.at_offset(root.range().start, "the robot has no <link>"));
+    }
+    Ok(UrdfRobot {
+        name,
+        links,
+        joints,
+    })
+}
+
+struct Reader<'a> {
+    loc: &'a Locator<'a>,
+}
+
+impl Reader<'_> {
+    fn err(&self, node: Node, message: impl std::fmt::Display) -> ModelError {
+        self.loc.at_offset(node.range().start, message)
+    }
+
+    fn attr_err(&self, node: Node, attr: &str, message: impl std::fmt::Display) -> ModelError {
+        let offset = node
+            .attributes()
+            .find(|a| a.name() == attr)
+            .map_or(node.range().start, |a| a.range_value().start);
+        self.loc.at_offset(offset, message)
+    }
+
+    fn required<'n>(&self, node: Node<'n, 'n>, attr: &str) -> Result<&'n str, ModelError> {
+        node.attribute(attr).ok_or_else(|| {
+            self.err(
+                node,
+                format!("<{}> needs a `{attr}` attribute", node.tag_name().name()),
+            )
+        })
+    }
+
+    /// Whitespace-separated finite numbers, exactly `n` of them.
+    fn numbers(&self, node: Node, attr: &str, n: usize) -> Result<Option<Vec<f64>>, ModelError> {
+        let Some(text) = node.attribute(attr) else {
+            return Ok(None);
+        };
+        let mut out = Vec::with_capacity(n);
+        for item in text.split_whitespace() {
+            match item.parse::<f64>() {
+                Ok(v) if v.is_finite() => out.push(v),
+                _ => {
+                    return Err(self.attr_err(
+                        node,
+                        attr,
+                        format!(
+                            "<{} {attr}>: `{item}` is not a finite number",
+                            node.tag_name().name()
+                        ),
+                    ));
+                }
+            }
+        }
+        if out.len() != n {
+            return Err(self.attr_err(
+                node,
+                attr,
+                format!(
+                    "<{} {attr}> needs {n} numbers, got {} (`{text}`)",
+                    node.tag_name().name(),
+                    out.len()
+                ),
+            ));
+        }
+        Ok(Some(out))
+    }
+
+    fn number(&self, node: Node, attr: &str) -> Result<Option<f64>, ModelError> {
+        Ok(self.numbers(node, attr, 1)?.map(|v| v[0]))
+    }
+
+    fn required_number(&self, node: Node, attr: &str) -> Result<f64, ModelError> {
+        self.required(node, attr)?;
+        Ok(self.number(node, attr)?.expect("present"))
+    }
+
+    fn vec3(&self, node: Node, attr: &str, default: V3) -> Result<V3, ModelError> {
+        Ok(self
+            .numbers(node, attr, 3)?
+            .map_or(default, |v| V3::new(v[0], v[1], v[2])))
+    }
+
+    /// `<origin xyz rpy>` of `parent`, identity when absent.
+    fn origin(&self, parent: Node) -> Result<Pose, ModelError> {
+        let Some(o) = child(parent, "origin") else {
+            return Ok(Pose::IDENTITY);
+        };
+        let xyz = self.vec3(o, "xyz", V3::zeros())?;
+        let rpy = self.vec3(o, "rpy", V3::zeros())?;
+        Ok(Pose::from_xyz_rpy(
+            [xyz.x, xyz.y, xyz.z],
+            [rpy.x, rpy.y, rpy.z],
+        ))
+    }
+
+    fn color(&self, material: Node) -> Result<Option<[f32; 4]>, ModelError> {
+        let Some(c) = child(material, "color") else {
+            return Ok(None);
+        };
+        Ok(self
+            .numbers(c, "rgba", 4)?
+            .map(|v| [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]))
+    }
+
+    fn positive(&self, node: Node, attr: &str) -> Result<f64, ModelError> {
+        let v = self.required_number(node, attr)?;
+        if v <= 0.0 {
+            return Err(self.attr_err(
+                node,
+                attr,
+                format!(
+                    "<{} {attr}> must be positive, got {v}",
+                    node.tag_name().name()
+                ),
+            ));
+        }
+        Ok(v)
+    }
+
+    fn geometry(&self, parent: Node) -> Result<UrdfGeometry, ModelError> {
+        let g = child(parent, "geometry").ok_or_else(|| {
+            self.err(
+                parent,
+                format!("<{}> needs a <geometry>", parent.tag_name().name()),
+            )
+        })?;
+        let shape = g.children().find(|n| n.is_element()).ok_or_else(|| {
+            self.err(
+                g,
+                "<geometry> needs one of <box>, <cylinder>, <sphere>, <mesh>",
+            )
+        })?;
+        Ok(match shape.tag_name().name() {
+            "box" => {
+                self.required(shape, "size")?;
+                let s = self.vec3(shape, "size", V3::zeros())?;
+                if s.iter().any(|v| *v < 0.0) {
+                    return Err(self.attr_err(shape, "size", "<box size> must not be negative"));
+                }
+                UrdfGeometry::Box(s)
+            }
+            "cylinder" => UrdfGeometry::Cylinder {
+                radius: self.positive(shape, "radius")?,
+                length: self.positive(shape, "length")?,
+            },
+            "sphere" => UrdfGeometry::Sphere(self.positive(shape, "radius")?),
+            "mesh" => UrdfGeometry::Mesh {
+                filename: self.required(shape, "filename")?.to_string(),
+                scale: self.vec3(shape, "scale", V3::new(1.0, 1.0, 1.0))?,
+            },
+            other => {
+                return Err(self.err(
+                    shape,
+                    format!("unknown geometry <{other}> (expected box, cylinder, sphere or mesh)"),
+                ));
+            }
+        })
+    }
+
+    fn link(&self, l: Node, materials: &HashMap<String, [f32; 4]>) -> Result<UrdfLink, ModelError> {
+        let name = self.required(l, "name")?.to_string();
+        let inertial = match child(l, "inertial") {
+            None => None,
+            Some(i) => {
+                let origin = self.origin(i)?;
+                let m = child(i, "mass").ok_or_else(|| {
+                    self.err(i, format!("link `{name}`: <inertial> needs a <mass>"))
+                })?;
+                let mass = self.required_number(m, "value")?;
+                if mass < 0.0 {
+                    return Err(self.attr_err(
+                        m,
+                        "value",
+                        format!("link `{name}`: mass must not be negative, got {mass}"),
+                    ));
+                }
+                let inertia = match child(i, "inertia") {
+                    None => Matrix3::zeros(),
+                    Some(t) => {
+                        let mut v = [0.0; 6];
+                        for (k, a) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]
+                            .iter()
+                            .enumerate()
+                        {
+                            v[k] = self.number(t, a)?.unwrap_or(0.0);
+                        }
+                        Matrix3::new(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5])
+                    }
+                };
+                Some(UrdfInertial {
+                    origin,
+                    mass,
+                    inertia,
+                })
+            }
+        };
+        let mut visuals = Vec::new();
+        for v in l.children().filter(|n| n.has_tag_name("visual")) {
+            let color = match child(v, "material") {
+                None => None,
+                Some(m) => match self.color(m)? {
+                    Some(c) => Some(c),
+                    None => m.attribute("name").and_then(|n| materials.get(n).copied()),
+                },
+            };
+            visuals.push(UrdfShape {
+                origin: self.origin(v)?,
+                geometry: self.geometry(v)?,
+                color,
+            });
+        }
+        let mut collisions = Vec::new();
+        for c in l.children().filter(|n| n.has_tag_name("collision")) {
+            collisions.push(UrdfShape {
+                origin: self.origin(c)?,
+                geometry: self.geometry(c)?,
+                color: None,
+            });
+        }
+        Ok(UrdfLink {
+            name,
+            inertial,
+            visuals,
+            collisions,
+        })
+    }
+
+    fn joint(&self, j: Node) -> Result<UrdfJoint, ModelError> {
+        let name = self.required(j, "name")?.to_string();
+        let kind = match self.required(j, "type")? {
+            "revolute" => UrdfJointType::Revolute,
+            "continuous" => UrdfJointType::Continuous,
+            "prismatic" => UrdfJointType::Prismatic,
+            "fixed" => UrdfJointType::Fixed,
+            "floating" => UrdfJointType::Floating,
+            "planar" => UrdfJointType::Planar,
+            other => {
+                return Err(self.attr_err(
+                    j,
+                    "type",
+                    format!(
+                        "joint `{name}`: unknown type `{other}` (expected revolute, continuous, prismatic, fixed, floating or planar)"
+                    ),
+                ));
+            }
+        };
+        let link_of = |role: &str| -> Result<String, ModelError> {
+            let n = child(j, role)
+                .ok_or_else(|| self.err(j, format!("joint `{name}` needs a <{role}>")))?;
+            Ok(self.required(n, "link")?.to_string())
+        };
+        let parent = link_of("parent")?;
+        let child_link = link_of("child")?;
+        let axis = match child(j, "axis") {
+            None => V3::x(),
+            Some(a) => {
+                let v = self.vec3(a, "xyz", V3::x())?;
+                if v.norm() < 1e-12 {
+                    return Err(self.attr_err(a, "xyz", format!("joint `{name}`: axis is zero")));
+                }
+                v / v.norm()
+            }
+        };
+        let limit = match child(j, "limit") {
+            None => {
+                if matches!(kind, UrdfJointType::Revolute | UrdfJointType::Prismatic) {
+                    return Err(self.err(
+                        j,
+                        format!(
+                            "joint `{name}`: a {} joint needs a <limit> (URDF requires one)",
+                            if kind == UrdfJointType::Revolute {
+                                "revolute"
+                            } else {
+                                "prismatic"
+                            }
+                        ),
+                    ));
+                }
+                None
+            }
+            Some(l) => {
+                let lower = self.number(l, "lower")?.unwrap_or(0.0);
+                let upper = self.number(l, "upper")?.unwrap_or(0.0);
+                if lower > upper && kind != UrdfJointType::Continuous {
+                    return Err(self.err(
+                        l,
+                        format!("joint `{name}`: limits reversed: lower {lower} > upper {upper}"),
+                    ));
+                }
+                Some(UrdfLimit {
+                    lower,
+                    upper,
+                    velocity: self.number(l, "velocity")?.unwrap_or(0.0),
+                    effort: self.number(l, "effort")?.unwrap_or(0.0),
+                })
+            }
+        };
+        Ok(UrdfJoint {
+            origin: self.origin(j)?,
+            name,
+            offset: j.range().start,
+            kind,
+            parent,
+            child: child_link,
+            axis,
+            limit,
+            mimic: child(j, "mimic").is_some(),
+        })
+    }
+}
+
+fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
+    node.children().find(|n| n.has_tag_name(tag))
+}
