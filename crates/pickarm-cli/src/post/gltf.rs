@@ -1,6 +1,10 @@
 //! glTF 2.0 binary (`.glb`) export of an animated [`Scene`]: one node and mesh per body,
 //! one translation and one rotation channel per moving body, linear interpolation.
 //!
+//! glTF is Y-up (+Y up, +Z toward the viewer, metres); pickarm's world is Z-up, so every
+//! point and frame is turned at export by `(x, y, z) -> (x, z, -y)` (a -90 deg rotation
+//! about x): the arm stands upright in three.js, Blender and online viewers.
+//!
 //! Written directly (JSON chunk via serde_json, binary chunk by hand) rather than with
 //! the `gltf-json` crate: the subset needed is small, and the crate was the heaviest
 //! compile of the workspace. Conformance is checked by the Khronos glTF validator in the
@@ -55,6 +59,17 @@ impl Builder {
     }
 }
 
+/// pickarm's Z-up world to glTF's Y-up: `(x, y, z) -> (x, z, -y)`.
+pub fn y_up(v: [f32; 3]) -> [f32; 3] {
+    [v[0], v[2], -v[1]]
+}
+
+/// A Z-up pose as the Y-up one: `C R C^T`, `C t` with `C` the map of [`y_up`].
+pub fn y_up_pose(p: &pickarm_core::spatial::Pose) -> pickarm_core::spatial::Pose {
+    let c = nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0);
+    pickarm_core::spatial::Pose::new(c * p.rotation * c.transpose(), c * p.translation)
+}
+
 fn f32_bytes(values: impl IntoIterator<Item = f32>) -> Vec<u8> {
     values.into_iter().flat_map(f32::to_le_bytes).collect()
 }
@@ -71,7 +86,10 @@ pub fn scene_to_glb(scene: &Scene) -> Vec<u8> {
     let mut meshes = Vec::new();
     let mut materials = Vec::new();
     for (i, body) in scene.bodies.iter().enumerate() {
-        let mesh = body_mesh(body, 32);
+        let mut mesh = body_mesh(body, 32);
+        for v in mesh.positions.iter_mut().chain(mesh.normals.iter_mut()) {
+            *v = y_up(*v);
+        }
         let mut node = json!({ "name": body.name });
         if let Some(first) = scene.poses.first() {
             let (t, r) = pose_trs(&first[i]);
@@ -206,8 +224,9 @@ pub fn scene_to_glb(scene: &Scene) -> Vec<u8> {
     out
 }
 
-/// Translation and unit quaternion `[x, y, z, w]` of a pose.
+/// Translation and unit quaternion `[x, y, z, w]` of a (Z-up) pose, in glTF's Y-up.
 fn pose_trs(p: &pickarm_core::spatial::Pose) -> ([f32; 3], [f32; 4]) {
+    let p = &y_up_pose(p);
     let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(p.rotation));
     let t = p.translation;
     (
@@ -285,7 +304,8 @@ mod tests {
             doc["animations"][0]["channels"].as_array().unwrap().len(),
             2
         );
-        // Rotation output at t = 1 s: quaternion of 1 rad about z = (0, 0, sin 0.5, cos 0.5).
+        // Rotation output at t = 1 s: 1 rad about pickarm's z, which is glTF's +y:
+        // quaternion (0, sin 0.5, 0, cos 0.5).
         let acc = &doc["accessors"][doc["animations"][0]["samplers"][1]["output"]
             .as_u64()
             .unwrap() as usize];
@@ -293,7 +313,8 @@ mod tests {
         let off = 24 + json_len + 4 + view["byteOffset"].as_u64().unwrap() as usize + 4 * 4 * 4;
         let f =
             |k: usize| f32::from_le_bytes(glb[off + 4 * k..off + 4 * k + 4].try_into().unwrap());
-        assert!((f(2) - 0.5f32.sin()).abs() < 1e-6 && (f(3) - 0.5f32.cos()).abs() < 1e-6);
+        assert!((f(1) - 0.5f32.sin()).abs() < 1e-6 && (f(3) - 0.5f32.cos()).abs() < 1e-6);
+        assert!(f(0).abs() < 1e-7 && f(2).abs() < 1e-7);
     }
 
     /// Runs the Khronos glTF validator (npm `gltf-validator`, installed into
@@ -367,5 +388,45 @@ mod tests {
             assert_eq!(report["errors"], 0, "{report}");
             assert_eq!(report["warnings"], 0, "{report}");
         }
+    }
+}
+
+#[cfg(test)]
+mod y_up_tests {
+    use super::*;
+
+    /// Read back with the `gltf` crate (an independent glTF 2.0 reader): the eggplant arm
+    /// at rest, arm out along +x at the 340 mm shoulder, spans y = 0 (the floor, bottom
+    /// of the bed) to about 0.37 m and stays within the tube radii across z.
+    #[test]
+    fn the_eggplant_glb_is_y_up_for_a_gltf_reader() {
+        let mech = pickarm_core::mbd::load_mechanism("eggplant").unwrap();
+        let opts = pickarm_core::mbd::SimulationOptions {
+            steps: Some(10),
+            ..Default::default()
+        };
+        let results = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
+        let scene = crate::post::scene::scene_from_simulation(&mech, &results);
+        let glb = scene_to_glb(&scene);
+        let doc = gltf::Gltf::from_slice(&glb).expect("a valid glb");
+        let blob = doc.blob.clone().expect("binary chunk");
+        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+        for node in doc.nodes() {
+            let Some(mesh) = node.mesh() else { continue };
+            let m = nalgebra::Matrix4::from(node.transform().matrix());
+            for prim in mesh.primitives() {
+                let reader = prim.reader(|_| Some(&blob));
+                for p in reader.read_positions().expect("positions") {
+                    let w = m * nalgebra::Vector4::new(p[0], p[1], p[2], 1.0);
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(w[k]);
+                        hi[k] = hi[k].max(w[k]);
+                    }
+                }
+            }
+        }
+        assert!(lo[1].abs() < 1e-4 && (hi[1] - 0.37).abs() < 0.02, "y {lo:?} {hi:?}");
+        assert!(lo[0] > -0.11 && (hi[0] - 0.88).abs() < 0.01, "x {lo:?} {hi:?}");
+        assert!(lo[2] > -0.11 && hi[2] < 0.11, "z {lo:?} {hi:?}");
     }
 }

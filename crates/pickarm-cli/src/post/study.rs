@@ -373,7 +373,8 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
 
     // 5. Verify.
     progress("verify", 3, STAGES);
-    let mech = mbd::load_mechanism_with(&options.model, &options.urdf)?;
+    let (mech, drive_note) =
+        mbd::with_default_drive(mbd::load_mechanism_with(&options.model, &options.urdf)?);
     let verify = mbd::verify(&mech, &VerifyOptions::default());
     let s = report.section("Model verify");
     s.push(Block::Pre(verify_text(&verify)));
@@ -391,7 +392,6 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     // 6. Simulation (a mechanism with free coordinates cannot run kinematically: the
     // report then says why and skips the simulation parts).
     progress("simulation", 4, STAGES);
-    let (mech, drive_note) = mbd::with_default_drive(mech);
     if let Some(note) = drive_note {
         report
             .section("Simulation")
