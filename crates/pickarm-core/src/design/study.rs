@@ -34,7 +34,8 @@ use toml::Spanned;
 
 use super::error::DesignError;
 use crate::model::{
-    FrameSpec, Model, ModelError, ModelSpec, SourcePos, builtin_source, compile, parse_spec,
+    FrameSpec, Model, ModelError, ModelSpec, SourcePos, UrdfOptions, builtin_source, compile,
+    load_urdf_str, parse_spec, resolve_model_source,
 };
 use crate::rng::DEFAULT_SEED;
 use crate::workspace::{WorkspaceOptions, Zone, ZoneSpec, compile_zone};
@@ -161,6 +162,10 @@ pub struct Study {
 #[serde(deny_unknown_fields)]
 struct StudySpec {
     model: Option<Spanned<String>>,
+    /// URDF models: the chain's end link.
+    tip: Option<Spanned<String>>,
+    /// URDF models: the chain's base link.
+    base: Option<Spanned<String>>,
     objective: Option<Spanned<ObjectiveSpec>>,
     zone: Spanned<ZoneSpec>,
     #[serde(default)]
@@ -268,26 +273,43 @@ pub fn parse_study_str(
         .model
         .as_ref()
         .map_or("eggplant".to_string(), |m| m.get_ref().clone());
-    let (model_text, model_file) = match builtin_source(&model_name) {
-        Some(t) => (t.to_string(), format!("<builtin:{model_name}>")),
+    let span = spec.model.as_ref().map_or(0..0, |m| m.span());
+    let resolved = match builtin_source(&model_name) {
+        Some(_) => resolve_model_source(&model_name),
         None => {
             let rel = Path::new(&model_name);
             let path = match base_dir {
                 Some(d) if rel.is_relative() => d.join(rel),
                 _ => rel.to_path_buf(),
             };
-            let span = spec.model.as_ref().map_or(0..0, |m| m.span());
-            let t = std::fs::read_to_string(&path).map_err(|e| {
-                at(
-                    span,
-                    format!(
-                        "no built-in model `{model_name}` and cannot read `{}`: {e}",
-                        path.display()
-                    ),
-                )
-            })?;
-            (t, path.display().to_string())
+            resolve_model_source(&path.display().to_string())
         }
+    }
+    .map_err(|e| at(span.clone(), format!("model `{model_name}`: {e}")))?;
+    let urdf_options = UrdfOptions {
+        tip: spec.tip.as_ref().map(|t| t.get_ref().clone()),
+        base: spec.base.as_ref().map(|b| b.get_ref().clone()),
+        package_paths: Vec::new(),
+    };
+    let (model_text, model_file) = if resolved.urdf {
+        // Design varies D-H rows: a URDF arm is converted to its D-H model file first
+        // (exact: the conversion checks its forward kinematics).
+        let (m, _) = load_urdf_str(
+            &resolved.text,
+            &resolved.file,
+            resolved.dir.as_deref(),
+            &urdf_options,
+        )?;
+        let mech = crate::mbd::load_mechanism_with(&resolved.file, &urdf_options).ok();
+        let (text, _) =
+            crate::convert::model_to_toml(&m, mech.as_ref(), crate::model::Convention::Standard)
+                .map_err(|e| at(span.clone(), format!("model `{model_name}`: {e}")))?;
+        (text, format!("{} (as D-H rows)", resolved.file))
+    } else {
+        if let Some(t) = spec.tip.as_ref().or(spec.base.as_ref()) {
+            return Err(at(t.span(), "`tip` and `base` choose a chain in a URDF model; this study's model is a TOML model".into()));
+        }
+        (resolved.text, resolved.file)
     };
     let model_spec = parse_spec(&model_text, &model_file)?;
     let base = compile(&model_spec, &model_text, &model_file)?;

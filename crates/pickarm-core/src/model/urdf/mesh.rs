@@ -137,7 +137,11 @@ mod tests {
         let mesh = dir.join("pkg/meshes/a.stl");
         std::fs::create_dir_all(mesh.parent().unwrap()).unwrap();
         std::fs::write(&mesh, b"solid\n").unwrap();
-        let found = resolve_mesh("package://pkg/meshes/a.stl", None, std::slice::from_ref(&dir));
+        let found = resolve_mesh(
+            "package://pkg/meshes/a.stl",
+            None,
+            std::slice::from_ref(&dir),
+        );
         assert_eq!(found.as_deref(), Some(mesh.as_path()));
         assert_eq!(
             resolve_mesh("meshes/a.stl", Some(&dir.join("pkg")), &[]),
