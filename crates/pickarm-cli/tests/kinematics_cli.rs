@@ -215,9 +215,9 @@ fn broken_model_file_reports_file_line_and_column() {
 }
 
 #[test]
-fn numeric_ik_failure_is_reported_as_numeric() {
-    // A position the PUMA 560 reaches with an orientation its wrist limits forbid, or
-    // farther than its reach: either way no solution, from the numeric solver.
+fn unreachable_and_unconverged_targets_are_told_apart() {
+    // The PUMA 560 has a closed form: 2 m away has no real solution, so it is known to
+    // be unreachable.
     let o = pickarm(&[
         "ik",
         "--model",
@@ -230,8 +230,17 @@ fn numeric_ik_failure_is_reported_as_numeric() {
     ]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let v = json(&o);
-    assert_eq!(v["solver"], "numeric");
+    assert_eq!(v["solver"], "analytic");
     assert_eq!(v["reachable"], false);
+    assert_eq!(v["status"], "unreachable");
+    // The eggplant arm cannot hold a full pose: the numeric solver fails, which says
+    // nothing about reachability.
+    let o = pickarm(&["ik", "--position", "2000,0,0", "--rpy", "0,90d,0", "--json"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["solver"], "numeric");
+    assert_eq!(v["reachable"], serde_json::Value::Null);
+    assert_eq!(v["status"], "not_converged");
     assert!(
         v["error"].as_str().unwrap().contains("did not converge"),
         "{v}"

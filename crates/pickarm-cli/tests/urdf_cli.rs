@@ -31,7 +31,10 @@ fn info_json_of_a_urdf_arm() {
     assert_eq!(joints[5]["name"], "wrist_3_joint");
     assert_eq!(joints[2]["type"], "revolute");
     // The file's rounded pi, as written.
-    assert_eq!(joints[2]["limits"][1].as_f64(), "3.14159265359".parse().ok());
+    assert_eq!(
+        joints[2]["limits"][1].as_f64(),
+        "3.14159265359".parse().ok()
+    );
     assert_eq!(joints[3]["max_velocity"].as_f64(), Some(3.2));
     assert!(v["analytic_ik"].is_boolean());
     // The URDF's inertials are the parts' mass properties.

@@ -2,7 +2,7 @@
 use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::kinematics::ik::{
-    ArmGeometry, ElbowBranch, GripperTarget, IkError, IkRequest, OrientationGoal,
+    ArmGeometry, ElbowBranch, GripperTarget, IkError, IkRequest, OrientationGoal, SolutionBranch,
     TargetOrientation, UnreachableKind, WaistBranch, solve_arm, solve_ik,
 };
 use pickarm_core::kinematics::wrap_angle;
@@ -213,6 +213,7 @@ fn limits_are_checked_and_angles_normalised_into_range() {
         method: Default::default(),
         selection: Default::default(),
         options: Default::default(),
+        redundancy: Default::default(),
     };
     let answer = solve_ik(&model, &request).unwrap();
     assert_eq!(answer.solutions.len(), 4);
@@ -230,7 +231,9 @@ fn limits_are_checked_and_angles_normalised_into_range() {
     let back: Vec<_> = answer
         .solutions
         .iter()
-        .filter(|s| s.branch.unwrap().waist == WaistBranch::Back)
+        .filter(
+            |s| matches!(s.branch, Some(SolutionBranch::Arm4(b)) if b.waist == WaistBranch::Back),
+        )
         .collect();
     assert!(
         back.iter()

@@ -3,6 +3,7 @@ mod common;
 mod fk_jacobian;
 mod ik_analytic;
 mod ik_numeric;
+mod ik_six;
 mod mbd;
 mod model_files;
 mod urdf;

@@ -76,6 +76,7 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
         method: Default::default(),
         selection: Default::default(),
         options: Default::default(),
+        redundancy: Default::default(),
     };
     match solve_ik(&model, &request) {
         Ok(answer) => {

@@ -3,8 +3,8 @@ use std::process::ExitCode;
 
 use anyhow::{Result, bail};
 use pickarm_core::kinematics::ik::{
-    ElbowBranch, IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Selection,
-    SolverUsed, WaistBranch, solve_ik, solver_for,
+    IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection,
+    SolverUsed, solve_ik, solver_for,
 };
 use pickarm_core::model::Model;
 use pickarm_core::spatial::rotation_from_rpy;
@@ -48,9 +48,17 @@ pub struct IkArgs {
     /// Approach pitch above the horizontal: radians or degrees with `d` (`0d` = horizontal).
     #[arg(long, allow_hyphen_values = true, conflicts_with = "rpy")]
     pitch: Option<String>,
-    /// Full gripper orientation as roll,pitch,yaw (rad or `d`): numeric full-pose IK.
+    /// Full gripper orientation as roll,pitch,yaw (rad or `d`): every analytic solution
+    /// for 6R arms with a spherical wrist or three parallel axes, else numeric.
     #[arg(long, allow_hyphen_values = true)]
     rpy: Option<String>,
+    /// 7-DOF arms: hold the redundant joint at this value (rad, or degrees with `d`);
+    /// default: sample it (`--redundant-samples`).
+    #[arg(long, allow_hyphen_values = true)]
+    redundant: Option<String>,
+    /// 7-DOF arms: how many values of the redundant joint to sample over its range.
+    #[arg(long, default_value_t = 16)]
+    redundant_samples: usize,
     /// Current configuration (joint values as for `fk`); default all zero.
     #[arg(long, allow_hyphen_values = true)]
     from: Option<String>,
@@ -111,6 +119,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
                     solver: solver_for(&model, &request),
                     solutions: vec![],
                     chosen: None,
+                    note: None,
                 };
                 println!(
                     "{}",
@@ -211,6 +220,15 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         seed: args.seed,
         ..IkOptions::default()
     };
+    let redundancy = match &args.redundant {
+        Some(v) => Redundancy::Fixed(parse_number(v, true, "--redundant")?),
+        None => {
+            if args.redundant_samples == 0 || args.redundant_samples > 4096 {
+                bail!("--redundant-samples must be 1 to 4096");
+            }
+            Redundancy::Sampled(args.redundant_samples)
+        }
+    };
     Ok(IkRequest {
         position,
         orientation,
@@ -218,15 +236,13 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         method,
         selection,
         options,
+        redundancy,
     })
 }
 
-fn branch_json(b: Option<pickarm_core::kinematics::ik::Branch>) -> Value {
+fn branch_json(b: Option<pickarm_core::kinematics::ik::SolutionBranch>) -> Value {
     match b {
-        Some(b) => json!({
-            "waist": match b.waist { WaistBranch::Front => "front", WaistBranch::Back => "back" },
-            "elbow": match b.elbow { ElbowBranch::Up => "up", ElbowBranch::Down => "down" },
-        }),
+        Some(b) => serde_json::to_value(b).expect("plain values"),
         None => json!({ "numeric": true }),
     }
 }
@@ -247,14 +263,29 @@ pub fn answer_json(model: &Model, answer: &IkAnswer, error: Option<&IkError>) ->
                 "within_limits": s.within_limits,
                 "branch": branch_json(s.branch),
                 "violations": violations,
+                "singular": s.singular,
+                "redundant": s.redundant,
+                "position_error": s.position_error,
+                "orientation_error": s.orientation_error,
             })
         })
         .collect();
+    // `reachable` is false only when the target is known to be out of reach; a numeric
+    // solver that did not converge leaves it unknown (null).
+    let (reachable, status) = match error {
+        None if answer.chosen.is_some() => (json!(true), "solved"),
+        None => (json!(true), "outside_limits"),
+        Some(e) if e.is_unreachable() => (json!(false), "unreachable"),
+        Some(IkError::NotConverged { .. }) => (Value::Null, "not_converged"),
+        Some(_) => (Value::Null, "failed"),
+    };
     let mut out = json!({
-        "reachable": error.is_none(),
+        "reachable": reachable,
+        "status": status,
         "solver": match answer.solver { SolverUsed::Analytic => "analytic", SolverUsed::Numeric => "numeric" },
         "solutions": solutions,
         "chosen": answer.chosen,
+        "note": answer.note,
     });
     if let Some(e) = error {
         out["error"] = json!(describe_error(model, e));
@@ -269,25 +300,21 @@ pub fn print_answer(model: &Model, answer: &IkAnswer, all: bool) {
         SolverUsed::Numeric => "numeric",
     };
     println!("{} solution(s) ({solver})", answer.solutions.len());
+    if let Some(n) = &answer.note {
+        println!("  {n}");
+    }
     for (i, s) in answer.solutions.iter().enumerate() {
         let chosen = answer.chosen == Some(i);
         if !all && !chosen {
             continue;
         }
-        let branch = match s.branch {
-            Some(b) => format!(
-                "waist {}, elbow {}",
-                match b.waist {
-                    WaistBranch::Front => "front",
-                    WaistBranch::Back => "back",
-                },
-                match b.elbow {
-                    ElbowBranch::Up => "up",
-                    ElbowBranch::Down => "down",
-                }
-            ),
-            None => "numeric".into(),
-        };
+        let mut branch = s.branch.map_or("numeric".to_string(), |b| b.describe());
+        if let Some(sing) = s.singular {
+            branch.push_str(&format!(", {sing:?} singularity").to_lowercase());
+        }
+        if let Some(v) = s.redundant {
+            branch.push_str(&format!(", redundant joint at {v:.4} rad"));
+        }
         let joints: Vec<String> = (0..s.joints.len())
             .map(|k| joint_display(model, k, s.joints[k]))
             .collect();

@@ -302,6 +302,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             method: Default::default(),
             selection: Default::default(),
             options: Default::default(),
+            redundancy: Default::default(),
         };
         s.push(Block::Paragraph(format!(
             "Fruit at [{}, {}, {}] {lsym}, horizontal approach:",
@@ -325,9 +326,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
                     .iter()
                     .enumerate()
                     .map(|(k, c)| {
-                        let branch = c.branch.map_or("numeric".to_string(), |b| {
-                            format!("{:?} / elbow {:?}", b.waist, b.elbow).to_lowercase()
-                        });
+                        let branch = c.branch.map_or("numeric".to_string(), |b| b.describe());
                         std::iter::once(branch)
                             .chain(
                                 c.joints

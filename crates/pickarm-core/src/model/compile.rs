@@ -13,7 +13,7 @@ use super::robot::{Joint, JointKind, Kernel, Model, ModelFormat};
 use super::spec::{FrameSpec, ModelSpec};
 use super::units::{AngleUnit, DisplayUnits, LengthUnit};
 use super::urdf::{UrdfOptions, load_urdf_str};
-use crate::kinematics::ik::ArmGeometry;
+use crate::kinematics::ik::{ArmGeometry, RedundantJoint, SixGeometry};
 use crate::spatial::Pose;
 
 /// Parses model-file text into a spec (no checks beyond the schema).
@@ -396,11 +396,26 @@ pub(crate) fn assemble_model(p: ModelParts) -> Model {
             Err(_) => Kernel::Chain,
         },
     };
-    let (arm, arm_reason) =
-        match ArmGeometry::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
-            Ok(g) => (Some(g), String::new()),
-            Err(reason) => (None, reason),
-        };
+    let (arm, six, redundant, arm_reason) = match p.joints.len() {
+        4 => match ArmGeometry::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
+            Ok(g) => (Some(g), None, None, String::new()),
+            Err(reason) => (None, None, None, reason),
+        },
+        6 => match SixGeometry::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
+            Ok(g) => (None, Some(g), None, String::new()),
+            Err(reason) => (None, None, None, reason),
+        },
+        7 => match RedundantJoint::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
+            Ok(r) => (None, None, Some(r), String::new()),
+            Err(reason) => (None, None, None, reason),
+        },
+        n => (
+            None,
+            None,
+            None,
+            format!("it has {n} joints; the closed forms are for 4-, 6- and 7-joint arms"),
+        ),
+    };
     Model {
         name: p.name,
         format: p.format,
@@ -413,6 +428,8 @@ pub(crate) fn assemble_model(p: ModelParts) -> Model {
         kernel,
         dh_given: p.dh_given,
         arm,
+        six,
+        redundant,
         arm_reason,
         display: p.display,
     }

@@ -138,7 +138,8 @@ pub struct ModelInfo {
 /// The description of `model` (and its mechanism's parts, when given).
 pub fn model_info(model: &Model, mechanism: Option<&Mechanism>) -> ModelInfo {
     let units = model.display_units();
-    let arm = model.arm_geometry().is_some();
+    let family = model.analytic_family();
+    let arm = family.is_some();
     let parts = mechanism.map(mass_properties_table).unwrap_or_default();
     ModelInfo {
         model: model.name().to_string(),
@@ -169,8 +170,8 @@ pub fn model_info(model: &Model, mechanism: Option<&Mechanism>) -> ModelInfo {
             None => model.dh().map(|t| DhInfo::of(t, true)),
         },
         analytic_ik: arm,
-        analytic_family: arm.then(|| "waist-shoulder-elbow-wrist (4-DOF)".to_string()),
-        analytic_reason: (!arm).then(|| model.arm_family_reason().to_string()),
+        analytic_family: family,
+        analytic_reason: (!arm).then(|| model.analytic_reason().to_string()),
         reach: model.reach_bound(),
         default_masses: parts
             .iter()

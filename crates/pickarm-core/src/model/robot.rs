@@ -3,7 +3,7 @@ use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use super::body::Body;
 use super::dh::DhTable;
 use super::units::DisplayUnits;
-use crate::kinematics::ik::ArmGeometry;
+use crate::kinematics::ik::{ArmGeometry, RedundantJoint, SixGeometry};
 use crate::spatial::Pose;
 
 /// Revolute or prismatic.
@@ -187,8 +187,12 @@ pub struct Model {
     pub(crate) kernel: Kernel,
     /// The D-H rows as the model file gave them (None for URDF models).
     pub(crate) dh_given: Option<DhTable>,
-    /// The closed-form family geometry, classified once at compile.
+    /// The closed-form family geometry, classified once at compile: the 4-DOF
+    /// waist-shoulder-elbow-wrist arm, a 6R arm with a spherical wrist or three parallel
+    /// axes, or a 7R arm with one joint as the redundant parameter.
     pub(crate) arm: Option<ArmGeometry>,
+    pub(crate) six: Option<SixGeometry>,
+    pub(crate) redundant: Option<RedundantJoint>,
     pub(crate) arm_reason: String,
     pub(crate) display: DisplayUnits,
 }
@@ -256,9 +260,35 @@ impl Model {
     pub fn arm_geometry(&self) -> Option<&ArmGeometry> {
         self.arm.as_ref()
     }
-    /// Why the arm is not of the closed-form family (empty when it is).
-    pub fn arm_family_reason(&self) -> &str {
+    /// The 6R closed-form geometry (spherical wrist or three parallel axes), classified
+    /// once at compile from the joint axes.
+    pub fn six_geometry(&self) -> Option<&SixGeometry> {
+        self.six.as_ref()
+    }
+    /// For a 7R arm: the joint whose value is the redundancy parameter of the analytic
+    /// solution.
+    pub fn redundant_joint(&self) -> Option<&RedundantJoint> {
+        self.redundant.as_ref()
+    }
+    /// Why no closed-form inverse kinematics applies (empty when one does).
+    pub fn analytic_reason(&self) -> &str {
         &self.arm_reason
+    }
+    /// A short name of the closed form that applies, if any.
+    pub fn analytic_family(&self) -> Option<String> {
+        if self.arm.is_some() {
+            Some("waist-shoulder-elbow-wrist (4-DOF)".into())
+        } else if let Some(g) = &self.six {
+            Some(format!("6R, {}", g.family().describe()))
+        } else {
+            self.redundant.as_ref().map(|r| {
+                format!(
+                    "7R with joint `{}` as the redundancy parameter ({})",
+                    self.joints[r.joint].name,
+                    r.family.describe()
+                )
+            })
+        }
     }
     /// An upper bound of the distance from the base origin to the gripper centre: the
     /// sum of every fixed offset, plus the prismatic travel (m).

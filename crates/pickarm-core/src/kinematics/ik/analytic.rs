@@ -27,7 +27,8 @@ use crate::spatial::{Pose, atan2, sin_cos};
 pub const APPROACH_PLANE_TOLERANCE: f64 = 1e-6;
 
 /// Waist branch: facing the target, or turned 180 deg and reaching over backwards.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum WaistBranch {
     /// `theta1 = atan2(py, px)` (for no lateral offset): the arm faces the target.
     Front,
@@ -37,7 +38,8 @@ pub enum WaistBranch {
 
 /// Elbow branch, relative to the line from shoulder to wrist point, seen with the
 /// base z axis up.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ElbowBranch {
     /// Elbow above the shoulder-wrist line (`sin theta3 < 0`).
     Up,
@@ -46,7 +48,7 @@ pub enum ElbowBranch {
 }
 
 /// Which of the (up to) four closed-form solutions this is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub struct Branch {
     /// Waist front or back.
     pub waist: WaistBranch,
@@ -167,9 +169,15 @@ pub const FAMILY_TOLERANCE: f64 = 1e-6;
 impl ArmGeometry {
     /// The closed-form geometry of `model`, or why it is not of the family.
     pub fn from_model(model: &Model) -> Result<Self, IkError> {
-        model.arm.clone().ok_or_else(|| IkError::NotInFamily {
-            reason: model.arm_reason.clone(),
-        })
+        if let Some(g) = &model.arm {
+            return Ok(g.clone());
+        }
+        Self::classify(
+            &model.world_from_base,
+            &model.joints,
+            &model.last_from_gripper,
+        )
+        .map_err(|reason| IkError::NotInFamily { reason })
     }
 
     /// Classifies a chain (see the type docs); `Err` says why it is not of the family.

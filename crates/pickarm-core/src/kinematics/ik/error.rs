@@ -46,6 +46,28 @@ pub enum IkError {
         /// Values given.
         got: usize,
     },
+    /// The closed form has no real solution: the target is out of reach of the arm (for
+    /// a 6R arm, the wrist point out of the arm's reach or the orientation impossible).
+    #[error("target unreachable: no real solution of the {family} closed form")]
+    NoRealSolution {
+        /// The family solved.
+        family: String,
+    },
+    /// Every candidate failed the forward-kinematics check (numerically ill-conditioned:
+    /// near a singularity); none is returned.
+    #[error(
+        "no solution passed the forward-kinematics check ({candidates} candidate(s) rejected: the target is at a singularity where the closed form loses precision)"
+    )]
+    VerificationFailed {
+        /// Candidates rejected.
+        candidates: usize,
+    },
+    /// The target itself is malformed (not finite).
+    #[error("bad target: {reason}")]
+    BadTarget {
+        /// What is wrong.
+        reason: String,
+    },
     /// The numeric solver did not reach the tolerance from any start.
     #[error(
         "numeric IK did not converge: best residual {position_error:.3e} m, {orientation_error:.3e} rad \
@@ -63,8 +85,22 @@ pub enum IkError {
     },
 }
 
+impl IkError {
+    /// Whether the target is out of reach (as opposed to the solver failing or the
+    /// request being malformed): what `"reachable": false` means.
+    pub fn is_unreachable(&self) -> bool {
+        matches!(
+            self,
+            Self::Unreachable { .. }
+                | Self::NoRealSolution { .. }
+                | Self::ApproachOutOfPlane { .. }
+        )
+    }
+}
+
 /// Which side of the reachable annulus an unreachable wrist point lies on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum UnreachableKind {
     /// Farther than the stretched arm `L2 + L3`.
     TooFar,

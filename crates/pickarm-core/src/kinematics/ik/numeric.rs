@@ -115,6 +115,53 @@ impl Residual {
     }
 }
 
+/// Position (m) and orientation (rad) errors of the gripper at `q` against `target`
+/// under `mask`: the check every returned IK solution passes.
+pub(crate) fn pose_error(
+    model: &Model,
+    q: &[f64],
+    target: &PoseTarget,
+    mask: TaskMask,
+) -> (f64, f64) {
+    let r = residual(&gripper_pose(model, q), &target.pose, mask, 1.0);
+    (r.pos_err, r.ori_err)
+}
+
+/// Gauss-Newton steps on `q` toward `target` (under `mask`), without joint limits, until
+/// the residual stops falling (at most 12 steps): sharpens a closed-form answer on a
+/// geometry that is only nearly of its family. Returns the final errors.
+pub(crate) fn polish(
+    model: &Model,
+    data: &mut KinematicsData,
+    target: &PoseTarget,
+    mask: TaskMask,
+    q: &mut [f64],
+) -> (f64, f64) {
+    let n = model.dof();
+    let w = 1.0;
+    let mut res = residual(&gripper_pose(model, q), &target.pose, mask, w);
+    for _ in 0..12 {
+        build_normal_equations(model, data, q, mask, w, &res);
+        let max_diag = (0..n)
+            .map(|i| data.normal[i * n + i])
+            .fold(0.0, f64::max)
+            .max(1e-30);
+        if !damped_solve(n, &data.normal, 1e-14 * max_diag, &data.rhs, &mut data.step) {
+            break;
+        }
+        for ((t, &qi), &d) in data.q_trial.iter_mut().zip(q.iter()).zip(&data.step) {
+            *t = qi + d;
+        }
+        let trial = residual(&gripper_pose(model, &data.q_trial), &target.pose, mask, w);
+        if trial.cost().is_nan() || trial.cost() >= res.cost() {
+            break;
+        }
+        q.copy_from_slice(&data.q_trial);
+        res = trial;
+    }
+    (res.pos_err, res.ori_err)
+}
+
 fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
     let dp = current.translation - target.translation;
     let mut r = [dp.x, dp.y, dp.z, 0.0, 0.0, 0.0];

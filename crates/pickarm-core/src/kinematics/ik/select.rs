@@ -48,7 +48,7 @@ fn ceil_nonneg(v: f64) -> f64 {
 }
 
 /// A joint outside its range.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct LimitViolation {
     /// Joint index (0-based).
     pub joint: usize,

@@ -1,0 +1,597 @@
+//! Every analytic inverse-kinematics solution of 6R arms with a spherical wrist or three
+//! parallel axes, by subproblem decomposition.
+//!
+//! The chain is read as a product of exponentials at q = 0 (joint axes `h_i` through
+//! points `p_i`, gripper pose `T0`, base coordinates): `T(q) = E1(q1) ... E6(q6) T0`.
+//! Classified once from that geometry (never from names or D-H rows), in any convention
+//! and from URDF:
+//!
+//! * **spherical wrist** (axes 4, 5, 6 meet in the wrist centre `W`, fixed in the gripper
+//!   frame: PUMA 560, most industrial arms; Pieper's case). The position problem
+//!   `E1 E2 E3 W = W_target` is solved for
+//!   - axes 2 and 3 parallel: `q1` by subproblem 4 (the component of `W` along `h2` is
+//!     unchanged by joints 2 and 3), `q3` by subproblem 3 (distance to axis 2), `q2` by
+//!     subproblem 1; or
+//!   - axes 1 and 2 intersecting in `O`: `q3` by subproblem 3 (distance to `O`), `q1`, `q2`
+//!     by subproblem 2;
+//!
+//!   then the orientation `R4 R5 R6 = N` by subproblem 4 (`q5`) and subproblem 1 (`q4`, `q6`).
+//! * **three parallel axes** 2, 3, 4 with axes 5 and 6 meeting in `P` (Universal Robots):
+//!   `q1` by subproblem 4 (the component of `P` along `h2`), `q5` by subproblem 4 on
+//!   `h2 . R5 h6`, `q6` and `q2 + q3 + q4` by subproblem 1, `q3` by subproblem 3 and `q2`
+//!   by subproblem 1 on the point of axis 4.
+//!
+//! A spherical shoulder (axes 1, 2, 3 meeting, as in the Panda with its seventh joint
+//! locked) is solved as the reversed chain's spherical wrist. Up to 8 solutions, each
+//! tagged with its branch; wrist (axes 4 and 6 aligned) and shoulder (target on axis 1)
+//! singularities return a representative of the family and say so.
+use nalgebra::{Matrix3, Vector3};
+
+use super::subproblems::{DEGENERATE, rotate, sp1, sp2, sp3, sp4};
+use crate::model::{Joint, JointKind};
+use crate::spatial::Pose;
+
+type V3 = Vector3<f64>;
+
+/// Which closed form applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SixFamily {
+    /// Spherical wrist, shoulder and elbow axes parallel (PUMA 560, KUKA, ABB, Fanuc).
+    SphericalWristParallel,
+    /// Spherical wrist, waist and shoulder axes intersecting.
+    SphericalWristIntersecting,
+    /// Axes 2, 3, 4 parallel and axes 5, 6 intersecting (UR3/5/10, UR e-series).
+    ThreeParallel,
+}
+
+impl SixFamily {
+    /// A readable name.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::SphericalWristParallel => "spherical wrist, parallel shoulder and elbow",
+            Self::SphericalWristIntersecting => "spherical wrist, intersecting waist and shoulder",
+            Self::ThreeParallel => "three parallel axes (UR type)",
+        }
+    }
+}
+
+/// Shoulder branch: facing the wrist (or flange) point, or turned round.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShoulderBranch {
+    /// The arm's plane faces the target (the usual "front" or "righty" posture).
+    Front,
+    /// The arm reaches over backwards.
+    Back,
+}
+
+/// Elbow branch, seen along the first axis ("up" for an upright arm).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ElbowSide {
+    /// The elbow lies on the side of the shoulder-wrist line toward +h1.
+    Up,
+    /// The other side.
+    Down,
+}
+
+/// Wrist branch: the sign of the middle wrist joint (q5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WristBranch {
+    /// `q5 >= 0`.
+    NoFlip,
+    /// `q5 < 0`.
+    Flip,
+}
+
+/// A singular configuration of an analytic solution: a one-parameter family of
+/// solutions exists; the solution given is one representative.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Singularity {
+    /// Axes 4 and 6 aligned: only `q4 + q6` (or `q4 - q6`) is determined; `q4` is
+    /// set to 0.
+    Wrist,
+    /// The wrist point on axis 1: `q1` is free; it is set to 0.
+    Shoulder,
+}
+
+/// The branch of a 6-DOF solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Branch6 {
+    /// Shoulder front or back.
+    pub shoulder: ShoulderBranch,
+    /// Elbow up or down.
+    pub elbow: ElbowSide,
+    /// Wrist flip or not.
+    pub wrist: WristBranch,
+}
+
+/// One analytic solution (joint values wrapped to (-pi, pi]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SixSolution {
+    /// Joint values (rad).
+    pub joints: [f64; 6],
+    /// Its branch.
+    pub branch: Branch6,
+    /// Set when the configuration is singular.
+    pub singular: Option<Singularity>,
+}
+
+/// Up to eight solutions, without allocation.
+#[derive(Debug, Clone, Copy)]
+pub struct SixSolutions {
+    items: [SixSolution; 8],
+    len: usize,
+}
+
+impl SixSolutions {
+    fn new() -> Self {
+        let empty = SixSolution {
+            joints: [0.0; 6],
+            branch: Branch6 {
+                shoulder: ShoulderBranch::Front,
+                elbow: ElbowSide::Up,
+                wrist: WristBranch::NoFlip,
+            },
+            singular: None,
+        };
+        Self {
+            items: [empty; 8],
+            len: 0,
+        }
+    }
+    fn push(&mut self, s: SixSolution) {
+        if self.len < 8 {
+            self.items[self.len] = s;
+            self.len += 1;
+        }
+    }
+    /// The solutions.
+    pub fn as_slice(&self) -> &[SixSolution] {
+        &self.items[..self.len]
+    }
+    /// How many.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+}
+
+/// The geometry of a 6R arm of one of the families, classified once from the joint axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SixGeometry {
+    family: SixFamily,
+    /// Solve the reversed chain (spherical shoulder).
+    reversed: bool,
+    /// World -> the frame the axes are written in.
+    base_from_world: Pose,
+    h: [V3; 6],
+    p: [V3; 6],
+    /// Gripper pose at q = 0 (solver frame).
+    t0: Pose,
+    /// The wrist centre (or the point of axes 5 and 6) at q = 0, and in gripper coordinates.
+    w0: V3,
+    w_gripper: V3,
+    /// Signs of axes 3 and 4 relative to axis 2 (three-parallel family: q234 = q2 + s3 q3 + s4 q4).
+    s3: f64,
+    s4: f64,
+    /// Whether the geometry is exactly of the family (to 1e-12 of the reach); otherwise
+    /// answers are polished on the true model.
+    exact: bool,
+}
+
+/// How far (relative to the arm's reach) axes may miss their intersection, or their
+/// parallelism (rad), and still be classified into a family.
+pub const SIX_TOLERANCE: f64 = 1e-6;
+
+/// Closest points of two lines `(p, h)` (unit `h`): `(on first, on second, distance)`;
+/// `None` for parallel lines.
+fn closest_points(p1: &V3, h1: &V3, p2: &V3, h2: &V3) -> Option<(V3, V3, f64)> {
+    let n = h1.cross(h2);
+    let s2 = n.norm_squared();
+    if s2 < 1e-18 {
+        return None;
+    }
+    let w = p1 - p2;
+    let b = h1.dot(h2);
+    let d = h1.dot(&w);
+    let e = h2.dot(&w);
+    let t1 = (b * e - d) / s2;
+    let t2 = (e - b * d) / s2;
+    let a = p1 + h1 * t1;
+    let c = p2 + h2 * t2;
+    Some((a, c, (a - c).norm()))
+}
+
+fn distance_to_line(x: &V3, p: &V3, h: &V3) -> f64 {
+    let v = x - p;
+    (v - h * h.dot(&v)).norm()
+}
+
+impl SixGeometry {
+    /// Classifies a 6-joint chain (base coordinates: `world_from_base`, joints,
+    /// `last_from_gripper`); `Err` says why no closed form applies.
+    pub(crate) fn classify(
+        world_from_base: &Pose,
+        joints: &[Joint],
+        last_from_gripper: &Pose,
+    ) -> Result<Self, String> {
+        if joints.len() != 6 {
+            return Err(format!(
+                "it has {} joints; the 6-DOF closed forms need 6",
+                joints.len()
+            ));
+        }
+        if let Some(j) = joints.iter().find(|j| j.kind() != JointKind::Revolute) {
+            return Err(format!("joint `{}` is prismatic", j.name()));
+        }
+        let mut f = *world_from_base;
+        let mut h = [V3::zeros(); 6];
+        let mut p = [V3::zeros(); 6];
+        for (k, j) in joints.iter().enumerate() {
+            f = f.compose(j.parent_from_joint());
+            h[k] = (f.rotation * j.axis()).normalize();
+            p[k] = f.translation;
+        }
+        let t0 = f.compose(last_from_gripper);
+        match Self::from_axes(Pose::IDENTITY, h, p, t0) {
+            Ok(g) => Ok(g),
+            Err(e) => Self::reversed(h, p, t0).map_err(|_| e),
+        }
+    }
+
+    /// The reversed chain: a spherical shoulder (axes 1, 2, 3 meeting) becomes the
+    /// spherical wrist of `T^-1 = T0^-1 E6^-1 ... E1^-1`, whose joint j turns by
+    /// `-q_(7-j)` about original axis 7 - j written through `T0^-1`.
+    fn reversed(h: [V3; 6], p: [V3; 6], t0: Pose) -> Result<Self, String> {
+        let inv = t0.inverse();
+        let hr: [V3; 6] = std::array::from_fn(|j| inv.rotation * h[5 - j]);
+        let pr: [V3; 6] = std::array::from_fn(|j| inv.transform_point(&p[5 - j]));
+        let mut g = Self::from_axes(Pose::IDENTITY, hr, pr, inv)?;
+        g.reversed = true;
+        Ok(g)
+    }
+
+    /// Classifies axes and points (in the solver frame, `base_from_world` maps world
+    /// targets into it) with the gripper pose `t0` at q = 0.
+    fn from_axes(base_from_world: Pose, h: [V3; 6], p: [V3; 6], t0: Pose) -> Result<Self, String> {
+        let scale = p
+            .iter()
+            .map(|x| x.norm())
+            .fold(t0.translation.norm(), f64::max)
+            .max(1e-3);
+        let tol = SIX_TOLERANCE * scale;
+        let exact_tol = 1e-12 * scale;
+        let parallel = |a: &V3, b: &V3| a.cross(b).norm() < SIX_TOLERANCE;
+        let meet = |i: usize, j: usize| closest_points(&p[i], &h[i], &p[j], &h[j]);
+        // A common point of three axes.
+        let common = |a: usize, b: usize, c: usize| -> Option<(V3, f64)> {
+            for (x, y, z) in [(a, b, c), (b, c, a), (a, c, b)] {
+                if let Some((m, n, d)) = meet(x, y) {
+                    if d < tol {
+                        let w = (m + n) / 2.0;
+                        let dz = distance_to_line(&w, &p[z], &h[z]);
+                        if dz < tol {
+                            return Some((w, d.max(dz)));
+                        }
+                    }
+                }
+            }
+            None
+        };
+        let sign = |a: &V3, b: &V3| if a.dot(b) >= 0.0 { 1.0 } else { -1.0 };
+        let build = |family, w0: V3, miss: f64, reversed| {
+            let w_gripper = t0.inverse().transform_point(&w0);
+            Self {
+                family,
+                reversed,
+                base_from_world,
+                h,
+                p,
+                t0,
+                w0,
+                w_gripper,
+                s3: sign(&h[2], &h[1]),
+                s4: sign(&h[3], &h[1]),
+                exact: miss < exact_tol,
+            }
+        };
+        if let Some((w0, miss)) = common(3, 4, 5) {
+            if parallel(&h[1], &h[2]) && !parallel(&h[0], &h[1]) {
+                let dev = h[1].cross(&h[2]).norm() * scale;
+                return Ok(build(
+                    SixFamily::SphericalWristParallel,
+                    w0,
+                    miss.max(dev),
+                    false,
+                ));
+            }
+            if let Some((_, _, d)) = meet(0, 1) {
+                if d < tol {
+                    return Ok(build(
+                        SixFamily::SphericalWristIntersecting,
+                        w0,
+                        miss.max(d),
+                        false,
+                    ));
+                }
+            }
+        }
+        if parallel(&h[1], &h[2]) && parallel(&h[1], &h[3]) && !parallel(&h[0], &h[1]) {
+            if let Some((a, b, d)) = meet(4, 5) {
+                if d < tol && !parallel(&h[4], &h[1]) {
+                    let dev = (h[1].cross(&h[2]).norm() + h[1].cross(&h[3]).norm()) * scale;
+                    return Ok(build(
+                        SixFamily::ThreeParallel,
+                        (a + b) / 2.0,
+                        d.max(dev),
+                        false,
+                    ));
+                }
+            }
+        }
+        Err(
+            "no analytic form: the last three axes do not meet in a point (spherical wrist) \
+             with parallel shoulder and elbow or intersecting waist and shoulder axes, and axes \
+             2, 3, 4 are not parallel with axes 5 and 6 meeting"
+                .into(),
+        )
+    }
+
+    /// The family.
+    pub fn family(&self) -> SixFamily {
+        self.family
+    }
+    /// Whether the arm is solved as its reversed chain (spherical shoulder).
+    pub fn is_reversed(&self) -> bool {
+        self.reversed
+    }
+    /// Whether the geometry is exactly of the family.
+    pub fn is_exact(&self) -> bool {
+        self.exact
+    }
+}
+
+/// Every analytic solution for the world pose `target` of the gripper (at most 8),
+/// unverified: [`super::solve_ik`] checks each by forward kinematics, polishes inexact
+/// geometries and expands them over the joint ranges. Allocation-free.
+pub fn solve_six(geo: &SixGeometry, target: &Pose) -> SixSolutions {
+    let mut t = geo.base_from_world.compose(target);
+    if geo.reversed {
+        t = t.inverse();
+    }
+    let mut out = SixSolutions::new();
+    match geo.family {
+        SixFamily::SphericalWristParallel | SixFamily::SphericalWristIntersecting => {
+            spherical_wrist(geo, &t, &mut out)
+        }
+        SixFamily::ThreeParallel => three_parallel(geo, &t, &mut out),
+    }
+    if geo.reversed {
+        // Back to the original joints; the wrist tag follows the original q5 (shoulder
+        // and elbow tags are those of the reversed chain).
+        for s in &mut out.items[..out.len] {
+            let q = s.joints;
+            s.joints = std::array::from_fn(|j| crate::kinematics::wrap_angle(-q[5 - j]));
+            s.branch.wrist = wrist_branch(s.joints[4]);
+        }
+    }
+    out
+}
+
+/// `E_k(q) x`: the point `x` turned by `q` about axis k.
+#[inline(always)]
+fn turn(geo: &SixGeometry, k: usize, q: f64, x: &V3) -> V3 {
+    geo.p[k] + rotate(&geo.h[k], q, &(x - geo.p[k]))
+}
+
+/// `R(h_k, q)` as a matrix.
+#[inline(always)]
+fn rot(h: &V3, q: f64) -> Matrix3<f64> {
+    let (s, c) = crate::spatial::sin_cos(q);
+    let k = crate::spatial::skew(h);
+    Matrix3::identity() + k * s + k * k * (1.0 - c)
+}
+
+fn shoulder_branch(geo: &SixGeometry, q1: f64, target_point: &V3) -> ShoulderBranch {
+    // The arm's forward direction: where the point of interest lay at q = 0, turned by q1.
+    let (h1, p1) = (&geo.h[0], &geo.p[0]);
+    let flat = |v: V3| v - h1 * h1.dot(&v);
+    let forward = rotate(h1, q1, &flat(geo.w0 - p1));
+    if forward.dot(&flat(target_point - p1)) >= 0.0 {
+        ShoulderBranch::Front
+    } else {
+        ShoulderBranch::Back
+    }
+}
+
+fn elbow_side(h1: &V3, shoulder: &V3, elbow: &V3, wrist: &V3) -> ElbowSide {
+    let line = wrist - shoulder;
+    let e = elbow - shoulder;
+    let off = if line.norm() > 0.0 {
+        e - line * (e.dot(&line) / line.norm_squared())
+    } else {
+        e
+    };
+    if off.dot(h1) >= 0.0 {
+        ElbowSide::Up
+    } else {
+        ElbowSide::Down
+    }
+}
+
+fn wrist_branch(q5: f64) -> WristBranch {
+    if crate::kinematics::wrap_angle(q5) >= 0.0 {
+        WristBranch::NoFlip
+    } else {
+        WristBranch::Flip
+    }
+}
+
+fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
+    let (h, p) = (&geo.h, &geo.p);
+    let wt = t.transform_point(&geo.w_gripper);
+    let r_goal = t.rotation * geo.t0.rotation.transpose();
+    let mut positions = [[0.0; 3]; 4];
+    let mut shoulder_singular = [false; 4];
+    let mut n = 0;
+    match geo.family {
+        SixFamily::SphericalWristParallel => {
+            // h2 . E1(q1)^-1 W_t = h2 . W0: subproblem 4 in -q1.
+            let d = h[1].dot(&(geo.w0 - p[0]));
+            let s4 = sp4(&h[1], &h[0], &(wt - p[0]), d);
+            let (roots, singular): (&[f64], bool) =
+                if s4.len == 0 && distance_to_line(&wt, &p[0], &h[0]) < DEGENERATE {
+                    (&[0.0], true)
+                } else {
+                    (s4.as_slice(), false)
+                };
+            for &m in roots {
+                let q1 = -m;
+                let w1 = turn(geo, 0, -q1, &wt);
+                // Joint 2 keeps the distance to any point of its axis.
+                let s3 = sp3(&h[2], &(geo.w0 - p[2]), &(p[1] - p[2]), (w1 - p[1]).norm());
+                for &q3 in s3.as_slice() {
+                    let e3w = turn(geo, 2, q3, &geo.w0);
+                    if let Some(q2) = sp1(&h[1], &(e3w - p[1]), &(w1 - p[1])) {
+                        if n < 4 {
+                            positions[n] = [q1, q2, q3];
+                            shoulder_singular[n] = singular;
+                            n += 1;
+                        }
+                    }
+                }
+            }
+        }
+        _ => {
+            let (o, _, _) =
+                closest_points(&p[0], &h[0], &p[1], &h[1]).expect("classified intersecting");
+            let d = (wt - o).norm();
+            let s3 = sp3(&h[2], &(geo.w0 - p[2]), &(o - p[2]), d);
+            for &q3 in s3.as_slice() {
+                let x = turn(geo, 2, q3, &geo.w0) - o;
+                let y = wt - o;
+                let (pairs, np) = sp2(&h[0], &h[1], &x, &y);
+                for &(q1, q2) in &pairs[..np] {
+                    if n < 4 {
+                        positions[n] = [q1, q2, q3];
+                        n += 1;
+                    }
+                }
+            }
+        }
+    }
+    for (i, &[q1, q2, q3]) in positions[..n].iter().enumerate() {
+        let r123 = rot(&h[0], q1) * rot(&h[1], q2) * rot(&h[2], q3);
+        let nm = r123.transpose() * r_goal;
+        let s4 = sp4(&h[3], &h[4], &h[5], h[3].dot(&(nm * h[5])));
+        let shoulder = shoulder_branch(geo, q1, &wt);
+        // The elbow point: axis 3's point turned by q1, q2.
+        let sh = turn(geo, 0, q1, &p[1]);
+        let el = turn(geo, 0, q1, &turn(geo, 1, q2, &p[2]));
+        let elbow = elbow_side(&h[0], &sh, &el, &wt);
+        for &q5 in s4.as_slice() {
+            let r5h6 = rotate(&h[4], q5, &h[5]);
+            let (q4, wrist_singular) = match sp1(&h[3], &r5h6, &(nm * h[5])) {
+                Some(q4) if (r5h6 - h[3] * h[3].dot(&r5h6)).norm() > 1e-7 => (q4, false),
+                _ => (0.0, true),
+            };
+            let r45 = rot(&h[3], q4) * rot(&h[4], q5);
+            // R6 = (R4 R5)^T N: turn a vector perpendicular to h6.
+            let v = any_perpendicular(&h[5]);
+            let Some(q6) = sp1(&h[5], &v, &(r45.transpose() * nm * v)) else {
+                continue;
+            };
+            out.push(SixSolution {
+                joints: [q1, q2, q3, q4, q5, q6].map(crate::kinematics::wrap_angle),
+                branch: Branch6 {
+                    shoulder,
+                    elbow,
+                    wrist: wrist_branch(q5),
+                },
+                singular: if wrist_singular {
+                    Some(Singularity::Wrist)
+                } else if shoulder_singular[i] {
+                    Some(Singularity::Shoulder)
+                } else {
+                    None
+                },
+            });
+        }
+    }
+}
+
+fn any_perpendicular(h: &V3) -> V3 {
+    let c = if h.x.abs() < 0.9 { V3::x() } else { V3::y() };
+    (c - h * h.dot(&c)).normalize()
+}
+
+fn three_parallel(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
+    let (h, p) = (&geo.h, &geo.p);
+    let pt = t.transform_point(&geo.w_gripper);
+    let r_goal = t.rotation * geo.t0.rotation.transpose();
+    // q1: h2 . E1^-1 P_t = h2 . P0 (subproblem 4 in -q1).
+    let s4 = sp4(&h[1], &h[0], &(pt - p[0]), h[1].dot(&(geo.w0 - p[0])));
+    let (roots, shoulder_singular): (&[f64], bool) =
+        if s4.len == 0 && distance_to_line(&pt, &p[0], &h[0]) < DEGENERATE {
+            (&[0.0], true)
+        } else {
+            (s4.as_slice(), false)
+        };
+    for &m in roots {
+        let q1 = -m;
+        let mm = rot(&h[0], q1).transpose() * r_goal; // R234 R5 R6
+        let shoulder = shoulder_branch(geo, q1, &pt);
+        let q5s = sp4(&h[1], &h[4], &h[5], h[1].dot(&(mm * h[5])));
+        for &q5 in q5s.as_slice() {
+            // q6: R6^T (R5^T h2) = M^T h2.
+            let a = rotate(&h[4], -q5, &h[1]);
+            let (q6, wrist_singular) = match sp1(&h[5], &a, &(mm.transpose() * h[1])) {
+                Some(x) if (a - h[5] * h[5].dot(&a)).norm() > 1e-7 => (-x, false),
+                _ => (0.0, true),
+            };
+            let r56 = rot(&h[4], q5) * rot(&h[5], q6);
+            let r234 = mm * r56.transpose();
+            let v = any_perpendicular(&h[1]);
+            let Some(q234) = sp1(&h[1], &v, &(r234 * v)) else {
+                continue;
+            };
+            // The point of axis 4 at the target: E2 E3 p4 = E1^-1 P_t - R234 (P0 - p4).
+            let p1t = turn(geo, 0, -q1, &pt);
+            let p4t = p1t - r234 * (geo.w0 - p[3]);
+            let d = (p4t - p[1]).norm();
+            let s3 = sp3(&h[2], &(p[3] - p[2]), &(p[1] - p[2]), d);
+            for &q3 in s3.as_slice() {
+                let e3p4 = turn(geo, 2, q3, &p[3]);
+                let Some(q2) = sp1(&h[1], &(e3p4 - p[1]), &(p4t - p[1])) else {
+                    continue;
+                };
+                let q4 = (q234 - q2 - geo.s3 * q3) * geo.s4;
+                let sh = turn(geo, 0, q1, &p[1]);
+                let el = turn(geo, 0, q1, &turn(geo, 1, q2, &p[2]));
+                let wr = turn(geo, 0, q1, &p4t);
+                out.push(SixSolution {
+                    joints: [q1, q2, q3, q4, q5, q6].map(crate::kinematics::wrap_angle),
+                    branch: Branch6 {
+                        shoulder,
+                        elbow: elbow_side(&h[0], &sh, &el, &wr),
+                        wrist: wrist_branch(q5),
+                    },
+                    singular: if wrist_singular {
+                        Some(Singularity::Wrist)
+                    } else if shoulder_singular {
+                        Some(Singularity::Shoulder)
+                    } else {
+                        None
+                    },
+                });
+            }
+        }
+    }
+}
