@@ -3,6 +3,7 @@
 mod kinematics_cli;
 mod mbd_cli;
 mod post_cli;
+mod traj_cli;
 mod urdf_cli;
 mod workspace_cli;
 

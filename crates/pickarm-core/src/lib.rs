@@ -14,6 +14,7 @@
 //! * [`mbd`]: multibody mechanisms (parts, markers, joints, motions), model verify, kinematic simulation with driver torques.
 //! * [`spatial`]: rigid transforms, roll-pitch-yaw, a fast `sin_cos`.
 //! * [`workspace`]: reachable workspace (section area, volume, dexterity) and coverage of a crop's required zone.
+//! * [`traj`]: joint motion limits and time-optimal, jerk-limited trajectories through waypoints (Ruckig).
 //! * [`design`]: link-length design optimization against a required zone (the paper's eq. 1, made exact).
 //!
 //! Algorithms are free functions over `(&Model, &mut Data, inputs)`, named for what
@@ -28,4 +29,5 @@ pub mod mbd;
 pub mod model;
 pub mod rng;
 pub mod spatial;
+pub mod traj;
 pub mod workspace;

@@ -47,8 +47,87 @@ fn eggplant_fk_equals_corrected_eq4_at_1000_configurations() {
             r.column(2).into_owned(),
             epsilon = 1e-12
         );
+        // The per-frame kernel and the planned gripper kernel agree to rounding.
         compute_forward_kinematics(&model, &mut data, &q);
-        assert_eq!(*get_gripper_pose(&data), pose);
+        let frames = *get_gripper_pose(&data);
+        assert!((frames.translation - pose.translation).norm() < 1e-15);
+        assert!((frames.rotation - pose.rotation).abs().max() < 1e-15);
+    }
+}
+
+/// The fast kernels (runs of parallel axes, SIMD sines) agree with plain 4 x 4 products
+/// of the D-H rows to 1e-14, and with the chain of placements, on every built-in and on
+/// a modified-D-H and a prismatic model; the planned Jacobian equals the per-link one.
+#[test]
+fn fast_kernels_agree_with_plain_products() {
+    let mut models: Vec<_> = pickarm_core::model::BUILTIN_NAMES
+        .iter()
+        .map(|n| pickarm_core::model::builtin_model(n).unwrap())
+        .collect();
+    models.push(crate::common::general_family_arm());
+    models.push(crate::common::modified_with_prismatic());
+    // Standard D-H with a prismatic joint inside a run of parallel axes and a general twist.
+    models.push(
+        pickarm_core::model::load_model_str(
+            "name = \"p\"\n[units]\nlength = \"m\"\nangle = \"rad\"\n[robot]\n\
+             base = { translation = [0.1, 0.2, 0.3], rpy = [0.3, -0.2, 0.9] }\n\
+             tool = { translation = [0.01, 0.02, 0.03], rpy = [0.4, 0.5, 0.6] }\n\
+             [[robot.links]]\nname = \"a\"\na = 0.2\nd = 0.1\n\
+             [[robot.links]]\nname = \"b\"\ntype = \"prismatic\"\na = 0.3\ntheta = 0.4\nlimits = [0, 0.5]\n\
+             [[robot.links]]\nname = \"c\"\na = 0.1\nalpha = 0.77\nd = -0.05\n\
+             [[robot.links]]\nname = \"d\"\nalpha = 3.141592653589793\na = 0.05\n\
+             [[robot.links]]\nname = \"e\"\nalpha = -1.5707963267948966\n",
+            "p.toml",
+        )
+        .unwrap(),
+    );
+    let mut rng = SplitMix64::new(4);
+    for model in &models {
+        let table = model.dh().unwrap();
+        let ones = vec![1.0; model.dof()];
+        let mut data = KinematicsData::new(model);
+        for _ in 0..500 {
+            let q = random_q(model, &mut rng);
+            let fast = gripper_pose(model, &q);
+            let plain = table.gripper_pose_plain(&q, &ones);
+            let chain = model.gripper_pose_reference(&q);
+            for other in [plain, chain] {
+                assert!(
+                    (fast.translation - other.translation).norm() < 1e-14,
+                    "{}",
+                    model.name()
+                );
+                assert!(
+                    (fast.rotation - other.rotation).abs().max() < 1e-14,
+                    "{}",
+                    model.name()
+                );
+            }
+            compute_jacobian(model, &mut data, &q, JacobianFrame::World);
+            let j = get_jacobian(&data).clone();
+            // Columns from the frames: z_(i-1) x (p - o_(i-1)); z_(i-1).
+            compute_forward_kinematics(model, &mut data, &q);
+            let p = get_gripper_pose(&data).translation;
+            for (i, joint) in model.joints().iter().enumerate() {
+                let f = match table.convention() {
+                    pickarm_core::model::Convention::Standard => *get_frame(&data, i),
+                    pickarm_core::model::Convention::Modified => *get_frame(&data, i + 1),
+                };
+                let z = f.rotation.column(2).into_owned();
+                let (v, w) = match joint.kind() {
+                    pickarm_core::model::JointKind::Revolute => (z.cross(&(p - f.translation)), z),
+                    pickarm_core::model::JointKind::Prismatic => (z, Vector3::zeros()),
+                };
+                for r in 0..3 {
+                    assert!((j[(r, i)] - v[r]).abs() < 1e-14, "{} col {i}", model.name());
+                    assert!(
+                        (j[(r + 3, i)] - w[r]).abs() < 1e-14,
+                        "{} col {i}",
+                        model.name()
+                    );
+                }
+            }
+        }
     }
 }
 

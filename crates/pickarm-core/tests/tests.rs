@@ -6,5 +6,6 @@ mod ik_numeric;
 mod ik_six;
 mod mbd;
 mod model_files;
+mod traj;
 mod urdf;
 mod workspace;

@@ -17,6 +17,7 @@ mod optimize;
 mod plot;
 mod report;
 mod simulate;
+mod traj;
 mod verify;
 mod workspace;
 
@@ -52,6 +53,8 @@ enum Command {
     Verify(verify::VerifyArgs),
     /// Kinematic simulation of the mechanism: results.csv, joint-limit and floor violations, torques.
     Simulate(simulate::SimulateArgs),
+    /// Time-optimal, jerk-limited joint trajectory through waypoints (Ruckig); --out simulates it.
+    Traj(traj::TrajArgs),
     /// Compare the multibody mechanism with D-H forward kinematics at every step.
     Crosscheck(crosscheck::CrosscheckArgs),
     /// Simulation figures (SVG and PNG) from a run or a saved results.csv.
@@ -75,6 +78,7 @@ pub fn main() -> ExitCode {
         Command::Expr(a) => expr::run(a),
         Command::Verify(a) => verify::run(a),
         Command::Simulate(a) => simulate::run(a),
+        Command::Traj(a) => traj::run(a),
         Command::Crosscheck(a) => crosscheck::run(a),
         Command::Workspace(a) => workspace::run(a),
         Command::Optimize(a) => optimize::run(a),

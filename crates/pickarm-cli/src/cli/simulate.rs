@@ -53,13 +53,14 @@ pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
 
 /// Writes `dir/results.csv` through a temporary file in the same directory and a
 /// rename, so a reader never sees a partial file. Creates `dir` if missing.
-fn write_results(dir: &Path, res: &SimulationResults) -> Result<PathBuf> {
+pub(crate) fn write_results(dir: &Path, res: &SimulationResults) -> Result<PathBuf> {
     let path = dir.join("results.csv");
     write_atomic(&path, results_csv(res).as_bytes())?;
     Ok(path)
 }
 
-fn violation_json(v: &Violation, res: &SimulationResults) -> serde_json::Value {
+/// One violation as JSON, in the display units of the run.
+pub(crate) fn violation_json(v: &Violation, res: &SimulationResults) -> serde_json::Value {
     let d = res.display;
     let (ls, lsym) = (d.length.from_si(), d.length.symbol());
     match v {

@@ -144,6 +144,15 @@ pub fn gripper_pose(model: &Model, q: &[f64]) -> Pose {
 
 #[inline(always)]
 fn dh_gripper_pose(table: &DhTable, q: &[f64]) -> Pose {
+    if let Some(plan) = &table.plan {
+        return super::kernel::planned_gripper_pose(table, plan, q);
+    }
+    dh_gripper_pose_per_link(table, q)
+}
+
+/// The per-link kernel (modified D-H and long chains; the reference of the planned one).
+#[inline(always)]
+pub(crate) fn dh_gripper_pose_per_link(table: &DhTable, q: &[f64]) -> Pose {
     let f = Columns::from_pose(&table.world_from_base);
     // Fixed-length chains unroll completely (the common 4- and 6-joint arms), so the
     // independent sines and cosines and the serial frame updates interleave.
@@ -224,13 +233,14 @@ pub fn compute_forward_kinematics(model: &Model, data: &mut KinematicsData, q: &
     }
 }
 
-/// `world_from_frame_i` left by the last [`compute_forward_kinematics`] (or
-/// [`compute_jacobian`](super::compute_jacobian)); i = 0 is the base frame.
+/// `world_from_frame_i` left by the last [`compute_forward_kinematics`]; i = 0 is the
+/// base frame.
 pub fn get_frame(data: &KinematicsData, i: usize) -> &Pose {
     &data.frames[i]
 }
 
-/// `world_from_gripper` left by the last [`compute_forward_kinematics`].
+/// `world_from_gripper` left by the last [`compute_forward_kinematics`] or
+/// [`compute_jacobian`](super::compute_jacobian).
 pub fn get_gripper_pose(data: &KinematicsData) -> &Pose {
     &data.gripper
 }

@@ -16,13 +16,25 @@ pub enum JacobianFrame {
     Gripper,
 }
 
-/// Fills `data` with the frames (as [`compute_forward_kinematics`]) and the geometric
-/// Jacobian (6 x n, rows `v_x v_y v_z w_x w_y w_z`) at `q`, in `frame`.
+/// Fills `data` with the geometric Jacobian (6 x n, rows `v_x v_y v_z w_x w_y w_z`) at
+/// `q`, in `frame`, and the gripper pose ([`get_gripper_pose`](super::get_gripper_pose));
+/// the joint frames of `data` are left undefined (run [`compute_forward_kinematics`]
+/// for them).
 ///
 /// Column i: revolute `[z_i x (p - o_i); z_i]`, prismatic `[z_i; 0]`, where `z_i`, `o_i`
 /// are joint i's axis and origin and `p` the gripper centre (Siciliano et al.,
 /// *Robotics*, eq. 3.30).
 pub fn compute_jacobian(model: &Model, data: &mut KinematicsData, q: &[f64], frame: JacobianFrame) {
+    assert_eq!(q.len(), model.dof(), "joint vector length");
+    assert_eq!(data.dof(), model.dof(), "KinematicsData size");
+    if let Some((table, plan)) = model.dh().and_then(|t| t.plan.as_ref().map(|p| (t, p))) {
+        data.gripper =
+            super::kernel::planned_jacobian(table, plan, q, data.jacobian.as_mut_slice());
+        if frame == JacobianFrame::Gripper {
+            rotate_rows(&mut data.jacobian, &data.gripper.rotation.transpose());
+        }
+        return;
+    }
     compute_forward_kinematics(model, data, q);
     let p = data.gripper.translation;
     for i in 0..model.dof() {

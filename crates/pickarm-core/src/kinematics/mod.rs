@@ -9,6 +9,7 @@ mod data;
 mod fk;
 pub mod ik;
 mod jacobian;
+mod kernel;
 
 pub use data::KinematicsData;
 pub(crate) use fk::joint_axis;
@@ -16,6 +17,7 @@ pub use fk::{compute_forward_kinematics, get_frame, get_gripper_pose, gripper_po
 pub use jacobian::{
     JacobianFrame, Manipulability, compute_jacobian, get_jacobian, manipulability, singular_values,
 };
+pub(crate) use kernel::DhPlan;
 
 /// Wraps an angle into `[-pi, pi]` (either end for odd multiples of pi), without a
 /// libm call: subtracts the nearest whole number of turns. Exact to rounding for

@@ -423,7 +423,7 @@ pub fn with_default_drive(mech: Mechanism) -> (Mechanism, Option<String>) {
 }
 
 /// Recompiles the equations of a mechanism whose motions changed.
-fn rebuild(mech: Mechanism) -> Mechanism {
+pub(crate) fn rebuild(mech: Mechanism) -> Mechanism {
     let markers = mech
         .markers
         .iter()

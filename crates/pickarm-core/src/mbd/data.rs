@@ -72,6 +72,13 @@ pub struct MechanismData {
     pub(crate) disp: Vec<f64>,
     /// The state before the last position attempt (to retry in smaller steps).
     pub(crate) saved: Snapshot,
+    /// Recursive solver: per joint, the world axis and origin, and the wrench it
+    /// transmits to its child (force, moment about the origin); per motion, the
+    /// driver force; and whether these (not the multipliers) hold the current forces.
+    pub(crate) tree_axis: Vec<(V3, V3)>,
+    pub(crate) tree_wrench: Vec<(V3, V3)>,
+    pub(crate) tree_driver: Vec<f64>,
+    pub(crate) tree_forces: bool,
 }
 
 /// The part of a [`MechanismData`] a position solve changes.
@@ -161,6 +168,10 @@ impl MechanismData {
             drive: vec![[0.0; 3]; mech.motions.len()],
             base: vec![(0.0, 0.0, 0.0); mech.motions.len()],
             disp: vec![0.0; mech.joints.len()],
+            tree_axis: vec![(V3::zeros(), V3::zeros()); mech.joints.len()],
+            tree_wrench: vec![(V3::zeros(), V3::zeros()); mech.joints.len()],
+            tree_driver: vec![0.0; mech.motions.len()],
+            tree_forces: false,
             saved: Snapshot {
                 time: 0.0,
                 level: 0,
@@ -249,6 +260,9 @@ pub fn get_joint_displacement(
 /// marker i, along / about z_j, positive in the direction of positive displacement.
 /// Needs [`solve_forces`](super::solve_forces).
 pub fn get_driver_force(mech: &Mechanism, data: &MechanismData, motion: MotionId) -> f64 {
+    if data.tree_forces {
+        return data.tree_driver[motion.0];
+    }
     let eq = mech.equations.len() - mech.motions.len() + motion.0;
     -data.lambda[eq]
 }
@@ -258,6 +272,9 @@ pub fn get_driver_force(mech: &Mechanism, data: &MechanismData, motion: MotionId
 /// [`solve_forces`](super::solve_forces).
 pub fn get_joint_reaction(mech: &Mechanism, data: &MechanismData, joint: JointId) -> (V3, V3) {
     use super::equations::Source;
+    if data.tree_forces {
+        return super::recursive::tree_reaction(mech, data, joint.0);
+    }
     let j = &mech.joints[joint.0];
     let (mi, mj) = (&mech.markers[j.i.0], &mech.markers[j.j.0]);
     // Take the generalised force on whichever side moves; Newton's third law for the other.

@@ -48,11 +48,13 @@ mod geometry;
 mod linalg;
 mod mass;
 mod mechanism;
+mod recursive;
 mod simulate;
 mod solve;
 mod stages;
 #[cfg(test)]
 mod tests;
+mod trajectory_drive;
 mod verify;
 mod violations;
 
@@ -75,11 +77,14 @@ pub use mechanism::{
     Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Mechanism, Motion,
     MotionId, MotionType, Part, PartId, SimulationSettings,
 };
-pub use simulate::{JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate};
+pub use simulate::{
+    Formulation, JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate,
+};
 pub use solve::{Assembly, assemble, solve_position};
 pub use stages::{
     compute_constraint_jacobian, compute_residuals, displace, get_joint_rates, get_residuals,
     solve_acceleration, solve_forces, solve_velocity,
 };
+pub use trajectory_drive::with_trajectory;
 pub use verify::{RedundantEquation, VerifyOptions, VerifyReport, verify};
 pub use violations::{FLOOR_TOLERANCE, FloorSubject, LIMIT_TOLERANCE, Violation};

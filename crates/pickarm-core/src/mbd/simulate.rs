@@ -27,6 +27,22 @@ pub struct SimulationOptions {
     pub solver: SolverOptions,
     /// Whether to look for joint-limit and floor violations (default true).
     pub check_violations: bool,
+    /// Which formulation steps the run (default: recursive where it applies).
+    pub formulation: Formulation,
+}
+
+/// How a kinematic run is solved at each step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formulation {
+    /// The recursive (joint-coordinate) solver for open chains with every joint driven
+    /// by a displacement motion, else the Cartesian one.
+    #[default]
+    Auto,
+    /// Absolute coordinates with Newton-Raphson on the constraint equations (any
+    /// mechanism with 0 degrees of freedom: closed loops, velocity motions).
+    Cartesian,
+    /// The recursive solver (an error when the mechanism does not allow it).
+    Recursive,
 }
 
 impl Default for SimulationOptions {
@@ -36,6 +52,7 @@ impl Default for SimulationOptions {
             steps: None,
             solver: SolverOptions::default(),
             check_violations: true,
+            formulation: Formulation::Auto,
         }
     }
 }
@@ -248,6 +265,16 @@ pub fn simulate(
         .collect();
     let mut tracker = options.check_violations.then(|| Tracker::new(mech, &data));
 
+    // An open chain with every joint driven needs no solving: the recursive solver.
+    let tree = match options.formulation {
+        Formulation::Cartesian => None,
+        Formulation::Auto | Formulation::Recursive => super::recursive::Tree::of(mech),
+    };
+    if options.formulation == Formulation::Recursive && tree.is_none() {
+        return Err(MbdError::Options(
+            "the recursive solver needs an open chain with every joint driven by a displacement motion".into(),
+        ));
+    }
     for (k, poses) in part_poses.iter_mut().enumerate() {
         let t = if k == steps {
             end
@@ -258,11 +285,18 @@ pub fn simulate(
             if let Some(tr) = tracker.as_mut() {
                 tr.snapshot(&data);
             }
-            solve_position(mech, &mut data, t, opts)?;
         }
-        solve_velocity(mech, &mut data)?;
-        solve_acceleration(mech, &mut data)?;
-        solve_forces(mech, &mut data)?;
+        match &tree {
+            Some(tree) => super::recursive::solve_tree(mech, tree, &mut data, t)?,
+            None => {
+                if k > 0 {
+                    solve_position(mech, &mut data, t, opts)?;
+                }
+                solve_velocity(mech, &mut data)?;
+                solve_acceleration(mech, &mut data)?;
+                solve_forces(mech, &mut data)?;
+            }
+        }
         times.push(t);
         for (j, s) in joints.iter_mut().enumerate() {
             let id = JointId(j);

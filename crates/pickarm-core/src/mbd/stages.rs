@@ -95,6 +95,7 @@ pub fn solve_forces(mech: &Mechanism, data: &mut MechanismData) -> Result<(), Mb
     }
     data.rhs = rhs;
     data.level = 3;
+    data.tree_forces = false;
     Ok(())
 }
 

@@ -182,6 +182,8 @@ pub struct DhTable {
     /// `Some` when the tool rotation is a signed permutation of axes (e.g. the seed
     /// paper's Rot(y, 90 deg)): gripper column k = sign_k * last-frame column index_k.
     pub(crate) tool_axes: Option<[(usize, f64); 3]>,
+    /// The fast kernel's evaluation plan (standard convention, up to 8 joints).
+    pub(crate) plan: Option<crate::kinematics::DhPlan>,
 }
 
 impl DhTable {
@@ -192,13 +194,16 @@ impl DhTable {
         world_from_base: Pose,
         last_from_gripper: Pose,
     ) -> Self {
-        Self {
+        let mut table = Self {
             convention,
             rows,
             world_from_base,
             tool_axes: signed_permutation(&last_from_gripper.rotation),
             last_from_gripper,
-        }
+            plan: None,
+        };
+        table.plan = crate::kinematics::DhPlan::new(&table);
+        table
     }
     /// The convention of the rows.
     pub fn convention(&self) -> Convention {

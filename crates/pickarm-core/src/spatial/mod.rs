@@ -6,7 +6,9 @@
 mod atan;
 mod pose;
 mod sincos;
+mod sincos4;
 
 pub use atan::atan2;
 pub use pose::{Pose, rotation_from_rpy, rotation_log, rpy_from_rotation, skew};
 pub use sincos::sin_cos;
+pub use sincos4::{sin_cos_x4, sin_cos4};

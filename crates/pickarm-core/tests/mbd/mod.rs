@@ -4,6 +4,7 @@
 //! submodules.
 mod closed_forms;
 mod constraints;
+mod formulations;
 mod paper;
 
 use std::f64::consts::{PI, TAU};

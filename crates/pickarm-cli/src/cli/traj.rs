@@ -1,0 +1,198 @@
+//! `pickarm traj`: a time-optimal, jerk-limited joint trajectory through waypoints, and
+//! optionally the mechanism driven by it.
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, anyhow, bail};
+use pickarm_core::mbd::{SimulationOptions, simulate, with_trajectory};
+use pickarm_core::model::{JointKind, Model};
+use pickarm_core::traj::{
+    MotionLimits, TrajError, Trajectory, TrajectoryReport, motion_limits, plan_trajectory,
+};
+use serde_json::json;
+
+use super::common::{ModelArg, joint_display, limits_display, parse_joints, trim_num};
+use super::simulate::{describe, violation_json, write_results};
+
+/// Arguments of `pickarm traj`.
+#[derive(clap::Args, Debug)]
+pub struct TrajArgs {
+    #[command(flatten)]
+    model: ModelArg,
+    /// Start joint values, comma-separated: radians, or degrees with a `d` suffix;
+    /// prismatic joints in the model's length unit.
+    #[arg(long, allow_hyphen_values = true, value_name = "Q")]
+    from: String,
+    /// Goal joint values (as --from).
+    #[arg(long, allow_hyphen_values = true, value_name = "Q")]
+    to: String,
+    /// A via point (as --from), passed in order; the arm stops at each. May be repeated.
+    #[arg(long, allow_hyphen_values = true, value_name = "Q")]
+    via: Vec<String>,
+    /// Sample step in s (at most; the run is split into equal steps that end exactly at
+    /// the duration). Also the simulation step with --out.
+    #[arg(long, default_value_t = 0.01, value_name = "S")]
+    dt: f64,
+    /// Drive the model's mechanism with the trajectory and write `DIR/results.csv`
+    /// (as `pickarm simulate`), then report its violations.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print JSON (SI units) instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs `pickarm traj`.
+pub fn run(args: &TrajArgs) -> Result<ExitCode> {
+    let model = args.model.load()?;
+    let mut waypoints = vec![parse_joints(&model, &args.from, "--from")?];
+    for (i, via) in args.via.iter().enumerate() {
+        let flag = if args.via.len() == 1 {
+            "--via".to_string()
+        } else {
+            format!("--via #{}", i + 1)
+        };
+        waypoints.push(parse_joints(&model, via, &flag)?);
+    }
+    waypoints.push(parse_joints(&model, &args.to, "--to")?);
+    let limits = motion_limits(&model);
+    let traj = plan_trajectory(&limits, &waypoints).map_err(|e| in_model_units(&model, args, e))?;
+    let report = TrajectoryReport::new(&traj, args.dt).context("--dt")?;
+    let run = match &args.out {
+        Some(dir) => {
+            if traj.duration() == 0.0 {
+                bail!(
+                    "the trajectory has zero duration (every waypoint is the same): nothing to simulate"
+                );
+            }
+            let mech = with_trajectory(&args.model.load_mechanism()?, &traj)?;
+            let options = SimulationOptions {
+                end: Some(traj.duration()),
+                steps: Some(traj.sample_steps(args.dt).context("--dt")?),
+                ..Default::default()
+            };
+            let res = simulate(&mech, &options)?;
+            let csv = write_results(dir, &res)?;
+            Some((res, csv))
+        }
+        None => None,
+    };
+    if args.json {
+        let mut out = serde_json::to_value(&report)?;
+        if let Some((res, csv)) = &run {
+            out["csv"] = json!(csv.display().to_string());
+            out["violations"] = json!(
+                res.violations
+                    .iter()
+                    .map(|v| violation_json(v, res))
+                    .collect::<Vec<_>>()
+            );
+        }
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        print!("{}", describe_trajectory(&model, &limits, &traj));
+        if let Some((res, csv)) = &run {
+            println!();
+            print!("{}", describe(res, csv));
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A waypoint outside a joint range, said with the flag and in the model's units; other
+/// errors as they are.
+fn in_model_units(model: &Model, args: &TrajArgs, e: TrajError) -> anyhow::Error {
+    let TrajError::OutsideRange {
+        waypoint,
+        index,
+        value,
+        ..
+    } = e
+    else {
+        return e.into();
+    };
+    let flag = match waypoint {
+        0 => "--from".to_string(),
+        w if w > args.via.len() => "--to".to_string(),
+        _ if args.via.len() == 1 => "--via".to_string(),
+        w => format!("--via #{w}"),
+    };
+    anyhow!(
+        "{flag}: joint `{}` = {} is outside its range {}",
+        model.joints()[index].name(),
+        joint_display(model, index, value),
+        limits_display(model, index)
+    )
+}
+
+/// `start`, `via k` or `goal`.
+fn waypoint_name(index: usize, count: usize) -> String {
+    match index {
+        0 => "start".into(),
+        i if i + 1 == count => "goal".into(),
+        i => format!("via {i}"),
+    }
+}
+
+/// The text report: the limits used, each segment's duration, the total.
+fn describe_trajectory(model: &Model, limits: &[MotionLimits], traj: &Trajectory) -> String {
+    let units = model.display_units();
+    let mut s = String::new();
+    let segments = traj.segments();
+    let _ = writeln!(
+        s,
+        "model: {}, {} joint(s), {} segment(s){}",
+        model.name(),
+        model.dof(),
+        segments.len(),
+        if segments.len() > 1 {
+            " (rest to rest: the arm stops at every via)"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(s, "limits (velocity, acceleration, jerk):");
+    for (j, l) in model.joints().iter().zip(limits) {
+        let (scale, sym) = match j.kind() {
+            JointKind::Revolute => (units.angle.from_si(), units.angle.symbol()),
+            JointKind::Prismatic => (units.length.from_si(), units.length.symbol()),
+        };
+        let defaults: Vec<&str> = [
+            ("velocity", j.max_velocity()),
+            ("acceleration", j.max_acceleration()),
+            ("jerk", j.max_jerk()),
+        ]
+        .iter()
+        .filter(|(_, given)| given.is_none())
+        .map(|(name, _)| *name)
+        .collect();
+        let _ = writeln!(
+            s,
+            "  {}: {} {sym}/s, {} {sym}/s^2, {} {sym}/s^3{}",
+            j.name(),
+            trim_num(l.velocity * scale),
+            trim_num(l.acceleration * scale),
+            trim_num(l.jerk * scale),
+            if defaults.is_empty() {
+                String::new()
+            } else {
+                format!(" (default {})", defaults.join(", "))
+            }
+        );
+    }
+    let count = segments.len() + 1;
+    for (k, seg) in segments.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "segment {}: {} -> {}: {:.6} s (set by {})",
+            k + 1,
+            waypoint_name(k, count),
+            waypoint_name(k + 1, count),
+            seg.duration(),
+            model.joints()[seg.limiting_joint()].name()
+        );
+    }
+    let _ = writeln!(s, "duration: {:.6} s", traj.duration());
+    s
+}
