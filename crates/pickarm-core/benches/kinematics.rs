@@ -4,8 +4,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pickarm_core::kinematics::ik::{
-    ArmGeometry, GripperTarget, IkOptions, PoseTarget, TargetOrientation, TaskMask, solve_arm,
-    solve_numeric,
+    ArmGeometry, GripperTarget, IkMethod, IkOptions, IkRequest, OrientationGoal, PoseTarget,
+    TargetOrientation, TaskMask, solve_arm, solve_ik_with, solve_numeric, solve_six,
 };
 use pickarm_core::kinematics::{
     JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian, gripper_pose,
@@ -75,6 +75,58 @@ fn kinematics(c: &mut Criterion) {
             black_box(solve_arm(&geo, black_box(&targets[k])).unwrap())
         })
     });
+
+    // Every analytic solution of the 6R arms (spherical wrist, three parallel axes).
+    for name in ["puma560", "ur5"] {
+        let model = builtin_model(name).unwrap();
+        let geo = model.six_geometry().expect("a 6R family").clone();
+        let targets: Vec<_> = random_configs(&model, 1024, 11)
+            .iter()
+            .map(|q| gripper_pose(&model, q))
+            .collect();
+        let mut k = 0;
+        c.bench_function(&format!("{name}/ik_analytic_all_solutions"), |b| {
+            b.iter(|| {
+                k = (k + 1) & 1023;
+                black_box(solve_six(&geo, black_box(&targets[k])))
+            })
+        });
+    }
+    // The full request: every solution verified by FK, listed over the joint ranges,
+    // limit-checked, one chosen.
+    for name in ["eggplant", "puma560", "ur5"] {
+        let model = builtin_model(name).unwrap();
+        let mut data = KinematicsData::new(&model);
+        let requests: Vec<IkRequest> = random_configs(&model, 256, 12)
+            .iter()
+            .map(|q| {
+                let p = gripper_pose(&model, q);
+                IkRequest {
+                    position: p.translation,
+                    orientation: if name == "eggplant" {
+                        OrientationGoal::Approach(p.rotation.column(2).into())
+                    } else {
+                        OrientationGoal::Rotation(p.rotation)
+                    },
+                    from: model.zero_configuration(),
+                    method: IkMethod::Auto,
+                    selection: Default::default(),
+                    options: Default::default(),
+                    redundancy: Default::default(),
+                }
+            })
+            .collect();
+        let mut k = 0;
+        c.bench_function(&format!("{name}/ik_solve_verified"), |b| {
+            b.iter(|| {
+                k = (k + 1) & 255;
+                black_box(
+                    solve_ik_with(&model, &mut data, black_box(&requests[k]))
+                        .map(|a| a.solutions.len()),
+                )
+            })
+        });
+    }
 
     // Numeric IK from random initial guesses.
     for (name, mask) in [

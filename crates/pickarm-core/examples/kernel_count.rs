@@ -20,10 +20,32 @@ fn main() {
         .collect();
     let mut data = KinematicsData::new(&model);
     let mut acc = 0.0;
+    let targets: Vec<pickarm_core::spatial::Pose> =
+        qs.iter().map(|q| gripper_pose(&model, q)).collect();
     for i in 0..reps {
         let q = &qs[i & 1023];
         match what {
             "fk" => acc += black_box(gripper_pose(&model, black_box(q))).translation.x,
+            "ik" => {
+                let t = &targets[i & 1023];
+                let n = if let Some(geo) = model.arm_geometry() {
+                    let target = pickarm_core::kinematics::ik::GripperTarget {
+                        position: t.translation,
+                        orientation: pickarm_core::kinematics::ik::TargetOrientation::Approach(
+                            t.rotation.column(2).into(),
+                        ),
+                    };
+                    pickarm_core::kinematics::ik::solve_arm(geo, black_box(&target))
+                        .map_or(0, |s| s.len())
+                } else {
+                    pickarm_core::kinematics::ik::solve_six(
+                        model.six_geometry().unwrap(),
+                        black_box(t),
+                    )
+                    .len()
+                };
+                acc += n as f64;
+            }
             _ => {
                 compute_jacobian(&model, &mut data, black_box(q), JacobianFrame::World);
                 acc += data_first(&data);

@@ -79,6 +79,8 @@ pub struct MechanismData {
     pub(crate) tree_wrench: Vec<(V3, V3)>,
     pub(crate) tree_driver: Vec<f64>,
     pub(crate) tree_forces: bool,
+    /// The recursive solver updated `rot` but not `quat` (see [`Self::sync_quaternions`]).
+    pub(crate) quat_stale: bool,
 }
 
 /// The part of a [`MechanismData`] a position solve changes.
@@ -112,6 +114,19 @@ impl MechanismData {
         s.drive.copy_from_slice(&self.drive);
         s.base.copy_from_slice(&self.base);
         s.disp.copy_from_slice(&self.disp);
+    }
+
+    /// Brings the orientation quaternions up to date with the rotation matrices (after
+    /// the recursive solver, which only forms matrices).
+    pub(crate) fn sync_quaternions(&mut self) {
+        if self.quat_stale {
+            for (q, r) in self.quat.iter_mut().zip(&self.rot).skip(1) {
+                *q = UnitQuaternion::from_rotation_matrix(
+                    &nalgebra::Rotation3::from_matrix_unchecked(*r),
+                );
+            }
+            self.quat_stale = false;
+        }
     }
 
     /// Restores the state saved by [`MechanismData::save`].
@@ -172,6 +187,7 @@ impl MechanismData {
             tree_wrench: vec![(V3::zeros(), V3::zeros()); mech.joints.len()],
             tree_driver: vec![0.0; mech.motions.len()],
             tree_forces: false,
+            quat_stale: false,
             saved: Snapshot {
                 time: 0.0,
                 level: 0,

@@ -20,7 +20,7 @@
 //! Inward, each part needs the wrench `F = m (a - g)`, `N = I alpha + w x I w` (about its
 //! centre of mass); the joint above it transmits that plus its children's, moved to the
 //! joint origin; the motion supplies the component along (about) the axis.
-use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 use super::data::MechanismData;
 use super::error::MbdError;
@@ -151,10 +151,13 @@ pub(crate) fn solve_tree(
         let z = world_j.rotation.column(2).into_owned();
         let o = world_j.translation;
         let motion = match l.kind {
-            JointType::Revolute => Pose::new(
-                *Rotation3::from_axis_angle(&Vector3::z_axis(), q).matrix(),
-                V3::zeros(),
-            ),
+            JointType::Revolute => {
+                let (s, c) = crate::spatial::sin_cos(q);
+                Pose::new(
+                    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+                    V3::zeros(),
+                )
+            }
             JointType::Translational => Pose::from_translation(V3::new(0.0, 0.0, q)),
             _ => Pose::IDENTITY,
         };
@@ -196,8 +199,6 @@ pub(crate) fn solve_tree(
         let p = l.part;
         data.r[p] = rc;
         data.rot[p] = child.rotation;
-        data.quat[p] =
-            UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(child.rotation));
         data.v[p] = v;
         data.w[p] = w;
         data.a[p] = a;
@@ -239,6 +240,7 @@ pub(crate) fn solve_tree(
     data.time = time;
     data.level = 3;
     data.tree_forces = true;
+    data.quat_stale = true;
     Ok(())
 }
 

@@ -301,7 +301,11 @@ pub fn simulate(
         for (j, s) in joints.iter_mut().enumerate() {
             let id = JointId(j);
             if s.freedom.is_some() {
-                let (v, a) = get_joint_rates(mech, &data, id).unwrap_or((0.0, 0.0));
+                // A driven joint of the recursive solver moves as its drive says.
+                let (v, a) = match (&tree, motion_of[j]) {
+                    (Some(_), Some(m)) => (data.drive[m][1], data.drive[m][2]),
+                    _ => get_joint_rates(mech, &data, id).unwrap_or((0.0, 0.0)),
+                };
                 s.displacement.push(data.disp[j]);
                 s.velocity.push(v);
                 s.acceleration.push(a);

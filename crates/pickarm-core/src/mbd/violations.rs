@@ -1,6 +1,6 @@
 //! Joint-limit and floor-clearance violations found during a simulation, with the first
 //! crossing located by root-finding between steps (re-solving the positions).
-use super::data::{MechanismData, SolverOptions, get_marker_pose, get_part_pose};
+use super::data::{MechanismData, SolverOptions, get_part_pose};
 use super::error::MbdError;
 use super::mechanism::{JointId, MarkerId, Mechanism, PartId};
 use super::solve::newton_position;
@@ -122,12 +122,21 @@ fn copy_state(dst: &mut MechanismData, src: &MechanismData) {
     dst.drive.copy_from_slice(&src.drive);
     dst.base.copy_from_slice(&src.base);
     dst.disp.copy_from_slice(&src.disp);
+    dst.quat_stale = src.quat_stale;
     // The LU (if any) is kept: a Jacobian from within the same step, good as a chord.
 }
 
 fn lowest(mech: &Mechanism, data: &MechanismData, s: Subject) -> f64 {
     match s {
-        Subject::Marker(m) => get_marker_pose(mech, data, m).translation.z,
+        Subject::Marker(m) => {
+            // Only the height: the third row of world_from_part applied to the origin.
+            let mk = &mech.markers[m.0];
+            let p = mk.part.0;
+            data.r[p].z
+                + data.rot[p]
+                    .row(2)
+                    .dot(&mk.part_from_marker.translation.transpose())
+        }
         Subject::Part(p) => {
             let part = &mech.parts[p.0];
             let d = get_part_pose(data, p).compose(&part.declared_pose().inverse());
@@ -201,6 +210,8 @@ impl Tracker {
         let t0 = self.snap.time;
         let eval = |t: f64, this: &mut Self| -> Result<f64, MbdError> {
             copy_state(&mut this.scratch, &this.snap);
+            // The recursive solver leaves only rotation matrices; Newton needs quaternions.
+            this.scratch.sync_quaternions();
             newton_position(mech, &mut this.scratch, t, opts)?;
             Ok(g(mech, &this.scratch))
         };

@@ -25,9 +25,9 @@
 //! locked) is solved as the reversed chain's spherical wrist. Up to 8 solutions, each
 //! tagged with its branch; wrist (axes 4 and 6 aligned) and shoulder (target on axis 1)
 //! singularities return a representative of the family and say so.
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
-use super::subproblems::{DEGENERATE, rotate, sp1, sp2, sp3, sp4};
+use super::subproblems::{DEGENERATE, Turn, rotate, sp1, sp2, sp3, sp4};
 use crate::model::{Joint, JointKind};
 use crate::spatial::Pose;
 
@@ -181,6 +181,15 @@ pub struct SixGeometry {
     /// Signs of axes 3 and 4 relative to axis 2 (three-parallel family: q234 = q2 + s3 q3 + s4 q4).
     s3: f64,
     s4: f64,
+    /// `R_T0^T h6`, `R_T0^T v6` (the goal rotation applied to them gives `R_goal h6`, `R_goal v6`).
+    t0_h6: V3,
+    t0_v6: V3,
+    /// Unit vectors perpendicular to h6 (`v6`, `w6 = h6 x v6`) and to h2 (`v2`).
+    v6: V3,
+    w6: V3,
+    v2: V3,
+    /// The intersection of axes 1 and 2 (intersecting family).
+    o12: V3,
     /// Whether the geometry is exactly of the family (to 1e-12 of the reach); otherwise
     /// answers are polished on the true model.
     exact: bool,
@@ -288,6 +297,8 @@ impl SixGeometry {
         let sign = |a: &V3, b: &V3| if a.dot(b) >= 0.0 { 1.0 } else { -1.0 };
         let build = |family, w0: V3, miss: f64, reversed| {
             let w_gripper = t0.inverse().transform_point(&w0);
+            let v6 = any_perpendicular(&h[5]);
+            let o12 = meet(0, 1).map_or(p[0], |(a, b, _)| (a + b) / 2.0);
             Self {
                 family,
                 reversed,
@@ -299,6 +310,12 @@ impl SixGeometry {
                 w_gripper,
                 s3: sign(&h[2], &h[1]),
                 s4: sign(&h[3], &h[1]),
+                t0_h6: t0.rotation.transpose() * h[5],
+                t0_v6: t0.rotation.transpose() * v6,
+                v6,
+                w6: h[5].cross(&v6),
+                v2: any_perpendicular(&h[1]),
+                o12,
                 exact: miss < exact_tol,
             }
         };
@@ -385,21 +402,19 @@ pub fn solve_six(geo: &SixGeometry, target: &Pose) -> SixSolutions {
     out
 }
 
-/// `E_k(q) x`: the point `x` turned by `q` about axis k.
+/// `E_k(t) x`: the point `x` turned by `t` about axis k.
 #[inline(always)]
-fn turn(geo: &SixGeometry, k: usize, q: f64, x: &V3) -> V3 {
-    geo.p[k] + rotate(&geo.h[k], q, &(x - geo.p[k]))
+fn turn(geo: &SixGeometry, k: usize, t: Turn, x: &V3) -> V3 {
+    geo.p[k] + rotate(&geo.h[k], t, &(x - geo.p[k]))
 }
 
-/// `R(h_k, q)` as a matrix.
+/// `R(h_k, t) v` for a direction.
 #[inline(always)]
-fn rot(h: &V3, q: f64) -> Matrix3<f64> {
-    let (s, c) = crate::spatial::sin_cos(q);
-    let k = crate::spatial::skew(h);
-    Matrix3::identity() + k * s + k * k * (1.0 - c)
+fn spin(geo: &SixGeometry, k: usize, t: Turn, v: &V3) -> V3 {
+    rotate(&geo.h[k], t, v)
 }
 
-fn shoulder_branch(geo: &SixGeometry, q1: f64, target_point: &V3) -> ShoulderBranch {
+fn shoulder_branch(geo: &SixGeometry, q1: Turn, target_point: &V3) -> ShoulderBranch {
     // The arm's forward direction: where the point of interest lay at q = 0, turned by q1.
     let (h1, p1) = (&geo.h[0], &geo.p[0]);
     let flat = |v: V3| v - h1 * h1.dot(&v);
@@ -414,7 +429,7 @@ fn shoulder_branch(geo: &SixGeometry, q1: f64, target_point: &V3) -> ShoulderBra
 fn elbow_side(h1: &V3, shoulder: &V3, elbow: &V3, wrist: &V3) -> ElbowSide {
     let line = wrist - shoulder;
     let e = elbow - shoulder;
-    let off = if line.norm() > 0.0 {
+    let off = if line.norm_squared() > 0.0 {
         e - line * (e.dot(&line) / line.norm_squared())
     } else {
         e
@@ -434,11 +449,71 @@ fn wrist_branch(q5: f64) -> WristBranch {
     }
 }
 
+/// The wrist of a spherical-wrist (or the last three joints' orientation problem):
+/// `R4 R5 R6 = N` with `N = R123^T R_goal`, solved on vectors only. `u4` is
+/// `R123 h4`, `gh6` and `gv` are `R_goal h6` and `R_goal v` (`v` perpendicular to h6),
+/// `back` turns a world vector by `R123^T`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn wrist(
+    geo: &SixGeometry,
+    q123: [Turn; 3],
+    u4: &V3,
+    nh6: &V3,
+    nv: &V3,
+    gh6: &V3,
+    shoulder: ShoulderBranch,
+    elbow: ElbowSide,
+    shoulder_singular: bool,
+    out: &mut SixSolutions,
+) {
+    let h = &geo.h;
+    let s4 = sp4(&h[3], &h[4], &h[5], u4.dot(gh6));
+    for &q5 in s4.as_slice() {
+        let r5h6 = spin(geo, 4, q5, &h[5]);
+        let perp = r5h6 - h[3] * h[3].dot(&r5h6);
+        let (q4, wrist_singular) = match sp1(&h[3], &r5h6, nh6) {
+            Some(q4) if perp.norm_squared() > 1e-14 => (q4, false),
+            _ => (Turn::ZERO, true),
+        };
+        // R6 v = R5^T R4^T N v.
+        let w = spin(geo, 4, q5.neg(), &spin(geo, 3, q4.neg(), nv));
+        let Some(q6) = sp1(&h[5], &geo.v6, &w) else {
+            continue;
+        };
+        let q5r = q5.radians();
+        out.push(SixSolution {
+            joints: [
+                q123[0].radians(),
+                q123[1].radians(),
+                q123[2].radians(),
+                q4.radians(),
+                q5r,
+                q6.radians(),
+            ],
+            branch: Branch6 {
+                shoulder,
+                elbow,
+                wrist: wrist_branch(q5r),
+            },
+            singular: if wrist_singular {
+                Some(Singularity::Wrist)
+            } else if shoulder_singular {
+                Some(Singularity::Shoulder)
+            } else {
+                None
+            },
+        });
+    }
+}
+
 fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
     let (h, p) = (&geo.h, &geo.p);
     let wt = t.transform_point(&geo.w_gripper);
-    let r_goal = t.rotation * geo.t0.rotation.transpose();
-    let mut positions = [[0.0; 3]; 4];
+    // R_goal = R_t R_T0^T, applied to h6 and v6 only.
+    let gh6 = t.rotation * geo.t0_h6;
+    let gv = t.rotation * geo.t0_v6;
+    let mut positions = [[Turn::ZERO; 3]; 4];
     let mut shoulder_singular = [false; 4];
     let mut n = 0;
     match geo.family {
@@ -446,15 +521,16 @@ fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
             // h2 . E1(q1)^-1 W_t = h2 . W0: subproblem 4 in -q1.
             let d = h[1].dot(&(geo.w0 - p[0]));
             let s4 = sp4(&h[1], &h[0], &(wt - p[0]), d);
-            let (roots, singular): (&[f64], bool) =
-                if s4.len == 0 && distance_to_line(&wt, &p[0], &h[0]) < DEGENERATE {
-                    (&[0.0], true)
+            let (roots, singular): ([Turn; 2], usize) = (s4.values, s4.len);
+            let (roots, singular) =
+                if singular == 0 && distance_to_line(&wt, &p[0], &h[0]) < DEGENERATE {
+                    (([Turn::ZERO; 2], 1), true)
                 } else {
-                    (s4.as_slice(), false)
+                    ((roots, singular), false)
                 };
-            for &m in roots {
-                let q1 = -m;
-                let w1 = turn(geo, 0, -q1, &wt);
+            for &m in &roots.0[..roots.1] {
+                let q1 = m.neg();
+                let w1 = turn(geo, 0, m, &wt);
                 // Joint 2 keeps the distance to any point of its axis.
                 let s3 = sp3(&h[2], &(geo.w0 - p[2]), &(p[1] - p[2]), (w1 - p[1]).norm());
                 for &q3 in s3.as_slice() {
@@ -470,8 +546,7 @@ fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
             }
         }
         _ => {
-            let (o, _, _) =
-                closest_points(&p[0], &h[0], &p[1], &h[1]).expect("classified intersecting");
+            let o = geo.o12;
             let d = (wt - o).norm();
             let s3 = sp3(&h[2], &(geo.w0 - p[2]), &(o - p[2]), d);
             for &q3 in s3.as_slice() {
@@ -488,83 +563,79 @@ fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
         }
     }
     for (i, &[q1, q2, q3]) in positions[..n].iter().enumerate() {
-        let r123 = rot(&h[0], q1) * rot(&h[1], q2) * rot(&h[2], q3);
-        let nm = r123.transpose() * r_goal;
-        let s4 = sp4(&h[3], &h[4], &h[5], h[3].dot(&(nm * h[5])));
+        // u4 = R1 R2 R3 h4; N h6 = R3^T R2^T R1^T gh6; N v = R123^T gv.
+        let u4 = spin(geo, 0, q1, &spin(geo, 1, q2, &spin(geo, 2, q3, &h[3])));
+        let back = |v: &V3| {
+            spin(
+                geo,
+                2,
+                q3.neg(),
+                &spin(geo, 1, q2.neg(), &spin(geo, 0, q1.neg(), v)),
+            )
+        };
+        let (nh6, nv) = (back(&gh6), back(&gv));
         let shoulder = shoulder_branch(geo, q1, &wt);
         // The elbow point: axis 3's point turned by q1, q2.
         let sh = turn(geo, 0, q1, &p[1]);
         let el = turn(geo, 0, q1, &turn(geo, 1, q2, &p[2]));
         let elbow = elbow_side(&h[0], &sh, &el, &wt);
-        for &q5 in s4.as_slice() {
-            let r5h6 = rotate(&h[4], q5, &h[5]);
-            let (q4, wrist_singular) = match sp1(&h[3], &r5h6, &(nm * h[5])) {
-                Some(q4) if (r5h6 - h[3] * h[3].dot(&r5h6)).norm() > 1e-7 => (q4, false),
-                _ => (0.0, true),
-            };
-            let r45 = rot(&h[3], q4) * rot(&h[4], q5);
-            // R6 = (R4 R5)^T N: turn a vector perpendicular to h6.
-            let v = any_perpendicular(&h[5]);
-            let Some(q6) = sp1(&h[5], &v, &(r45.transpose() * nm * v)) else {
-                continue;
-            };
-            out.push(SixSolution {
-                joints: [q1, q2, q3, q4, q5, q6].map(crate::kinematics::wrap_angle),
-                branch: Branch6 {
-                    shoulder,
-                    elbow,
-                    wrist: wrist_branch(q5),
-                },
-                singular: if wrist_singular {
-                    Some(Singularity::Wrist)
-                } else if shoulder_singular[i] {
-                    Some(Singularity::Shoulder)
-                } else {
-                    None
-                },
-            });
-        }
+        wrist(
+            geo,
+            [q1, q2, q3],
+            &u4,
+            &nh6,
+            &nv,
+            &gh6,
+            shoulder,
+            elbow,
+            shoulder_singular[i],
+            out,
+        );
     }
-}
-
-fn any_perpendicular(h: &V3) -> V3 {
-    let c = if h.x.abs() < 0.9 { V3::x() } else { V3::y() };
-    (c - h * h.dot(&c)).normalize()
 }
 
 fn three_parallel(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
     let (h, p) = (&geo.h, &geo.p);
     let pt = t.transform_point(&geo.w_gripper);
-    let r_goal = t.rotation * geo.t0.rotation.transpose();
+    let gh6 = t.rotation * geo.t0_h6;
+    let gv = t.rotation * geo.t0_v6;
     // q1: h2 . E1^-1 P_t = h2 . P0 (subproblem 4 in -q1).
     let s4 = sp4(&h[1], &h[0], &(pt - p[0]), h[1].dot(&(geo.w0 - p[0])));
-    let (roots, shoulder_singular): (&[f64], bool) =
+    let (roots, shoulder_singular) =
         if s4.len == 0 && distance_to_line(&pt, &p[0], &h[0]) < DEGENERATE {
-            (&[0.0], true)
+            (([Turn::ZERO; 2], 1), true)
         } else {
-            (s4.as_slice(), false)
+            ((s4.values, s4.len), false)
         };
-    for &m in roots {
-        let q1 = -m;
-        let mm = rot(&h[0], q1).transpose() * r_goal; // R234 R5 R6
+    for &m in &roots.0[..roots.1] {
+        let q1 = m.neg();
+        // M = R1^T R_goal = R234 R5 R6, on vectors: M h6 and M v.
+        let (mh6, mv) = (spin(geo, 0, m, &gh6), spin(geo, 0, m, &gv));
         let shoulder = shoulder_branch(geo, q1, &pt);
-        let q5s = sp4(&h[1], &h[4], &h[5], h[1].dot(&(mm * h[5])));
+        let q5s = sp4(&h[1], &h[4], &h[5], h[1].dot(&mh6));
         for &q5 in q5s.as_slice() {
-            // q6: R6^T (R5^T h2) = M^T h2.
-            let a = rotate(&h[4], -q5, &h[1]);
-            let (q6, wrist_singular) = match sp1(&h[5], &a, &(mm.transpose() * h[1])) {
-                Some(x) if (a - h[5] * h[5].dot(&a)).norm() > 1e-7 => (-x, false),
-                _ => (0.0, true),
+            // q6: R6^T (R5^T h2) = M^T h2, i.e. h2 . M x = (R6^T R5^T h2) . x: take the
+            // components of M^T h2 from M v, M (h6 x v) and M h6.
+            let a = spin(geo, 4, q5.neg(), &h[1]);
+            let mth2 = geo.v6 * h[1].dot(&mv)
+                + geo.w6 * h[1].dot(&(mh6.cross(&mv)))
+                + h[5] * h[1].dot(&mh6);
+            let perp = a - h[5] * h[5].dot(&a);
+            let (q6, wrist_singular) = match sp1(&h[5], &a, &mth2) {
+                Some(x) if perp.norm_squared() > 1e-14 => (x.neg(), false),
+                _ => (Turn::ZERO, true),
             };
-            let r56 = rot(&h[4], q5) * rot(&h[5], q6);
-            let r234 = mm * r56.transpose();
-            let v = any_perpendicular(&h[1]);
-            let Some(q234) = sp1(&h[1], &v, &(r234 * v)) else {
+            // R234 = M R6^T R5^T: turn v (perpendicular to h2): R234 v = M R6^T R5^T v2.
+            let v2 = geo.v2;
+            let x = spin(geo, 5, q6.neg(), &spin(geo, 4, q5.neg(), &v2));
+            // M x from M's action on the basis (v6, w6, h6).
+            let mx = mv * x.dot(&geo.v6) + mh6.cross(&mv) * x.dot(&geo.w6) + mh6 * x.dot(&h[5]);
+            let Some(q234) = sp1(&h[1], &v2, &mx) else {
                 continue;
             };
             // The point of axis 4 at the target: E2 E3 p4 = E1^-1 P_t - R234 (P0 - p4).
-            let p1t = turn(geo, 0, -q1, &pt);
-            let p4t = p1t - r234 * (geo.w0 - p[3]);
+            let p1t = turn(geo, 0, m, &pt);
+            let p4t = p1t - rotate(&h[1], q234, &(geo.w0 - p[3]));
             let d = (p4t - p[1]).norm();
             let s3 = sp3(&h[2], &(p[3] - p[2]), &(p[1] - p[2]), d);
             for &q3 in s3.as_slice() {
@@ -572,16 +643,28 @@ fn three_parallel(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
                 let Some(q2) = sp1(&h[1], &(e3p4 - p[1]), &(p4t - p[1])) else {
                     continue;
                 };
-                let q4 = (q234 - q2 - geo.s3 * q3) * geo.s4;
+                // q4 = (q234 - q2 - s3 q3) s4, as turns.
+                let rest = q234
+                    .plus(q2.neg())
+                    .plus(if geo.s3 > 0.0 { q3.neg() } else { q3 });
+                let q4 = if geo.s4 > 0.0 { rest } else { rest.neg() };
                 let sh = turn(geo, 0, q1, &p[1]);
                 let el = turn(geo, 0, q1, &turn(geo, 1, q2, &p[2]));
                 let wr = turn(geo, 0, q1, &p4t);
+                let q5r = q5.radians();
                 out.push(SixSolution {
-                    joints: [q1, q2, q3, q4, q5, q6].map(crate::kinematics::wrap_angle),
+                    joints: [
+                        q1.radians(),
+                        q2.radians(),
+                        q3.radians(),
+                        q4.radians(),
+                        q5r,
+                        q6.radians(),
+                    ],
                     branch: Branch6 {
                         shoulder,
                         elbow: elbow_side(&h[0], &sh, &el, &wr),
-                        wrist: wrist_branch(q5),
+                        wrist: wrist_branch(q5r),
                     },
                     singular: if wrist_singular {
                         Some(Singularity::Wrist)
@@ -594,4 +677,9 @@ fn three_parallel(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
             }
         }
     }
+}
+
+fn any_perpendicular(h: &V3) -> V3 {
+    let c = if h.x.abs() < 0.9 { V3::x() } else { V3::y() };
+    (c - h * h.dot(&c)).normalize()
 }

@@ -2,11 +2,14 @@
 //! 6-DOF solution here is assembled from (after Paden 1985, Kahan; written as in
 //! Elias & Wen, "IK-Geo: unified robot inverse kinematics using subproblem
 //! decomposition", 2022). Axes `k`, `h` are unit vectors; `R(k, t)` is the rotation by
-//! `t` about `k`. Each returns its angles without allocation; "no solution" is `None`
-//! or an empty set, never a least-squares guess.
+//! `t` about `k`.
+//!
+//! Angles are carried as their cosine and sine ([`Turn`]): every solution is a ratio of
+//! dot and cross products, so the solver chains rotations without a single `sin`,
+//! `cos` or `acos`, and forms the angle (`atan2`) once per joint at the end. Each
+//! subproblem returns its angles without allocation; "no solution" is `None` or an
+//! empty set, never a least-squares guess.
 use nalgebra::Vector3;
-
-use crate::spatial::atan2;
 
 type V3 = Vector3<f64>;
 
@@ -18,26 +21,67 @@ pub(crate) const TANGENT: f64 = 1e-12;
 /// about that axis is then undetermined (a singular configuration).
 pub(crate) const DEGENERATE: f64 = 1e-9;
 
+/// An angle as `(cos, sin)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Turn {
+    pub c: f64,
+    pub s: f64,
+}
+
+impl Turn {
+    pub const ZERO: Turn = Turn { c: 1.0, s: 0.0 };
+
+    /// The angle itself (rad, in (-pi, pi]).
+    #[inline(always)]
+    pub fn radians(self) -> f64 {
+        crate::spatial::atan2(self.s, self.c)
+    }
+
+    /// The angle of a point `(x, y)` (not both 0).
+    #[inline(always)]
+    pub fn of(x: f64, y: f64) -> Turn {
+        let r = (x * x + y * y).sqrt();
+        Turn { c: x / r, s: y / r }
+    }
+
+    /// `self + other`.
+    #[inline(always)]
+    pub fn plus(self, o: Turn) -> Turn {
+        Turn {
+            c: self.c * o.c - self.s * o.s,
+            s: self.s * o.c + self.c * o.s,
+        }
+    }
+
+    /// `-self`.
+    #[inline(always)]
+    pub fn neg(self) -> Turn {
+        Turn {
+            c: self.c,
+            s: -self.s,
+        }
+    }
+}
+
 /// `R(k, t) p` by Rodrigues' formula.
 #[inline(always)]
-pub(crate) fn rotate(k: &V3, t: f64, p: &V3) -> V3 {
-    let (s, c) = crate::spatial::sin_cos(t);
-    p * c + k.cross(p) * s + k * (k.dot(p) * (1.0 - c))
+pub(crate) fn rotate(k: &V3, t: Turn, p: &V3) -> V3 {
+    p * t.c + k.cross(p) * t.s + k * (k.dot(p) * (1.0 - t.c))
 }
 
 /// Up to two angles.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Angles {
-    pub values: [f64; 2],
+pub(crate) struct Turns {
+    pub values: [Turn; 2],
     pub len: usize,
 }
 
-impl Angles {
-    const NONE: Angles = Angles {
-        values: [0.0; 2],
+impl Turns {
+    const NONE: Turns = Turns {
+        values: [Turn::ZERO; 2],
         len: 0,
     };
-    pub fn as_slice(&self) -> &[f64] {
+    pub fn as_slice(&self) -> &[Turn] {
         &self.values[..self.len]
     }
 }
@@ -45,73 +89,82 @@ impl Angles {
 /// Subproblem 1: the angle `t` with `R(k, t) p = q`, from the components of `p` and `q`
 /// perpendicular to `k`. `None` when `p` has no such component (any angle would do).
 #[inline]
-pub(crate) fn sp1(k: &V3, p: &V3, q: &V3) -> Option<f64> {
+pub(crate) fn sp1(k: &V3, p: &V3, q: &V3) -> Option<Turn> {
     let pp = p - k * k.dot(p);
     let qp = q - k * k.dot(q);
-    if pp.norm() < DEGENERATE || qp.norm() < DEGENERATE {
+    if pp.norm_squared() < DEGENERATE * DEGENERATE || qp.norm_squared() < DEGENERATE * DEGENERATE {
         return None;
     }
-    Some(atan2(k.dot(&pp.cross(&qp)), pp.dot(&qp)))
+    Some(Turn::of(pp.dot(&qp), k.dot(&pp.cross(&qp))))
 }
 
 /// Subproblem 3: the angles `t` with `|R(k, t) p - q| = d` (up to two).
 #[inline]
-pub(crate) fn sp3(k: &V3, p: &V3, q: &V3, d: f64) -> Angles {
+pub(crate) fn sp3(k: &V3, p: &V3, q: &V3, d: f64) -> Turns {
     let (kp, kq) = (k.dot(p), k.dot(q));
     let pp = p - k * kp;
     let qp = q - k * kq;
-    let (a, b) = (pp.norm(), qp.norm());
-    if a < DEGENERATE || b < DEGENERATE {
-        return Angles::NONE;
+    let (a2, b2) = (pp.norm_squared(), qp.norm_squared());
+    if a2 < DEGENERATE * DEGENERATE || b2 < DEGENERATE * DEGENERATE {
+        return Turns::NONE;
     }
+    let ab = (a2 * b2).sqrt();
     let dz = kp - kq;
-    let c = (a * a + b * b + dz * dz - d * d) / (2.0 * a * b);
-    let t0 = atan2(k.dot(&pp.cross(&qp)), pp.dot(&qp));
+    let c = (a2 + b2 + dz * dz - d * d) / (2.0 * ab);
+    let t0 = Turn {
+        c: pp.dot(&qp) / ab,
+        s: k.dot(&pp.cross(&qp)) / ab,
+    };
     cos_pair(t0, c)
 }
 
 /// Subproblem 4: the angles `t` with `h . R(k, t) p = d` (up to two).
 #[inline]
-pub(crate) fn sp4(h: &V3, k: &V3, p: &V3, d: f64) -> Angles {
+pub(crate) fn sp4(h: &V3, k: &V3, p: &V3, d: f64) -> Turns {
     let kp = k.dot(p);
     let pp = p - k * kp;
     let a = h.dot(&pp);
     let b = h.dot(&k.cross(p));
-    let r = a.hypot(b);
-    if r < DEGENERATE {
-        return Angles::NONE;
+    let r2 = a * a + b * b;
+    if r2 < DEGENERATE * DEGENERATE {
+        return Turns::NONE;
     }
+    let r = r2.sqrt();
     let c = (d - h.dot(k) * kp) / r;
-    cos_pair(atan2(b, a), c)
+    cos_pair(Turn { c: a / r, s: b / r }, c)
 }
 
-/// The angles `t0 +- acos(c)`: two, one (tangent, |c| within [`TANGENT`] of 1) or none.
+/// The angles `t0 +- acos(c)`: two, one (tangent, |c| within [`TANGENT`] of 1) or none,
+/// without `acos`: `cos(t0 +- w) = cos t0 c -+ sin t0 sin w`, `sin w = sqrt(1 - c^2)`.
 #[inline]
-fn cos_pair(t0: f64, c: f64) -> Angles {
+fn cos_pair(t0: Turn, c: f64) -> Turns {
     if c.is_nan() || c.abs() > 1.0 + TANGENT {
-        return Angles::NONE;
+        return Turns::NONE;
     }
     if c.abs() >= 1.0 - TANGENT {
         let t = if c > 0.0 {
             t0
         } else {
-            t0 + std::f64::consts::PI
+            Turn { c: -t0.c, s: -t0.s }
         };
-        return Angles {
+        return Turns {
             values: [t, t],
             len: 1,
         };
     }
-    let w = c.acos();
-    Angles {
-        values: [t0 + w, t0 - w],
+    let w = Turn {
+        c,
+        s: (1.0 - c * c).sqrt(),
+    };
+    Turns {
+        values: [t0.plus(w), t0.plus(w.neg())],
         len: 2,
     }
 }
 
 /// Subproblem 2: the angle pairs `(t1, t2)` with `R(k1, t1) R(k2, t2) p = q` (up to
 /// two), for non-parallel `k1`, `k2` and `|p| = |q|`.
-pub(crate) fn sp2(k1: &V3, k2: &V3, p: &V3, q: &V3) -> ([(f64, f64); 2], usize) {
+pub(crate) fn sp2(k1: &V3, k2: &V3, p: &V3, q: &V3) -> ([(Turn, Turn); 2], usize) {
     // x = R(k2, t2) p = R(k1, -t1) q: on both circles. Write x = a k1 + b k2 + c k1 x k2.
     let k12 = k1.dot(k2);
     let denom = k12 * k12 - 1.0;
@@ -121,11 +174,11 @@ pub(crate) fn sp2(k1: &V3, k2: &V3, p: &V3, q: &V3) -> ([(f64, f64); 2], usize) 
     let n = k1.cross(k2);
     let nn = n.norm_squared();
     let c2 = (p.norm_squared() - a * a - b * b - 2.0 * a * b * k12) / nn;
+    let mut out = [(Turn::ZERO, Turn::ZERO); 2];
     if c2.is_nan() || c2 < -TANGENT * p.norm_squared().max(1e-300) / nn {
-        return ([(0.0, 0.0); 2], 0);
+        return (out, 0);
     }
     let c = c2.max(0.0).sqrt();
-    let mut out = [(0.0, 0.0); 2];
     let mut len = 0;
     let roots: &[f64] = if c * nn.sqrt() < DEGENERATE * p.norm().max(1.0) {
         &[0.0]
@@ -157,8 +210,15 @@ mod tests {
         .normalize()
     }
 
-    fn close_angle(a: f64, b: f64) -> bool {
-        crate::kinematics::wrap_angle(a - b).abs() < 1e-9
+    fn close_angle(a: Turn, b: f64) -> bool {
+        crate::kinematics::wrap_angle(a.radians() - b).abs() < 1e-9
+    }
+
+    fn turn(t: f64) -> Turn {
+        Turn {
+            c: t.cos(),
+            s: t.sin(),
+        }
     }
 
     #[test]
@@ -167,7 +227,7 @@ mod tests {
         for _ in 0..2000 {
             let (k, h, p) = (unit(&mut rng), unit(&mut rng), unit(&mut rng) * 0.7);
             let t = rng.uniform(-3.0, 3.0);
-            let q = rotate(&k, t, &p);
+            let q = rotate(&k, turn(t), &p);
             assert!(close_angle(sp1(&k, &p, &q).unwrap(), t));
             // SP3 with q2 arbitrary: the distance of R p from q2.
             let q2 = unit(&mut rng) * 0.5;
@@ -176,12 +236,13 @@ mod tests {
             assert!(s3.as_slice().iter().any(|&x| close_angle(x, t)), "sp3");
             for &x in s3.as_slice() {
                 assert!(((rotate(&k, x, &p) - q2).norm() - d).abs() < 1e-9);
+                assert!((x.c * x.c + x.s * x.s - 1.0).abs() < 1e-14);
             }
             let s4 = sp4(&h, &k, &p, h.dot(&q));
             assert!(s4.as_slice().iter().any(|&x| close_angle(x, t)), "sp4");
             let k2 = unit(&mut rng);
             let t2 = rng.uniform(-3.0, 3.0);
-            let q = rotate(&k, t, &rotate(&k2, t2, &p));
+            let q = rotate(&k, turn(t), &rotate(&k2, turn(t2), &p));
             let (pairs, n) = sp2(&k, &k2, &p, &q);
             assert!(
                 pairs[..n]
@@ -201,7 +262,12 @@ mod tests {
         assert_eq!(sp3(&k, &p, &V3::zeros(), 5.0).len, 0);
         assert_eq!(sp4(&V3::x(), &k, &p, 2.0).len, 0);
         assert!(sp1(&k, &V3::z(), &V3::z()).is_none());
-        // Tangent: one double root.
-        assert_eq!(sp4(&V3::x(), &k, &p, 1.0).len, 1);
+        // Tangent: one double root; on the far side, the half turn.
+        let t = sp4(&V3::x(), &k, &p, 1.0);
+        assert_eq!(t.len, 1);
+        assert!(close_angle(t.values[0], 0.0));
+        let t = sp4(&V3::x(), &k, &p, -1.0);
+        assert_eq!(t.len, 1);
+        assert!(close_angle(t.values[0], std::f64::consts::PI));
     }
 }
