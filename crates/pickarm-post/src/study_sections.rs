@@ -2,7 +2,7 @@
 //! verify text, violation rows, and the differences from the seed paper.
 use std::path::PathBuf;
 
-use anyhow::Result;
+use crate::error::Result;
 use nalgebra::Vector3;
 use pickarm_core::expr::{Expr, LintMode};
 use pickarm_core::kinematics::gripper_pose;

@@ -1,7 +1,7 @@
 //! Time-history figures of a simulation: marker X/Y/Z curves (solid, long-dash,
 //! short-dash, so they read in greyscale print as in the paper's Figs. 6 and 7), joint
 //! quantities, and joint angles against their limit bands with violations marked.
-use anyhow::Result;
+use crate::error::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -450,7 +450,7 @@ pub(crate) mod tests {
                 })
                 .collect(),
         };
-        let files = crate::post::save_figure(&chart, &dir, "disp", (800, 500)).unwrap();
+        let files = crate::save_figure(&chart, &dir, "disp", (800, 500)).unwrap();
         let svg = std::fs::read_to_string(&files[0]).unwrap();
         let texts = svg_texts(&svg);
         for needle in [
@@ -495,7 +495,7 @@ pub(crate) mod tests {
                 first_violation: Some(2.5),
             }],
         };
-        let files = crate::post::save_figure(&limits, &dir, "limits", (800, 500)).unwrap();
+        let files = crate::save_figure(&limits, &dir, "limits", (800, 500)).unwrap();
         let svg = std::fs::read_to_string(&files[0]).unwrap();
         assert!(
             svg_texts(&svg)

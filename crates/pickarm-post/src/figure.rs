@@ -1,37 +1,32 @@
-//! Post-processing: figures (SVG and PNG) and file exports. Generic helpers
-//! ([`Plot`], [`save_figure`], [`write_atomic`]) plus the workspace and
-//! optimization figures.
-pub mod animation;
-pub mod csv;
-pub mod files;
-pub mod fonts;
-pub mod gltf;
-pub mod report;
-pub mod scene;
-pub mod sim_plots;
-pub mod workspace_plots;
-
+//! Figures rendered to SVG and PNG, and the PNG encoder.
+#[cfg(feature = "plots")]
 use std::path::{Path, PathBuf};
 
-use anyhow::{Result, anyhow};
+#[cfg(feature = "plots")]
 use plotters::coord::Shift;
+#[cfg(feature = "plots")]
 use plotters::prelude::*;
 
-pub use files::write_atomic;
+use crate::error::{PostError, Result};
+#[cfg(feature = "plots")]
+use crate::{fonts, write_atomic};
 
 /// Something that draws itself onto any plotters backend.
+#[cfg(feature = "plots")]
 pub trait Plot {
     /// Draws onto `area` (already filled white).
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()>;
 }
 
-/// Maps a plotters error into anyhow.
-pub fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
-    anyhow!("drawing failed: {e:?}")
+/// Maps a plotters error into a [`PostError`].
+#[cfg(feature = "plots")]
+pub fn plot_err<E: std::fmt::Debug>(e: E) -> PostError {
+    PostError::Drawing(format!("{e:?}"))
 }
 
 /// Renders `plot` as `DIR/NAME.svg` and `DIR/NAME.png` (size in pixels), written
 /// atomically; returns the paths written.
+#[cfg(feature = "plots")]
 pub fn save_figure(
     plot: &impl Plot,
     dir: &Path,
@@ -67,29 +62,11 @@ pub fn encode_png(rgb: &[u8], size: (u32, u32)) -> Result<Vec<u8>> {
         let mut enc = png::Encoder::new(&mut out, size.0, size.1);
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
-        let mut w = enc.write_header()?;
-        w.write_image_data(rgb)?;
+        let mut w = enc
+            .write_header()
+            .map_err(|e| PostError::Other(format!("PNG encoding failed: {e}")))?;
+        w.write_image_data(rgb)
+            .map_err(|e| PostError::Other(format!("PNG encoding failed: {e}")))?;
     }
     Ok(out)
 }
-
-/// The bounding range of values with a 5 % margin (a unit range when degenerate).
-pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.filter(|v| v.is_finite()) {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    if !(lo.is_finite() && hi.is_finite()) {
-        return (0.0, 1.0);
-    }
-    let pad = if hi > lo {
-        0.05 * (hi - lo)
-    } else {
-        0.5f64.max(lo.abs() * 0.05)
-    };
-    (lo - pad, hi + pad)
-}
-
-pub mod study;
-pub mod study_sections;

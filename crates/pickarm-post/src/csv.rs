@@ -5,13 +5,21 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use anyhow::{Result, anyhow, bail};
+use crate::error::{PostError, Result};
+
+macro_rules! csv_err {
+    ($($t:tt)*) => { PostError::Other(format!($($t)*)) };
+}
+macro_rules! csv_bail {
+    ($($t:tt)*) => { return Err(PostError::Other(format!($($t)*))) };
+}
 use nalgebra::{Matrix3, Vector3};
 use pickarm_core::mbd::{Freedom, JointSeries, JointType, MarkerSeries, SimulationResults};
 use pickarm_core::model::{AngleUnit, DisplayUnits, LengthUnit};
 use pickarm_core::spatial::{rotation_from_rpy, rpy_from_rotation};
 
-pub(crate) fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
+/// Display factor (per SI unit) and symbol of a joint freedom in the model's units.
+pub fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
     match freedom {
         Freedom::Rotational => (display.angle.from_si(), display.angle.symbol()),
         Freedom::Translational => (display.length.from_si(), display.length.symbol()),
@@ -115,13 +123,13 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| anyhow!("{file}: empty file"))?;
+    let (_, header) = lines.next().ok_or_else(|| csv_err!("{file}: empty file"))?;
     let names: Vec<String> = header
         .split(',')
         .map(|s| s.trim().trim_matches('"').to_string())
         .collect();
     if names.first().map(String::as_str) != Some("time [s]") {
-        bail!(
+        csv_bail!(
             "{file}:1:1: the first column must be `time [s]`, found `{}`",
             names.first().map_or("", |s| s.as_str())
         );
@@ -130,7 +138,7 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
     for (i, line) in lines {
         let cells: Vec<&str> = line.split(',').collect();
         if cells.len() != names.len() {
-            bail!(
+            csv_bail!(
                 "{file}:{}: expected {} values, found {}",
                 i + 1,
                 names.len(),
@@ -142,7 +150,7 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
             let v: f64 = c
                 .trim()
                 .parse()
-                .map_err(|_| anyhow!("{file}:{}:{col}: `{}` is not a number", i + 1, c.trim()))?;
+                .map_err(|_| csv_err!("{file}:{}:{col}: `{}` is not a number", i + 1, c.trim()))?;
             columns[k].push(v);
             col += c.len() + 1;
         }
@@ -158,12 +166,12 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         let (head, unit) = name
             .rsplit_once(" [")
             .and_then(|(h, u)| u.strip_suffix(']').map(|u| (h, u)))
-            .ok_or_else(|| anyhow!("{file}:1: column `{name}` has no [unit]"))?;
+            .ok_or_else(|| csv_err!("{file}:1: column `{name}` has no [unit]"))?;
         let (object, quantity) = head
             .rsplit_once('.')
-            .ok_or_else(|| anyhow!("{file}:1: column `{name}` is not OBJECT.QUANTITY [unit]"))?;
+            .ok_or_else(|| csv_err!("{file}:1: column `{name}` is not OBJECT.QUANTITY [unit]"))?;
         let (factor, angle) = unit_factor(unit)
-            .ok_or_else(|| anyhow!("{file}:1: unknown unit `{unit}` in column `{name}`"))?;
+            .ok_or_else(|| csv_err!("{file}:1: unknown unit `{unit}` in column `{name}`"))?;
         match (angle, unit.split('/').next()) {
             (Some(false), Some("mm")) => display.length = LengthUnit::Millimetre,
             (Some(true), Some("deg")) => display.angle = AngleUnit::Degree,

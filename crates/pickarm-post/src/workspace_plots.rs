@@ -1,7 +1,7 @@
 //! Workspace and design figures: the computed Fig. 1 (section with the required zone),
 //! the manipulability heat map, the objective over two design variables; point-cloud
 //! exports.
-use anyhow::Result;
+use crate::error::Result;
 use nalgebra::Vector3;
 use pickarm_core::design::ObjectiveMap;
 use pickarm_core::workspace::{DexterityMap, OccupancyGrid};

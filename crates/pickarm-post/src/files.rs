@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use crate::error::{PostError, Result};
 
 /// Writes `bytes` to `path` atomically, creating the parent folder if needed. A reader
 /// sees either the old file or the complete new one.
@@ -13,7 +13,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         _ => Path::new("."),
     };
     std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create folder {}", dir.display()))?;
+        .map_err(|e| PostError::io(dir, format!("cannot create folder: {e}")))?;
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -21,10 +21,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
     let result = (|| -> Result<()> {
         let mut f = std::fs::File::create(&tmp)
-            .with_context(|| format!("cannot create {}", tmp.display()))?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
+            .map_err(|e| PostError::io(&tmp, format!("cannot create: {e}")))?;
+        f.write_all(bytes)
+            .map_err(|e| PostError::io(path, format!("cannot write: {e}")))?;
+        f.sync_all()
+            .map_err(|e| PostError::io(path, format!("cannot write: {e}")))?;
+        std::fs::rename(&tmp, path)
+            .map_err(|e| PostError::io(path, format!("cannot write: {e}")))?;
         Ok(())
     })();
     if result.is_err() {

@@ -276,26 +276,30 @@ pub fn render_gif(
     scene: &Scene,
     options: &AnimationOptions,
     out: impl Write,
-) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        options.width >= 16 && options.height >= 16,
-        "frame size must be at least 16 x 16 px"
-    );
-    anyhow::ensure!(
-        options.fps > 0.0 && options.fps <= 100.0,
-        "frames per second must be in (0, 100]"
-    );
-    anyhow::ensure!(
-        !scene.times.is_empty() && scene.poses.len() == scene.times.len(),
-        "scene has no frames"
-    );
+) -> crate::error::Result<()> {
+    if !(options.width >= 16 && options.height >= 16) {
+        return Err(crate::error::PostError::Options(
+            "frame size must be at least 16 x 16 px".into(),
+        ));
+    }
+    if !(options.fps > 0.0 && options.fps <= 100.0) {
+        return Err(crate::error::PostError::Options(
+            "frames per second must be in (0, 100]".into(),
+        ));
+    }
+    if scene.times.is_empty() || scene.poses.len() != scene.times.len() {
+        return Err(crate::error::PostError::Options(
+            "scene has no frames".into(),
+        ));
+    }
     let meshes: Vec<Mesh> = scene.bodies.iter().map(|b| body_mesh(b, 20)).collect();
     let colors: Vec<[f32; 3]> = scene.bodies.iter().map(|b| b.color).collect();
-    anyhow::ensure!(
-        colors.len() <= (256 - FIRST_BODY) / SHADES,
-        "at most {} bodies",
-        (256 - FIRST_BODY) / SHADES
-    );
+    if colors.len() > (256 - FIRST_BODY) / SHADES {
+        return Err(crate::error::PostError::Options(format!(
+            "at most {} bodies",
+            (256 - FIRST_BODY) / SHADES
+        )));
+    }
 
     // Frame the whole motion: bounds of every joint centre and trace point, and the base.
     let mut lo = Vector3::repeat(f64::INFINITY);
@@ -323,8 +327,11 @@ pub fn render_gif(
         pixels: vec![0; w * h],
         depth: vec![0.0; w * h],
     };
-    let mut enc = gif::Encoder::new(out, options.width, options.height, &palette(&colors))?;
-    enc.set_repeat(gif::Repeat::Infinite)?;
+    let gif_err =
+        |e: gif::EncodingError| crate::error::PostError::Other(format!("GIF encoding failed: {e}"));
+    let mut enc = gif::Encoder::new(out, options.width, options.height, &palette(&colors))
+        .map_err(gif_err)?;
+    enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
     let delay = (100.0 / options.fps).round().max(1.0) as u16;
     let t0 = scene.times[0];
     let grid_half = (radius * 1.2 / 0.1).ceil() as i64;
@@ -414,7 +421,7 @@ pub fn render_gif(
             buffer: std::borrow::Cow::Borrowed(&canvas.pixels),
             ..gif::Frame::default()
         };
-        enc.write_frame(&frame)?;
+        enc.write_frame(&frame).map_err(gif_err)?;
     }
     Ok(())
 }
@@ -422,7 +429,7 @@ pub fn render_gif(
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::post::scene::{Body, Shape};
+    use crate::scene::{Body, Shape};
     use pickarm_core::kinematics::{KinematicsData, compute_forward_kinematics, get_frame};
     use pickarm_core::model::builtin_model;
     use pickarm_core::spatial::Pose;

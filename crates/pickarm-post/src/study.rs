@@ -4,7 +4,7 @@
 //! number in the report is computed here, at run time.
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use crate::error::{PostError, Result};
 use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
@@ -119,7 +119,8 @@ pub fn write_simulation_figures(
     let mut files = Vec::new();
     for f in simulation_figures(results) {
         let written = save_figure(&f.figure, &fig_dir, &f.name, (900, 560))?;
-        let svg = std::fs::read_to_string(&written[0])?;
+        let svg =
+            std::fs::read_to_string(&written[0]).map_err(|e| PostError::io(&written[0], e))?;
         blocks.push(Block::Figure {
             caption: f.caption,
             svg,
@@ -139,7 +140,7 @@ pub(super) fn figure_block(
     files: &mut Vec<PathBuf>,
 ) -> Result<Block> {
     let written = save_figure(plot, &dir.join("figures"), name, size)?;
-    let svg = std::fs::read_to_string(&written[0])?;
+    let svg = std::fs::read_to_string(&written[0]).map_err(|e| PostError::io(&written[0], e))?;
     files.extend(written);
     Ok(Block::Figure {
         caption,
@@ -161,7 +162,7 @@ fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
 pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> Result<StudyOutput> {
     const STAGES: u64 = 8;
     let dir = &options.out;
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| PostError::io(dir, format!("cannot create: {e}")))?;
     let (model, _) = pickarm_core::model::load_model_with(&options.model, &options.urdf)?;
     let (ls, lsym) = (
         model.display_units().length.from_si(),
@@ -185,7 +186,10 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     progress("kinematics", 0, STAGES);
     let joints = model.joints();
     let Some(table) = model.dh_given().or(model.dh()) else {
-        anyhow::bail!("model `{}` has no accurate D-H table", model.name());
+        return Err(PostError::Other(format!(
+            "model `{}` has no accurate D-H table",
+            model.name()
+        )));
     };
     let base = table.world_from_base().translation * ls;
     let s = report.section("Structure parameters");

@@ -238,7 +238,7 @@ fn pose_trs(p: &pickarm_core::spatial::Pose) -> ([f32; 3], [f32; 4]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::post::scene::{Body, Shape};
+    use crate::scene::{Body, Shape};
     use nalgebra::Vector3;
     use pickarm_core::spatial::Pose;
 
@@ -367,7 +367,7 @@ mod tests {
 
     #[test]
     fn khronos_validator_finds_no_errors() {
-        let scene = crate::post::animation::tests::eggplant_scene(1.0, 50);
+        let scene = crate::animation::tests::eggplant_scene(1.0, 50);
         if let Some(report) = khronos_validate(&scene_to_glb(&scene)) {
             println!("validator: {report}");
             assert_eq!(report["errors"], 0, "{report}");
@@ -382,7 +382,7 @@ mod tests {
             ..Default::default()
         };
         let results = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
-        let scene = crate::post::scene::scene_from_simulation(&mech, &results);
+        let scene = crate::scene::scene_from_simulation(&mech, &results);
         assert!(scene.bodies.iter().filter(|b| b.moving).count() >= 4);
         if let Some(report) = khronos_validate(&scene_to_glb(&scene)) {
             assert_eq!(report["errors"], 0, "{report}");
@@ -406,7 +406,7 @@ mod y_up_tests {
             ..Default::default()
         };
         let results = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
-        let scene = crate::post::scene::scene_from_simulation(&mech, &results);
+        let scene = crate::scene::scene_from_simulation(&mech, &results);
         let glb = scene_to_glb(&scene);
         let doc = gltf::Gltf::from_slice(&glb).expect("a valid glb");
         let blob = doc.blob.clone().expect("binary chunk");

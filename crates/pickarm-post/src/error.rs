@@ -1,0 +1,62 @@
+//! Why a post-processing step failed.
+use std::path::PathBuf;
+
+/// Errors of figures, exports, the CSV reader and the study.
+#[derive(Debug, thiserror::Error)]
+pub enum PostError {
+    /// A file or folder could not be written or read.
+    #[error("{}: {message}", path.display())]
+    Io {
+        /// The path.
+        path: PathBuf,
+        /// What the operating system said.
+        message: String,
+    },
+    /// A results CSV is malformed.
+    #[error("{file}:{line}: {message}")]
+    Csv {
+        /// File name as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// Drawing a figure failed.
+    #[error("drawing failed: {0}")]
+    Drawing(String),
+    /// Bad options (image size, frame rate, ...).
+    #[error("{0}")]
+    Options(String),
+    /// A model could not be loaded.
+    #[error(transparent)]
+    Model(#[from] pickarm_core::model::ModelError),
+    /// The multibody engine failed.
+    #[error(transparent)]
+    Mbd(#[from] pickarm_core::mbd::MbdError),
+    /// The workspace could not be computed.
+    #[error(transparent)]
+    Workspace(#[from] pickarm_core::workspace::WorkspaceError),
+    /// The design study failed.
+    #[error(transparent)]
+    Design(#[from] pickarm_core::design::DesignError),
+    /// Inverse kinematics failed.
+    #[error(transparent)]
+    Ik(#[from] pickarm_core::kinematics::ik::IkError),
+    /// Something else, said in a sentence.
+    #[error("{0}")]
+    Other(String),
+}
+
+/// Results of this crate.
+pub type Result<T> = std::result::Result<T, PostError>;
+
+impl PostError {
+    /// An I/O error at `path`.
+    pub fn io(path: impl Into<PathBuf>, e: impl std::fmt::Display) -> Self {
+        Self::Io {
+            path: path.into(),
+            message: e.to_string(),
+        }
+    }
+}
