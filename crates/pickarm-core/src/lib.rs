@@ -14,6 +14,7 @@
 //! * [`mbd`]: multibody mechanisms (parts, markers, joints, motions), model verify, kinematic simulation with driver torques.
 //! * [`spatial`]: rigid transforms, roll-pitch-yaw, a fast `sin_cos`.
 //! * [`workspace`]: reachable workspace (section area, volume, dexterity) and coverage of a crop's required zone.
+//! * [`pick`]: picking tasks: scenario files, feasibility of every fruit, pick order, time-optimal moves and straight approaches, cycle time.
 //! * [`traj`]: joint motion limits and time-optimal, jerk-limited trajectories through waypoints (Ruckig).
 //! * [`design`]: link-length design optimization against a required zone (the paper's eq. 1, made exact).
 //!
@@ -27,6 +28,7 @@ pub mod expr;
 pub mod kinematics;
 pub mod mbd;
 pub mod model;
+pub mod pick;
 pub mod rng;
 pub mod spatial;
 pub mod traj;

@@ -6,6 +6,7 @@ mod ik_numeric;
 mod ik_six;
 mod mbd;
 mod model_files;
+mod pick;
 mod traj;
 mod urdf;
 mod workspace;

@@ -24,6 +24,9 @@ pub struct AnimationOptions {
     pub elevation: f64,
     /// Vertical field of view (rad).
     pub fov: f64,
+    /// Seconds of the run per second of the scene's times, for the time stamp (a time
+    /// lapse stamps its frames with the run's time).
+    pub time_scale: f64,
 }
 
 impl Default for AnimationOptions {
@@ -35,6 +38,7 @@ impl Default for AnimationOptions {
             azimuth: -0.9,
             elevation: 0.45,
             fov: 0.8,
+            time_scale: 1.0,
         }
     }
 }
@@ -293,10 +297,22 @@ pub fn render_gif(
         ));
     }
     let meshes: Vec<Mesh> = scene.bodies.iter().map(|b| body_mesh(b, 20)).collect();
-    let colors: Vec<[f32; 3]> = scene.bodies.iter().map(|b| b.color).collect();
+    // Bodies of one colour share their shades in the palette.
+    let mut colors: Vec<[f32; 3]> = Vec::new();
+    let slots: Vec<usize> = scene
+        .bodies
+        .iter()
+        .map(|b| match colors.iter().position(|c| *c == b.color) {
+            Some(k) => k,
+            None => {
+                colors.push(b.color);
+                colors.len() - 1
+            }
+        })
+        .collect();
     if colors.len() > (256 - FIRST_BODY) / SHADES {
         return Err(crate::error::PostError::Options(format!(
-            "at most {} bodies",
+            "at most {} body colours",
             (256 - FIRST_BODY) / SHADES
         )));
     }
@@ -385,7 +401,7 @@ pub fn render_gif(
                 };
                 canvas.triangle(
                     [pa, pb, pc],
-                    (FIRST_BODY + bi * SHADES + shade.min(SHADES - 1)) as u8,
+                    (FIRST_BODY + slots[bi] * SHADES + shade.min(SHADES - 1)) as u8,
                 );
             }
         }
@@ -409,7 +425,7 @@ pub fn render_gif(
         }
         text(
             &mut canvas,
-            &format!("t = {:.2} s", scene.times[k] - t0),
+            &format!("t = {:.2} s", (scene.times[k] - t0) * options.time_scale),
             10,
             10,
             2,

@@ -14,6 +14,7 @@ pub mod files;
 #[cfg(feature = "plots")]
 pub mod fonts;
 pub mod gltf;
+pub mod pick_scene;
 pub mod report;
 pub mod scene;
 #[cfg(feature = "plots")]

@@ -14,6 +14,7 @@ mod ik;
 mod info;
 mod model;
 mod optimize;
+mod pick;
 mod plot;
 mod report;
 mod simulate;
@@ -53,6 +54,8 @@ enum Command {
     Verify(verify::VerifyArgs),
     /// Kinematic simulation of the mechanism: results.csv, joint-limit and floor violations, torques.
     Simulate(simulate::SimulateArgs),
+    /// Picking task from a scenario file: which fruit the arm picks, in what order, how fast (cycle time and its breakdown).
+    Pick(pick::PickArgs),
     /// Time-optimal, jerk-limited joint trajectory through waypoints (Ruckig); --out simulates it.
     Traj(traj::TrajArgs),
     /// Compare the multibody mechanism with D-H forward kinematics at every step.
@@ -79,6 +82,7 @@ pub fn main() -> ExitCode {
         Command::Verify(a) => verify::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Traj(a) => traj::run(a),
+        Command::Pick(a) => pick::run(a),
         Command::Crosscheck(a) => crosscheck::run(a),
         Command::Workspace(a) => workspace::run(a),
         Command::Optimize(a) => optimize::run(a),

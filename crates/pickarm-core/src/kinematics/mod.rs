@@ -5,12 +5,14 @@
 //! left there. Hot paths ([`gripper_pose`], [`compute_forward_kinematics`],
 //! [`compute_jacobian`], [`ik::solve_arm`], [`ik::solve_numeric`]) do not allocate.
 
+mod batch;
 mod data;
 mod fk;
 pub mod ik;
 mod jacobian;
 mod kernel;
 
+pub use batch::{BatchError, fk_batch, gripper_positions_batch};
 pub use data::KinematicsData;
 pub(crate) use fk::joint_axis;
 pub use fk::{compute_forward_kinematics, get_frame, get_gripper_pose, gripper_pose};

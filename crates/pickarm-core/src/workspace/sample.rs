@@ -187,7 +187,14 @@ pub fn compute_workspace_with_progress(
         let v = 2.0 * reach / voxel_cells as f64;
         VoxelGrid::new([0, 1, 2].map(|k| GridAxis::covering(base[k] - reach, base[k] + reach, v)))
     });
-    let n_cells = r_axis.cells * z_axis.cells;
+    let n_cells = r_axis.cells.saturating_mul(z_axis.cells);
+    if n_cells > 1 << 26 {
+        return Err(WorkspaceError::InvalidOption(format!(
+            "the section grid would need {n_cells} cells: the arm's base is {:.3e} m from the world origin, too far for its {:.3e} m reach at this resolution",
+            base.norm(),
+            reach
+        )));
+    }
     let nr = r_axis.cells;
     let chunks = options.samples.div_ceil(CHUNK);
     let done = AtomicU64::new(0);
@@ -214,14 +221,38 @@ pub fn compute_workspace_with_progress(
         .map(|b| {
             let mut acc = Acc::new(n_cells, &voxels);
             let mut q = vec![0.0; dof];
+            let mut q4 = [wide::f64x4::ZERO; 4];
             let mut st = vec![0u64; dof];
             for c in (b * chunks / blocks)..((b + 1) * chunks / blocks) {
                 let start = c * CHUNK;
                 let end = (start + CHUNK).min(options.samples);
                 sampler.state(start, &mut st);
-                for i in start..end {
-                    sampler.advance(&mut st, &mut q);
-                    let p = position(&q);
+                let mut i = start;
+                // The exact family: positions four at a time in SIMD lanes.
+                let mut lanes = [[0.0f64; 3]; 4];
+                let mut have = 0usize;
+                let mut next_lane = 4usize;
+                while i < end {
+                    let p = match family {
+                        Some(g) if end - i >= 4 || next_lane < have => {
+                            if next_lane >= have {
+                                sampler.advance4(&mut st, &mut q4);
+                                let [x, y, z] = g.gripper_position4(&q4);
+                                for k in 0..4 {
+                                    lanes[k] = [x[k], y[k], z[k]];
+                                }
+                                have = 4;
+                                next_lane = 0;
+                            }
+                            let l = lanes[next_lane];
+                            next_lane += 1;
+                            Vector3::new(l[0], l[1], l[2])
+                        }
+                        _ => {
+                            sampler.advance(&mut st, &mut q);
+                            position(&q)
+                        }
+                    };
                     let pa = [p.x, p.y, p.z];
                     for ((lo, hi), v) in acc.min.iter_mut().zip(acc.max.iter_mut()).zip(pa) {
                         *lo = lo.min(v);
@@ -243,6 +274,7 @@ pub fn compute_workspace_with_progress(
                             *slot = (*slot).min(i);
                         }
                     }
+                    i += 1;
                 }
                 progress(done.fetch_add(end - start, Ordering::Relaxed) + (end - start));
             }

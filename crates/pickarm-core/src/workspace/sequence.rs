@@ -102,6 +102,22 @@ impl JointSampler {
         }
     }
 
+    /// Joint values of four consecutive samples (lanes) from `state`, then moves `state`
+    /// four indices on. `q[k]` holds joint k; the same values as four [`Self::advance`].
+    #[inline(always)]
+    pub(crate) fn advance4(&self, state: &mut [u64], q: &mut [wide::f64x4]) {
+        for k in 0..state.len() {
+            let mut lanes = [0.0; 4];
+            let mut u = state[k];
+            for lane in &mut lanes {
+                *lane = self.lower[k] + self.width[k] * ((u >> 11) as f64 * TO_UNIT);
+                u = u.wrapping_add(self.step[k]);
+            }
+            q[k] = wide::f64x4::new(lanes);
+            state[k] = u;
+        }
+    }
+
     /// Joint values of `state`, then moves `state` to the next index.
     #[inline(always)]
     pub(crate) fn advance(&self, state: &mut [u64], q: &mut [f64]) {

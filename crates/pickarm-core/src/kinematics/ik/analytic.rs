@@ -26,6 +26,9 @@ use crate::spatial::{Pose, atan2, sin_cos};
 /// [`solve_arm`] refuses it; smaller deviations are projected into the plane.
 pub const APPROACH_PLANE_TOLERANCE: f64 = 1e-6;
 
+/// `sin(APPROACH_PLANE_TOLERANCE)` (to rounding: the cubic term is 1.7e-19).
+const PLANE_SINE: f64 = APPROACH_PLANE_TOLERANCE;
+
 /// Waist branch: facing the target, or turned 180 deg and reaching over backwards.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -315,6 +318,91 @@ impl ArmGeometry {
     }
 }
 
+impl ArmGeometry {
+    /// [`ArmGeometry::gripper_position`] of four configurations at once (SIMD lanes):
+    /// `q[k]` holds joint k of the four. Bit-identical to four scalar calls.
+    #[inline(always)]
+    pub fn gripper_position4(&self, q: &[wide::f64x4; 4]) -> [[f64; 4]; 3] {
+        use wide::f64x4;
+        let sp = |k: usize| f64x4::splat(self.signs[k]);
+        let op = |k: usize| f64x4::splat(self.offsets[k]);
+        let t1 = sp(0) * q[0] + op(0);
+        let t2 = sp(1) * q[1] + op(1);
+        let t23 = t2 + (sp(2) * q[2] + op(2));
+        let t234 = t23 + (sp(3) * q[3] + op(3));
+        let (s1, c1) = crate::spatial::sin_cos_x4(t1);
+        let (s2, c2) = crate::spatial::sin_cos_x4(t2);
+        let (s23, c23) = crate::spatial::sin_cos_x4(t23);
+        let (s234, c234) = crate::spatial::sin_cos_x4(t234);
+        let f = f64x4::splat;
+        let r =
+            f(self.a1) + f(self.l2) * c2 + f(self.l3) * c23 + f(self.wx) * c234 - f(self.wz) * s234;
+        let z =
+            f(self.d1) + f(self.l2) * s2 + f(self.l3) * s23 + f(self.wx) * s234 + f(self.wz) * c234;
+        let x = r * c1 + f(self.delta) * s1;
+        let y = r * s1 - f(self.delta) * c1;
+        let b = &self.world_from_base;
+        let m = &b.rotation;
+        let t = &b.translation;
+        let row = |i: usize| {
+            (f(m[(i, 0)]) * x + f(m[(i, 1)]) * y + f(m[(i, 2)]) * z + f(t[i])).to_array()
+        };
+        [row(0), row(1), row(2)]
+    }
+}
+
+/// `(cos, sin)` of theta1 for a waist branch: `theta1 = gamma - atan2(-delta, radial)`
+/// with `gamma` the target's direction from the waist axis, as the turn of a sum (no
+/// trigonometry).
+fn waist_turn(
+    geo: &ArmGeometry,
+    (cg, sg): (f64, f64),
+    waist: WaistBranch,
+    radial: f64,
+) -> (f64, f64) {
+    let (cb, sb) = if geo.delta == 0.0 {
+        match waist {
+            WaistBranch::Front => (1.0, 0.0),
+            WaistBranch::Back => (-1.0, 0.0),
+        }
+    } else {
+        let h = (radial * radial + geo.delta * geo.delta).sqrt();
+        (radial / h, -geo.delta / h)
+    };
+    (cg * cb + sg * sb, sg * cb - cg * sb)
+}
+
+/// The arm planes through a target position, one per waist branch, as world unit
+/// normals: an approach can be met exactly only inside one of them (the 4-DOF arm has
+/// no wrist roll or yaw). A picking task with an approach tolerance projects the wanted
+/// approach into each plane and keeps those within the tolerance. `None` when the
+/// target is inside the lateral offset or on the waist axis (every plane contains it).
+pub fn arm_planes(
+    geo: &ArmGeometry,
+    position: &Vector3<f64>,
+) -> Option<[(WaistBranch, Vector3<f64>); 2]> {
+    let p = geo.base_from_world.transform_point(position);
+    let rho2 = p.x * p.x + p.y * p.y;
+    let lat2 = geo.delta * geo.delta;
+    let rr = (rho2 - lat2).max(0.0).sqrt();
+    if rho2 <= lat2 || rr <= 1e-12 * (geo.l2 + geo.l3) {
+        return None;
+    }
+    let rho = rho2.sqrt();
+    let world_from_base = geo.base_from_world.inverse();
+    let normal = |waist, radial| {
+        let (c1, s1) = waist_turn(geo, (p.x / rho, p.y / rho), waist, radial);
+        (
+            waist,
+            world_from_base.transform_vector(&Vector3::new(s1, -c1, 0.0)),
+        )
+    };
+    Some([
+        normal(WaistBranch::Front, rr),
+        normal(WaistBranch::Back, -rr),
+    ])
+}
+
 /// Every closed-form solution for `target` (at most 4), each tagged with its branch and
 /// whether it is within the joint limits. Allocation-free.
 ///
@@ -348,37 +436,25 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
     let on_axis = rr <= 1e-12 * axis_scale && geo.delta.abs() <= 1e-12 * axis_scale;
     // Direction of the target from the waist axis (theta1 before the offset correction).
     // Sines and cosines are formed algebraically; only the angles themselves need atan2.
-    let (cg, sg, gamma) = if on_axis {
+    let (cg, sg) = if on_axis {
         // theta1 is free on the waist axis: take it from the approach's horizontal part.
         match approach {
-            Some(a) if a.x.hypot(a.y) > 1e-9 => {
-                let h = a.x.hypot(a.y);
-                (a.x / h, a.y / h, atan2(a.y, a.x))
+            Some(a) if a.x * a.x + a.y * a.y > 1e-18 => {
+                let h = (a.x * a.x + a.y * a.y).sqrt();
+                (a.x / h, a.y / h)
             }
-            Some(_) => (1.0, 0.0, 0.0),
+            Some(_) => (1.0, 0.0),
             None => return Err(IkError::PitchOnAxis),
         }
     } else {
         let rho = rho2.sqrt();
-        (p.x / rho, p.y / rho, atan2(p.y, p.x))
+        (p.x / rho, p.y / rho)
     };
     let mut out = ArmSolutions::new();
     let mut nearest_miss: Option<(UnreachableKind, f64)> = None;
     let mut least_deviation = f64::INFINITY;
-    let plane_tolerance = APPROACH_PLANE_TOLERANCE.sin();
     for (waist, radial) in [(WaistBranch::Front, rr), (WaistBranch::Back, -rr)] {
-        // theta1 = gamma - atan2(-delta, radial): (cos, sin) of the correction angle.
-        let (cb, sb, correction) = if geo.delta == 0.0 {
-            match waist {
-                WaistBranch::Front => (1.0, 0.0, 0.0),
-                WaistBranch::Back => (-1.0, 0.0, std::f64::consts::PI),
-            }
-        } else {
-            let h = (radial * radial + geo.delta * geo.delta).sqrt();
-            (radial / h, -geo.delta / h, atan2(-geo.delta, radial))
-        };
-        let theta1 = gamma - correction;
-        let (c1, s1) = (cg * cb + sg * sb, sg * cb - cg * sb);
+        let (c1, s1) = waist_turn(geo, (cg, sg), waist, radial);
         // Approach in frame 0: given, or from the pitch, pointing away from the waist
         // axis in this branch's plane (along +x1 in front, -x1 behind).
         let a_world = match (approach, target.orientation) {
@@ -393,14 +469,13 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         // The approach must lie in this branch's arm plane (normal z1 = (S1, -C1, 0)).
         // Without a lateral offset both branches share one plane; with one they do not.
         let lateral = a_world.x * s1 - a_world.y * c1;
-        if lateral.abs() > plane_tolerance {
+        if lateral.abs() > PLANE_SINE {
             least_deviation = least_deviation.min(lateral.clamp(-1.0, 1.0).asin().abs());
             continue;
         }
         let along = a_world.x * c1 + a_world.y * s1;
         let h = (along * along + a_world.z * a_world.z).sqrt();
         let (cpsi, spsi) = (along / h, a_world.z / h);
-        let phi = atan2(a_world.z, along) - geo.beta;
         let (cp, sp) = (
             cpsi * geo.cos_beta + spsi * geo.sin_beta,
             spsi * geo.cos_beta - cpsi * geo.sin_beta,
@@ -423,7 +498,10 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
         }
         let c3 = c3.clamp(-1.0, 1.0);
         let s3_abs = (1.0 - c3 * c3).sqrt();
-        let theta3_abs = c3.acos();
+        // The angles once per branch: theta1, phi = theta2 + theta3 + theta4, |theta3|.
+        let theta1 = atan2(s1, c1);
+        let phi = atan2(sp, cp);
+        let theta3_abs = atan2(s3_abs, c3);
         for (elbow, s3, theta3) in [
             (ElbowBranch::Up, -s3_abs, -theta3_abs),
             (ElbowBranch::Down, s3_abs, theta3_abs),

@@ -16,7 +16,7 @@ mod subproblems;
 
 pub use analytic::{
     APPROACH_PLANE_TOLERANCE, ArmGeometry, ArmSolution, ArmSolutions, Branch, ElbowBranch,
-    FAMILY_TOLERANCE, GripperTarget, TargetOrientation, WaistBranch, solve_arm,
+    FAMILY_TOLERANCE, GripperTarget, TargetOrientation, WaistBranch, arm_planes, solve_arm,
 };
 pub use error::{IkError, UnreachableKind};
 pub use numeric::{IkOptions, NumericIkReport, PoseTarget, TaskMask, solve_numeric};

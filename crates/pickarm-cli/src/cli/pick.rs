@@ -1,0 +1,154 @@
+//! `pickarm pick`: will this arm pick the fruit in this scenario, and how fast?
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Result;
+use pickarm_core::pick::{PickPlan, PickReport, PickTask, load_pick_task, plan_picks};
+
+use crate::post::write_atomic;
+
+/// Arguments of `pickarm pick`.
+#[derive(clap::Args, Debug)]
+pub struct PickArgs {
+    /// The scenario file (TOML): arm, fruit, approach, times, bin, home, obstacles,
+    /// order, platform stops (see the README).
+    scenario: PathBuf,
+    /// Write picks.csv, summary.json, trajectory.csv and the figures into DIR.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Sample step of trajectory.csv (s).
+    #[arg(long, default_value_t = 0.02, value_parser = positive_seconds, value_name = "S")]
+    dt: f64,
+    /// Print the report as JSON (SI units) instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// A sample step in seconds: a finite number above 0.
+fn positive_seconds(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("`{text}` is not a positive number of seconds")),
+    }
+}
+
+/// Runs `pickarm pick`.
+pub fn run(args: &PickArgs) -> Result<ExitCode> {
+    let task = load_pick_task(&args.scenario)?;
+    for w in &task.model_warnings {
+        eprintln!("warning: {w}");
+    }
+    let plan = plan_picks(&task)?;
+    let written = match &args.out {
+        Some(dir) => write_outputs(dir, &task, &plan, args.dt)?,
+        None => Vec::new(),
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&plan.report)?);
+    } else {
+        print!("{}", describe_picking(&task, &plan.report));
+        for p in &written {
+            println!("wrote {}", p.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Writes the tables and the figures of a run into `dir`; returns the paths written.
+pub(crate) fn write_outputs(
+    dir: &Path,
+    task: &PickTask,
+    plan: &PickPlan,
+    dt: f64,
+) -> Result<Vec<PathBuf>> {
+    let names: Vec<&str> = task.model.joints().iter().map(|j| j.name()).collect();
+    let mut written = Vec::new();
+    let mut put = |name: &str, bytes: &[u8]| -> Result<()> {
+        let path = dir.join(name);
+        write_atomic(&path, bytes)?;
+        written.push(path);
+        Ok(())
+    };
+    put("picks.csv", plan.report.picks_csv(&names).as_bytes())?;
+    put(
+        "summary.json",
+        serde_json::to_string_pretty(&plan.report)?.as_bytes(),
+    )?;
+    put("trajectory.csv", plan.trajectory_csv(task, dt).as_bytes())?;
+    written.extend(crate::post::pick_scene::write_pick_animation(dir, task, plan)?.files);
+    Ok(written)
+}
+
+/// The text answer: harvest, time, throughput, the order comparison, the breakdown and
+/// the unpicked fruit with their reasons.
+pub fn describe_picking(task: &PickTask, r: &PickReport) -> String {
+    let mut s = String::new();
+    let stops = task.scenario.platform_stops.len().max(1);
+    let _ = writeln!(
+        s,
+        "scenario `{}`: arm `{}` ({} joints), {} fruit, {} platform stop{}",
+        r.scenario,
+        r.model,
+        task.model.dof(),
+        r.fruits,
+        stops,
+        if stops == 1 { "" } else { "s" }
+    );
+    let _ = writeln!(
+        s,
+        "picked {} of {} ({:.1} %) in {:.1} s",
+        r.picked,
+        r.fruits,
+        100.0 * r.harvest_rate,
+        r.total_time
+    );
+    if let Some(c) = r.mean_cycle_time {
+        let _ = writeln!(
+            s,
+            "cycle time {:.2} s per fruit, {:.0} fruit per hour",
+            c, r.fruit_per_hour
+        );
+    }
+    let o = &r.order_times;
+    let _ = writeln!(
+        s,
+        "order `{}`: given {:.1} s, nearest {:.1} s, optimized {:.1} s",
+        serde_json::to_value(r.order_rule)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default(),
+        o.given,
+        o.nearest,
+        o.optimized
+    );
+    if r.total_time > 0.0 {
+        let _ = writeln!(s, "time breakdown:");
+        for (kind, secs) in &r.breakdown {
+            let _ = writeln!(
+                s,
+                "  {:<9} {:>8.2} s  {:>5.1} %",
+                kind.name(),
+                secs,
+                100.0 * secs / r.total_time
+            );
+        }
+    }
+    let unpicked: Vec<_> = r.picks.iter().filter(|p| !p.picked).collect();
+    if !unpicked.is_empty() {
+        let _ = writeln!(s, "not picked ({}):", unpicked.len());
+        for p in unpicked {
+            let _ = writeln!(
+                s,
+                "  {}: {} ({})",
+                p.id,
+                p.reason.as_deref().unwrap_or("?"),
+                p.detail.as_deref().unwrap_or("")
+            );
+        }
+    }
+    for w in &r.warnings {
+        let _ = writeln!(s, "warning: {w}");
+    }
+    s
+}
