@@ -33,6 +33,8 @@ fuzz_target!(|data: &[u8]| {
         Err(e) => {
             let rendered = e.render(&src);
             assert!(rendered.contains('^'));
+            // Carets stay short for long lines (a window around the span).
+            assert!(rendered.lines().all(|l| l.chars().count() < 200 + 8));
             return;
         }
     };
@@ -61,8 +63,16 @@ fuzz_target!(|data: &[u8]| {
         Err(e) => panic!("printed derivative does not parse: {}", e.render(&d1_text)),
     }
     for t in [0.0, 0.5, 2.4, -1.0] {
-        let _ = expr.eval(&EvalContext::new(t, tables));
-        let _ = d1.eval(&EvalContext::new(t, tables));
+        // A value is finite, or an error (NotFinite names the sub-expression).
+        match expr.eval(&EvalContext::new(t, tables)) {
+            Ok(v) => assert!(v.is_finite(), "{src:?} at {t}: {v}"),
+            Err(e) => {
+                let _ = e.render(&src);
+            }
+        }
+        if let Ok(v) = d1.eval(&EvalContext::new(t, tables)) {
+            assert!(v.is_finite());
+        }
     }
     if src.len() <= MAX_LEN_FOR_D2 {
         if let Ok(drive) = DriveFunction::new(&expr, tables) {

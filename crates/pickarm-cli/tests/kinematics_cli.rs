@@ -13,6 +13,7 @@ fn fk_json_contract_at_zero_and_a_bent_pose() {
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["model"], "eggplant");
+    // The model's unit is a display hint: every number is SI (m, rad).
     assert_eq!(v["length_unit"], "mm");
     let p: Vec<f64> = v["tool"]["position"]
         .as_array()
@@ -20,20 +21,46 @@ fn fk_json_contract_at_zero_and_a_bent_pose() {
         .iter()
         .map(|x| x.as_f64().unwrap())
         .collect();
-    assert!((p[0] - 880.0).abs() < 1e-9 && p[1].abs() < 1e-9 && (p[2] - 340.0).abs() < 1e-9);
+    assert!((p[0] - 0.880).abs() < 1e-12 && p[1].abs() < 1e-12 && (p[2] - 0.340).abs() < 1e-12);
     let m = v["tool"]["matrix"].as_array().unwrap();
     assert_eq!(m.len(), 4);
     assert_eq!(m[3], serde_json::json!([0.0, 0.0, 0.0, 1.0]));
+    assert_eq!(m[0][3], v["tool"]["position"][0]);
+    // The approach (gripper z, third column) points along world x at zero, and `rpy`
+    // rebuilds the matrix: R = Rz(yaw) Ry(pitch) Rx(roll).
+    let r = |i: usize, j: usize| m[i][j].as_f64().unwrap();
+    assert!((r(0, 2) - 1.0).abs() < 1e-12, "{m:?}");
+    let rpy: Vec<f64> = (0..3)
+        .map(|k| v["tool"]["rpy"][k].as_f64().unwrap())
+        .collect();
+    let (sr, cr) = rpy[0].sin_cos();
+    let (sp, cp) = rpy[1].sin_cos();
+    let (sy, cy) = rpy[2].sin_cos();
+    let rebuilt = [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ];
+    for (i, row) in rebuilt.iter().enumerate() {
+        for (j, x) in row.iter().enumerate() {
+            assert!(
+                (x - r(i, j)).abs() < 1e-12,
+                "R[{i}][{j}]: {x} vs {}",
+                r(i, j)
+            );
+        }
+    }
 
     // Degrees with the d suffix; eq. 4: z = 340 + 350 sin 30 + 350 sin(-15) + 180 sin(-5) (mm).
     let o = pickarm(&["fk", "--joints", "0,30d,-45d,-40d", "--json", "--frames"]);
     let v = json(&o);
     let z = v["tool"]["position"][2].as_f64().unwrap();
-    let expected = 340.0
+    let expected = (340.0
         + 350.0 * 30f64.to_radians().sin()
         + 350.0 * (-15f64).to_radians().sin()
-        + 180.0 * (-55f64).to_radians().sin();
-    assert!((z - expected).abs() < 1e-9, "{z} vs {expected}");
+        + 180.0 * (-55f64).to_radians().sin())
+        / 1000.0;
+    assert!((z - expected).abs() < 1e-12, "{z} vs {expected}");
     let q1 = v["joints"][1].as_f64().unwrap();
     assert!((q1 - 30f64.to_radians()).abs() < 1e-15);
     let frames = v["frames"].as_array().unwrap();
@@ -75,8 +102,13 @@ fn ik_json_contract_reachable() {
         .collect();
     let f = json(&pickarm(&["fk", "--joints", &q.join(","), "--json"]));
     let p = &f["tool"]["position"];
-    assert!((p[0].as_f64().unwrap() - 519.6152422706632).abs() < 1e-6);
-    assert!((p[2].as_f64().unwrap() - 500.0).abs() < 1e-6);
+    assert!((p[0].as_f64().unwrap() - 0.5196152422706632).abs() < 1e-9);
+    assert!((p[2].as_f64().unwrap() - 0.500).abs() < 1e-9);
+    // Every solution reproduces the target (m) and the horizontal approach.
+    for s in sols {
+        assert!(s["position_error"].as_f64().unwrap() < 1e-10, "{s}");
+    }
+    assert_eq!(v["status"], "solved");
 }
 
 #[test]
@@ -85,8 +117,16 @@ fn ik_unreachable_exits_1_with_json_and_a_reason() {
     assert_eq!(o.status.code(), Some(1));
     let v = json(&o);
     assert_eq!(v["reachable"], false);
+    assert_eq!(v["status"], "unreachable");
     assert_eq!(v["chosen"], Value::Null);
     assert!(v["solutions"].as_array().unwrap().is_empty());
+    // The sentence is in the model's unit: the wrist point (2000 - 180 mm out) lies
+    // 1820 - (350 + 350) = 1120 mm beyond the annulus.
+    assert!(
+        v["error"].as_str().unwrap().contains("1120.000 mm outside"),
+        "{}",
+        v["error"]
+    );
     assert!(
         stderr(&o).contains("outside the reachable annulus"),
         "{}",
@@ -244,5 +284,45 @@ fn unreachable_and_unconverged_targets_are_told_apart() {
     assert!(
         v["error"].as_str().unwrap().contains("did not converge"),
         "{v}"
+    );
+}
+
+/// One schema: `--json` prints exactly the serialized library report.
+#[test]
+fn json_output_is_the_serialized_library_report() {
+    let model = pickarm_core::model::builtin_model("eggplant").unwrap();
+    let q = [0.1, 0.2, -0.3, 0.4];
+    let o = pickarm(&["fk", "--joints", "0.1,0.2,-0.3,0.4", "--frames", "--json"]);
+    let lib = pickarm_core::kinematics::fk_report(&model, &q, true).unwrap();
+    assert_eq!(
+        stdout(&o),
+        serde_json::to_string_pretty(&lib).unwrap() + "\n"
+    );
+
+    let o = pickarm(&["verify", "--json"]);
+    let loaded = pickarm_core::mbd::LoadedMechanism::load("eggplant", &Default::default()).unwrap();
+    let lib = loaded.verify(&Default::default());
+    assert_eq!(
+        stdout(&o),
+        serde_json::to_string_pretty(&lib).unwrap() + "\n"
+    );
+
+    let src = "30d*sin(90d*time)";
+    let o = pickarm(&["expr", src, "--time", "0:1:0.25", "--json"]);
+    let expr = pickarm_core::expr::Expr::parse(src).unwrap();
+    let drive =
+        pickarm_core::expr::DriveFunction::new(&expr, pickarm_core::expr::SplineTables::empty())
+            .unwrap();
+    let lib = pickarm_core::expr::ExprReport::evaluate(
+        src,
+        &expr,
+        &drive,
+        &[0.0, 0.25, 0.5, 0.75, 1.0],
+        pickarm_core::expr::LintMode::Revolute,
+    )
+    .unwrap();
+    assert_eq!(
+        stdout(&o),
+        serde_json::to_string_pretty(&lib).unwrap() + "\n"
     );
 }

@@ -37,6 +37,8 @@ fn verify_paper_model_succeeds_with_zero_dof() {
     assert_eq!(v["motions"], 4);
     assert_eq!(v["redundant"].as_array().unwrap().len(), 0);
     assert_eq!(v["verified"], true);
+    assert_eq!(v["model"], "eggplant");
+    assert_eq!(v["assembly_error"], serde_json::Value::Null);
 }
 
 #[test]
@@ -101,17 +103,30 @@ fn simulate_writes_results_and_reports_the_paper_violations() {
             .iter()
             .any(|x| x["kind"] == "floor" && x["part"] == "end_effector")
     );
+    // SI: the marker starts at the end effector's centre of mass, 790 mm out, 340 mm up.
     let start = &v["start"]["markers"]["mark_21"]["position"];
     assert!(
-        (start[0].as_f64().unwrap() - 790.0).abs() < 1e-9
-            && (start[2].as_f64().unwrap() - 340.0).abs() < 1e-9
+        (start[0].as_f64().unwrap() - 0.790).abs() < 1e-12
+            && (start[2].as_f64().unwrap() - 0.340).abs() < 1e-12
     );
     assert!(
         v["end"]["markers"]["mark_21"]["position"][2]
             .as_f64()
             .unwrap()
-            < -449.0
+            < -0.449
     );
+    // Violations in SI: the waist reaches 2 pi rad (360 deg) against its 180 deg limit.
+    let waist = violations
+        .iter()
+        .find(|x| x["kind"] == "joint_limit" && x["joint"] == "waist")
+        .unwrap();
+    assert_eq!(waist["unit"], "rad");
+    assert!((waist["value"].as_f64().unwrap() - std::f64::consts::TAU).abs() < 1e-9);
+    assert!((waist["limit"].as_f64().unwrap() - std::f64::consts::PI).abs() < 1e-9);
+    let floor = violations.iter().find(|x| x["kind"] == "floor").unwrap();
+    assert_eq!(floor["unit"], "m");
+    assert_eq!(v["end_time"], 5.0);
+    assert_eq!(v["peak_drivers"].as_array().unwrap().len(), 4);
 
     let csv = std::fs::read_to_string(out_dir.join("results.csv")).unwrap();
     let mut lines = csv.lines();
@@ -176,6 +191,20 @@ fn crosscheck_paper_model_agrees_to_a_nanometre() {
         "{v}"
     );
     assert_eq!(v["pass"], true);
+    assert_eq!(v["model"], "eggplant");
+    assert_eq!(v["tolerance"], 1e-9);
+    let relative = v["max_position_error_m"].as_f64().unwrap() / v["reach_m"].as_f64().unwrap();
+    let got = v["max_position_error_relative"].as_f64().unwrap();
+    assert!(
+        (got - relative).abs() <= 1e-12 * relative.abs(),
+        "{got} vs {relative}"
+    );
+    // The reach bound in m: 350 + 350 + 180 mm of links and tool.
+    assert!(
+        (v["reach_m"].as_f64().unwrap() - 0.880).abs() < 1e-12,
+        "{v}"
+    );
+    assert!(v["max_position_at"]["marker"].is_string() && v["max_position_at"]["time"].is_number());
     let out = pickarm(&["crosscheck"]);
     assert!(
         stdout(&out).contains("largest position difference"),

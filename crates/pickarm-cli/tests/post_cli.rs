@@ -74,7 +74,7 @@ fn demo_runs_the_whole_study_into_the_default_folder() {
     ] {
         assert!(md.contains(needle), "report.md lacks `{needle}`");
     }
-    assert!(!md.contains("NaN") && !html.contains("NaN"));
+    assert!(!md.contains("NaN") && !html_text(&html).contains("NaN"));
     // Every section has content.
     for part in md.split("\n## ").skip(1) {
         let body = part.split_once('\n').map_or("", |x| x.1).trim();
@@ -84,8 +84,12 @@ fn demo_runs_the_whole_study_into_the_default_folder() {
             part.lines().next().unwrap_or("")
         );
     }
-    // HTML: self-contained, figures inlined.
-    assert!(html.contains("<svg") && !html.contains("src=\"http") && !html.contains("<script"));
+    // HTML: self-contained (figures inlined, the 3-D viewer and its scene inlined, the
+    // GIF as a data URL), nothing loaded from the network.
+    assert!(html.contains("<svg") && !html.contains("src=\"http") && !html.contains("<script src"));
+    assert!(html.contains("<script type=\"application/json\" id=\"pickarm-scene\">"));
+    assert!(html.contains("<img src=\"data:image/gif;base64,"));
+    assert!(html.contains("name=\"viewport\""));
     assert!(html.matches("<figure>").count() >= 8);
 }
 
@@ -106,7 +110,8 @@ fn plot_from_a_saved_results_file_and_animate() {
     let reader = png::Decoder::new(std::io::Cursor::new(png))
         .read_info()
         .unwrap();
-    assert_eq!((reader.info().width, reader.info().height), (900, 560));
+    // Anti-aliased PNG at twice the SVG's 900 x 560.
+    assert_eq!((reader.info().width, reader.info().height), (1800, 1120));
 
     let o = run_in(
         &dir,
@@ -142,4 +147,169 @@ fn bad_results_file_is_a_located_error() {
         stderr(&o)
     );
     assert!(!dir.join("f").exists(), "no partial output");
+}
+
+/// The HTML without its scripts (viewer, scene JSON) and data URLs (the GIF): the text
+/// a reader sees, where e.g. `NaN` must not appear (base64 may spell it by chance).
+fn html_text(html: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<script") {
+        out.push_str(&rest[..i]);
+        rest = rest[i..]
+            .find("</script>")
+            .map_or("", |j| &rest[i + j + 9..]);
+    }
+    out.push_str(rest);
+    out.split("data:image/gif;base64,")
+        .enumerate()
+        .map(|(k, part)| {
+            if k == 0 {
+                part
+            } else {
+                part.split_once('"').map_or("", |x| x.1)
+            }
+        })
+        .collect()
+}
+
+fn examples() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../pickarm-core/models/examples")
+}
+
+/// A user's own 5-DOF arm with its zone and design study: a report without the paper's
+/// captions, with coverage (26 of 30 apples: tools/fixtures/apple5_coverage.py), the
+/// design, mass properties with the payload, the viewer.
+#[test]
+fn report_of_a_custom_five_dof_arm_with_zone_and_study() {
+    let dir = temp_dir("apple5");
+    let ex = examples();
+    let model = ex.join("apple5.toml");
+    let zone = ex.join("apple5_zone.toml");
+    let study = ex.join("apple5_study.toml");
+    let o = run_in(
+        &dir,
+        &[
+            "report",
+            "--model",
+            model.to_str().unwrap(),
+            "--zone",
+            zone.to_str().unwrap(),
+            "--study",
+            study.to_str().unwrap(),
+            "--payload",
+            "0.25@0,0,40",
+            "--gripper",
+            "0.6",
+            "--samples",
+            "200000",
+            "--out",
+            "out",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert!(s.contains("zone coverage 86.67 %"), "{s}");
+    assert!(s.contains("design optimum: upper_arm = "), "{s}");
+    let md = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
+    let html = std::fs::read_to_string(dir.join("out/report.html")).unwrap();
+    for needle in [
+        "# pickarm study: apple5",
+        "## Denavit-Hartenberg parameters\n",
+        "## Inverse kinematics of sample targets",
+        "Required zone (zone file",
+        "coverage 86.67 %",
+        "## Link-length design optimization",
+        "rounded to 25 mm",
+        "## Mass properties",
+        "default (made up)",
+        "+ payload (on wrist_roll_link)",
+        "+ gripper (on wrist_roll_link)",
+        "its mass is 1.902 kg with them",
+        "Torques and reactions are estimates",
+        "## Animation and 3-D view",
+        "## Picking",
+    ] {
+        assert!(md.contains(needle), "report.md lacks `{needle}`");
+    }
+    // The paper's captions and comparisons only for the paper's arm.
+    for absent in [
+        "Table 1",
+        "Fig. 1",
+        "Differences from the paper",
+        "the paper's",
+        "NaN",
+        "No solution",
+    ] {
+        assert!(!md.contains(absent), "report.md has `{absent}`");
+    }
+    assert!(html.contains("<script type=\"application/json\" id=\"pickarm-scene\">"));
+    let svg = std::fs::read_to_string(dir.join("out/figures/driver_torques.svg")).unwrap();
+    assert!(svg.contains("made-up defaults") && svg.contains("payload 0.250 kg"));
+    let svg = std::fs::read_to_string(dir.join("out/figures/workspace_section.svg")).unwrap();
+    assert!(svg.contains("required fruit, not reached with the approach"));
+}
+
+/// The same arm without zone and study: those sections say how to add them, the rest
+/// of the study runs.
+#[test]
+fn report_of_a_custom_arm_without_zone_or_study_says_how_to_add_them() {
+    let dir = temp_dir("apple5-bare");
+    let model = examples().join("apple5.toml");
+    let o = run_in(
+        &dir,
+        &[
+            "report",
+            "--model",
+            model.to_str().unwrap(),
+            "--samples",
+            "100000",
+            "--out",
+            "out",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
+    assert!(md.contains("No required zone given") && md.contains("`--zone FILE`"));
+    assert!(md.contains("No design study given") && md.contains("`--study FILE`"));
+    assert!(md.contains("Picking tasks are not available"));
+    assert!(!md.contains("Required zone ("));
+    assert!(!dir.join("out/figures/design_objective.svg").exists());
+    assert!(dir.join("out/figures/workspace_section.png").exists());
+
+    // A scenario is accepted and recorded; a missing one is an error (exit 2).
+    std::fs::write(dir.join("row.toml"), "name = \"row\"\n").unwrap();
+    let o = run_in(
+        &dir,
+        &[
+            "report",
+            "--model",
+            model.to_str().unwrap(),
+            "--samples",
+            "20000",
+            "--scenario",
+            "row.toml",
+            "--out",
+            "out2",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(dir.join("out2/report.md")).unwrap();
+    assert!(md.contains("Scenario `row.toml` given"));
+    let o = run_in(
+        &dir,
+        &[
+            "report",
+            "--model",
+            model.to_str().unwrap(),
+            "--scenario",
+            "none.toml",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--scenario none.toml: no such file"),
+        "{}",
+        stderr(&o)
+    );
 }

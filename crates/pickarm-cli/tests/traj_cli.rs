@@ -213,7 +213,7 @@ fn traj_bad_arguments_exit_2() {
     let out = run(&["--dt", "0"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("--dt: sample step must be a positive number"),
+        stderr(&out).contains("--dt <S>': must be positive (seconds)"),
         "{}",
         stderr(&out)
     );

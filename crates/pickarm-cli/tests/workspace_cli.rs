@@ -52,7 +52,15 @@ fn workspace_json_has_the_documented_keys_and_writes_figures() {
             v[key]
         );
     }
-    assert!((v["reach"].as_f64().unwrap() - 880.0).abs() < 5.0);
+    // SI: 880 mm of reach, a section of some 0.1 m^2 (not mm^2).
+    assert!((v["reach"].as_f64().unwrap() - 0.880).abs() < 0.005);
+    assert!(v["section_area"].as_f64().unwrap() < 10.0);
+    assert_eq!(
+        v["estimates"]["section_area"]["value"], v["section_area"],
+        "{}",
+        v["estimates"]
+    );
+    assert_eq!(v["coverage_detail"]["fraction"], v["coverage"]);
     for f in [
         "section.svg",
         "section.png",
@@ -113,16 +121,19 @@ fn optimize_runs_a_study_file_and_prints_json() {
     ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    // The wrist point is 620 mm out; with a forearm of 350 mm the upper arm needs 270 mm.
+    // The wrist point is 620 mm out; with a forearm of 350 mm the upper arm needs 270 mm
+    // (SI: 0.27 m).
     assert!(
-        (v["optimum"]["x1"].as_f64().unwrap() - 270.0).abs() < 0.01,
+        (v["optimum"]["x1"].as_f64().unwrap() - 0.270).abs() < 1e-5,
         "{}",
         v["optimum"]
     );
     assert_eq!(v["coverage"], 1.0);
-    assert_eq!(v["rounded"]["x1"], 300.0);
+    assert_eq!(v["rounded"]["x1"], 0.3);
     assert_eq!(v["rounded_coverage"], 1.0);
-    assert!((v["objective"].as_f64().unwrap() - (270.0 + 350.0 + 180.0)).abs() < 0.01);
+    assert_eq!(v["rounding_step"], 0.05);
+    assert_eq!(v["objective_unit"], "m");
+    assert!((v["objective"].as_f64().unwrap() - (0.270 + 0.350 + 0.180)).abs() < 1e-5);
     assert!(dir.join("objective.png").exists());
     std::fs::remove_dir_all(&dir).ok();
 }

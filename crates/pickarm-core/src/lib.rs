@@ -26,6 +26,7 @@ pub mod convert;
 pub mod design;
 pub mod expr;
 pub mod kinematics;
+pub mod limits;
 pub mod mbd;
 pub mod model;
 pub mod pick;

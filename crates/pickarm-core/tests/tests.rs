@@ -1,6 +1,7 @@
 //! Integration tests of pickarm-core: one binary, one module per concern.
 mod common;
 mod fk_jacobian;
+mod hostile;
 mod ik_analytic;
 mod ik_numeric;
 mod ik_six;

@@ -680,8 +680,15 @@ fn trajectory_drives_the_paper_mechanism() {
             assert!((series.acceleration[i] - s.qdd[k]).abs() < 1e-6);
         }
     }
-    // Default options run over the trajectory.
-    let res = simulate(&driven, &SimulationOptions::default()).unwrap();
+    // Over the trajectory's duration (the mechanism carries no run settings).
+    let res = simulate(
+        &driven,
+        &SimulationOptions {
+            end: Some(t.duration()),
+            ..Default::default()
+        },
+    )
+    .unwrap();
     assert_eq!(*res.times.last().unwrap(), t.duration());
     assert!(res.violations.is_empty(), "{:?}", res.violations);
 }

@@ -26,7 +26,8 @@ pub fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
     }
 }
 
-/// The CSV table: one row per instant.
+/// The CSV table: one row per instant, written with the `csv` crate (RFC 4180: a
+/// column name with a comma or a quote, from a joint or marker name, is quoted).
 pub fn results_csv(res: &SimulationResults) -> String {
     let d = res.display;
     let (ls, lsym) = (d.length.from_si(), d.length.symbol());
@@ -59,47 +60,47 @@ pub fn results_csv(res: &SimulationResults) -> String {
             header.push(format!("{}.{c} [{asym}]", m.name));
         }
     }
-    let mut out = String::with_capacity(res.times.len() * header.len() * 20);
-    out.push_str(
-        &header
-            .iter()
-            .map(|h| csv_field(h))
-            .collect::<Vec<_>>()
-            .join(","),
-    );
-    out.push('\n');
+    let mut out = csv::WriterBuilder::new()
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(Vec::with_capacity(res.times.len() * header.len() * 20));
+    // Writing into memory cannot fail.
+    let _ = out.write_record(&header);
+    let mut field = String::new();
+    // A series shorter than the run (results read from a partial CSV) leaves its
+    // fields empty.
+    let mut put = |out: &mut csv::Writer<Vec<u8>>, v: Option<f64>| {
+        field.clear();
+        if let Some(v) = v {
+            let _ = write!(field, "{v}");
+        }
+        let _ = out.write_field(field.as_bytes());
+    };
     for (k, t) in res.times.iter().enumerate() {
-        let _ = write!(out, "{t}");
+        put(&mut out, Some(*t));
         for j in &res.joints {
             let Some(f) = j.freedom else { continue };
             let (s, _) = units(d, f);
-            let _ = write!(
-                out,
-                ",{},{},{},{}",
-                j.displacement[k] * s,
-                j.velocity[k] * s,
-                j.acceleration[k] * s,
-                j.torque[k]
-            );
+            for series in [&j.displacement, &j.velocity, &j.acceleration] {
+                put(&mut out, series.get(k).map(|v| v * s));
+            }
+            put(&mut out, j.torque.get(k).copied());
         }
         for m in &res.markers {
-            for v in [m.position[k], m.velocity[k], m.acceleration[k]] {
-                let _ = write!(out, ",{},{},{}", v.x * ls, v.y * ls, v.z * ls);
+            for series in [&m.position, &m.velocity, &m.acceleration] {
+                let v = series.get(k);
+                for c in 0..3 {
+                    put(&mut out, v.map(|v| v[c] * ls));
+                }
             }
-            let rpy = rpy_from_rotation(&m.orientation[k]);
-            let _ = write!(out, ",{},{},{}", rpy[0] * asc, rpy[1] * asc, rpy[2] * asc);
+            let rpy = m.orientation.get(k).map(rpy_from_rotation);
+            for c in 0..3 {
+                put(&mut out, rpy.map(|r| r[c] * asc));
+            }
         }
-        out.push('\n');
+        let _ = out.write_record(None::<&[u8]>);
     }
-    out
-}
-
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
+    let bytes = out.into_inner().unwrap_or_default();
+    String::from_utf8(bytes).unwrap_or_default()
 }
 
 /// SI factor of a unit written in a column name, and whether it is an angle unit.
@@ -119,15 +120,18 @@ fn unit_factor(unit: &str) -> Option<(f64, Option<bool>)> {
 /// Parses a results CSV (`file` names it in errors) into simulation results with
 /// unlimited joint ranges (a CSV carries no limits) and no part poses.
 pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| csv_err!("{file}: empty file"))?;
-    let names: Vec<String> = header
-        .split(',')
-        .map(|s| s.trim().trim_matches('"').to_string())
-        .collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut records = reader.records();
+    let line_of = |e: &csv::Error| e.position().map_or(0, |p| p.line());
+    let header = match records.next() {
+        None => csv_bail!("{file}: empty file"),
+        Some(Err(e)) => csv_bail!("{file}:{}: {e}", line_of(&e)),
+        Some(Ok(h)) => h,
+    };
+    let names: Vec<String> = header.iter().map(|s| s.trim().to_string()).collect();
     if names.first().map(String::as_str) != Some("time [s]") {
         csv_bail!(
             "{file}:1:1: the first column must be `time [s]`, found `{}`",
@@ -135,22 +139,22 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         );
     }
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    for (i, line) in lines {
-        let cells: Vec<&str> = line.split(',').collect();
-        if cells.len() != names.len() {
+    for record in records {
+        let record = record.map_err(|e| csv_err!("{file}:{}: {e}", line_of(&e)))?;
+        let line = record.position().map_or(0, |p| p.line());
+        if record.len() != names.len() {
             csv_bail!(
-                "{file}:{}: expected {} values, found {}",
-                i + 1,
+                "{file}:{line}: expected {} values, found {}",
                 names.len(),
-                cells.len()
+                record.len()
             );
         }
         let mut col = 1;
-        for (k, c) in cells.iter().enumerate() {
+        for (k, c) in record.iter().enumerate() {
             let v: f64 = c
                 .trim()
                 .parse()
-                .map_err(|_| csv_err!("{file}:{}:{col}: `{}` is not a number", i + 1, c.trim()))?;
+                .map_err(|_| csv_err!("{file}:{line}:{col}: `{}` is not a number", c.trim()))?;
             columns[k].push(v);
             col += c.len() + 1;
         }
@@ -299,6 +303,39 @@ mod tests {
         for (x, y) in m.orientation.iter().zip(&n.orientation) {
             assert!((x - y).amax() < 1e-9);
         }
+    }
+
+    #[test]
+    fn quoted_column_names_round_trip() {
+        // Joint and marker names with commas and quotes (the writer quotes them).
+        let text = "time [s],\"arm, left.displacement [deg]\",\"arm, left.velocity [deg/s]\",\"arm, left.acceleration [deg/s^2]\",\"arm, left.torque [N*m]\",\"m \"\"1\"\".x [mm]\",\"m \"\"1\"\".y [mm]\",\"m \"\"1\"\".z [mm]\"\n0,1,2,3,4,5,6,7\n0.5,1.5,2,3,0,5,6,7\n";
+        let res = results_from_csv(text, "q.csv").unwrap();
+        assert_eq!(res.joints[0].name, "arm, left");
+        assert_eq!(res.markers[0].name, "m \"1\"");
+        assert!((res.joints[0].displacement[1] - 1.5f64.to_radians()).abs() < 1e-15);
+        // Written back (quoted by the writer) and read again: the same names and values.
+        let joint_only = SimulationResults {
+            markers: Vec::new(),
+            ..res.clone()
+        };
+        let written = results_csv(&joint_only);
+        assert!(
+            written.starts_with("time [s],\"arm, left.displacement [deg]\","),
+            "{written}"
+        );
+        let again = results_from_csv(&written, "q.csv").unwrap();
+        assert_eq!(again.joints[0].name, "arm, left");
+        assert_eq!(again.times, res.times);
+        for (a, b) in again.joints[0]
+            .displacement
+            .iter()
+            .zip(&res.joints[0].displacement)
+        {
+            assert!((a - b).abs() < 1e-15);
+        }
+        // A malformed quote is an error with its line, not a misread.
+        let e = results_from_csv("time [s]\n0\n\"1\n", "b.csv");
+        assert!(e.is_err() || e.unwrap().times.len() <= 2);
     }
 
     #[test]

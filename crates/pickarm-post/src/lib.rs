@@ -14,11 +14,14 @@ pub mod files;
 #[cfg(feature = "plots")]
 pub mod fonts;
 pub mod gltf;
+#[cfg(feature = "plots")]
+pub mod pick_plots;
 pub mod pick_scene;
 pub mod report;
 pub mod scene;
 #[cfg(feature = "plots")]
 pub mod sim_plots;
+pub mod viewer;
 #[cfg(feature = "plots")]
 pub mod workspace_plots;
 
@@ -52,5 +55,7 @@ pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study;
+#[cfg(all(feature = "plots", feature = "gif"))]
+pub mod study_mass;
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_sections;

@@ -1,5 +1,8 @@
 //! A study report as a small document model, rendered to Markdown and to one
-//! self-contained HTML file (figures inlined as SVG, no network, no scripts).
+//! self-contained HTML file: figures inlined as SVG, the animation as a base64 image,
+//! the interactive 3-D viewer (three.js, `assets/viewer/`) inlined with its scene; no
+//! network, works offline from `file://`, on a phone (viewport, tables that scroll
+//! inside themselves) and on paper (a print stylesheet).
 use std::fmt::Write;
 
 /// A block of report content.
@@ -26,6 +29,27 @@ pub enum Block {
         svg: String,
         /// File name (relative to the report) of the same figure.
         file: String,
+    },
+    /// A raster image (the GIF animation), inlined base64 in HTML, linked in Markdown.
+    Image {
+        /// Caption.
+        caption: String,
+        /// MIME type (`image/gif`).
+        mime: String,
+        /// The image file's bytes, base64.
+        base64: String,
+        /// File name (relative to the report) of the same image.
+        file: String,
+        /// Width and height in pixels.
+        size: (u32, u32),
+    },
+    /// The interactive 3-D viewer with its scene (at most one per report).
+    Viewer {
+        /// The scene JSON, already safe inside a `<script>` element
+        /// ([`crate::viewer::scene_script_text`]).
+        scene: String,
+        /// What the viewer shows, for Markdown and print (where it cannot run).
+        note: String,
     },
 }
 
@@ -97,8 +121,11 @@ impl Report {
                     Block::Pre(t) => {
                         let _ = writeln!(s, "```\n{}\n```\n", t.trim_end());
                     }
-                    Block::Figure { caption, file, .. } => {
+                    Block::Figure { caption, file, .. } | Block::Image { caption, file, .. } => {
                         let _ = writeln!(s, "![{caption}]({file})\n\n*{caption}*\n");
+                    }
+                    Block::Viewer { note, .. } => {
+                        let _ = writeln!(s, "{note}\n");
                     }
                 }
             }
@@ -111,7 +138,9 @@ impl Report {
         let mut s = String::new();
         let _ = write!(
             s,
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>{}</style></head><body>\n",
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n\
+             <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+             <title>{}</title>\n<style>{}</style></head><body>\n",
             esc(&self.title),
             CSS
         );
@@ -126,6 +155,7 @@ impl Report {
             let _ = writeln!(s, "<li><a href=\"#s{i}\">{}</a></li>", esc(&sec.title));
         }
         let _ = writeln!(s, "</ol></nav>");
+        let mut viewer = false;
         for (i, sec) in self.sections.iter().enumerate() {
             let _ = writeln!(s, "<section id=\"s{i}\"><h2>{}</h2>", esc(&sec.title));
             for b in &sec.blocks {
@@ -146,7 +176,7 @@ impl Report {
                     Block::Table { header, rows } => {
                         let _ = write!(
                             s,
-                            "<table><thead><tr>{}</tr></thead><tbody>",
+                            "<div class=\"table-wrap\"><table><thead><tr>{}</tr></thead><tbody>",
                             header
                                 .iter()
                                 .map(|h| format!("<th>{}</th>", esc(h)))
@@ -161,7 +191,7 @@ impl Report {
                                     .collect::<String>()
                             );
                         }
-                        let _ = writeln!(s, "</tbody></table>");
+                        let _ = writeln!(s, "</tbody></table></div>");
                     }
                     Block::Pre(t) => {
                         let _ = writeln!(s, "<pre>{}</pre>", esc(t.trim_end()));
@@ -174,19 +204,65 @@ impl Report {
                             esc(caption)
                         );
                     }
+                    Block::Image {
+                        caption,
+                        mime,
+                        base64,
+                        size,
+                        ..
+                    } => {
+                        let _ = writeln!(
+                            s,
+                            "<figure><img src=\"data:{};base64,{base64}\" width=\"{}\" height=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>",
+                            esc(mime),
+                            size.0,
+                            size.1,
+                            esc(caption),
+                            esc(caption)
+                        );
+                    }
+                    Block::Viewer { scene, note } => {
+                        viewer = true;
+                        let _ = writeln!(
+                            s,
+                            "<p class=\"print-only\">{}</p>\n<div id=\"pickarm-viewer\" class=\"pickarm-viewer\"></div>\n\
+                             <script type=\"application/json\" id=\"pickarm-scene\">{scene}</script>",
+                            inline(note)
+                        );
+                    }
                 }
             }
             let _ = writeln!(s, "</section>");
+        }
+        if viewer {
+            // The viewer's style and script once, after its host and scene.
+            let _ = writeln!(
+                s,
+                "<style>{}</style>\n<script>{}</script>",
+                crate::viewer::VIEWER_CSS,
+                crate::viewer::VIEWER_JS
+            );
         }
         s.push_str("</body></html>\n");
         s
     }
 }
 
-const CSS: &str = "body{font-family:sans-serif;max-width:980px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}\
-table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}\
-th{background:#eee}td:first-child,th:first-child{text-align:left}pre{background:#f6f6f6;padding:.8em;overflow-x:auto}\
-code{background:#f2f2f2;padding:0 .2em;font-size:.92em}figure{margin:1em 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic;color:#555}nav ol{columns:2}";
+const CSS: &str = "html{-webkit-text-size-adjust:100%;text-size-adjust:100%}\
+body{font-family:sans-serif;max-width:980px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45;overflow-wrap:break-word}\
+h1{font-size:1.7em;line-height:1.2}\
+.table-wrap{overflow-x:auto;-webkit-overflow-scrolling:touch;margin:1em 0;max-width:100%}\
+table{border-collapse:collapse;font-variant-numeric:tabular-nums}th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}\
+th{background:#eee}td:first-child,th:first-child{text-align:left}pre{background:#f6f6f6;padding:.8em;overflow-x:auto;max-width:100%}\
+code{background:#f2f2f2;padding:0 .2em;font-size:.92em;overflow-wrap:anywhere}figure{margin:1em 0}\
+figure svg,figure img{max-width:100%;height:auto;display:block}figcaption{font-style:italic;color:#555}\
+nav ol{columns:2}.print-only{display:none}\
+@media (max-width:600px){body{margin:1em auto;padding:0 .6em}nav ol{columns:1}th,td{padding:.2em .4em}}\
+@media print{@page{margin:16mm 14mm}body{max-width:none;margin:0;padding:0;font-size:10pt;color:#000}\
+nav,.pickarm-viewer,#pickarm-viewer{display:none!important}.print-only{display:block;font-style:italic}\
+h2{break-after:avoid;page-break-after:avoid}figure,table,pre{break-inside:avoid;page-break-inside:avoid}\
+.table-wrap{overflow:visible}th{background:#eee!important;-webkit-print-color-adjust:exact;print-color-adjust:exact}\
+a{color:inherit;text-decoration:none}}";
 
 /// Escapes text for HTML and turns Markdown code spans (`` `x` ``) into `<code>`, so
 /// the same text reads well in both renderings.

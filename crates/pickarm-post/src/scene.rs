@@ -323,7 +323,7 @@ pub fn scene_from_simulation(
     mech: &pickarm_core::mbd::Mechanism,
     results: &pickarm_core::mbd::SimulationResults,
 ) -> Scene {
-    use pickarm_core::mbd::PartId;
+    use pickarm_core::mbd::{Geometry, PartId};
     let mut bodies: Vec<Body> = results
         .part_names
         .iter()
@@ -344,14 +344,46 @@ pub fn scene_from_simulation(
             }
         })
         .collect();
-    // Shapes fixed to ground (a URDF base link's visuals) as one still body, last.
+    // Shapes fixed to ground (a URDF base link's visuals) as one still body, last. A
+    // robot whose base stands above the floor with nothing drawn under it (a generated
+    // mechanism) gets a pedestal column from the floor to the base origin, so the arm
+    // does not float.
     let ground = mech.part(PartId::GROUND);
     let mut poses = results.part_poses.clone();
-    if let Some(g) = ground.geometry() {
+    let lowest = bodies
+        .iter()
+        .enumerate()
+        .flat_map(|(p, b)| {
+            let pose = results.part_poses.first().map(|f| f[p]);
+            body_mesh(b, 8).positions.into_iter().map(move |v| {
+                let v = Vector3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+                pose.map_or(v, |q| q.transform_point(&v)).z
+            })
+        })
+        .fold(f64::INFINITY, f64::min);
+    let pedestal = match (ground.geometry(), mech.robot()) {
+        (None, Some(robot)) => {
+            let top = robot.world_from_base().translation;
+            let floor = results.floor.unwrap_or(0.0);
+            let radius = (robot.reach_bound() / 25.0).clamp(0.01, 0.08);
+            (top.z - floor > 2.0 * radius && lowest > floor + radius).then(|| Geometry::Cylinder {
+                from: Vector3::new(top.x, top.y, floor),
+                to: top,
+                radius,
+                inner_radius: 0.0,
+            })
+        }
+        _ => None,
+    };
+    if let Some(g) = ground.geometry().or(pedestal.as_ref()) {
         let mut shapes = Vec::new();
         push_shapes(g, &pickarm_core::spatial::Pose::IDENTITY, &mut shapes);
         bodies.push(Body {
-            name: "base".into(),
+            name: if ground.geometry().is_some() {
+                "base".into()
+            } else {
+                "pedestal".into()
+            },
             shapes,
             color: BODY_COLORS[0],
             moving: false,

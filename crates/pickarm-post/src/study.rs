@@ -1,25 +1,33 @@
 //! The one-command study of a model, laid out like the seed paper's results: structure,
-//! D-H table, kinematics, workspace and design optimization, verify, simulation curves,
-//! violations, animation, glTF, and what the tool found wrong in the paper. Every
-//! number in the report is computed here, at run time.
+//! D-H table, kinematics, workspace and design optimization, mass properties, verify,
+//! simulation curves, violations, animation with the interactive 3-D viewer, glTF, and
+//! (for the paper's own arm, recognised by its structure) what the tool found wrong in
+//! the paper. Works for any arm: a required zone, a design study and a picking scenario
+//! are options; the sections that need them say how to add them when they are missing.
+//! Every number in the report is computed here, at run time, in the model's units.
 use std::path::{Path, PathBuf};
 
 use crate::error::{PostError, Result};
-use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
 use pickarm_core::mbd::{
-    self, Mechanism, SimulationOptions, SimulationResults, VerifyOptions, VerifyReport,
+    self, LoadedMechanism, Mechanism, SimulationResults, VerifyOptions, VerifyReport,
 };
 use pickarm_core::model::{JointKind, Model};
 
 use super::animation::{AnimationOptions, render_gif};
 use super::gltf::scene_to_glb;
 use super::report::{Block, Report};
-use super::scene::scene_from_simulation;
-use super::sim_plots::simulation_figures;
+use super::scene::{Scene, scene_from_simulation};
+use super::sim_plots::{SimFigureOptions, simulation_figures};
+pub use super::study_mass::AddedMass;
+use super::study_mass::{AddedMasses, mass_blocks, with_added_masses};
 use super::study_sections::{
-    design_section, paper_differences, verify_text, violation_row, workspace_section,
+    design_section, ik_section, is_paper_model, paper_differences, verify_text, violation_row,
+    workspace_section,
+};
+use super::viewer::{
+    FruitOutcome, FruitView, PickingView, ViewerInputs, WorkspaceView, base64, scene_script_text,
+    viewer_scene,
 };
 use super::{Plot, save_figure, write_atomic};
 
@@ -57,6 +65,22 @@ pub struct StudyOptions {
     pub workspace_samples: u64,
     /// Seed of every sampled part of the study.
     pub seed: u64,
+    /// The required zone: a built-in zone name or a zone file. `None`: the paper's zone
+    /// for the paper's arm, else no zone (coverage left out, with how to add it).
+    pub zone: Option<String>,
+    /// The link-length design study: a built-in study name or a study file. `None`: the
+    /// paper's study for the paper's arm, else none.
+    pub study: Option<String>,
+    /// A picking scenario file. Stored and named in the report; picking tasks are not
+    /// run by the study yet.
+    pub scenario: Option<PathBuf>,
+    /// A payload (the fruit held) added to the arm's last part.
+    pub payload: Option<AddedMass>,
+    /// A gripper added to the arm's last part.
+    pub gripper: Option<AddedMass>,
+    /// Sample inverse-kinematics targets (gripper poses of random in-limit
+    /// configurations).
+    pub ik_samples: usize,
 }
 
 impl Default for StudyOptions {
@@ -68,6 +92,12 @@ impl Default for StudyOptions {
             animation: AnimationOptions::default(),
             workspace_samples: 4_000_000,
             seed: pickarm_core::rng::DEFAULT_SEED,
+            zone: None,
+            study: None,
+            scenario: None,
+            payload: None,
+            gripper: None,
+            ik_samples: 3,
         }
     }
 }
@@ -86,9 +116,9 @@ pub fn simulate_model(
     model: &str,
     urdf: &pickarm_core::model::UrdfOptions,
 ) -> Result<(Mechanism, SimulationResults)> {
-    let (mech, _) = mbd::with_default_drive(mbd::load_mechanism_with(model, urdf)?);
-    let results = mbd::simulate(&mech, &SimulationOptions::default())?;
-    Ok((mech, results))
+    let (loaded, _) = LoadedMechanism::load(model, urdf)?.with_default_drive();
+    let results = mbd::simulate(&loaded.mechanism, &loaded.simulation_options())?;
+    Ok((loaded.mechanism, results))
 }
 
 /// Writes the animation (`animation.gif`) and glTF (`mechanism.glb`) of a run.
@@ -98,14 +128,42 @@ pub fn write_animation(
     results: &SimulationResults,
     options: &AnimationOptions,
 ) -> Result<Vec<PathBuf>> {
+    Ok(write_animation_files(dir, mech, results, options)?.files)
+}
+
+/// What [`write_animation_files`] wrote, with the bytes for the report.
+pub struct AnimationFiles {
+    /// `animation.gif` and `mechanism.glb`.
+    pub files: Vec<PathBuf>,
+    /// The animated scene.
+    pub scene: Scene,
+    /// The GIF's bytes.
+    pub gif: Vec<u8>,
+    /// The glTF's bytes (Y-up).
+    pub glb: Vec<u8>,
+}
+
+/// [`write_animation`], returning the scene and the bytes written.
+pub fn write_animation_files(
+    dir: &Path,
+    mech: &Mechanism,
+    results: &SimulationResults,
+    options: &AnimationOptions,
+) -> Result<AnimationFiles> {
     let scene = scene_from_simulation(mech, results);
     let mut gif = Vec::new();
     render_gif(&scene, options, &mut gif)?;
     let gif_path = dir.join("animation.gif");
     write_atomic(&gif_path, &gif)?;
+    let glb = scene_to_glb(&scene);
     let glb_path = dir.join("mechanism.glb");
-    write_atomic(&glb_path, &scene_to_glb(&scene))?;
-    Ok(vec![gif_path, glb_path])
+    write_atomic(&glb_path, &glb)?;
+    Ok(AnimationFiles {
+        files: vec![gif_path, glb_path],
+        scene,
+        gif,
+        glb,
+    })
 }
 
 /// Saves every simulation figure into `dir/figures`; returns the report blocks
@@ -114,11 +172,20 @@ pub fn write_simulation_figures(
     dir: &Path,
     results: &SimulationResults,
 ) -> Result<(Vec<Block>, Vec<PathBuf>)> {
+    write_simulation_figures_with(dir, results, &SimFigureOptions::default())
+}
+
+/// [`write_simulation_figures`] with figure options (the torque caveat).
+pub fn write_simulation_figures_with(
+    dir: &Path,
+    results: &SimulationResults,
+    options: &SimFigureOptions,
+) -> Result<(Vec<Block>, Vec<PathBuf>)> {
     let fig_dir = dir.join("figures");
     let mut blocks = Vec::new();
     let mut files = Vec::new();
-    for f in simulation_figures(results) {
-        let written = save_figure(&f.figure, &fig_dir, &f.name, (900, 560))?;
+    for f in simulation_figures(results, options) {
+        let written = save_figure(&f.figure, &fig_dir, &f.name, f.figure.size(900))?;
         let svg =
             std::fs::read_to_string(&written[0]).map_err(|e| PostError::io(&written[0], e))?;
         blocks.push(Block::Figure {
@@ -168,16 +235,44 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
     );
+    let (loaded, drive_note) =
+        LoadedMechanism::load(&options.model, &options.urdf)?.with_default_drive();
+    // The paper's own arm (by structure, not by name): captions and the differences
+    // from the paper only then.
+    let paper = is_paper_model(&model, &loaded.mechanism);
     let mut files = Vec::new();
     let mut summary = Vec::new();
     let mut report = Report {
         title: format!("pickarm study: {}", model.name()),
         summary: format!(
-            "Kinematic design and virtual prototype of the `{}` arm, computed by pickarm {} in one run: \
-             structure, D-H model, forward and inverse kinematics, workspace and link-length design, \
-             multibody verify and simulation, and the differences from the seed paper.",
+            "Kinematic design and virtual prototype of the `{}` arm ({} DOF: {}), computed by pickarm {} in one run: \
+             structure, D-H model, forward and inverse kinematics, workspace{}{}, mass properties, \
+             multibody verify and simulation, animation and an interactive 3-D view{}. Lengths in {lsym}, angles in {}.",
             model.name(),
-            env!("CARGO_PKG_VERSION")
+            model.dof(),
+            model
+                .joints()
+                .iter()
+                .map(|j| format!("{} {}", j.name(), j.kind().name()))
+                .collect::<Vec<_>>()
+                .join(", "),
+            env!("CARGO_PKG_VERSION"),
+            if options.zone.is_some() || paper {
+                " and zone coverage"
+            } else {
+                ""
+            },
+            if options.study.is_some() || paper {
+                ", link-length design"
+            } else {
+                ""
+            },
+            if paper {
+                ", and the differences from the seed paper (Zhang et al., eggplant picking robot)"
+            } else {
+                ""
+            },
+            model.display_units().angle.symbol(),
         ),
         sections: Vec::new(),
     };
@@ -196,16 +291,12 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     s.push(Block::Table {
         header: vec!["quantity".into(), "value".into()],
         rows: std::iter::once(vec![
-            format!("pedestal (base height)"),
+            "base height (world z of frame 0)".to_string(),
             format!("{} {lsym}", fmt(base.z, 1)),
         ])
         .chain(joints.iter().enumerate().map(|(i, j)| {
             let (sc, u) = joint_unit(&model, i);
-            let [lo, hi] = j.limits();
-            vec![
-                format!("{} range", j.name()),
-                format!("{} .. {} {u}", fmt(lo * sc, 1), fmt(hi * sc, 1)),
-            ]
+            vec![format!("{} range", j.name()), range_text(j, sc, u)]
         }))
         .chain(
             joints
@@ -219,9 +310,17 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
                     ]
                 }),
         )
+        .chain(std::iter::once(vec![
+            "reach bound (sum of the link offsets)".to_string(),
+            format!("{} {lsym}", fmt(model.reach_bound() * ls, 1)),
+        ]))
         .collect(),
     });
-    let s = report.section("Denavit-Hartenberg parameters (Table 1)");
+    let s = report.section(if paper {
+        "Denavit-Hartenberg parameters (Table 1)"
+    } else {
+        "Denavit-Hartenberg parameters"
+    });
     let asc = model.display_units().angle.from_si();
     s.push(Block::Table {
         header: [
@@ -242,7 +341,6 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             .enumerate()
             .map(|(i, (j, r))| {
                 let (sc, u) = joint_unit(&model, i);
-                let [lo, hi] = j.limits();
                 vec![
                     (i + 1).to_string(),
                     j.name().into(),
@@ -251,18 +349,23 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
                     fmt(r.alpha() * asc, 1),
                     fmt(r.a() * ls, 1),
                     fmt(r.d() * ls, 1),
-                    format!("{} .. {} {u}", fmt(lo * sc, 1), fmt(hi * sc, 1)),
+                    range_text(j, sc, u),
                 ]
             })
             .collect(),
     });
     s.push(Block::Paragraph(format!(
-        "{} convention; angles in {}, lengths in {lsym}. Base (world -> frame 0) translation [{}, {}, {}] {lsym}.",
+        "{} convention{}; angles in {}, lengths in {lsym}. Base (world -> frame 0) translation [{}, {}, {}] {lsym}.{}",
         table.convention().name(),
+        if model.dh_given().is_some() { " (as given in the model file)" } else { " (converted from the joint axes)" },
         model.display_units().angle.symbol(),
         fmt(base.x, 1),
         fmt(base.y, 1),
-        fmt(base.z, 1)
+        fmt(base.z, 1),
+        match model.analytic_family() {
+            Some(f) => format!(" Closed-form inverse kinematics: {f}."),
+            None => format!(" Inverse kinematics is numeric ({}).", model.analytic_reason()),
+        }
     )));
 
     // 2. Forward kinematics at zero.
@@ -270,7 +373,12 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     let rows = zero.to_rows(ls);
     let s = report.section("Forward kinematics at the zero configuration");
     s.push(Block::Paragraph(format!(
-        "world_from_gripper at q = 0 (translation in {lsym}; columns n, o, a, p):"
+        "world_from_gripper at q = 0 (translation in {lsym}; columns n, o, a, p){}:",
+        if paper {
+            ", the paper's eq. 4 with the corrected a_y sign"
+        } else {
+            ""
+        }
     )));
     s.push(Block::Table {
         header: vec!["".into(), "n".into(), "o".into(), "a".into(), "p".into()],
@@ -291,94 +399,52 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         fmt(zero.translation.z * ls, 1)
     ));
 
-    // 3. Inverse kinematics of sample fruits.
-    let s = report.section("Inverse kinematics of sample fruits");
-    let reach = model.reach_bound();
-    let fruits = [(0.7, 20.0, 0.55), (0.6, -35.0, 0.35), (0.68, 60.0, 0.8)];
-    for (r_frac, azimuth, z_frac) in fruits {
-        let (r, z) = (r_frac * reach, z_frac * reach);
-        let az = f64::to_radians(azimuth);
-        let position = Vector3::new(r * az.cos(), r * az.sin(), z);
-        let request = IkRequest {
-            position,
-            orientation: OrientationGoal::Pitch(0.0),
-            from: model.zero_configuration(),
-            method: Default::default(),
-            selection: Default::default(),
-            options: Default::default(),
-            redundancy: Default::default(),
-        };
-        s.push(Block::Paragraph(format!(
-            "Fruit at [{}, {}, {}] {lsym}, horizontal approach:",
-            fmt(position.x * ls, 1),
-            fmt(position.y * ls, 1),
-            fmt(position.z * ls, 1)
-        )));
-        match solve_ik(&model, &request) {
-            Ok(answer) => s.push(Block::Table {
-                header: std::iter::once("solution".to_string())
-                    .chain(
-                        joints
-                            .iter()
-                            .enumerate()
-                            .map(|(i, j)| format!("{} [{}]", j.name(), joint_unit(&model, i).1)),
-                    )
-                    .chain(["within limits".to_string(), "chosen".to_string()])
-                    .collect(),
-                rows: answer
-                    .solutions
-                    .iter()
-                    .enumerate()
-                    .map(|(k, c)| {
-                        let branch = c.branch.map_or("numeric".to_string(), |b| b.describe());
-                        std::iter::once(branch)
-                            .chain(
-                                c.joints
-                                    .iter()
-                                    .enumerate()
-                                    .map(|(i, v)| fmt(v * joint_unit(&model, i).0, 2)),
-                            )
-                            .chain([
-                                if c.within_limits {
-                                    "yes".to_string()
-                                } else {
-                                    format!(
-                                        "no ({} outside)",
-                                        c.violations
-                                            .iter()
-                                            .map(|v| joints[v.joint].name())
-                                            .collect::<Vec<_>>()
-                                            .join(", ")
-                                    )
-                                },
-                                if answer.chosen == Some(k) {
-                                    "chosen (nearest, big joints weigh more)".into()
-                                } else {
-                                    String::new()
-                                },
-                            ])
-                            .collect()
-                    })
-                    .collect(),
-            }),
-            Err(e) => s.push(Block::Paragraph(format!("No solution: {e}."))),
-        }
-    }
+    // 3. Inverse kinematics of sample targets from the arm's own workspace.
+    report
+        .sections
+        .push(ik_section(&model, options, loaded.mechanism.floor()));
 
     // 4. Workspace and design.
     progress("workspace", 1, STAGES);
-    let ws_section = workspace_section(&model, options, &mut files, &mut summary)?;
-    report.sections.push(ws_section);
+    let workspace = workspace_section(&model, options, paper, &mut files, &mut summary)?;
+    report.sections.push(workspace.section);
     progress("design optimization", 2, STAGES);
-    if let Some(sec) = design_section(&model, options, &mut files, &mut summary)? {
-        report.sections.push(sec);
+    report.sections.push(design_section(
+        &model,
+        options,
+        paper,
+        &mut files,
+        &mut summary,
+    )?);
+
+    // Mass properties, with the payload and gripper of the options.
+    let added: Vec<(&str, &AddedMass)> =
+        [("gripper", &options.gripper), ("payload", &options.payload)]
+            .into_iter()
+            .filter_map(|(n, m)| m.as_ref().map(|m| (n, m)))
+            .collect();
+    let added = if added.is_empty() {
+        None
+    } else {
+        Some(with_added_masses(&options.model, &model, &loaded, &added)?)
+    };
+    let default_masses = mbd::has_default_masses(&loaded.mechanism);
+    let s = report.section("Mass properties");
+    s.extend(mass_blocks(&loaded.mechanism, ls, lsym, added.as_ref()));
+    if default_masses {
+        summary.push(
+            "mass properties: some parts made up from defaults (torques are estimates)".into(),
+        );
     }
+    let (loaded, drive_note) = match added.as_ref().and_then(|a| a.loaded.clone()) {
+        Some(with_masses) => (with_masses, drive_note),
+        None => (loaded, drive_note),
+    };
 
     // 5. Verify.
     progress("verify", 3, STAGES);
-    let (mech, drive_note) =
-        mbd::with_default_drive(mbd::load_mechanism_with(&options.model, &options.urdf)?);
-    let verify = mbd::verify(&mech, &VerifyOptions::default());
+    let verify = loaded.verify(&VerifyOptions::default());
+    let mech = &loaded.mechanism;
     let s = report.section("Model verify");
     s.push(Block::Pre(verify_text(&verify)));
     summary.push(format!(
@@ -400,12 +466,20 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             .section("Simulation")
             .push(Block::Paragraph(format!("Note: {note}.")));
     }
-    match mbd::simulate(&mech, &SimulationOptions::default()) {
+    let context = SimulationContext {
+        model: &model,
+        verify: &verify,
+        paper,
+        default_masses,
+        torque_note: torque_note(default_masses, added.as_ref()),
+        workspace: workspace.map.as_ref(),
+        zone_points: &workspace.zone_points,
+    };
+    match mbd::simulate(mech, &loaded.simulation_options()) {
         Ok(results) => simulation_sections(
             &mut report,
-            &model,
-            &mech,
-            &verify,
+            &context,
+            mech,
             &results,
             options,
             &mut files,
@@ -418,6 +492,33 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             summary.push(format!("simulation not run: {e}"));
         }
     }
+
+    // 7. Picking (a scenario is accepted; picking tasks are not run by the study yet),
+    // before the differences from the paper.
+    let at = report
+        .sections
+        .iter()
+        .position(|s| s.title == "Differences from the paper")
+        .unwrap_or(report.sections.len());
+    report.sections.insert(
+        at,
+        super::report::Section {
+            title: "Picking".into(),
+            blocks: Vec::new(),
+        },
+    );
+    let s = &mut report.sections[at].blocks;
+    s.push(Block::Paragraph(match &options.scenario {
+        Some(p) => format!(
+            "Scenario `{}` given. Picking tasks (fruit list, reachability, time-optimal trajectories, pick order, \
+             cycle time) are not available in this version of the study yet: the scenario is recorded here and \
+             not run.",
+            p.display()
+        ),
+        None => "No picking scenario given. Picking tasks are not available in this version of the study yet; \
+                 `--scenario FILE` is accepted and recorded."
+            .into(),
+    }));
 
     let html_path = dir.join("report.html");
     write_atomic(&html_path, report.to_html().as_bytes())?;
@@ -433,12 +534,56 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     })
 }
 
+fn range_text(j: &pickarm_core::model::Joint, sc: f64, u: &str) -> String {
+    if j.is_unlimited() {
+        "unlimited".into()
+    } else {
+        let [lo, hi] = j.limits();
+        format!("{} .. {} {u}", fmt(lo * sc, 1), fmt(hi * sc, 1))
+    }
+}
+
+/// The caveat on torque figures: made-up masses, added masses.
+fn torque_note(default_masses: bool, added: Option<&AddedMasses>) -> Option<String> {
+    let mut notes = Vec::new();
+    if default_masses {
+        notes.push(
+            "Estimates: some masses are made-up defaults (aluminium cylinders), see Mass properties"
+                .to_string(),
+        );
+    }
+    if let Some(a) = added {
+        if a.loaded.is_some() {
+            notes.push(format!(
+                "with {} on {}",
+                a.rows
+                    .iter()
+                    .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
+                    .collect::<Vec<_>>()
+                    .join(" and "),
+                a.part
+            ));
+        }
+    }
+    (!notes.is_empty()).then(|| notes.join("; "))
+}
+
+/// What the simulation sections need from the rest of the study.
+struct SimulationContext<'a> {
+    model: &'a Model,
+    verify: &'a VerifyReport,
+    paper: bool,
+    default_masses: bool,
+    torque_note: Option<String>,
+    workspace: Option<&'a pickarm_core::workspace::WorkspaceMap>,
+    zone_points: &'a [(nalgebra::Vector3<f64>, bool)],
+}
+
 #[allow(clippy::too_many_arguments)]
 fn simulation_sections(
     report: &mut Report,
-    model: &Model,
+    context: &SimulationContext,
     mech: &Mechanism,
-    verify: &VerifyReport,
     results: &SimulationResults,
     options: &StudyOptions,
     files: &mut Vec<PathBuf>,
@@ -455,7 +600,11 @@ fn simulation_sections(
     write_atomic(&csv_path, mbd_csv(results).as_bytes())?;
     files.push(csv_path);
     progress("figures", 5, STAGES);
-    let (figure_blocks, figure_files) = write_simulation_figures(dir, results)?;
+    let figure_options = SimFigureOptions {
+        torque_note: context.torque_note.clone(),
+    };
+    let (figure_blocks, figure_files) =
+        write_simulation_figures_with(dir, results, &figure_options)?;
     files.extend(figure_files);
     let s = report.section("Simulation: curves and readings");
     s.push(Block::Paragraph(format!(
@@ -463,6 +612,12 @@ fn simulation_sections(
         fmt(*results.times.last().unwrap_or(&0.0), 2),
         results.steps()
     )));
+    if context.default_masses {
+        s.push(Block::Paragraph(
+            "Torques and reactions are estimates: some masses are made-up defaults (see Mass properties)."
+                .into(),
+        ));
+    }
     for m in &results.markers {
         let k_end = results.times.len() - 1;
         let row = |k: usize, label: &str| {
@@ -480,8 +635,14 @@ fn simulation_sections(
             ]
         };
         s.push(Block::Paragraph(format!(
-            "Marker {} on {} (the paper's post-processor readings):",
-            m.name, m.part
+            "Marker {} on {}{}:",
+            m.name,
+            m.part,
+            if context.paper {
+                " (the paper's post-processor readings)"
+            } else {
+                ""
+            }
         )));
         s.push(Block::Table {
             header: [
@@ -535,17 +696,87 @@ fn simulation_sections(
     ));
 
     progress("animation", 6, STAGES);
-    files.extend(write_animation(dir, mech, results, &options.animation)?);
-    let s = report.section("Animation");
+    let animation = write_animation_files(dir, mech, results, &options.animation)?;
+    files.extend(animation.files.iter().cloned());
+    let s = report.section("Animation and 3-D view");
+    let workspace = context.workspace.map(|w| WorkspaceView {
+        frame: &w.frame,
+        section: &w.section,
+    });
+    // Until picking runs are part of the study, the zone's listed fruit are shown (grey:
+    // reached with the required approach; red: not reached).
+    let zone_fruit = (!context.zone_points.is_empty()).then(|| PickingView {
+        fruits: context
+            .zone_points
+            .iter()
+            .enumerate()
+            .map(|(k, (p, reached))| FruitView {
+                id: format!("zone point {}", k + 1),
+                position: *p,
+                radius: 0.035,
+                picked_at: None,
+                outcome: if *reached {
+                    FruitOutcome::Reachable
+                } else {
+                    FruitOutcome::Unreachable
+                },
+            })
+            .collect(),
+        ..PickingView::default()
+    });
+    let scene = viewer_scene(
+        mech,
+        results,
+        &animation.scene,
+        &animation.glb,
+        &ViewerInputs {
+            workspace,
+            picking: zone_fruit.as_ref(),
+        },
+    );
     s.push(Block::Paragraph(
-        "animation.gif: the arm through the whole run (perspective, floor grid, joint centres, fading trace of the first output marker). \
-         mechanism.glb: glTF 2.0 with one translation and one rotation channel per moving part (Blender, three.js, desktop viewers)."
+        "Interactive view of the run (mechanism.glb, glTF 2.0, Y-up): drag to orbit, right-drag or two fingers \
+         to pan, scroll or pinch to zoom. The timeline plays, pauses and scrubs the simulation; the joint \
+         sliders pose the arm by forward kinematics; the marker trace and the workspace section (translucent; \
+         \"Revolve\" sweeps it about the waist axis) can be shown or hidden."
+            .into(),
+    ));
+    if zone_fruit.is_some() {
+        s.push(Block::Paragraph(
+            "The required zone's fruit are shown as spheres (under \"Picking\", until picking runs are part of \
+             the study): grey where the arm reaches them with the required approach, red where it does not; \
+             hover or tap one for its position."
+                .into(),
+        ));
+    }
+    s.push(Block::Viewer {
+        scene: scene_script_text(&scene),
+        note: "Interactive 3-D view: open report.html in a browser (it needs WebGL 2), or load mechanism.glb in \
+               any glTF viewer."
+            .into(),
+    });
+    s.push(Block::Image {
+        caption: format!(
+            "animation.gif: the arm through the whole run ({} s; perspective, floor grid, joint centres, fading trace of the first output marker)",
+            fmt(*results.times.last().unwrap_or(&0.0), 2)
+        ),
+        mime: "image/gif".into(),
+        base64: base64(&animation.gif),
+        file: "animation.gif".into(),
+        size: (
+            options.animation.width as u32,
+            options.animation.height as u32,
+        ),
+    });
+    s.push(Block::Paragraph(
+        "mechanism.glb: glTF 2.0 (Y-up, metres) with one node per part and one translation and one rotation \
+         channel per moving part, for Blender, three.js and desktop viewers."
             .into(),
     ));
 
     progress("report", 7, STAGES);
-    if model.name() == "eggplant" {
-        let diffs = paper_differences(model, verify, results);
+    if context.paper {
+        let diffs = paper_differences(context.model, context.verify, results);
         let s = report.section("Differences from the paper");
         s.push(Block::List(diffs));
     }
@@ -555,4 +786,160 @@ fn simulation_sections(
 /// The CSV the `simulate` command writes.
 fn mbd_csv(results: &SimulationResults) -> String {
     super::csv::results_csv(results)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn temp_dir(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("pickarm-study-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    fn base64_decode(s: &str) -> Vec<u8> {
+        let val = |c: u8| match c {
+            b'A'..=b'Z' => c - b'A',
+            b'a'..=b'z' => c - b'a' + 26,
+            b'0'..=b'9' => c - b'0' + 52,
+            b'+' => 62,
+            _ => 63,
+        } as u32;
+        let bytes: Vec<u8> = s.bytes().filter(|c| !c.is_ascii_whitespace()).collect();
+        let mut out = Vec::new();
+        for chunk in bytes.chunks(4) {
+            let pad = chunk.iter().filter(|&&c| c == b'=').count();
+            let n = chunk
+                .iter()
+                .map(|&c| if c == b'=' { 0 } else { val(c) })
+                .fold(0u32, |n, v| n << 6 | v);
+            let three = [(n >> 16) as u8, (n >> 8) as u8, n as u8];
+            out.extend_from_slice(&three[..3 - pad]);
+        }
+        out
+    }
+
+    /// The scene JSON embedded in a report.html.
+    pub(crate) fn report_scene(html: &str) -> serde_json::Value {
+        let open = "<script type=\"application/json\" id=\"pickarm-scene\">";
+        let start = html.find(open).expect("scene element") + open.len();
+        let end = start + html[start..].find("</script>").expect("closed");
+        serde_json::from_str(&html[start..end]).expect("scene JSON parses")
+    }
+
+    /// World bounds of a glb's meshes at the nodes' poses (an independent reader).
+    fn glb_bounds(glb: &[u8]) -> ([f32; 3], [f32; 3]) {
+        let doc = gltf::Gltf::from_slice(glb).expect("a valid glb");
+        let blob = doc.blob.clone().expect("binary chunk");
+        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+        for node in doc.nodes() {
+            let Some(mesh) = node.mesh() else { continue };
+            let m = nalgebra::Matrix4::from(node.transform().matrix());
+            for prim in mesh.primitives() {
+                let reader = prim.reader(|_| Some(&blob));
+                for p in reader.read_positions().expect("positions") {
+                    let w = m * nalgebra::Vector4::new(p[0], p[1], p[2], 1.0);
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(w[k]);
+                        hi[k] = hi[k].max(w[k]);
+                    }
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// The demo's report embeds the viewer with a scene JSON holding every key of the
+    /// contract, and its glb is Y-up: the eggplant arm stands on the floor (y = 0) and
+    /// reaches 0.37 m up, with its waist axis along +y.
+    #[test]
+    fn the_report_embeds_the_viewer_with_a_y_up_scene() {
+        let out = temp_dir("viewer");
+        let options = StudyOptions {
+            out: out.clone(),
+            workspace_samples: 100_000,
+            ..StudyOptions::default()
+        };
+        let study = run_study(&options, &|_, _, _| {}).unwrap();
+        let html = std::fs::read_to_string(&study.report_html).unwrap();
+        assert!(
+            html.contains(
+                "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+            )
+        );
+        assert!(html.contains("<div id=\"pickarm-viewer\""));
+        assert!(html.contains("@media print"));
+        assert!(html.contains("<img src=\"data:image/gif;base64,"));
+        assert!(html.contains("<div class=\"table-wrap\"><table>"));
+        let scene = report_scene(&html);
+        for key in [
+            "title",
+            "length_unit",
+            "length_scale",
+            "angle_unit",
+            "glb",
+            "times",
+            "joints",
+            "bodies",
+            "trace",
+            "workspace",
+            "floor",
+        ] {
+            assert!(scene.get(key).is_some(), "scene lacks `{key}`");
+        }
+        assert_eq!(scene["length_unit"], "mm");
+        let n = scene["times"].as_array().unwrap().len();
+        assert!(n > 100);
+        assert_eq!(scene["trace"].as_array().unwrap().len(), n);
+        for j in scene["joints"].as_array().unwrap() {
+            assert_eq!(j["values"].as_array().unwrap().len(), n);
+        }
+        assert_eq!(
+            scene["joints"][0]["axis"],
+            serde_json::json!([0.0, 1.0, 0.0])
+        );
+        assert_eq!(scene["workspace"]["kind"], "revolved");
+        assert!(!scene["workspace"]["cells"].as_array().unwrap().is_empty());
+        let glb = base64_decode(scene["glb"].as_str().unwrap());
+        assert_eq!(&glb[0..4], b"glTF");
+        // The same bytes as mechanism.glb next to the report.
+        assert_eq!(glb, std::fs::read(out.join("mechanism.glb")).unwrap());
+        let (lo, hi) = glb_bounds(&glb);
+        assert!(
+            lo[1].abs() < 1e-4 && (hi[1] - 0.37).abs() < 0.02,
+            "y {lo:?} {hi:?}"
+        );
+        assert!(
+            (hi[0] - 0.88).abs() < 0.01 && hi[2] < 0.11 && lo[2] > -0.11,
+            "{lo:?} {hi:?}"
+        );
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        assert!(md.contains("## Denavit-Hartenberg parameters (Table 1)"));
+        assert!(md.contains("## Differences from the paper"));
+        assert!(md.contains("## Mass properties"));
+        let _ = std::fs::remove_dir_all(&out);
+    }
+
+    #[test]
+    fn the_paper_arm_is_recognised_by_structure_not_by_name() {
+        let text = pickarm_core::model::builtin_source("eggplant").unwrap();
+        let renamed = text.replacen("name = \"eggplant\"", "name = \"my_copy\"", 1);
+        let model = pickarm_core::model::load_model_str(&renamed, "copy.toml").unwrap();
+        let mech = pickarm_core::mbd::load_mechanism_str(&renamed, "copy.toml").unwrap();
+        assert_eq!(model.name(), "my_copy");
+        assert!(is_paper_model(&model, &mech));
+        let longer = renamed.replacen(
+            "a = 350          # upper arm",
+            "a = 360          # upper arm",
+            1,
+        );
+        assert_ne!(longer, renamed);
+        let model = pickarm_core::model::load_model_str(&longer, "long.toml").unwrap();
+        let mech = pickarm_core::mbd::load_mechanism_str(&longer, "long.toml").unwrap();
+        assert!(!is_paper_model(&model, &mech));
+        let puma = pickarm_core::model::builtin_model("puma560").unwrap();
+        let puma_mech = pickarm_core::mbd::load_mechanism("puma560").unwrap();
+        assert!(!is_paper_model(&puma, &puma_mech));
+    }
 }

@@ -80,6 +80,26 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
                 ),
             ]
         }
+        Violation::Speed {
+            joint,
+            time,
+            limit,
+            peak,
+            peak_time,
+        } => {
+            let (sc, u) = joint_scale(joint);
+            vec![
+                "joint speed".into(),
+                joint.clone(),
+                fmt(*time, 4),
+                format!(
+                    "max_velocity {} {u}/s exceeded; peak {} {u}/s at t = {} s",
+                    fmt(limit * sc, 1),
+                    fmt(peak * sc, 1),
+                    fmt(*peak_time, 3)
+                ),
+            ]
+        }
         Violation::Floor {
             subject,
             name,
@@ -100,22 +120,56 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
     }
 }
 
+/// The workspace section of a study and the map it computed (for the 3-D view).
+pub(super) struct WorkspaceOutput {
+    pub(super) section: Section,
+    pub(super) map: Option<pickarm_core::workspace::WorkspaceMap>,
+    /// Listed zone points (world, m) and whether the arm reaches them.
+    pub(super) zone_points: Vec<(Vector3<f64>, bool)>,
+}
+
+/// The required zone of a study: the option's, else the paper's for the paper's arm.
+fn study_zone(
+    model: &Model,
+    options: &StudyOptions,
+    paper: bool,
+) -> Result<Option<(pickarm_core::workspace::Zone, String)>> {
+    use pickarm_core::workspace::load_zone;
+    let unit = model.display_units().length;
+    Ok(match (&options.zone, paper) {
+        (Some(z), _) => Some((
+            load_zone(z, unit)?,
+            if pickarm_core::workspace::builtin_zone_source(z).is_some() {
+                format!("built-in `{z}` zone")
+            } else {
+                format!("zone file `{z}`")
+            },
+        )),
+        (None, true) => Some((
+            load_zone("eggplant", unit)?,
+            "built-in `eggplant` zone, the paper's crop; assumptions in its comments".into(),
+        )),
+        (None, false) => None,
+    })
+}
+
 pub(super) fn workspace_section(
     model: &Model,
     options: &StudyOptions,
+    paper: bool,
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
-) -> Result<Section> {
+) -> Result<WorkspaceOutput> {
     use super::workspace_plots::section_figures;
     use pickarm_core::workspace::{
-        DexterityOptions, WorkspaceOptions, ZoneShape, compute_coverage, compute_dexterity,
-        compute_workspace, load_zone, zone_requirement,
+        Approach, DexterityOptions, WorkspaceOptions, ZoneShape, compute_coverage,
+        compute_dexterity, compute_workspace, zone_requirement,
     };
     let (ls, lsym) = (
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
     );
-    let zone = load_zone(model.name(), model.display_units().length).ok();
+    let zone = study_zone(model, options, paper)?;
     let ws = WorkspaceOptions {
         samples: options.workspace_samples,
         seed: options.seed,
@@ -123,9 +177,14 @@ pub(super) fn workspace_section(
     };
     let map = compute_workspace(model, &ws)?;
     let mut dex_options = DexterityOptions::default();
-    if let Some(z) = &zone {
+    if let Some((z, _)) = &zone {
         dex_options.requirement = zone_requirement(model, z);
     }
+    let approach_name = match dex_options.requirement.approach {
+        Approach::Horizontal => "horizontal".to_string(),
+        Approach::Any => "any".to_string(),
+        other => format!("{other:?}").to_lowercase(),
+    };
     let dex = compute_dexterity(model, &map, &dex_options);
     let section = map.section_area();
     let approach = dex.approach_area();
@@ -145,12 +204,14 @@ pub(super) fn workspace_section(
                     String::new(),
                 ],
                 vec![
-                    format!("cross-section area through the waist axis [{lsym}^2]"),
+                    format!("cross-section area of the section plane [{lsym}²]"),
                     format!("{:.4e}", section.value * a2),
                     format!("{:.2e}", section.error_bound * a2),
                 ],
                 vec![
-                    format!("part of it reachable with the required approach [{lsym}^2]"),
+                    format!(
+                        "part of it reachable with the required approach ({approach_name}) [{lsym}²]"
+                    ),
                     format!("{:.4e}", approach.value * a2),
                     format!("{:.2e}", approach.error_bound * a2),
                 ],
@@ -158,7 +219,7 @@ pub(super) fn workspace_section(
             if let Some(v) = map.volume() {
                 let v3 = ls * ls * ls;
                 rows.push(vec![
-                    format!("reachable volume [{lsym}^3]"),
+                    format!("reachable volume [{lsym}³]"),
                     format!("{:.4e}", v.value * v3),
                     format!("{:.2e}", v.error_bound * v3),
                 ]);
@@ -166,66 +227,115 @@ pub(super) fn workspace_section(
             rows
         },
     }];
-    if let Some(z) = &zone {
-        let c = compute_coverage(model, z);
-        blocks.push(Block::Paragraph(format!(
-            "Required zone (built-in `{}` zone file, assumptions in its comments): {} of {} check points reachable with the required approach inside the joint limits: coverage {:.2} %.",
-            model.name(),
-            c.covered,
-            c.points,
-            c.fraction * 100.0
-        )));
-        if !c.uncovered.is_empty() {
-            let rectangle = matches!(z.shape, ZoneShape::Rectangle { .. });
-            blocks.push(Block::List(
-                c.uncovered
+    let mut missed = Vec::new();
+    let mut zone_points = Vec::new();
+    match &zone {
+        Some((z, source)) => {
+            let c = compute_coverage(model, z);
+            if let ZoneShape::Points(points) = &z.shape {
+                missed = c.failures.iter().map(|(p, _)| p.position).collect();
+                zone_points = points
                     .iter()
-                    .map(|u| super::workspace_plots::uncovered_text(u, rectangle, ls, lsym))
-                    .collect(),
-            ));
+                    .map(|p| (p.position, !missed.contains(&p.position)))
+                    .collect();
+            }
+            blocks.push(Block::Paragraph(format!(
+                "Required zone ({source}): {} of {} check points reachable with the required approach inside the joint limits: coverage {:.2} %.",
+                c.covered,
+                c.points,
+                c.fraction * 100.0
+            )));
+            if !c.uncovered.is_empty() {
+                let rectangle = matches!(z.shape, ZoneShape::Rectangle { .. });
+                blocks.push(Block::List(
+                    c.uncovered
+                        .iter()
+                        .map(|u| super::workspace_plots::uncovered_text(u, rectangle, ls, lsym))
+                        .collect(),
+                ));
+            }
+            summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
         }
-        summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
+        None => blocks.push(Block::Paragraph(
+            "No required zone given, so zone coverage is left out (the approach defaults to horizontal). \
+             Add `--zone FILE` (a zone file: a section rectangle, a world box or a CSV of fruit positions, \
+             with the required approach; see `crates/pickarm-core/models/eggplant_zone.toml`) to check \
+             coverage and draw the zone."
+                .into(),
+        )),
     }
-    let (fig, heat) = section_figures(model, &map.section, &dex, zone.as_ref());
+    let (mut fig, mut heat) =
+        section_figures(model, &map.section, &dex, zone.as_ref().map(|z| &z.0));
+    let frame = pickarm_core::workspace::SectionFrame::of_model(model);
+    fig.zone.set_missed(&frame, &missed);
+    heat.zone.set_missed(&frame, &missed);
     blocks.push(figure_block(
         &fig,
         &options.out,
         "workspace_section",
-        "Reachable cross-section (the paper's Fig. 1, computed) with the required zone".into(),
-        (800, 800),
+        if paper {
+            "Reachable cross-section (the paper's Fig. 1, computed) with the required zone".into()
+        } else if zone.is_some() {
+            "Reachable cross-section with the required zone".into()
+        } else {
+            "Reachable cross-section".into()
+        },
+        fig.size_for_width(800),
         files,
     )?);
     blocks.push(figure_block(
         &heat,
         &options.out,
         "workspace_manipulability",
-        "Yoshikawa manipulability where the required approach is reachable".into(),
-        (800, 800),
+        format!(
+            "Yoshikawa manipulability (position rows of the Jacobian) where the required approach ({approach_name}) is reachable"
+        ),
+        heat.size_for_width(800),
         files,
     )?);
     summary.push(format!(
-        "workspace section area {:.4e} {lsym}^2",
+        "workspace section area {:.4e} {lsym}²",
         section.value * a2
     ));
-    Ok(Section {
-        title: "Workspace".into(),
-        blocks,
+    Ok(WorkspaceOutput {
+        section: Section {
+            title: "Workspace".into(),
+            blocks,
+        },
+        map: Some(map),
+        zone_points,
     })
 }
 
 pub(super) fn design_section(
     model: &Model,
     options: &StudyOptions,
+    paper: bool,
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
-) -> Result<Option<Section>> {
-    use super::workspace_plots::ObjectiveFigure;
+) -> Result<Section> {
+    use super::workspace_plots::{DesignFigure, ObjectiveFigure, objective_label};
     use pickarm_core::design::{load_study, optimize_study};
-    let Ok(study) = load_study(model.name()) else {
-        return Ok(None);
+    let title = "Link-length design optimization".to_string();
+    let name = match (&options.study, paper) {
+        (Some(s), _) => s.clone(),
+        (None, true) => "eggplant".into(),
+        (None, false) => {
+            return Ok(Section {
+                title,
+                blocks: vec![Block::Paragraph(
+                    "No design study given, so the link-length design is left out. Add `--study FILE` (a study \
+                     file: the model, the required zone, the design variables with bounds, the objective and the \
+                     rounding step; see `crates/pickarm-core/models/eggplant_study.toml`) to optimise the link \
+                     lengths against the zone."
+                        .into(),
+                )],
+            });
+        }
     };
+    let study = load_study(&name)?;
     let report = optimize_study(&study)?;
-    let lsym = model.display_units().length.symbol();
+    let lsym = study.base.display_units().length.symbol();
     let show = |x: &[f64]| {
         report
             .variables
@@ -260,24 +370,35 @@ pub(super) fn design_section(
             format!("{:.2} %", r.coverage * 100.0),
         ]);
     }
+    let objective = study
+        .objective
+        .terms
+        .iter()
+        .map(|(t, w)| {
+            if *w == 1.0 {
+                t.name().to_string()
+            } else {
+                format!("{w}*{}", t.name())
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" + ");
+    let other_model = if study.base.name() != model.name() {
+        format!(" (its model is `{}`, not the report's)", study.base.name())
+    } else {
+        String::new()
+    };
     let mut blocks = vec![
         Block::Paragraph(format!(
-            "Study `{}`: objective {}, coverage of the required zone >= {:.0} %, derivative-free search ({} evaluations). \
-             The paper reports X = [312, 335] mm for its own (unpublished) zone, rounded to 350/350.",
+            "Study `{}`{other_model}: objective {objective}, coverage of the required zone >= {:.0} %, derivative-free search ({} evaluations).{}",
             study.file,
-            study
-                .objective
-                .terms
-                .iter()
-                .map(|(t, w)| if *w == 1.0 {
-                    t.name().to_string()
-                } else {
-                    format!("{w}*{}", t.name())
-                })
-                .collect::<Vec<_>>()
-                .join(" + "),
             study.min_coverage * 100.0,
-            report.search.evaluations
+            report.search.evaluations,
+            if paper {
+                " The paper reports X = [312, 335] mm for its own (unpublished) zone, rounded to 350/350."
+            } else {
+                ""
+            }
         )),
         Block::Table {
             header: ["design", "variables", "objective", "coverage"]
@@ -293,29 +414,268 @@ pub(super) fn design_section(
         )));
     }
     let o = &report.optimum.x;
-    let fig = ObjectiveFigure {
-        title: format!("{}: design objective", model.name()),
-        map: &report.map,
-        optimum: (o[0], o.get(1).copied().unwrap_or(0.5)),
-        rounded: report
-            .rounded
-            .as_ref()
-            .map(|r| (r.x[0], r.x.get(1).copied().unwrap_or(0.5))),
-        unit: lsym,
+    let fig = DesignFigure {
+        figure: ObjectiveFigure {
+            title: format!("{}: design objective", study.base.name()),
+            map: &report.map,
+            optimum: (o[0], o.get(1).copied().unwrap_or(0.5)),
+            rounded: report
+                .rounded
+                .as_ref()
+                .map(|r| (r.x[0], r.x.get(1).copied().unwrap_or(0.5))),
+            unit: lsym,
+        },
+        value_label: objective_label(&study.objective, lsym),
     };
     blocks.push(figure_block(
         &fig,
         &options.out,
         "design_objective",
         "Objective over the two main design variables, feasible region and optimum".into(),
-        (800, 700),
+        fig.figure.size_for_width(800),
         files,
     )?);
     summary.push(format!("design optimum: {}", show(&report.optimum.x)));
-    Ok(Some(Section {
-        title: "Link-length design optimization".into(),
+    Ok(Section { title, blocks })
+}
+
+/// Whether `model` and `mech` are the seed paper's eggplant arm: the same D-H table,
+/// base, tool and ranges as the built-in `eggplant`, and the same mechanism (parts with
+/// their masses, joints, drives), within 1e-9. Decided by structure, not by the name.
+pub fn is_paper_model(model: &Model, mech: &pickarm_core::mbd::Mechanism) -> bool {
+    let (Some(paper), Ok(paper_mech)) = (
+        pickarm_core::model::builtin_model("eggplant"),
+        pickarm_core::mbd::load_mechanism("eggplant"),
+    ) else {
+        return false;
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
+    let pose_close = |a: &pickarm_core::spatial::Pose, b: &pickarm_core::spatial::Pose| {
+        (a.translation - b.translation).norm() < 1e-9 && (a.rotation - b.rotation).norm() < 1e-9
+    };
+    let (Some(t), Some(p)) = (
+        model.dh_given().or(model.dh()),
+        paper.dh_given().or(paper.dh()),
+    ) else {
+        return false;
+    };
+    let same_robot = model.dof() == paper.dof()
+        && t.convention() == p.convention()
+        && t.rows().len() == p.rows().len()
+        && t.rows().iter().zip(p.rows()).all(|(a, b)| {
+            close(a.a(), b.a())
+                && close(a.alpha(), b.alpha())
+                && close(a.d(), b.d())
+                && close(a.theta(), b.theta())
+        })
+        && pose_close(t.world_from_base(), p.world_from_base())
+        && pose_close(t.last_from_gripper(), p.last_from_gripper())
+        && model.joints().iter().zip(paper.joints()).all(|(a, b)| {
+            a.kind() == b.kind()
+                && close(a.limits()[0], b.limits()[0])
+                && close(a.limits()[1], b.limits()[1])
+        });
+    if !same_robot {
+        return false;
+    }
+    let parts_same = mech.parts().len() == paper_mech.parts().len()
+        && mech.parts().iter().zip(paper_mech.parts()).all(|(a, b)| {
+            let mass = match (a.mass(), b.mass()) {
+                (Some(x), Some(y)) => close(x, y),
+                (None, None) => true,
+                _ => false,
+            };
+            mass && (a.cm() - b.cm()).norm() < 1e-9
+        });
+    let joints_same = mech.joints().len() == paper_mech.joints().len()
+        && mech
+            .joints()
+            .iter()
+            .zip(paper_mech.joints())
+            .all(|(a, b)| a.kind() == b.kind());
+    let motions_same = mech.motions().len() == paper_mech.motions().len()
+        && mech
+            .motions()
+            .iter()
+            .zip(paper_mech.motions())
+            .all(|(a, b)| {
+                a.joint().index() == b.joint().index()
+                    && [0.0, 0.37, 1.1, 2.9, 4.4].iter().all(|&t| {
+                        match (a.function().value(t), b.function().value(t)) {
+                            (Ok(x), Ok(y)) => close(x, y),
+                            _ => false,
+                        }
+                    })
+            });
+    parts_same && joints_same && motions_same
+}
+
+/// An IK error in the model's units.
+fn ik_error_text(e: &pickarm_core::kinematics::ik::IkError, ls: f64, lsym: &str) -> String {
+    use pickarm_core::kinematics::ik::IkError;
+    let prec = super::workspace_plots::length_decimals(ls);
+    match e {
+        IkError::Unreachable {
+            kind,
+            distance_outside,
+        } => format!(
+            "target unreachable: {kind}, the wrist point is {:.prec$} {lsym} outside the reachable annulus",
+            distance_outside * ls
+        ),
+        IkError::NotConverged {
+            iterations,
+            starts,
+            position_error,
+            orientation_error,
+            ..
+        } => format!(
+            "numeric IK did not converge: best residual {:.prec$} {lsym}, {:.3} deg after {iterations} iterations from {starts} starts",
+            position_error * ls,
+            orientation_error.to_degrees()
+        ),
+        other => other.to_string(),
+    }
+}
+
+/// Inverse kinematics of sample targets: gripper poses of seeded random configurations
+/// inside the joint limits (so every target is reachable by construction), above the
+/// floor; every solution with its branch and whether it is within the limits.
+pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f64>) -> Section {
+    use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
+    let (ls, lsym) = (
+        model.display_units().length.from_si(),
+        model.display_units().length.symbol(),
+    );
+    let joints = model.joints();
+    let joint_unit = |i: usize| {
+        let u = model.display_units();
+        match joints[i].kind() {
+            pickarm_core::model::JointKind::Revolute => (u.angle.from_si(), u.angle.symbol()),
+            pickarm_core::model::JointKind::Prismatic => (u.length.from_si(), u.length.symbol()),
+        }
+    };
+    let mut blocks = vec![Block::Paragraph(format!(
+        "{} sample targets from the arm's own workspace: the gripper pose (position and approach direction) of \
+         random configurations inside the joint limits (seed {}), above the floor. Each is solved back by \
+         inverse kinematics; every solution is listed with whether it respects the joint ranges.",
+        options.ik_samples, options.seed
+    ))];
+    let mut rng = SplitMix64::new(options.seed ^ 0x1c5a_3b1e);
+    // Without a declared floor, the world's z = 0 plane is the ground (pickarm's world
+    // frame is on the floor under the arm).
+    let floor = floor.unwrap_or(0.0);
+    let mut found = 0;
+    for _ in 0..200 * options.ik_samples.max(1) {
+        if found >= options.ik_samples {
+            break;
+        }
+        let q: Vec<f64> = joints
+            .iter()
+            .map(|j| {
+                let [lo, hi] = j.limits();
+                let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
+                rng.uniform(lo, hi)
+            })
+            .collect();
+        let pose = gripper_pose(model, &q);
+        // A fruit above the floor, with clearance for the gripper.
+        if pose.translation.z < floor + 0.05 * model.reach_bound() {
+            continue;
+        }
+        found += 1;
+        let approach = pose.rotation.column(2).into_owned();
+        let request = IkRequest {
+            position: pose.translation,
+            orientation: OrientationGoal::Approach(approach),
+            from: model.zero_configuration(),
+            method: Default::default(),
+            selection: Default::default(),
+            options: Default::default(),
+            redundancy: Default::default(),
+        };
+        let p = pose.translation * ls;
+        blocks.push(Block::Paragraph(format!(
+            "Target {found} at [{}, {}, {}] {lsym}, approach [{}, {}, {}] (from q = [{}]):",
+            fmt(p.x, 1),
+            fmt(p.y, 1),
+            fmt(p.z, 1),
+            fmt(approach.x, 3),
+            fmt(approach.y, 3),
+            fmt(approach.z, 3),
+            q.iter()
+                .enumerate()
+                .map(|(i, v)| format!("{} {}", fmt(v * joint_unit(i).0, 1), joint_unit(i).1))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+        match solve_ik(model, &request) {
+            Ok(answer) => blocks.push(Block::Table {
+                header: std::iter::once("solution".to_string())
+                    .chain(
+                        joints
+                            .iter()
+                            .enumerate()
+                            .map(|(i, j)| format!("{} [{}]", j.name(), joint_unit(i).1)),
+                    )
+                    .chain([
+                        format!("error [{lsym}]"),
+                        "within limits".to_string(),
+                        "chosen".to_string(),
+                    ])
+                    .collect(),
+                rows: answer
+                    .solutions
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| {
+                        let branch = c.branch.map_or("numeric".to_string(), |b| b.describe());
+                        std::iter::once(branch)
+                            .chain(
+                                c.joints
+                                    .iter()
+                                    .enumerate()
+                                    .map(|(i, v)| fmt(v * joint_unit(i).0, 2)),
+                            )
+                            .chain([
+                                format!("{:.1e}", c.position_error * ls),
+                                if c.within_limits {
+                                    "yes".to_string()
+                                } else {
+                                    format!(
+                                        "no ({} outside)",
+                                        c.violations
+                                            .iter()
+                                            .map(|v| joints[v.joint].name())
+                                            .collect::<Vec<_>>()
+                                            .join(", ")
+                                    )
+                                },
+                                if answer.chosen == Some(k) {
+                                    "chosen (nearest, big joints weigh more)".into()
+                                } else {
+                                    String::new()
+                                },
+                            ])
+                            .collect()
+                    })
+                    .collect(),
+            }),
+            Err(e) => blocks.push(Block::Paragraph(format!(
+                "No solution: {}.",
+                ik_error_text(&e, ls, lsym)
+            ))),
+        }
+    }
+    if found == 0 {
+        blocks.push(Block::Paragraph(
+            "No configuration inside the limits puts the gripper above the floor: no targets."
+                .into(),
+        ));
+    }
+    Section {
+        title: "Inverse kinematics of sample targets".into(),
         blocks,
-    }))
+    }
 }
 
 /// What the tool finds wrong in the seed paper, each item with the number computed now.

@@ -1,38 +1,23 @@
-//! Workspace and design figures: the computed Fig. 1 (section with the required zone),
-//! the manipulability heat map, the objective over two design variables; point-cloud
-//! exports.
+//! Workspace and design figures: the computed section (the paper's Fig. 1) with the
+//! required zone, the manipulability map, the objective over two design variables;
+//! point-cloud exports. Spatial maps have equal aspect, colour maps a colour bar with
+//! the quantity and unit, legends sit under the data.
 use crate::error::Result;
 use nalgebra::Vector3;
 use pickarm_core::design::ObjectiveMap;
-use pickarm_core::workspace::{DexterityMap, OccupancyGrid};
+use pickarm_core::workspace::{DexterityMap, OccupancyGrid, SectionFrame, SectionKind};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
+use super::figure::{
+    LegendEntry, LegendKey, LineStyle, SVG_UNITS_PER_PIXEL, draw_colorbar, draw_legend,
+    draw_styled_line, equal_aspect_anchored, font, legend_height, px, tick_decimals, tick_label,
+    upx,
+};
 use super::{Plot, plot_err};
 
-/// Horizontal runs of cells `(r0, r1, z0, z1, value)` of a grid, in display units.
-/// Fills the occupied cells of `grid` (scaled by `s`) in one colour, with a legend entry.
-fn draw_occupied<'a, DB: DrawingBackend + 'a>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
-    grid: &OccupancyGrid,
-    s: f64,
-    color: RGBColor,
-    label: &str,
-) -> Result<()> {
-    let cells = runs(grid, s, |ir, iz| grid.get(ir, iz).then_some(0.0));
-    chart
-        .draw_series(
-            cells
-                .iter()
-                .map(|&(a, b, c, e, _)| Rectangle::new([(a, c), (b, e)], color.filled())),
-        )
-        .map_err(plot_err)?
-        .label(label)
-        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], color.filled()));
-    Ok(())
-}
-
+/// Horizontal runs of equal cells `(r0, r1, z0, z1, value)` of a grid, in display units.
 fn runs(
     grid: &OccupancyGrid,
     scale: f64,
@@ -90,8 +75,100 @@ pub fn zone_rectangle(zone: &pickarm_core::workspace::Zone) -> Option<[f64; 4]> 
     }
 }
 
+/// The `(r, z)` extent `[r_min, r_max, z_min, z_max]` (m) that a world box covers in
+/// the section: swept about the waist axis (revolved) or projected on the plane.
+pub fn box_in_section(frame: &SectionFrame, min: &Vector3<f64>, max: &Vector3<f64>) -> [f64; 4] {
+    let corners = (0..4).map(|k| {
+        Vector3::new(
+            if k & 1 == 0 { min.x } else { max.x },
+            if k & 2 == 0 { min.y } else { max.y },
+            0.0,
+        )
+    });
+    match frame.kind {
+        SectionKind::Revolved => {
+            let (ox, oy) = (frame.origin.x, frame.origin.y);
+            let far = corners
+                .map(|c| (c.x - ox).hypot(c.y - oy))
+                .fold(0.0f64, f64::max);
+            let near = (ox.clamp(min.x, max.x) - ox).hypot(oy.clamp(min.y, max.y) - oy);
+            [near, far, min.z, max.z]
+        }
+        SectionKind::Planar => {
+            let rs: Vec<f64> = corners.map(|c| frame.project(&c).0).collect();
+            let lo = rs.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = rs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            [lo, hi, min.z, max.z]
+        }
+    }
+}
+
+/// What a zone puts on a section figure, in section coordinates (m).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ZoneMarks {
+    /// The zone rectangle `[r0, r1, z0, z1]`, if the zone is one.
+    pub rectangle: Option<[f64; 4]>,
+    /// A box zone swept into the section `[r0, r1, z0, z1]`.
+    pub swept_box: Option<[f64; 4]>,
+    /// Listed zone points `(r, z)`.
+    pub points: Vec<(f64, f64)>,
+    /// Listed zone points not reached with the required approach `(r, z)` (a subset
+    /// of `points`, drawn apart).
+    pub missed: Vec<(f64, f64)>,
+}
+
+impl ZoneMarks {
+    /// Marks the listed points at these world positions as not covered.
+    pub fn set_missed(&mut self, frame: &SectionFrame, missed: &[Vector3<f64>]) {
+        self.missed = missed
+            .iter()
+            .map(|p| {
+                let (r, z, _) = frame.project(p);
+                (r, z)
+            })
+            .collect();
+    }
+
+    /// The marks of `zone` in `frame`'s section.
+    pub fn of(zone: &pickarm_core::workspace::Zone, frame: &SectionFrame) -> Self {
+        use pickarm_core::workspace::ZoneShape;
+        match &zone.shape {
+            ZoneShape::Rectangle { r, z } => Self {
+                rectangle: Some([r[0], r[1], z[0], z[1]]),
+                ..Self::default()
+            },
+            ZoneShape::Box { min, max } => Self {
+                swept_box: Some(box_in_section(frame, min, max)),
+                ..Self::default()
+            },
+            ZoneShape::Points(points) => Self {
+                points: points
+                    .iter()
+                    .map(|p| {
+                        let (r, z, _) = frame.project(&p.position);
+                        (r, z)
+                    })
+                    .collect(),
+                ..Self::default()
+            },
+        }
+    }
+}
+
+/// A fruit of a picking run on a section figure: `(r, z)` (m) and whether it was
+/// picked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FruitMark {
+    /// Distance along the section (m).
+    pub r: f64,
+    /// Height (m).
+    pub z: f64,
+    /// Picked or not.
+    pub picked: bool,
+}
+
 /// The two workspace figures of a model: the reachable cross-section with the required
-/// zone (the paper's Fig. 1, computed), and the manipulability heat map.
+/// zone, and the manipulability map with its colour bar.
 pub fn section_figures<'a>(
     model: &pickarm_core::model::Model,
     section: &'a OccupancyGrid,
@@ -99,22 +176,30 @@ pub fn section_figures<'a>(
     zone: Option<&pickarm_core::workspace::Zone>,
 ) -> (SectionFigure<'a>, SectionFigure<'a>) {
     let u = model.display_units().length;
+    let frame = SectionFrame::of_model(model);
+    let all_revolute = model
+        .joints()
+        .iter()
+        .all(|j| j.kind() == pickarm_core::model::JointKind::Revolute);
+    let through = match frame.kind {
+        SectionKind::Revolved => "through the waist axis",
+        SectionKind::Planar => "in the arm's plane",
+    };
     let fig = SectionFigure {
-        title: format!(
-            "{}: workspace cross-section through the waist axis",
-            model.name()
-        ),
+        title: format!("{}: workspace cross-section {through}", model.name()),
         section,
         dexterity: Some(dexterity),
-        zone: zone.and_then(zone_rectangle),
+        zone: zone.map(|z| ZoneMarks::of(z, &frame)).unwrap_or_default(),
+        fruits: Vec::new(),
+        kind: frame.kind,
         unit: (u.from_si(), u.symbol()),
         heat: false,
+        manipulability_in_length_cubed: all_revolute,
     };
     let heat = SectionFigure {
         title: format!(
-            "{}: manipulability with the required approach (max {:.3e} m^3)",
-            model.name(),
-            dexterity.max_manipulability()
+            "{}: manipulability where the required approach is reachable",
+            model.name()
         ),
         heat: true,
         ..fig.clone()
@@ -123,7 +208,8 @@ pub fn section_figures<'a>(
 }
 
 /// The section figure: reachable cells, cells reachable with the required approach,
-/// the boundary, and the required zone rectangle.
+/// the boundary, and the required zone; or (`heat`) the manipulability map. Equal
+/// aspect (a unit is as long across as up), legend under the data, colour bar beside.
 #[derive(Clone)]
 pub struct SectionFigure<'a> {
     /// Title.
@@ -132,38 +218,296 @@ pub struct SectionFigure<'a> {
     pub section: &'a OccupancyGrid,
     /// Dexterity map (approach-reachable cells), if computed.
     pub dexterity: Option<&'a DexterityMap>,
-    /// Required zone rectangle `[r0, r1, z0, z1]` (m), if any.
-    pub zone: Option<[f64; 4]>,
+    /// The required zone's marks.
+    pub zone: ZoneMarks,
+    /// Fruit of a picking run (picked and not), if any.
+    pub fruits: Vec<FruitMark>,
+    /// Revolved (r from the waist axis, r >= 0) or planar section.
+    pub kind: SectionKind,
     /// Display units per metre and unit symbol.
     pub unit: (f64, &'static str),
     /// Colour cells by manipulability instead (heat map).
     pub heat: bool,
+    /// Manipulability is in length^3 (all joints revolute); otherwise it is shown
+    /// relative to its maximum.
+    pub manipulability_in_length_cubed: bool,
+}
+
+const REACHABLE: RGBColor = RGBColor(190, 215, 240);
+const APPROACH: RGBColor = RGBColor(70, 130, 180);
+const ZONE: RGBColor = RGBColor(215, 25, 28);
+const PICKED: RGBColor = RGBColor(106, 44, 145);
+
+/// Title row; returns the area under it.
+fn with_title<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let (w, _) = area.dim_in_pixel();
+    let (top, rest) = area.split_vertically(upx(34.0));
+    top.draw(&Text::new(
+        title.to_string(),
+        (w as i32 / 2, px(18.0)),
+        TextStyle::from(font(19.0)).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))
+    .map_err(plot_err)?;
+    Ok(rest)
+}
+
+type Chart2d<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+// Pixels around the plotting area: margins top, right, left, bottom; label areas.
+const MARGIN: (f64, f64, f64, f64) = (10.0, 16.0, 8.0, 4.0);
+const X_LABELS: f64 = 46.0;
+const Y_LABELS: f64 = 74.0;
+/// Width of the colour-bar column (pixels).
+const BAR: f64 = 110.0;
+
+/// An equal-aspect chart of `xs` x `ys` (widened as needed) on `cell`, with the figures'
+/// mesh and tick labels.
+fn map_chart<'a, DB: DrawingBackend + 'a>(
+    cell: &DrawingArea<DB, Shift>,
+    xs: (f64, f64),
+    ys: (f64, f64),
+    equal: bool,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<Chart2d<'a, DB>> {
+    let (w, h) = cell.dim_in_pixel();
+    let pw = w.saturating_sub(upx(MARGIN.1) + upx(MARGIN.2) + upx(Y_LABELS));
+    let ph = h.saturating_sub(upx(MARGIN.0) + upx(MARGIN.3) + upx(X_LABELS));
+    let (xs, ys) = if equal {
+        equal_aspect_anchored(xs, ys, (pw, ph), true)
+    } else {
+        (xs, ys)
+    };
+    let mut chart = ChartBuilder::on(cell)
+        .margin_top(upx(MARGIN.0))
+        .margin_right(upx(MARGIN.1))
+        .margin_left(upx(MARGIN.2))
+        .margin_bottom(upx(MARGIN.3))
+        .x_label_area_size(upx(X_LABELS))
+        .y_label_area_size(upx(Y_LABELS))
+        .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
+        .map_err(plot_err)?;
+    // As many ticks per pixel up as across, so equal aspect gets equal tick steps.
+    let (nx, ny) = (
+        9usize,
+        ((9.0 * ph as f64 / pw.max(1) as f64).round() as usize).clamp(3, 24),
+    );
+    let (xd, yd) = (tick_decimals(xs.0, xs.1, nx), tick_decimals(ys.0, ys.1, ny));
+    let xf = move |v: &f64| tick_label(*v, xd);
+    let yf = move |v: &f64| tick_label(*v, yd);
+    chart
+        .configure_mesh()
+        .x_labels(nx)
+        .y_labels(ny)
+        .x_label_formatter(&xf)
+        .y_label_formatter(&yf)
+        .light_line_style(TRANSPARENT)
+        .bold_line_style(RGBColor(226, 226, 226).stroke_width(upx(1.0)))
+        .axis_style(BLACK.stroke_width(upx(1.0)))
+        .set_all_tick_mark_size(px(5.0))
+        .axis_desc_style(font(14.0))
+        .label_style(font(13.0))
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .draw()
+        .map_err(plot_err)?;
+    Ok(chart)
+}
+
+fn rect_path(a: f64, b: f64, c: f64, e: f64) -> Vec<(f64, f64)> {
+    vec![(a, c), (b, c), (b, e), (a, e), (a, c)]
+}
+
+fn grow(range: &mut (f64, f64), v: f64) {
+    if v.is_finite() {
+        range.0 = range.0.min(v);
+        range.1 = range.1.max(v);
+    }
+}
+
+impl SectionFigure<'_> {
+    /// The data extent in display units: the occupied cells, the zone and the fruit,
+    /// padded (and the waist axis, r = 0, for a revolved section).
+    fn extent(&self) -> ((f64, f64), (f64, f64)) {
+        let (s, _) = self.unit;
+        let g = self.section;
+        let mut xs = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut ys = xs;
+        for iz in 0..g.z.cells {
+            for ir in 0..g.r.cells {
+                if g.get(ir, iz) {
+                    grow(&mut xs, (g.r.min + g.r.cell * ir as f64) * s);
+                    grow(&mut xs, (g.r.min + g.r.cell * (ir + 1) as f64) * s);
+                    grow(&mut ys, (g.z.min + g.z.cell * iz as f64) * s);
+                    grow(&mut ys, (g.z.min + g.z.cell * (iz + 1) as f64) * s);
+                }
+            }
+        }
+        for [a, b, c, e] in self.zone.rectangle.iter().chain(&self.zone.swept_box) {
+            for (x, y) in [(a, c), (b, e)] {
+                grow(&mut xs, x * s);
+                grow(&mut ys, y * s);
+            }
+        }
+        for &(r, z) in &self.zone.points {
+            grow(&mut xs, r * s);
+            grow(&mut ys, z * s);
+        }
+        for f in &self.fruits {
+            grow(&mut xs, f.r * s);
+            grow(&mut ys, f.z * s);
+        }
+        if !xs.0.is_finite() {
+            xs = (g.r.min * s, g.r.max() * s);
+            ys = (g.z.min * s, g.z.max() * s);
+        }
+        if self.kind == SectionKind::Revolved {
+            xs.0 = xs.0.min(0.0); // show the waist axis
+        }
+        let pad = 0.04 * (xs.1 - xs.0).max(ys.1 - ys.0).max(1e-9);
+        let (xs, ys) = ((xs.0 - pad, xs.1 + pad), (ys.0 - pad, ys.1 + pad));
+        (xs, ys)
+    }
+
+    /// A figure size `width` pixels wide whose plotting area has the data's aspect
+    /// (height between half and 1.4 times the width).
+    pub fn size_for_width(&self, width: u32) -> (u32, u32) {
+        let ((x0, x1), (y0, y1)) = self.extent();
+        let bar = if self.heat { BAR } else { 0.0 };
+        let plot_w = (width as f64 - bar - MARGIN.1 - MARGIN.2 - Y_LABELS).max(50.0);
+        let plot_h = plot_w * (y1 - y0) / (x1 - x0).max(1e-12);
+        let entries = 2
+            + usize::from(self.dexterity.is_some() && !self.heat)
+            + usize::from(self.zone.rectangle.is_some())
+            + usize::from(self.zone.swept_box.is_some())
+            + usize::from(!self.zone.points.is_empty())
+            + usize::from(!self.zone.missed.is_empty());
+        let chrome =
+            34.0 + (entries.div_ceil(2) as f64 * 22.0 + 8.0) + MARGIN.0 + MARGIN.3 + X_LABELS;
+        let h = (plot_h + chrome).clamp(0.5 * width as f64, 1.4 * width as f64);
+        (width, h.round() as u32)
+    }
 }
 
 impl Plot for SectionFigure<'_> {
+    fn units_per_pixel(&self) -> u32 {
+        SVG_UNITS_PER_PIXEL
+    }
+
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
         let (s, sym) = self.unit;
         let g = self.section;
-        let (r0, r1) = (g.r.min * s, g.r.max() * s);
-        let (z0, z1) = (g.z.min * s, g.z.max() * s);
-        let mut chart = ChartBuilder::on(area)
-            .caption(&self.title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(r0..r1, z0..z1)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(format!("r, distance from the waist axis ({sym})"))
-            .y_desc(format!("z, height ({sym})"))
-            .draw()
-            .map_err(plot_err)?;
+        let body = with_title(area, &self.title)?;
+        // Legend entries first: they decide the legend's height.
+        let mut entries = Vec::new();
+        if !self.heat {
+            entries.push(LegendEntry {
+                key: LegendKey::Fill(REACHABLE, 1.0),
+                label: "reachable (any approach)".into(),
+            });
+            if self.dexterity.is_some() {
+                entries.push(LegendEntry {
+                    key: LegendKey::Fill(APPROACH, 1.0),
+                    label: "reachable with the required approach".into(),
+                });
+            }
+            entries.push(LegendEntry {
+                key: LegendKey::Fill(BLACK, 1.0),
+                label: "boundary of the reachable section".into(),
+            });
+        } else {
+            entries.push(LegendEntry {
+                key: LegendKey::Fill(RGBColor(235, 235, 235), 1.0),
+                label: "reachable, but not with the required approach".into(),
+            });
+        }
+        if self.zone.rectangle.is_some() {
+            entries.push(LegendEntry {
+                key: LegendKey::Outline(ZONE, 3, &[]),
+                label: "required zone".into(),
+            });
+        }
+        if self.zone.swept_box.is_some() {
+            entries.push(LegendEntry {
+                key: LegendKey::Outline(ZONE, 2, &[8.0, 4.0]),
+                label: "required zone (box, swept into the section)".into(),
+            });
+        }
+        if !self.zone.points.is_empty() {
+            entries.push(LegendEntry {
+                key: LegendKey::Cross(ZONE),
+                label: if self.zone.missed.is_empty() {
+                    "required fruit positions".into()
+                } else {
+                    "required fruit, reached".into()
+                },
+            });
+        }
+        if !self.zone.missed.is_empty() {
+            entries.push(LegendEntry {
+                key: LegendKey::Ring(BLACK),
+                label: "required fruit, not reached with the approach".into(),
+            });
+        }
+        if self.fruits.iter().any(|f| f.picked) {
+            entries.push(LegendEntry {
+                key: LegendKey::Dot(PICKED),
+                label: "picked fruit".into(),
+            });
+        }
+        if self.fruits.iter().any(|f| !f.picked) {
+            entries.push(LegendEntry {
+                key: LegendKey::Ring(ZONE),
+                label: "fruit not picked".into(),
+            });
+        }
+        let columns = 2;
+        let (bw, bh) = body.dim_in_pixel();
+        let (main, legend) =
+            body.split_vertically(bh.saturating_sub(legend_height(entries.len(), columns)));
+        let (plot_cell, bar_cell) = if self.heat {
+            let (a, b) = main.split_horizontally(bw.saturating_sub(upx(BAR)));
+            (a, Some(b))
+        } else {
+            (main, None)
+        };
+        let (xs, ys) = self.extent();
+        let x_desc = match self.kind {
+            SectionKind::Revolved => format!("r, distance from the waist axis [{sym}]"),
+            SectionKind::Planar => format!("r, along the section plane [{sym}]"),
+        };
+        let mut chart = map_chart(
+            &plot_cell,
+            xs,
+            ys,
+            true,
+            &x_desc,
+            &format!("z, height [{sym}]"),
+        )?;
+        let max = self
+            .dexterity
+            .map_or(0.0, |d| d.max_manipulability())
+            .max(1e-300);
+        let (bar_scale, bar_label) = if self.manipulability_in_length_cubed {
+            (s * s * s, format!("manipulability [{{scale}} {sym}³]"))
+        } else {
+            (1.0 / max, "manipulability / its maximum".to_string())
+        };
         if self.heat {
             if let Some(d) = self.dexterity {
-                let max = d.max_manipulability().max(1e-300);
+                // Grey: reachable, not with the approach; colour: manipulability.
+                let cells = runs(g, s, |ir, iz| g.get(ir, iz).then_some(0.0));
+                chart
+                    .draw_series(cells.iter().map(|&(a, b, c, e, _)| {
+                        Rectangle::new([(a, c), (b, e)], RGBColor(235, 235, 235).filled())
+                    }))
+                    .map_err(plot_err)?;
                 let nr = d.approach.r.cells;
-                let levels = 32.0;
+                let levels = 64.0;
                 let cells = runs(&d.approach, s, |ir, iz| {
                     d.approach
                         .get(ir, iz)
@@ -178,16 +522,23 @@ impl Plot for SectionFigure<'_> {
                     .map_err(plot_err)?;
             }
         } else {
-            draw_occupied(
-                &mut chart,
-                g,
-                s,
-                RGBColor(190, 215, 240),
-                "reachable (any approach)",
-            )?;
+            let cells = runs(g, s, |ir, iz| g.get(ir, iz).then_some(0.0));
+            chart
+                .draw_series(
+                    cells.iter().map(|&(a, b, c, e, _)| {
+                        Rectangle::new([(a, c), (b, e)], REACHABLE.filled())
+                    }),
+                )
+                .map_err(plot_err)?;
             if let Some(d) = self.dexterity {
-                let label = "reachable with the required approach";
-                draw_occupied(&mut chart, &d.approach, s, RGBColor(70, 130, 180), label)?;
+                let cells = runs(&d.approach, s, |ir, iz| {
+                    d.approach.get(ir, iz).then_some(0.0)
+                });
+                chart
+                    .draw_series(cells.iter().map(|&(a, b, c, e, _)| {
+                        Rectangle::new([(a, c), (b, e)], APPROACH.filled())
+                    }))
+                    .map_err(plot_err)?;
             }
             let boundary = g.boundary_cells();
             let (dr, dz) = (g.r.cell * s, g.z.cell * s);
@@ -198,32 +549,77 @@ impl Plot for SectionFigure<'_> {
                 }))
                 .map_err(plot_err)?;
         }
-        if let Some([a, b, c, e]) = self.zone {
-            let pts = vec![
-                (a * s, c * s),
-                (b * s, c * s),
-                (b * s, e * s),
-                (a * s, e * s),
-                (a * s, c * s),
-            ];
-            chart
-                .draw_series(std::iter::once(PathElement::new(pts, RED.stroke_width(3))))
-                .map_err(plot_err)?
-                .label("required zone")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED.stroke_width(3)));
+        if let Some([a, b, c, e]) = self.zone.rectangle {
+            draw_styled_line(
+                &mut chart,
+                &rect_path(a * s, b * s, c * s, e * s),
+                LineStyle {
+                    color: ZONE,
+                    dash: &[],
+                    width: 3,
+                },
+            )?;
+        }
+        if let Some([a, b, c, e]) = self.zone.swept_box {
+            draw_styled_line(
+                &mut chart,
+                &rect_path(a * s, b * s, c * s, e * s),
+                LineStyle {
+                    color: ZONE,
+                    dash: &[8.0, 4.0],
+                    width: 2,
+                },
+            )?;
         }
         chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
+            .draw_series(
+                self.zone
+                    .points
+                    .iter()
+                    .filter(|p| !self.zone.missed.contains(p))
+                    .map(|&(r, z)| {
+                        Cross::new((r * s, z * s), px(4.0), ZONE.stroke_width(upx(2.0)))
+                    }),
+            )
             .map_err(plot_err)?;
-        Ok(())
+        chart
+            .draw_series(
+                self.zone.missed.iter().map(|&(r, z)| {
+                    Circle::new((r * s, z * s), px(5.0), BLACK.stroke_width(upx(2.0)))
+                }),
+            )
+            .map_err(plot_err)?;
+        chart
+            .draw_series(self.fruits.iter().map(|f| {
+                let style = if f.picked {
+                    PICKED.filled()
+                } else {
+                    ZONE.stroke_width(upx(2.0))
+                };
+                Circle::new((f.r * s, f.z * s), px(5.0), style)
+            }))
+            .map_err(plot_err)?;
+        if let Some(bar) = bar_cell {
+            let top = upx(MARGIN.0);
+            let bottom = upx(MARGIN.3 + X_LABELS);
+            draw_colorbar(
+                &bar,
+                (0.0, max * bar_scale),
+                &ramp,
+                &bar_label,
+                (top, bottom),
+            )?;
+        }
+        let (lw, _) = legend.dim_in_pixel();
+        let (_, legend) = legend.split_horizontally(upx(MARGIN.2 + Y_LABELS).min(lw / 4));
+        draw_legend(&legend, &entries, columns)
     }
 }
 
 /// The objective over the two main design variables: feasible cells coloured by the
-/// objective, infeasible ones grey, optimum and rounded design marked.
+/// objective (colour bar beside), infeasible ones grey, optimum and rounded design
+/// marked, the legend under the data. The colour bar reads "objective"; a study knows
+/// its objective's name and unit: use [`DesignFigure`].
 pub struct ObjectiveFigure<'a> {
     /// Title.
     pub title: String,
@@ -237,105 +633,215 @@ pub struct ObjectiveFigure<'a> {
     pub unit: &'static str,
 }
 
-impl Plot for ObjectiveFigure<'_> {
-    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
-        let m = self.map;
-        let (nx, ny) = (m.xs.len(), m.ys.len().max(1));
-        let half = |v: &[f64]| {
-            if v.len() > 1 {
-                0.5 * (v[1] - v[0])
+/// An [`ObjectiveFigure`] whose colour bar names the objective and its unit.
+pub struct DesignFigure<'a> {
+    /// The figure.
+    pub figure: ObjectiveFigure<'a>,
+    /// Colour-bar label (`objective: paper eq. 1 [mm²]`).
+    pub value_label: String,
+}
+
+/// The colour-bar label of a study's objective: its terms and, when they share one,
+/// their unit (`length_unit` is the model's).
+pub fn objective_label(objective: &pickarm_core::design::Objective, length_unit: &str) -> String {
+    use pickarm_core::design::ObjectiveTerm;
+    let power = |t: ObjectiveTerm| match t {
+        ObjectiveTerm::Paper | ObjectiveTerm::Area => "²",
+        ObjectiveTerm::Volume => "³",
+        ObjectiveTerm::Reach => "",
+    };
+    let name = |t: ObjectiveTerm| match t {
+        ObjectiveTerm::Paper => "paper's eq. 1",
+        ObjectiveTerm::Area => "section area",
+        ObjectiveTerm::Volume => "volume",
+        ObjectiveTerm::Reach => "reach",
+    };
+    match objective.terms.as_slice() {
+        [(t, w)] if *w == 1.0 => format!(
+            "objective: {} [{{scale}} {length_unit}{}]",
+            name(*t),
+            power(*t)
+        ),
+        terms => {
+            let units: Vec<&str> = terms.iter().map(|(t, _)| power(*t)).collect();
+            let sum = terms
+                .iter()
+                .map(|(t, w)| format!("{w}·{}", t.name()))
+                .collect::<Vec<_>>()
+                .join(" + ");
+            if units.windows(2).all(|u| u[0] == u[1]) && !units.is_empty() {
+                format!("objective {sum} [{{scale}} {length_unit}{}]", units[0])
             } else {
-                0.5
+                format!("objective {sum} (mixed units)")
+            }
+        }
+    }
+}
+
+impl ObjectiveFigure<'_> {
+    /// A figure size `width` pixels wide whose plotting area has the map's aspect
+    /// (height between half and 1.4 times the width).
+    pub fn size_for_width(&self, width: u32) -> (u32, u32) {
+        let m = self.map;
+        let span = |v: &[f64]| {
+            if v.len() > 1 {
+                (v[v.len() - 1] - v[0]) * v.len() as f64 / (v.len() - 1) as f64
+            } else {
+                1.0
             }
         };
-        let (hx, hy) = (half(&m.xs), if m.ys.is_empty() { 0.5 } else { half(&m.ys) });
-        let (x0, x1) = (m.xs[0] - hx, m.xs[nx - 1] + hx);
-        let (y0, y1) = if m.ys.is_empty() {
-            (0.0, 1.0)
+        let ratio = if m.ys.is_empty() {
+            0.5
         } else {
-            (m.ys[0] - hy, m.ys[ny - 1] + hy)
+            (span(&m.ys) / span(&m.xs)).clamp(0.33, 3.0)
         };
-        let mut chart = ChartBuilder::on(area)
-            .caption(&self.title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(format!("{} ({})", m.x_name, self.unit))
-            .y_desc(
-                m.y_name
-                    .as_ref()
-                    .map_or("-".to_string(), |n| format!("{n} ({})", self.unit)),
-            )
-            .draw()
-            .map_err(plot_err)?;
-        let feasible: Vec<f64> = m
-            .values
-            .iter()
-            .filter(|e| e.feasible)
-            .map(|e| e.objective)
-            .collect();
-        let (lo, hi) = feasible
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                (a.min(v), b.max(v))
-            });
-        chart
-            .draw_series(m.values.iter().enumerate().map(|(i, e)| {
-                let (ix, iy) = (i % nx, i / nx);
-                let (cx, cy) = (m.xs[ix], if m.ys.is_empty() { 0.5 } else { m.ys[iy] });
-                let color = if e.feasible {
-                    ramp(if hi > lo {
-                        (e.objective - lo) / (hi - lo)
-                    } else {
-                        0.0
-                    })
-                } else {
-                    RGBColor(200, 200, 200)
-                };
-                Rectangle::new([(cx - hx, cy - hy), (cx + hx, cy + hy)], color.filled())
-            }))
-            .map_err(plot_err)?;
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [(x0, y0), (x0, y0)],
-                RGBColor(200, 200, 200).filled(),
-            )))
-            .map_err(plot_err)?
-            .label("infeasible (coverage below the requirement)")
-            .legend(|(x, y)| {
-                Rectangle::new(
-                    [(x, y - 5), (x + 16, y + 5)],
-                    RGBColor(200, 200, 200).filled(),
-                )
-            });
-        chart
-            .draw_series(std::iter::once(Cross::new(
-                self.optimum,
-                9,
-                RED.stroke_width(3),
-            )))
-            .map_err(plot_err)?
-            .label("optimum")
-            .legend(|(x, y)| Cross::new((x + 8, y), 6, RED.stroke_width(3)));
-        if let Some(r) = self.rounded {
-            chart
-                .draw_series(std::iter::once(Circle::new(r, 8, WHITE.stroke_width(3))))
-                .map_err(plot_err)?
-                .label("rounded design")
-                .legend(|(x, y)| Circle::new((x + 8, y), 6, BLACK.stroke_width(2)));
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
-        Ok(())
+        let plot_w = (width as f64 - BAR - MARGIN.1 - MARGIN.2 - Y_LABELS).max(50.0);
+        let chrome = 34.0 + (2.0 * 22.0 + 8.0) + MARGIN.0 + MARGIN.3 + X_LABELS;
+        let h = (plot_w * ratio + chrome).clamp(0.5 * width as f64, 1.4 * width as f64);
+        (width, h.round() as u32)
     }
+}
+
+impl Plot for ObjectiveFigure<'_> {
+    fn units_per_pixel(&self) -> u32 {
+        SVG_UNITS_PER_PIXEL
+    }
+
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
+        draw_objective(self, "objective (model units)", area)
+    }
+}
+
+impl Plot for DesignFigure<'_> {
+    fn units_per_pixel(&self) -> u32 {
+        SVG_UNITS_PER_PIXEL
+    }
+
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
+        draw_objective(&self.figure, &self.value_label, area)
+    }
+}
+
+fn draw_objective<DB: DrawingBackend>(
+    fig: &ObjectiveFigure,
+    value_label: &str,
+    area: &DrawingArea<DB, Shift>,
+) -> Result<()> {
+    let m = fig.map;
+    if m.xs.is_empty() {
+        return Ok(());
+    }
+    let (nx, ny) = (m.xs.len(), m.ys.len().max(1));
+    let half = |v: &[f64]| {
+        if v.len() > 1 {
+            0.5 * (v[1] - v[0])
+        } else {
+            0.5
+        }
+    };
+    let (hx, hy) = (half(&m.xs), if m.ys.is_empty() { 0.5 } else { half(&m.ys) });
+    let (x0, x1) = (m.xs[0] - hx, m.xs[nx - 1] + hx);
+    let (y0, y1) = if m.ys.is_empty() {
+        (0.0, 1.0)
+    } else {
+        (m.ys[0] - hy, m.ys[ny - 1] + hy)
+    };
+    let body = with_title(area, &fig.title)?;
+    let grey = RGBColor(200, 200, 200);
+    let mut entries = vec![
+        LegendEntry {
+            key: LegendKey::Fill(grey, 1.0),
+            label: "infeasible (coverage below the requirement)".into(),
+        },
+        LegendEntry {
+            key: LegendKey::Cross(ZONE),
+            label: "optimum".into(),
+        },
+    ];
+    if fig.rounded.is_some() {
+        entries.push(LegendEntry {
+            key: LegendKey::Ring(BLACK),
+            label: "rounded design".into(),
+        });
+    }
+    let (bw, bh) = body.dim_in_pixel();
+    let (main, legend) = body.split_vertically(bh.saturating_sub(legend_height(entries.len(), 2)));
+    let (plot_cell, bar) = main.split_horizontally(bw.saturating_sub(upx(BAR)));
+    // Both axes are lengths in the same unit: equal aspect, unless the ranges differ so
+    // much that the map would be a sliver.
+    let ratio = (x1 - x0) / (y1 - y0);
+    let equal = !m.ys.is_empty() && (0.33..=3.0).contains(&ratio);
+    let mut chart = map_chart(
+        &plot_cell,
+        (x0, x1),
+        (y0, y1),
+        equal,
+        &format!("{} [{}]", m.x_name, fig.unit),
+        &m.y_name
+            .as_ref()
+            .map_or("-".to_string(), |n| format!("{n} [{}]", fig.unit)),
+    )?;
+    let feasible: Vec<f64> = m
+        .values
+        .iter()
+        .filter(|e| e.feasible)
+        .map(|e| e.objective)
+        .collect();
+    let (lo, hi) = feasible
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let (lo, hi) = if lo.is_finite() { (lo, hi) } else { (0.0, 1.0) };
+    chart
+        .draw_series(m.values.iter().enumerate().map(|(i, e)| {
+            let (ix, iy) = (i % nx, i / nx);
+            let (cx, cy) = (m.xs[ix], if m.ys.is_empty() { 0.5 } else { m.ys[iy] });
+            let color = if e.feasible {
+                ramp(if hi > lo {
+                    (e.objective - lo) / (hi - lo)
+                } else {
+                    0.0
+                })
+            } else {
+                grey
+            };
+            Rectangle::new([(cx - hx, cy - hy), (cx + hx, cy + hy)], color.filled())
+        }))
+        .map_err(plot_err)?;
+    chart
+        .draw_series(std::iter::once(Cross::new(
+            fig.optimum,
+            px(9.0),
+            ZONE.stroke_width(upx(3.0)),
+        )))
+        .map_err(plot_err)?;
+    if let Some(r) = fig.rounded {
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                r,
+                px(8.0),
+                WHITE.stroke_width(upx(4.0)),
+            )))
+            .map_err(plot_err)?;
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                r,
+                px(8.0),
+                BLACK.stroke_width(upx(2.0)),
+            )))
+            .map_err(plot_err)?;
+    }
+    draw_colorbar(
+        &bar,
+        (lo, if hi > lo { hi } else { lo + 1.0 }),
+        &ramp,
+        value_label,
+        (upx(MARGIN.0), upx(MARGIN.3 + X_LABELS)),
+    )?;
+    let (lw, _) = legend.dim_in_pixel();
+    let (_, legend) = legend.split_horizontally(upx(MARGIN.2 + Y_LABELS).min(lw / 4));
+    draw_legend(&legend, &entries, 2)
 }
 
 /// A point cloud as CSV (`x,y,z` in the given scale).

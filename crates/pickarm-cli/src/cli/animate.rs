@@ -16,14 +16,14 @@ pub struct AnimateArgs {
     /// Output folder (created if missing; other files in it are kept).
     #[arg(long, short, default_value = "pickarm-out")]
     out: PathBuf,
-    /// Frame width in pixels.
-    #[arg(long, default_value_t = 640)]
+    /// Frame width in pixels (16 to 4096).
+    #[arg(long, default_value_t = 640, allow_negative_numbers = true, value_parser = super::common::pixels)]
     width: u16,
-    /// Frame height in pixels.
-    #[arg(long, default_value_t = 480)]
+    /// Frame height in pixels (16 to 4096).
+    #[arg(long, default_value_t = 480, allow_negative_numbers = true, value_parser = super::common::pixels)]
     height: u16,
-    /// Frames per second.
-    #[arg(long, default_value_t = 25.0)]
+    /// Frames per second (at most 100).
+    #[arg(long, default_value_t = 25.0, allow_negative_numbers = true, value_parser = super::common::positive_number)]
     fps: f64,
 }
 

@@ -64,11 +64,147 @@ impl ModelArg {
 #[derive(clap::Args, Debug, Clone)]
 pub struct TimeGridArg {
     /// End time in s (default: the model's `[simulation] end`, else 5).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = positive_seconds)]
     pub end: Option<f64>,
-    /// Number of steps (default: the model's `[simulation] steps`, else 500).
-    #[arg(long)]
+    /// Number of steps, 1 to 1000000 (default: the model's `[simulation] steps`, else 500).
+    #[arg(long, allow_negative_numbers = true, value_parser = steps)]
     pub steps: Option<usize>,
+}
+
+// Value parsers of numeric flags: clap reports their messages as
+// "invalid value '-1' for '--steps <STEPS>': must be positive ..." and exits 2. The flags
+// take negative numbers as values (`allow_negative_numbers`), so `--steps -1` reaches
+// these instead of "unexpected argument '-1'".
+
+/// A whole number in `[min, max]`; `what` describes the range in the messages.
+fn count_in(text: &str, min: u64, max: u64) -> Result<u64, String> {
+    let t = text.trim();
+    let range = if min == 0 {
+        format!("0 to {max}")
+    } else {
+        format!("{min} to {max}")
+    };
+    let need = if min == 0 {
+        "must not be negative"
+    } else {
+        "must be positive"
+    };
+    match t.parse::<i128>() {
+        Ok(n) if n < i128::from(min) => Err(format!("{need} ({range}), got {t}")),
+        Ok(n) if n > i128::from(max) => Err(pickarm_core::limits::exceeded("the value", t, max)),
+        Ok(n) => Ok(n as u64),
+        Err(_) => match t.parse::<f64>() {
+            Ok(x) if x.is_finite() && x < min as f64 => Err(format!("{need} ({range}), got {t}")),
+            Ok(x) if x.is_finite() && x > max as f64 => {
+                Err(pickarm_core::limits::exceeded("the value", t, max))
+            }
+            Ok(_) => Err(format!("must be a whole number ({range}), got `{t}`")),
+            Err(_) => Err(format!("must be a whole number ({range}), got `{t}`")),
+        },
+    }
+}
+
+/// `--steps`: 1 to [`MAX_STEPS`](pickarm_core::limits::MAX_STEPS).
+pub fn steps(text: &str) -> Result<usize, String> {
+    count_in(text, 1, pickarm_core::limits::MAX_STEPS as u64).map(|n| n as usize)
+}
+
+/// `--samples`: 1 to [`MAX_SAMPLES`](pickarm_core::limits::MAX_SAMPLES).
+pub fn samples(text: &str) -> Result<u64, String> {
+    count_in(text, 1, pickarm_core::limits::MAX_SAMPLES)
+}
+
+/// `--section-cells`: 4 to [`MAX_SECTION_CELLS`](pickarm_core::limits::MAX_SECTION_CELLS).
+pub fn section_cells(text: &str) -> Result<usize, String> {
+    count_in(text, 4, pickarm_core::limits::MAX_SECTION_CELLS as u64).map(|n| n as usize)
+}
+
+/// `--voxel-cells`: 0 (no volume) to [`MAX_VOXEL_CELLS`](pickarm_core::limits::MAX_VOXEL_CELLS).
+pub fn voxel_cells(text: &str) -> Result<usize, String> {
+    count_in(text, 0, pickarm_core::limits::MAX_VOXEL_CELLS as u64).map(|n| n as usize)
+}
+
+/// `--dexterity-cells`: 4 to [`MAX_DEXTERITY_CELLS`](pickarm_core::limits::MAX_DEXTERITY_CELLS).
+pub fn dexterity_cells(text: &str) -> Result<usize, String> {
+    count_in(text, 4, pickarm_core::limits::MAX_DEXTERITY_CELLS as u64).map(|n| n as usize)
+}
+
+/// `--cloud`: 0 to [`MAX_CLOUD_POINTS`](pickarm_core::limits::MAX_CLOUD_POINTS).
+pub fn cloud_points(text: &str) -> Result<u64, String> {
+    count_in(text, 0, pickarm_core::limits::MAX_CLOUD_POINTS)
+}
+
+/// A seed: a whole number 0 to 2^64 - 1.
+pub fn seed(text: &str) -> Result<u64, String> {
+    count_in(text, 0, u64::MAX)
+}
+
+/// `--redundant-samples`: 1 to 4096.
+pub fn redundant_samples(text: &str) -> Result<usize, String> {
+    count_in(text, 1, 4096).map(|n| n as usize)
+}
+
+fn finite_number(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    match t.parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        Ok(_) => Err(format!("must be a finite number, got `{t}`")),
+        Err(_) => Err(format!("must be a number, got `{t}`")),
+    }
+}
+
+/// A finite number (`expr --at`).
+pub fn finite(text: &str) -> Result<f64, String> {
+    finite_number(text)
+}
+
+/// Frame size in pixels: 16 to 4096.
+pub fn pixels(text: &str) -> Result<u16, String> {
+    let n = count_in(text, 1, 4096)?;
+    if n < 16 {
+        return Err(format!("must be 16 to 4096 pixels, got {}", text.trim()));
+    }
+    Ok(n as u16)
+}
+
+/// A positive finite number of seconds (`--end`, `--dt`).
+pub fn positive_seconds(text: &str) -> Result<f64, String> {
+    let x = finite_number(text)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be positive (seconds), got {}", text.trim()))
+    }
+}
+
+/// A positive finite number (`--default-speed`, `--fps`).
+pub fn positive_number(text: &str) -> Result<f64, String> {
+    let x = finite_number(text)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be positive, got {}", text.trim()))
+    }
+}
+
+/// A finite number at least zero (`--tolerance`).
+pub fn non_negative_number(text: &str) -> Result<f64, String> {
+    let x = finite_number(text)?;
+    if x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must not be negative, got {}", text.trim()))
+    }
+}
+
+/// An angle in degrees from 0 to 180 (`--tolerance`, `--approach-tolerance`).
+pub fn tolerance_degrees(text: &str) -> Result<f64, String> {
+    let x = finite_number(text)?;
+    if (0.0..=180.0).contains(&x) {
+        Ok(x)
+    } else {
+        Err(format!("must be 0 to 180 degrees, got {}", text.trim()))
+    }
 }
 
 impl TimeGridArg {
@@ -134,11 +270,49 @@ pub fn parse_joints(model: &Model, text: &str, flag: &str) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// Parses `x,y,z` lengths in the model's length unit into metres.
+/// Warnings for joint values about to be used as given: a revolute value without `d`
+/// beyond 2 pi (the unit lint of `expr`: "30 rad (1719 deg): did you mean 30d?"), and
+/// a value outside the joint's range.
+pub fn joint_warnings(model: &Model, text: &str, q: &[f64], flag: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let items: Vec<&str> = text.split(',').map(str::trim).collect();
+    for (i, (j, &v)) in model.joints().iter().zip(q).enumerate() {
+        let what = format!("{flag} value {} ({})", i + 1, j.name());
+        let bare = items.get(i).is_some_and(|s| !s.ends_with(['d', 'D']));
+        if j.kind() == JointKind::Revolute && bare {
+            if let Some(hint) = pickarm_core::expr::bare_angle_hint(v) {
+                out.push(format!("{what}: {hint}"));
+            }
+        }
+        let [lo, hi] = j.limits();
+        if v < lo || v > hi {
+            out.push(format!(
+                "{what} = {} is outside its range {}",
+                joint_display(model, i, v),
+                limits_display(model, i)
+            ));
+        }
+    }
+    out
+}
+
+/// Parses `x,y,z` lengths in the model's length unit into metres; each coordinate is
+/// at most [`MAX_LENGTH`](pickarm_core::limits::MAX_LENGTH) in magnitude.
 pub fn parse_position(model: &Model, text: &str, flag: &str) -> Result<Vector3<f64>> {
-    let ls = model.display_units().length.to_si();
+    let unit = model.display_units().length;
     let v = parse_vector(text, flag)?;
-    Ok(v * ls)
+    let max = pickarm_core::limits::MAX_LENGTH;
+    if let Some(x) = v.iter().find(|x| (*x * unit.to_si()).abs() > max) {
+        bail!(
+            "{flag}: {}",
+            pickarm_core::limits::exceeded(
+                "a coordinate",
+                format!("{x:e} {}", unit.symbol()),
+                format!("{:e} {} (1000 km)", max * unit.from_si(), unit.symbol())
+            )
+        );
+    }
+    Ok(v * unit.to_si())
 }
 
 /// Parses a plain `x,y,z` vector.

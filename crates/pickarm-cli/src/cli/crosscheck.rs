@@ -3,7 +3,6 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use pickarm_core::mbd::{SimulationOptions, crosscheck};
-use serde_json::json;
 
 use super::common::{ModelArg, TimeGridArg, trim_num};
 
@@ -15,7 +14,7 @@ pub struct CrosscheckArgs {
     #[command(flatten)]
     grid: TimeGridArg,
     /// Largest position difference accepted, as a fraction of the reach.
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true, value_parser = super::common::non_negative_number)]
     tolerance: f64,
     /// Print JSON instead of text.
     #[arg(long)]
@@ -31,27 +30,12 @@ pub fn run(args: &CrosscheckArgs) -> Result<ExitCode> {
         ..args.grid.options()
     };
     let r = crosscheck(&mech, &options)?;
-    let relative = r.max_position_error / r.reach.max(f64::MIN_POSITIVE);
-    let pass = relative <= args.tolerance && r.max_orientation_error <= args.tolerance;
+    let verdict = r.judge(args.tolerance);
+    let (relative, pass) = (verdict.max_position_error_relative, verdict.pass);
     let d = mech.display_units();
     let (ls, lsym) = (d.length.from_si(), d.length.symbol());
     if args.json {
-        let out = json!({
-            "model": mech.name(),
-            "steps": r.steps,
-            "compared": r.compared,
-            "max_position_error_m": r.max_position_error,
-            "max_position_error_relative": relative,
-            "max_position_at": { "time": r.max_position_at.0, "marker": r.max_position_at.1 },
-            "max_orientation_error_rad": r.max_orientation_error,
-            "max_orientation_at": { "time": r.max_orientation_at.0, "marker": r.max_orientation_at.1 },
-            "axis_offset_m": r.axis_offset,
-            "axis_angle_rad": r.axis_angle,
-            "reach_m": r.reach,
-            "tolerance": args.tolerance,
-            "pass": pass,
-        });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        println!("{}", serde_json::to_string_pretty(&verdict)?);
     } else {
         println!(
             "model: {}: multibody mechanism vs D-H forward kinematics, {} steps",

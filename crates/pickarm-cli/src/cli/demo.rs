@@ -13,7 +13,8 @@ use super::common::length_scale;
 use super::fk::print_pose;
 use super::ik::print_answer;
 use super::info::describe;
-use crate::post::study::{StudyOptions, run_study};
+use super::report::StudyArgs;
+use crate::post::study::run_study;
 
 /// Arguments of `pickarm demo`.
 #[derive(clap::Args, Debug)]
@@ -21,6 +22,10 @@ pub struct DemoArgs {
     /// Output folder (created if missing; other files in it are kept).
     #[arg(long, short, default_value = "pickarm-out")]
     out: PathBuf,
+    /// Zone, study, scenario and added masses of the study (default: the paper's zone
+    /// and design study).
+    #[command(flatten)]
+    study: StudyArgs,
 }
 
 /// A progress bar over the study's stages (hidden when stderr is not a terminal).
@@ -91,10 +96,13 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     println!(
         "\n-- Full study: workspace, design, verify, simulation, figures, animation, report --"
     );
-    let options = StudyOptions {
-        out: args.out.clone(),
-        ..StudyOptions::default()
+    let eggplant = super::common::ModelArg {
+        model: "eggplant".into(),
+        tip: None,
+        base: None,
+        package_path: Vec::new(),
     };
+    let options = args.study.options(&eggplant, args.out.clone())?;
     let bar = progress_bar();
     let started = std::time::Instant::now();
     let out = run_study(&options, &|stage, done, total| {

@@ -2,8 +2,7 @@
 use std::process::ExitCode;
 
 use anyhow::{Result, anyhow, bail};
-use pickarm_core::expr::{DriveFunction, Expr, LintMode, SplineTable, SplineTables, Warning};
-use serde::Serialize;
+use pickarm_core::expr::{DriveFunction, Expr, ExprReport, LintMode, SplineTable, SplineTables};
 
 /// How to lint the expression.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -45,7 +44,7 @@ pub struct ExprArgs {
     )]
     pub time: Option<String>,
     /// Evaluate at this single time (s) instead of a grid.
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = super::common::finite)]
     pub at: Option<f64>,
     /// Print JSON: {"expression", "samples": [{"time", "value", "d1", "d2"}],
     /// "warnings": [{"message", "start", "end"}]} (byte offsets into the expression).
@@ -67,38 +66,15 @@ pub struct ExprArgs {
     pub show_derivatives: bool,
 }
 
-#[derive(Serialize)]
-struct Sample {
-    time: f64,
-    value: f64,
-    d1: f64,
-    d2: f64,
-}
-
-#[derive(Serialize)]
-struct JsonWarning {
-    message: String,
-    start: usize,
-    end: usize,
-}
-
-#[derive(Serialize)]
-struct Report<'a> {
-    expression: &'a str,
-    samples: Vec<Sample>,
-    warnings: Vec<JsonWarning>,
-}
-
 /// Default grid: the paper's 5 s simulation.
 const DEFAULT_GRID: (f64, f64, f64) = (0.0, 5.0, 0.5);
 /// Most samples a grid may have.
 const MAX_SAMPLES: usize = 1_000_000;
 
-/// The expression, its samples and its warnings.
+/// The parsed expression and its report (samples and warnings).
 struct Evaluated {
     expr: Expr,
-    samples: Vec<Sample>,
-    warnings: Vec<Warning>,
+    report: ExprReport,
 }
 
 fn evaluate(args: &ExprArgs) -> Result<Evaluated> {
@@ -116,62 +92,31 @@ fn evaluate(args: &ExprArgs) -> Result<Evaluated> {
         (None, Some(grid)) => parse_grid(grid)?,
         (None, None) => grid_times(DEFAULT_GRID.0, DEFAULT_GRID.1, DEFAULT_GRID.2)?,
     };
-    let mut samples = Vec::with_capacity(times.len());
-    for t in times {
-        // Each of value, d1 and d2 can fail on its own (SQRT(TIME) at 0 has a value but
-        // no finite derivative): say which one.
-        let at = |what: &str, r: Result<f64, pickarm_core::expr::ExprError>| {
-            r.map_err(|e| anyhow!("at time {t} s, the {what}: {}", e.render(src)))
-        };
-        samples.push(Sample {
-            time: t,
-            value: at("value", drive.value().eval(t))?,
-            d1: at("first derivative", drive.d1().eval(t))?,
-            d2: at("second derivative", drive.d2().eval(t))?,
-        });
-    }
-    let mode = match args.lint_as {
+    let report = ExprReport::evaluate(src, &expr, &drive, &times, lint_mode(args.lint_as))
+        .map_err(|e| anyhow!("{}", e.render(src)))?;
+    Ok(Evaluated { expr, report })
+}
+
+fn lint_mode(lint_as: LintAs) -> LintMode {
+    match lint_as {
         LintAs::Revolute => LintMode::Revolute,
         LintAs::Translational => LintMode::Translational,
         LintAs::None => LintMode::None,
-    };
-    let warnings = expr.lint(mode);
-    Ok(Evaluated {
-        expr,
-        samples,
-        warnings,
-    })
+    }
 }
 
-fn json_report(args: &ExprArgs, ev: Evaluated) -> serde_json::Result<String> {
-    let report = Report {
-        expression: &args.expression,
-        samples: ev.samples,
-        warnings: ev
-            .warnings
-            .into_iter()
-            .map(|w| JsonWarning {
-                message: w.message,
-                start: w.span.start,
-                end: w.span.end,
-            })
-            .collect(),
-    };
-    serde_json::to_string_pretty(&report)
+fn json_report(ev: &Evaluated) -> serde_json::Result<String> {
+    serde_json::to_string_pretty(&ev.report)
 }
 
 /// Runs `pickarm expr`.
 pub fn run(args: &ExprArgs) -> Result<ExitCode> {
     let ev = evaluate(args)?;
     if args.json {
-        println!("{}", json_report(args, ev)?);
+        println!("{}", json_report(&ev)?);
         return Ok(ExitCode::SUCCESS);
     }
-    let Evaluated {
-        expr,
-        samples,
-        warnings,
-    } = ev;
+    let Evaluated { expr, report } = ev;
     println!("expression: {expr}");
     if args.show_derivatives {
         let d1 = expr.derivative();
@@ -179,13 +124,13 @@ pub fn run(args: &ExprArgs) -> Result<ExitCode> {
         println!("d2:         {}", d1.derivative());
     }
     println!("{:>10} {:>20} {:>20} {:>20}", "time", "value", "d1", "d2");
-    for s in &samples {
+    for s in &report.samples {
         println!(
             "{:>10.4} {:>20.12} {:>20.12} {:>20.12}",
             s.time, s.value, s.d1, s.d2
         );
     }
-    for w in &warnings {
+    for w in expr.lint(lint_mode(args.lint_as)) {
         println!("warning: {}", w.render(&args.expression));
     }
     Ok(ExitCode::SUCCESS)
@@ -278,7 +223,7 @@ mod tests {
     #[test]
     fn json_shape_and_default_grid() {
         let a = args("180 * sin(75d * time - 90d) + 180d");
-        let text = json_report(&a, evaluate(&a).unwrap()).unwrap();
+        let text = json_report(&evaluate(&a).unwrap()).unwrap();
         let v: serde_json::Value = serde_json::from_str(&text).unwrap();
         assert_eq!(v["expression"], "180 * sin(75d * time - 90d) + 180d");
         let samples = v["samples"].as_array().unwrap();
@@ -324,7 +269,7 @@ mod tests {
         let mut a = args("akispl(time, 0, cam)");
         a.tables = vec!["cam=0:0,1:1,2:0".to_string()];
         a.time = Some("0:2:1".to_string());
-        assert_eq!(evaluate(&a).unwrap().samples.len(), 3);
+        assert_eq!(evaluate(&a).unwrap().report.samples.len(), 3);
         a.tables.clear();
         assert!(evaluate(&a).is_err());
     }

@@ -3,12 +3,11 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use pickarm_core::kinematics::{
-    KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose,
+    KinematicsData, compute_forward_kinematics, fk_report, get_frame, get_gripper_pose,
 };
 use pickarm_core::spatial::{Pose, rpy_from_rotation};
-use serde_json::json;
 
-use super::common::{ModelArg, joint_display, length_scale, parse_joints};
+use super::common::{ModelArg, joint_display, joint_warnings, length_scale, parse_joints};
 
 /// Arguments of `pickarm fk`.
 #[derive(clap::Args, Debug)]
@@ -22,7 +21,7 @@ pub struct FkArgs {
     /// Also print every joint frame.
     #[arg(long)]
     frames: bool,
-    /// Print JSON instead of text.
+    /// Print JSON instead of text (SI units: rad, m).
     #[arg(long)]
     json: bool,
 }
@@ -31,30 +30,20 @@ pub struct FkArgs {
 pub fn run(args: &FkArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let q = parse_joints(&model, &args.joints, "--joints")?;
+    for w in joint_warnings(&model, &args.joints, &q, "--joints") {
+        eprintln!("warning: {w}");
+    }
+    if args.json {
+        let report = fk_report(&model, &q, args.frames)?;
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(ExitCode::SUCCESS);
+    }
     let mut data = KinematicsData::new(&model);
     compute_forward_kinematics(&model, &mut data, &q);
     let (ls, lsym) = length_scale(&model);
     let gripper = *get_gripper_pose(&data);
     let mut names: Vec<String> = vec!["base".into()];
     names.extend(model.joints().iter().map(|j| j.name().to_string()));
-    if args.json {
-        let p = gripper.translation * ls;
-        let mut out = json!({
-            "model": model.name(),
-            "length_unit": lsym,
-            "joints": q,
-            "joint_names": model.joints().iter().map(|j| j.name()).collect::<Vec<_>>(),
-            "tool": { "position": [p.x, p.y, p.z], "matrix": gripper.to_rows(ls) },
-        });
-        if args.frames {
-            let frames: Vec<_> = (0..=model.dof())
-                .map(|i| json!({ "name": names[i], "matrix": get_frame(&data, i).to_rows(ls) }))
-                .collect();
-            out["frames"] = json!(frames);
-        }
-        println!("{}", serde_json::to_string_pretty(&out)?);
-        return Ok(ExitCode::SUCCESS);
-    }
     println!("model: {}", model.name());
     let joints: Vec<String> = (0..q.len())
         .map(|i| {

@@ -4,11 +4,11 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use pickarm_core::kinematics::ik::{
     IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection,
-    SolverUsed, solve_ik, solver_for,
+    SolverUsed, solve_ik,
 };
+use pickarm_core::kinematics::{describe_ik_error, ik_report};
 use pickarm_core::model::Model;
 use pickarm_core::spatial::rotation_from_rpy;
-use serde_json::{Value, json};
 
 use super::common::{
     ModelArg, joint_display, parse_joints, parse_list, parse_number, parse_position, parse_vector,
@@ -57,7 +57,7 @@ pub struct IkArgs {
     #[arg(long, allow_hyphen_values = true)]
     redundant: Option<String>,
     /// 7-DOF arms: how many values of the redundant joint to sample over its range.
-    #[arg(long, default_value_t = 16)]
+    #[arg(long, default_value_t = 16, allow_negative_numbers = true, value_parser = super::common::redundant_samples)]
     redundant_samples: usize,
     /// Current configuration (joint values as for `fk`); default all zero.
     #[arg(long, allow_hyphen_values = true)]
@@ -72,14 +72,19 @@ pub struct IkArgs {
     #[arg(long)]
     weights: Option<String>,
     /// Speed for joints without `max_velocity` in the model, for `shortest` (rad/s or m/s).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = super::common::positive_number)]
     default_speed: f64,
     /// Solver.
     #[arg(long, value_enum, default_value = "auto")]
     method: MethodArg,
     /// Seed of the numeric solver's restarts.
-    #[arg(long, default_value_t = pickarm_core::rng::DEFAULT_SEED)]
+    #[arg(long, default_value_t = pickarm_core::rng::DEFAULT_SEED, allow_negative_numbers = true, value_parser = super::common::seed)]
     seed: u64,
+    /// Accept any approach within this angle (degrees) of the requested one (`--approach`
+    /// or `--pitch`): the numeric solver searches the cone, and each solution is checked
+    /// by forward kinematics to lie within it. Default 0 (the exact approach).
+    #[arg(long, value_name = "DEG", default_value_t = 0.0, allow_negative_numbers = true, value_parser = super::common::tolerance_degrees)]
+    approach_tolerance: f64,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
@@ -88,77 +93,39 @@ pub struct IkArgs {
 /// Runs `pickarm ik`.
 pub fn run(args: &IkArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
+    if args.approach_tolerance > 0.0 && args.approach.is_none() && args.pitch.is_none() {
+        bail!("--approach-tolerance needs --approach or --pitch (a cone around that approach)");
+    }
     let request = build_request(&model, args)?;
-    match solve_ik(&model, &request) {
+    let result = if args.approach_tolerance > 0.0 {
+        let tolerance = args.approach_tolerance.to_radians();
+        pickarm_core::workspace::solve_ik_within(&model, &request, tolerance)
+    } else {
+        solve_ik(&model, &request)
+    };
+    if let Err(e @ (IkError::WrongJointCount { .. } | IkError::NotInFamily { .. })) = &result {
+        bail!(e.clone());
+    }
+    if args.json {
+        let report = ik_report(&model, &request, &result);
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    }
+    match &result {
         Ok(answer) => {
-            let code = if answer.chosen.is_some() {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            };
-            if args.json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&answer_json(&model, &answer, None))?
-                );
-            } else {
-                print_answer(&model, &answer, args.all);
+            if !args.json {
+                print_answer(&model, answer, args.all);
             }
-            if answer.chosen.is_none() {
-                eprintln!(
-                    "no solution within the joint limits ({} found outside them)",
-                    answer.solutions.len()
-                );
+            if answer.chosen.is_some() {
+                return Ok(ExitCode::SUCCESS);
             }
-            Ok(code)
+            eprintln!(
+                "no solution within the joint limits ({} found outside them)",
+                answer.solutions.len()
+            );
         }
-        Err(e @ IkError::WrongJointCount { .. }) | Err(e @ IkError::NotInFamily { .. }) => bail!(e),
-        Err(e) => {
-            if args.json {
-                let empty = IkAnswer {
-                    solver: solver_for(&model, &request),
-                    solutions: vec![],
-                    chosen: None,
-                    note: None,
-                };
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&answer_json(&model, &empty, Some(&e)))?
-                );
-            }
-            eprintln!("no solution: {}", describe_error(&model, &e));
-            Ok(ExitCode::from(1))
-        }
+        Err(e) => eprintln!("no solution: {}", describe_ik_error(&model, e)),
     }
-}
-
-/// The solver's message with lengths in the model's unit (the library speaks SI).
-fn describe_error(model: &Model, e: &IkError) -> String {
-    match e {
-        IkError::Unreachable {
-            kind,
-            distance_outside,
-        } => {
-            let (ls, lsym) = super::common::length_scale(model);
-            format!(
-                "target unreachable: {kind}, the wrist point is {:.3} {lsym} outside the reachable annulus",
-                distance_outside * ls
-            )
-        }
-        IkError::NotConverged {
-            iterations,
-            starts,
-            position_error,
-            orientation_error,
-        } => {
-            let (ls, lsym) = super::common::length_scale(model);
-            format!(
-                "numeric IK did not converge: best residual {:.3e} {lsym}, {orientation_error:.3e} rad after {iterations} iterations from {starts} starts",
-                position_error * ls
-            )
-        }
-        other => other.to_string(),
-    }
+    Ok(ExitCode::from(1))
 }
 
 fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
@@ -238,59 +205,6 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         options,
         redundancy,
     })
-}
-
-fn branch_json(b: Option<pickarm_core::kinematics::ik::SolutionBranch>) -> Value {
-    match b {
-        Some(b) => serde_json::to_value(b).expect("plain values"),
-        None => json!({ "numeric": true }),
-    }
-}
-
-/// The JSON contract of `pickarm ik` (also used by `demo`).
-pub fn answer_json(model: &Model, answer: &IkAnswer, error: Option<&IkError>) -> Value {
-    let solutions: Vec<Value> = answer
-        .solutions
-        .iter()
-        .map(|s| {
-            let violations: Vec<Value> = s
-                .violations
-                .iter()
-                .map(|v| json!({ "joint": model.joints()[v.joint].name(), "value": v.value, "excess": v.excess }))
-                .collect();
-            json!({
-                "joints": s.joints,
-                "within_limits": s.within_limits,
-                "branch": branch_json(s.branch),
-                "violations": violations,
-                "singular": s.singular,
-                "redundant": s.redundant,
-                "position_error": s.position_error,
-                "orientation_error": s.orientation_error,
-            })
-        })
-        .collect();
-    // `reachable` is false only when the target is known to be out of reach; a numeric
-    // solver that did not converge leaves it unknown (null).
-    let (reachable, status) = match error {
-        None if answer.chosen.is_some() => (json!(true), "solved"),
-        None => (json!(true), "outside_limits"),
-        Some(e) if e.is_unreachable() => (json!(false), "unreachable"),
-        Some(IkError::NotConverged { .. }) => (Value::Null, "not_converged"),
-        Some(_) => (Value::Null, "failed"),
-    };
-    let mut out = json!({
-        "reachable": reachable,
-        "status": status,
-        "solver": match answer.solver { SolverUsed::Analytic => "analytic", SolverUsed::Numeric => "numeric" },
-        "solutions": solutions,
-        "chosen": answer.chosen,
-        "note": answer.note,
-    });
-    if let Some(e) = error {
-        out["error"] = json!(describe_error(model, e));
-    }
-    out
 }
 
 /// Prints solutions as text.

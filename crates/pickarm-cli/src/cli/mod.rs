@@ -69,9 +69,56 @@ enum Command {
 }
 
 /// Parses the command line, runs the subcommand and maps errors to exit code 2.
+///
+/// A closed standard output (`pickarm info --json | head -1`) ends the run quietly with
+/// exit 0, as the reader asked for no more: `println!` panics on EPIPE, so that panic is
+/// caught (and not printed), and so is an I/O error of that kind.
 pub fn main() -> ExitCode {
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !is_broken_pipe_panic(info.payload()) {
+            default_hook(info);
+        }
+    }));
     let cli = Cli::parse();
-    let result = match &cli.command {
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(&cli.command)));
+    let result = match outcome {
+        Ok(result) => result,
+        Err(payload) if is_broken_pipe_panic(payload.as_ref()) => return ExitCode::SUCCESS,
+        Err(payload) => std::panic::resume_unwind(payload),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) if is_broken_pipe_error(&e) => ExitCode::SUCCESS,
+        Err(e) => {
+            use std::io::Write as _;
+            let _ = writeln!(std::io::stderr(), "error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// The panic of `print!` on a closed pipe ("failed printing to stdout: Broken pipe").
+fn is_broken_pipe_panic(payload: &(dyn std::any::Any + Send)) -> bool {
+    let text = payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
+        .unwrap_or("");
+    text.starts_with("failed printing to std")
+        && (text.contains("Broken pipe") || text.contains("os error 32"))
+}
+
+/// An error whose cause is writing to a closed pipe.
+fn is_broken_pipe_error(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
+fn run(command: &Command) -> anyhow::Result<ExitCode> {
+    match command {
         Command::Demo(a) => demo::run(a),
         Command::Info(a) => info::run(a),
         Command::Model(a) => model::run(a),
@@ -89,12 +136,5 @@ pub fn main() -> ExitCode {
         Command::Plot(a) => plot::run(a),
         Command::Animate(a) => animate::run(a),
         Command::Report(a) => report::run(a),
-    };
-    match result {
-        Ok(code) => code,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }
     }
 }

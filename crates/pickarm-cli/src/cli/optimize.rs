@@ -3,9 +3,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::design::{Evaluation, StopReason, load_study, optimize_study};
+use pickarm_core::design::{OptimizationSummary, StopReason, load_study, optimize_study};
 use pickarm_core::workspace::ZoneShape;
-use serde_json::{Map, Value, json};
 
 use crate::post::save_figure;
 use crate::post::workspace_plots::ObjectiveFigure;
@@ -19,17 +18,9 @@ pub struct OptimizeArgs {
     /// Write the objective figure (objective.svg/png) into this folder.
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Print JSON instead of text.
+    /// Print JSON instead of text (SI units: lengths in m).
     #[arg(long)]
     json: bool,
-}
-
-fn values(names: &[String], x: &[f64]) -> Value {
-    let mut m = Map::new();
-    for (n, v) in names.iter().zip(x) {
-        m.insert(n.clone(), json!(v));
-    }
-    Value::Object(m)
 }
 
 /// Runs `pickarm optimize`.
@@ -38,19 +29,8 @@ pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
     let report = optimize_study(&study)?;
     let unit = study.base.display_units().length.symbol();
     let names = &report.variables;
-    let objective_name: Vec<String> = study
-        .objective
-        .terms
-        .iter()
-        .map(|(t, w)| {
-            if *w == 1.0 {
-                t.name().to_string()
-            } else {
-                format!("{w}*{}", t.name())
-            }
-        })
-        .collect();
-    let objective_name = objective_name.join(" + ");
+    let summary = OptimizationSummary::new(&study, &report);
+    let objective_name = &summary.objective_kind;
 
     if let Some(dir) = &args.out {
         let o = &report.optimum.x;
@@ -76,30 +56,8 @@ pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
         }
     }
 
-    let eval_json = |e: &Evaluation| json!({ "values": values(names, &e.x), "objective": e.objective, "coverage": e.coverage, "feasible": e.feasible });
     if args.json {
-        let out = json!({
-            "study": study.file,
-            "model": study.base.name(),
-            "length_unit": unit,
-            "objective_kind": objective_name,
-            "optimum": values(names, &report.optimum.x),
-            "objective": report.optimum.objective,
-            "coverage": report.optimum.coverage,
-            "feasible": report.optimum.feasible,
-            "required_coverage": study.min_coverage,
-            "active_constraints": report.active,
-            "rounded": report.rounded.as_ref().map(|r| values(names, &r.x)),
-            "rounded_objective": report.rounded.as_ref().map(|r| r.objective),
-            "rounded_coverage": report.rounded.as_ref().map(|r| r.coverage),
-            "rounding_step": study.rounding_step,
-            "rounding_candidates": report.rounding_candidates.iter().map(eval_json).collect::<Vec<_>>(),
-            "initial": eval_json(&report.initial),
-            "evaluations": report.search.evaluations,
-            "stop": match report.search.stop { StopReason::MeshConverged => "mesh converged", StopReason::EvaluationBudget => "evaluation budget" },
-            "final_step": report.search.final_step,
-        });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        println!("{}", serde_json::to_string_pretty(&summary)?);
         return Ok(ExitCode::SUCCESS);
     }
     let show = |x: &[f64]| {

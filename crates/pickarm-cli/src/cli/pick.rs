@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use pickarm_core::pick::{PickPlan, PickReport, PickTask, load_pick_task, plan_picks};
 
+use super::common::positive_seconds;
 use crate::post::write_atomic;
 
 /// Arguments of `pickarm pick`.
@@ -23,14 +24,6 @@ pub struct PickArgs {
     /// Print the report as JSON (SI units) instead of text.
     #[arg(long)]
     json: bool,
-}
-
-/// A sample step in seconds: a finite number above 0.
-fn positive_seconds(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-        _ => Err(format!("`{text}` is not a positive number of seconds")),
-    }
 }
 
 /// Runs `pickarm pick`.
@@ -76,6 +69,7 @@ pub(crate) fn write_outputs(
         serde_json::to_string_pretty(&plan.report)?.as_bytes(),
     )?;
     put("trajectory.csv", plan.trajectory_csv(task, dt).as_bytes())?;
+    written.extend(crate::post::pick_plots::pick_figures(dir, task, plan)?);
     written.extend(crate::post::pick_scene::write_pick_animation(dir, task, plan)?.files);
     Ok(written)
 }

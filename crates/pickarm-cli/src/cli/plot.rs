@@ -2,7 +2,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use super::common::ModelArg;
 use crate::post::csv::results_from_csv;
@@ -26,8 +26,8 @@ pub struct PlotArgs {
 pub fn run(args: &PlotArgs) -> Result<ExitCode> {
     let results = match &args.results {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?;
+            // At most the file-size limit, UTF-8 (errors name the file).
+            let text = pickarm_core::model::read_model_text(path)?;
             results_from_csv(&text, &path.display().to_string())?
         }
         None => simulate_model(&args.model.model, &args.model.urdf_options())?.1,

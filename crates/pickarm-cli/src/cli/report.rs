@@ -2,16 +2,111 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::Result;
+use anyhow::{Context, Result, bail};
+use nalgebra::Vector3;
 
-use super::common::ModelArg;
-use crate::post::study::{StudyOptions, run_study};
+use super::common::{ModelArg, parse_number, parse_position};
+use crate::post::study::{AddedMass, StudyOptions, run_study};
+
+/// What a study covers beyond the model: zone, design study, scenario, added masses.
+#[derive(clap::Args, Debug, Clone)]
+pub struct StudyArgs {
+    /// The required zone: a zone file (section rectangle, world box or fruit CSV) or a
+    /// built-in zone name. Without it the paper's zone is used for the paper's arm, and
+    /// no zone for any other (coverage is left out).
+    #[arg(long, value_name = "FILE")]
+    pub zone: Option<String>,
+    /// A link-length design study file (or a built-in study name). Without it the
+    /// paper's study runs for the paper's arm, and none for any other.
+    #[arg(long, value_name = "FILE")]
+    pub study: Option<String>,
+    /// A picking scenario file: recorded in the report (picking tasks are not part of
+    /// the study yet).
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
+    /// A payload (the fruit) on the arm's last part: `KG` (at the gripper centre) or
+    /// `KG@X,Y,Z` (centre of mass in the gripper frame, model length unit).
+    #[arg(long, value_name = "KG[@X,Y,Z]")]
+    pub payload: Option<String>,
+    /// A gripper on the arm's last part, as `--payload`.
+    #[arg(long, value_name = "KG[@X,Y,Z]")]
+    pub gripper: Option<String>,
+    /// Joint-space samples of the workspace map (default 4000000).
+    #[arg(long, value_parser = super::common::samples)]
+    pub samples: Option<u64>,
+}
+
+impl StudyArgs {
+    /// The study options of these arguments for `model`, other options at their
+    /// defaults.
+    pub fn options(&self, model: &ModelArg, out: PathBuf) -> Result<StudyOptions> {
+        let mut options = StudyOptions {
+            model: model.model.clone(),
+            urdf: model.urdf_options(),
+            out,
+            zone: self.zone.clone(),
+            study: self.study.clone(),
+            scenario: self.scenario.clone(),
+            ..StudyOptions::default()
+        };
+        if let Some(n) = self.samples {
+            options.workspace_samples = n;
+        }
+        if let Some(s) = &self.scenario {
+            if !s.is_file() {
+                bail!("--scenario {}: no such file", s.display());
+            }
+        }
+        if let Some(z) = &self.zone {
+            if pickarm_core::workspace::builtin_zone_source(z).is_none()
+                && !std::path::Path::new(z).is_file()
+            {
+                bail!("--zone {z}: no such file (and not a built-in zone)");
+            }
+        }
+        if self.payload.is_some() || self.gripper.is_some() {
+            let m = model.load()?;
+            options.payload = self
+                .payload
+                .as_deref()
+                .map(|t| added_mass(&m, t, "--payload"))
+                .transpose()?;
+            options.gripper = self
+                .gripper
+                .as_deref()
+                .map(|t| added_mass(&m, t, "--gripper"))
+                .transpose()?;
+        }
+        Ok(options)
+    }
+}
+
+/// `KG` or `KG@X,Y,Z` (model length unit) as a point mass in the gripper frame.
+fn added_mass(model: &pickarm_core::model::Model, text: &str, flag: &str) -> Result<AddedMass> {
+    let (mass, at) = match text.split_once('@') {
+        Some((m, at)) => (m, Some(at)),
+        None => (text, None),
+    };
+    let mass = parse_number(mass.trim(), false, flag)?;
+    if !(0.0..=1e4).contains(&mass) {
+        bail!("{flag}: the mass must be 0 to 10000 kg, got {mass}");
+    }
+    let cm = match at {
+        Some(p) => {
+            parse_position(model, p, flag).with_context(|| format!("{flag}: centre of mass"))?
+        }
+        None => Vector3::zeros(),
+    };
+    Ok(AddedMass::point(mass, cm))
+}
 
 /// Arguments of `pickarm report`.
 #[derive(clap::Args, Debug)]
 pub struct ReportArgs {
     #[command(flatten)]
     model: ModelArg,
+    #[command(flatten)]
+    study: StudyArgs,
     /// Output folder (created if missing; other files in it are kept).
     #[arg(long, short, default_value = "pickarm-out")]
     out: PathBuf,
@@ -19,12 +114,7 @@ pub struct ReportArgs {
 
 /// Runs `pickarm report`.
 pub fn run(args: &ReportArgs) -> Result<ExitCode> {
-    let options = StudyOptions {
-        model: args.model.model.clone(),
-        urdf: args.model.urdf_options(),
-        out: args.out.clone(),
-        ..StudyOptions::default()
-    };
+    let options = args.study.options(&args.model, args.out.clone())?;
     let bar = super::demo::progress_bar();
     let out = run_study(&options, &|stage, done, total| {
         super::demo::advance(&bar, stage, done, total)

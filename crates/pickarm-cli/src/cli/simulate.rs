@@ -4,9 +4,11 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::mbd::{FloorSubject, Freedom, SimulationResults, Violation, simulate};
-use pickarm_core::spatial::rpy_from_rotation;
-use serde_json::json;
+use pickarm_core::mbd::{
+    FloorSubject, Freedom, LoadedMechanism, SimulationResults, SimulationSummary, Violation,
+    simulate, with_default_drive_over,
+};
+use serde::Serialize;
 
 use super::common::{ModelArg, TimeGridArg, trim_num};
 use crate::post::csv::{results_csv, units};
@@ -22,31 +24,39 @@ pub struct SimulateArgs {
     /// Output directory for `results.csv` (created if missing).
     #[arg(long, default_value = "pickarm-out")]
     out: PathBuf,
-    /// Print a JSON summary instead of text.
+    /// Print a JSON summary instead of text (SI units).
     #[arg(long)]
     json: bool,
 }
 
+/// `simulate --json`: the library's summary and the path of the results table.
+#[derive(Serialize)]
+struct SimulateOutput {
+    #[serde(flatten)]
+    summary: SimulationSummary,
+    csv: String,
+}
+
 /// Runs `pickarm simulate`.
 pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
-    let mech = args.model.load_driven_mechanism()?;
-    let options = args.grid.options();
+    let loaded = LoadedMechanism::load(&args.model.model, &args.model.urdf_options())?;
+    let options = args.grid.options().or_settings(&loaded.settings);
+    // A mechanism without motions is swept over the whole run.
+    let end = options.end.unwrap_or(loaded.settings.end);
+    let (mech, note) = with_default_drive_over(loaded.mechanism, end);
+    if let Some(n) = note {
+        eprintln!("note: {n}");
+    }
     let res = simulate(&mech, &options)?;
     let csv = write_results(&args.out, &res)?;
     if args.json {
-        let summary = json!({
-            "model": res.name,
-            "steps": res.steps(),
-            "end_time": res.times.last(),
-            "csv": csv.display().to_string(),
-            "violations": res.violations.iter().map(|v| violation_json(v, &res)).collect::<Vec<_>>(),
-            "start": reading_json(&res, 0),
-            "end": reading_json(&res, res.steps()),
-            "warnings": res.warnings,
-        });
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        let out = SimulateOutput {
+            summary: SimulationSummary::new(&res, &loaded.warnings),
+            csv: csv.display().to_string(),
+        };
+        println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
-        print!("{}", describe(&res, &csv));
+        print!("{}", describe(&res, &csv, &loaded.warnings));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -59,72 +69,9 @@ pub(crate) fn write_results(dir: &Path, res: &SimulationResults) -> Result<PathB
     Ok(path)
 }
 
-/// One violation as JSON, in the display units of the run.
-pub(crate) fn violation_json(v: &Violation, res: &SimulationResults) -> serde_json::Value {
-    let d = res.display;
-    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
-    match v {
-        Violation::JointLimit {
-            joint,
-            time,
-            limit,
-            extreme,
-            extreme_time,
-        } => {
-            let (s, u) = res
-                .joint(joint)
-                .and_then(|j| j.freedom)
-                .map_or((1.0, ""), |f| units(d, f));
-            json!({
-                "kind": v.kind(), "joint": joint, "time": time, "value": extreme * s, "unit": u,
-                "limit": limit * s, "extreme_time": extreme_time,
-            })
-        }
-        Violation::Floor {
-            subject,
-            name,
-            part,
-            time,
-            depth,
-            deepest_time,
-        } => {
-            let mut o = json!({
-                "kind": v.kind(), "part": part, "time": time, "value": depth * ls, "unit": lsym,
-                "deepest_time": deepest_time,
-            });
-            if *subject == FloorSubject::Marker {
-                o["marker"] = json!(name);
-            }
-            o
-        }
-    }
-}
-
-fn reading_json(res: &SimulationResults, k: usize) -> serde_json::Value {
-    let d = res.display;
-    let (ls, asc) = (d.length.from_si(), d.angle.from_si());
-    let markers: serde_json::Map<String, serde_json::Value> = res
-        .markers
-        .iter()
-        .map(|m| {
-            let (p, v, a) = (
-                m.position[k] * ls,
-                m.velocity[k] * ls,
-                m.acceleration[k] * ls,
-            );
-            let rpy = rpy_from_rotation(&m.orientation[k]).map(|x| x * asc);
-            (
-                m.name.clone(),
-                json!({ "position": [p.x, p.y, p.z], "velocity": [v.x, v.y, v.z],
-                        "acceleration": [a.x, a.y, a.z], "rpy": rpy }),
-            )
-        })
-        .collect();
-    json!({ "time": res.times[k], "length_unit": d.length.symbol(), "angle_unit": d.angle.symbol(), "markers": markers })
-}
-
-/// The text report: violations, then the marker readings at the start and end.
-pub fn describe(res: &SimulationResults, csv: &Path) -> String {
+/// The text report: warnings (the loader's `load_warnings`, then the run's),
+/// violations, then the marker readings at the start and end, in the model's units.
+pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -> String {
     let d = res.display;
     let (ls, lsym) = (d.length.from_si(), d.length.symbol());
     let mut s = String::new();
@@ -137,7 +84,7 @@ pub fn describe(res: &SimulationResults, csv: &Path) -> String {
         res.steps()
     );
     let _ = writeln!(s, "results: {} ({} rows)", csv.display(), res.times.len());
-    for w in &res.warnings {
+    for w in load_warnings.iter().chain(&res.warnings) {
         let _ = writeln!(s, "warning: {w}");
     }
     let limits: Vec<&Violation> = res
@@ -175,6 +122,36 @@ pub fn describe(res: &SimulationResults, csv: &Path) -> String {
                 trim_num(limit * sc),
                 trim_num(extreme * sc),
                 extreme_time
+            );
+        }
+    }
+    let speeds: Vec<&Violation> = res
+        .violations
+        .iter()
+        .filter(|v| matches!(v, Violation::Speed { .. }))
+        .collect();
+    if !speeds.is_empty() {
+        let _ = writeln!(s, "speed-limit violations:");
+    }
+    for v in speeds {
+        if let Violation::Speed {
+            joint,
+            time,
+            limit,
+            peak,
+            peak_time,
+        } = v
+        {
+            let (sc, u) = res
+                .joint(joint)
+                .and_then(|j| j.freedom)
+                .map_or((1.0, ""), |f| units(d, f));
+            let _ = writeln!(
+                s,
+                "  {joint}: faster than its max_velocity {} {u}/s from t = {time:.6} s; peak {} {u}/s at t = {:.4} s",
+                trim_num(limit * sc),
+                trim_num(peak * sc),
+                peak_time
             );
         }
     }

@@ -5,15 +5,27 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow, bail};
-use pickarm_core::mbd::{SimulationOptions, simulate, with_trajectory};
+use pickarm_core::mbd::{SimulationOptions, ViolationSummary, simulate, with_trajectory};
 use pickarm_core::model::{JointKind, Model};
 use pickarm_core::traj::{
     MotionLimits, TrajError, Trajectory, TrajectoryReport, motion_limits, plan_trajectory,
 };
-use serde_json::json;
+use serde::Serialize;
 
 use super::common::{ModelArg, joint_display, limits_display, parse_joints, trim_num};
-use super::simulate::{describe, violation_json, write_results};
+use super::simulate::{describe, write_results};
+
+/// `traj --json`: the library's trajectory report, with `--out` the path of the results
+/// table and the violations of the simulated run.
+#[derive(Serialize)]
+struct TrajOutput<'a> {
+    #[serde(flatten)]
+    report: &'a TrajectoryReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    csv: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    violations: Option<Vec<ViolationSummary>>,
+}
 
 /// Arguments of `pickarm traj`.
 #[derive(clap::Args, Debug)]
@@ -32,7 +44,7 @@ pub struct TrajArgs {
     via: Vec<String>,
     /// Sample step in s (at most; the run is split into equal steps that end exactly at
     /// the duration). Also the simulation step with --out.
-    #[arg(long, default_value_t = 0.01, value_name = "S")]
+    #[arg(long, default_value_t = 0.01, value_name = "S", allow_negative_numbers = true, value_parser = super::common::positive_seconds)]
     dt: f64,
     /// Drive the model's mechanism with the trajectory and write `DIR/results.csv`
     /// (as `pickarm simulate`), then report its violations.
@@ -79,22 +91,22 @@ pub fn run(args: &TrajArgs) -> Result<ExitCode> {
         None => None,
     };
     if args.json {
-        let mut out = serde_json::to_value(&report)?;
-        if let Some((res, csv)) = &run {
-            out["csv"] = json!(csv.display().to_string());
-            out["violations"] = json!(
+        let out = TrajOutput {
+            report: &report,
+            csv: run.as_ref().map(|(_, csv)| csv.display().to_string()),
+            violations: run.as_ref().map(|(res, _)| {
                 res.violations
                     .iter()
-                    .map(|v| violation_json(v, res))
-                    .collect::<Vec<_>>()
-            );
-        }
+                    .map(|v| ViolationSummary::new(v, res))
+                    .collect()
+            }),
+        };
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
         print!("{}", describe_trajectory(&model, &limits, &traj));
         if let Some((res, csv)) = &run {
             println!();
-            print!("{}", describe(res, csv));
+            print!("{}", describe(res, csv, &[]));
         }
     }
     Ok(ExitCode::SUCCESS)

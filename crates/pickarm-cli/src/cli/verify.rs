@@ -2,8 +2,7 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::mbd::{VerifyOptions, VerifyReport, verify};
-use serde_json::json;
+use pickarm_core::mbd::{LoadedMechanism, VerifyOptions, VerifyReport};
 
 use super::common::ModelArg;
 
@@ -22,16 +21,14 @@ pub struct VerifyArgs {
 
 /// Runs `pickarm verify`: exit 0 when verified, 1 when not.
 pub fn run(args: &VerifyArgs) -> Result<ExitCode> {
-    let mech = args.model.load_mechanism()?;
-    let report = verify(
-        &mech,
-        &VerifyOptions {
-            dynamics: args.dynamics,
-            ..Default::default()
-        },
-    );
+    let loaded = LoadedMechanism::load(&args.model.model, &args.model.urdf_options())?;
+    let report = loaded.verify(&VerifyOptions {
+        dynamics: args.dynamics,
+        ..Default::default()
+    });
+    let mech = &loaded.mechanism;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&to_json(&report))?);
+        println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         println!(
             "model: {}{}",
@@ -48,33 +45,6 @@ pub fn run(args: &VerifyArgs) -> Result<ExitCode> {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
-    })
-}
-
-fn to_json(r: &VerifyReport) -> serde_json::Value {
-    let joints: serde_json::Map<String, serde_json::Value> = r
-        .joints
-        .iter()
-        .map(|(t, n)| (t.name().to_string(), json!(n)))
-        .collect();
-    let redundant: Vec<_> = r
-        .redundant
-        .iter()
-        .map(|e| json!({ "joint": e.joint, "equation": e.equation }))
-        .collect();
-    json!({
-        "gruebler": r.gruebler,
-        "dof": r.dof,
-        "moving_parts": r.moving_parts,
-        "joints": joints,
-        "motions": r.motions,
-        "redundant": redundant,
-        "massless_parts": r.massless_parts,
-        "unconnected_parts": r.unconnected_parts,
-        "assembled": r.assembled,
-        "failures": r.failures,
-        "warnings": r.warnings,
-        "verified": r.verified,
     })
 }
 

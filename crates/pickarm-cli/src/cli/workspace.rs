@@ -5,10 +5,9 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use pickarm_core::workspace::{
     Approach, ApproachRequirement, CoverageReport, DexterityOptions, Estimate, WorkspaceOptions,
-    Zone, ZoneShape, compute_coverage, compute_dexterity, compute_workspace_with_progress,
-    load_zone, point_cloud,
+    WorkspaceReport, Zone, ZoneShape, compute_coverage, compute_dexterity,
+    compute_workspace_with_progress, load_zone, point_cloud,
 };
-use serde_json::json;
 
 use super::common::{ModelArg, length_scale};
 use crate::post::workspace_plots::{cloud_csv, cloud_ply, section_figures};
@@ -20,10 +19,10 @@ pub struct WorkspaceArgs {
     #[command(flatten)]
     model: ModelArg,
     /// Joint-space samples (low-discrepancy, within the joint limits).
-    #[arg(long, short = 'n', default_value_t = 4_000_000)]
+    #[arg(long, short = 'n', default_value_t = 4_000_000, allow_negative_numbers = true, value_parser = super::common::samples)]
     samples: u64,
     /// Seed of the sequence's shift.
-    #[arg(long, default_value_t = pickarm_core::rng::DEFAULT_SEED)]
+    #[arg(long, default_value_t = pickarm_core::rng::DEFAULT_SEED, allow_negative_numbers = true, value_parser = super::common::seed)]
     seed: u64,
     /// Required zone: a built-in name (`eggplant`) or a zone file; adds coverage.
     #[arg(long)]
@@ -32,25 +31,25 @@ pub struct WorkspaceArgs {
     #[arg(long, default_value = "horizontal", allow_hyphen_values = true)]
     approach: String,
     /// Tolerance on the approach without a zone (degrees).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = super::common::tolerance_degrees)]
     tolerance: f64,
     /// Section cells along the height.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, allow_negative_numbers = true, value_parser = super::common::section_cells)]
     section_cells: usize,
     /// Voxels along each side of the cube (0: no volume).
-    #[arg(long, default_value_t = 96)]
+    #[arg(long, default_value_t = 96, allow_negative_numbers = true, value_parser = super::common::voxel_cells)]
     voxel_cells: usize,
     /// Dexterity cells along the height.
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 128, allow_negative_numbers = true, value_parser = super::common::dexterity_cells)]
     dexterity_cells: usize,
     /// Write figures (section.svg/png, manipulability.svg/png) and the point cloud
     /// (cloud.csv, cloud.ply) into this folder.
     #[arg(long)]
     out: Option<PathBuf>,
     /// Points in the exported cloud.
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, default_value_t = 20_000, allow_negative_numbers = true, value_parser = super::common::cloud_points)]
     cloud: u64,
-    /// Print JSON instead of text.
+    /// Print JSON instead of text (SI units: m, m^2, m^3).
     #[arg(long)]
     json: bool,
 }
@@ -149,34 +148,9 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         }
     }
 
-    let est = |e: &Estimate, s: f64| json!({ "value": e.value * s, "error_bound": e.error_bound * s, "cell": e.cell_measure * s });
     if args.json {
-        let mut out = json!({
-            "model": model.name(),
-            "length_unit": lsym,
-            "samples": map.samples,
-            "seed": args.seed,
-            "reach": map.reach * ls,
-            "radial_reach": map.radial_reach * ls,
-            "bbox": { "min": (map.bbox_min * ls).as_slice(), "max": (map.bbox_max * ls).as_slice() },
-            "section_area": section.value * a2,
-            "approach_area": approach.value * a2,
-            "volume": volume.map(|v| v.value * v3),
-            "estimates": {
-                "section_area": est(&section, a2),
-                "approach_area": est(&approach, a2),
-                "volume": volume.map(|v| est(&v, v3)),
-                "section_cell": map.section.r.cell * ls,
-                "dexterity_cell": dex.approach.r.cell * ls,
-                "voxel_cell": map.voxels.as_ref().map(|v| v.axes[0].cell * ls),
-            },
-            "dexterity": { "analytic": dex.analytic, "max_manipulability": dex.max_manipulability() },
-        });
-        if let Some(c) = &coverage {
-            out["coverage"] = json!(c.fraction);
-            out["coverage_detail"] = coverage_json(c, ls);
-        }
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        let report = WorkspaceReport::new(&model, &options, &map, &dex, coverage.as_ref());
+        println!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(ExitCode::SUCCESS);
     }
     println!(
@@ -270,23 +244,6 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         );
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// JSON of a coverage report (model length unit).
-pub fn coverage_json(c: &CoverageReport, ls: f64) -> serde_json::Value {
-    json!({
-        "points": c.points,
-        "covered": c.covered,
-        "fraction": c.fraction,
-        "spacing": c.spacing * ls,
-        "analytic": c.analytic,
-        "uncovered": c.uncovered.iter().map(|u| json!({
-            "reason": u.reason.name(),
-            "count": u.count,
-            "min": (u.min * ls).as_slice(),
-            "max": (u.max * ls).as_slice(),
-        })).collect::<Vec<_>>(),
-    })
 }
 
 /// Prints a coverage report.

@@ -11,7 +11,9 @@
 //! every rounded candidate. Each design is a new [`Model`](crate::model::Model) compiled
 //! from the edited spec ([`Study::model_at`]): models stay immutable.
 //!
-//! Lengths in studies are in the model's length unit; reports use it too.
+//! Lengths in studies are in the model's length unit, and so are the numbers of
+//! [`OptimizationReport`]; its report form [`OptimizationSummary`] (the JSON of
+//! `pickarm optimize`) is SI.
 
 mod error;
 mod optimize;
@@ -20,8 +22,8 @@ mod study;
 
 pub use error::DesignError;
 pub use optimize::{
-    ObjectiveMap, OptimizationReport, evaluate_design, objective_value, optimize_study,
-    paper_objective,
+    EvaluationReport, ObjectiveMap, OptimizationReport, OptimizationSummary, evaluate_design,
+    objective_value, optimize_study, paper_objective,
 };
 pub use search::{Evaluation, SearchOptions, SearchResult, StopReason, minimize};
 pub use study::{

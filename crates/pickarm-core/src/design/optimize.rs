@@ -272,3 +272,247 @@ pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> 
         map,
     })
 }
+
+/// One evaluated design in report form, SI: the variable values by name (m), the
+/// objective (in [`OptimizationSummary::objective_unit`]), the coverage.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct EvaluationReport {
+    /// Variable values by name (m).
+    pub values: std::collections::BTreeMap<String, f64>,
+    /// The objective.
+    pub objective: f64,
+    /// Covered fraction of the zone.
+    pub coverage: f64,
+    /// Whether the coverage meets the requirement.
+    pub feasible: bool,
+}
+
+/// The result of [`optimize_study`] in report form: what `pickarm optimize --json`
+/// prints. SI: lengths in m; the objective in `objective_unit` (`m`, `m^2`, `m^3`), or,
+/// for a weighted sum of terms of different dimensions (which has no SI value), in the
+/// study's own units with `objective_unit` `null`. Constraint texts
+/// (`active_constraints`) quote the study file's numbers.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct OptimizationSummary {
+    /// The study file.
+    pub study: String,
+    /// The model's name.
+    pub model: String,
+    /// The model's length unit (a display hint: the numbers are SI).
+    pub length_unit: &'static str,
+    /// The objective (`paper`, `area`, `2*reach + volume`).
+    pub objective_kind: String,
+    /// Unit of every objective value (`null`: mixed dimensions, study units).
+    pub objective_unit: Option<String>,
+    /// The optimum's variable values by name (m).
+    pub optimum: std::collections::BTreeMap<String, f64>,
+    /// The optimum's objective.
+    pub objective: f64,
+    /// The optimum's covered fraction of the zone.
+    pub coverage: f64,
+    /// Whether the optimum meets the required coverage.
+    pub feasible: bool,
+    /// Required covered fraction.
+    pub required_coverage: f64,
+    /// Active constraints at the optimum, in words.
+    pub active_constraints: Vec<String>,
+    /// The rounded design's values (m; `null` without a rounding step).
+    pub rounded: Option<std::collections::BTreeMap<String, f64>>,
+    /// Its objective.
+    pub rounded_objective: Option<f64>,
+    /// Its coverage.
+    pub rounded_coverage: Option<f64>,
+    /// The manufacturing step (m).
+    pub rounding_step: Option<f64>,
+    /// Every rounding candidate evaluated.
+    pub rounding_candidates: Vec<EvaluationReport>,
+    /// The design as written in the model file.
+    pub initial: EvaluationReport,
+    /// Evaluations of the search.
+    pub evaluations: usize,
+    /// `mesh converged` or `evaluation budget`.
+    pub stop: &'static str,
+    /// Final mesh size per variable (m).
+    pub final_step: Vec<f64>,
+}
+
+impl ObjectiveTerm {
+    /// The power of length the term has (paper and area 2, volume 3, reach 1).
+    pub fn length_dimension(self) -> i32 {
+        match self {
+            Self::Paper | Self::Area => 2,
+            Self::Volume => 3,
+            Self::Reach => 1,
+        }
+    }
+}
+
+impl OptimizationSummary {
+    /// The summary of `report`, the result of [`optimize_study`] on `study`.
+    pub fn new(study: &Study, report: &OptimizationReport) -> Self {
+        let per_m = study.base.display_units().length.from_si();
+        let si = |x: f64| x / per_m;
+        let dims: Vec<i32> = study
+            .objective
+            .terms
+            .iter()
+            .map(|(t, _)| t.length_dimension())
+            .collect();
+        let dim = dims.iter().all(|d| *d == dims[0]).then_some(dims[0]);
+        let objective_si = |v: f64| dim.map_or(v, |k| v / per_m.powi(k));
+        let values = |x: &[f64]| {
+            report
+                .variables
+                .iter()
+                .cloned()
+                .zip(x.iter().map(|v| si(*v)))
+                .collect::<std::collections::BTreeMap<_, _>>()
+        };
+        let eval = |e: &Evaluation| EvaluationReport {
+            values: values(&e.x),
+            objective: objective_si(e.objective),
+            coverage: e.coverage,
+            feasible: e.feasible,
+        };
+        let objective_kind = study
+            .objective
+            .terms
+            .iter()
+            .map(|(t, w)| {
+                if *w == 1.0 {
+                    t.name().to_string()
+                } else {
+                    format!("{w}*{}", t.name())
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(" + ");
+        Self {
+            study: study.file.clone(),
+            model: study.base.name().to_string(),
+            length_unit: study.base.display_units().length.symbol(),
+            objective_kind,
+            objective_unit: dim.map(|k| if k == 1 { "m".into() } else { format!("m^{k}") }),
+            optimum: values(&report.optimum.x),
+            objective: objective_si(report.optimum.objective),
+            coverage: report.optimum.coverage,
+            feasible: report.optimum.feasible,
+            required_coverage: study.min_coverage,
+            active_constraints: report.active.clone(),
+            rounded: report.rounded.as_ref().map(|r| values(&r.x)),
+            rounded_objective: report.rounded.as_ref().map(|r| objective_si(r.objective)),
+            rounded_coverage: report.rounded.as_ref().map(|r| r.coverage),
+            rounding_step: study.rounding_step.map(si),
+            rounding_candidates: report.rounding_candidates.iter().map(eval).collect(),
+            initial: eval(&report.initial),
+            evaluations: report.search.evaluations,
+            stop: match report.search.stop {
+                StopReason::MeshConverged => "mesh converged",
+                StopReason::EvaluationBudget => "evaluation budget",
+            },
+            final_step: report.search.final_step.iter().map(|s| si(*s)).collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod report_tests {
+    use super::*;
+    use crate::design::parse_study_str;
+
+    fn study(objective: &str) -> Study {
+        parse_study_str(
+            &format!(
+                "model = \"eggplant\"\nobjective = {objective}\n[zone]\nunit = \"mm\"\n\
+                 box = {{ min = [800, 0, 340], max = [800, 0, 340] }}\n\
+                 [[variables]]\nname = \"x1\"\nlink = 2\nfield = \"a\"\nbounds = [200, 500]\n\
+                 [[variables]]\nname = \"x2\"\nlink = 3\nfield = \"a\"\nbounds = [200, 500]\n\
+                 [rounding]\nstep = 50\n"
+            ),
+            "s.toml",
+            None,
+        )
+        .unwrap()
+    }
+
+    fn eval(x: [f64; 2], objective: f64) -> Evaluation {
+        Evaluation {
+            x: x.to_vec(),
+            objective,
+            coverage: 1.0,
+            feasible: true,
+        }
+    }
+
+    fn report(optimum: Evaluation, rounded: Evaluation) -> OptimizationReport {
+        OptimizationReport {
+            variables: vec!["x1".into(), "x2".into()],
+            initial: eval([350.0, 350.0], paper_objective(350.0, 350.0)),
+            optimum: optimum.clone(),
+            active: vec!["coverage >= 100 %".into()],
+            binding: Vec::new(),
+            rounded: Some(rounded.clone()),
+            rounding_candidates: vec![rounded],
+            search: SearchResult {
+                best: optimum,
+                grid: Vec::new(),
+                grid_points: 21,
+                evaluations: 123,
+                final_step: vec![0.004, 0.008],
+                stop: StopReason::MeshConverged,
+                last_poll: Vec::new(),
+            },
+            map: ObjectiveMap {
+                x_name: "x1".into(),
+                y_name: Some("x2".into()),
+                xs: Vec::new(),
+                ys: Vec::new(),
+                values: Vec::new(),
+            },
+        }
+    }
+
+    #[test]
+    fn optimization_summary_is_si() {
+        let s = study("\"paper\"");
+        let (x1, x2) = (312.0, 335.0);
+        let r = report(
+            eval([x1, x2], paper_objective(x1, x2)),
+            eval([350.0, 350.0], paper_objective(350.0, 350.0)),
+        );
+        let sum = OptimizationSummary::new(&s, &r);
+        // Lengths in m.
+        assert_eq!(sum.optimum["x1"], 0.312);
+        assert_eq!(sum.optimum["x2"], 0.335);
+        assert_eq!(sum.rounded.as_ref().unwrap()["x1"], 0.35);
+        assert_eq!(sum.rounding_step, Some(0.05));
+        assert!(
+            (sum.final_step[0] - 4e-6).abs() < 1e-20 && (sum.final_step[1] - 8e-6).abs() < 1e-20
+        );
+        // Eq. 1 is quadratic in the lengths: evaluated in m directly (second route).
+        let direct = paper_objective(0.312, 0.335);
+        assert!(
+            (sum.objective - direct).abs() < 1e-15 * direct,
+            "{} vs {direct}",
+            sum.objective
+        );
+        assert_eq!(sum.objective_unit.as_deref(), Some("m^2"));
+        assert!((sum.initial.objective - paper_objective(0.35, 0.35)).abs() < 1e-15);
+        assert_eq!((sum.evaluations, sum.stop), (123, "mesh converged"));
+        assert_eq!((sum.model.as_str(), sum.length_unit), ("eggplant", "mm"));
+        let v = serde_json::to_value(&sum).unwrap();
+        assert_eq!(v["rounded"]["x2"], 0.35);
+        assert_eq!(v["objective_kind"], "paper");
+
+        // A sum of terms of different dimensions has no SI value: kept, unit null.
+        let s = study("{ reach = 2.0, area = 1.0 }");
+        let r = report(eval([300.0, 300.0], 1234.5), eval([300.0, 300.0], 1234.5));
+        let sum = OptimizationSummary::new(&s, &r);
+        assert_eq!((sum.objective, sum.objective_unit), (1234.5, None));
+        assert!(
+            sum.objective_kind.contains("2*reach"),
+            "{}",
+            sum.objective_kind
+        );
+    }
+}

@@ -189,18 +189,21 @@ struct VariableSpec {
     name: Spanned<String>,
     link: Option<Spanned<i64>>,
     field: Spanned<String>,
+    #[serde(deserialize_with = "crate::model::numbers::array")]
     bounds: Spanned<[f64; 2]>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ConstraintSpec {
+    #[serde(default, deserialize_with = "crate::model::numbers::opt_number")]
     coverage: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RoundingSpec {
+    #[serde(deserialize_with = "crate::model::numbers::number")]
     step: Spanned<f64>,
 }
 
@@ -208,6 +211,7 @@ struct RoundingSpec {
 #[serde(deny_unknown_fields)]
 struct SolverSpec {
     grid: Option<Spanned<i64>>,
+    #[serde(default, deserialize_with = "crate::model::numbers::opt_number")]
     min_step: Option<Spanned<f64>>,
     max_evaluations: Option<Spanned<i64>>,
     seed: Option<Spanned<i64>>,
@@ -240,12 +244,10 @@ pub fn load_study(name_or_path: &str) -> Result<Study, DesignError> {
         return parse_study_str(text, &format!("<builtin:{name_or_path}_study>"), None);
     }
     let path = Path::new(name_or_path);
-    if path.exists() {
+    // A file, or something there that is not one (a directory, a link loop): its error.
+    if std::fs::symlink_metadata(path).is_ok() {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
-            file: file.clone(),
-            message: e.to_string(),
-        })?;
+        let text = crate::model::read_model_text(path)?;
         return parse_study_str(&text, &file, path.parent());
     }
     Err(DesignError::UnknownStudy {

@@ -282,6 +282,24 @@ impl Node {
         }
     }
 
+    /// The deepest node of the tree whose span is `span` (derivatives keep the spans of
+    /// the source nodes they come from, so several may share one).
+    pub(crate) fn find_span(&self, span: Span) -> Option<&Node> {
+        let children: Vec<&Node> = match &self.kind {
+            Kind::Num { .. } | Kind::Time | Kind::Const(_) => Vec::new(),
+            Kind::Neg(a) => vec![a],
+            Kind::Binary(_, a, b) => vec![a, b],
+            Kind::Call(_, args) => args.iter().collect(),
+            Kind::Spline { x, z, .. } => vec![x, z],
+        };
+        // Only subtrees whose span covers `span` can hold it.
+        let inside = children
+            .into_iter()
+            .filter(|c| c.span.start <= span.start && span.end <= c.span.end)
+            .find_map(|c| c.find_span(span));
+        inside.or_else(|| (self.span == span).then_some(self))
+    }
+
     /// Number of nodes in the tree.
     pub(crate) fn size(&self) -> usize {
         1 + match &self.kind {

@@ -5,10 +5,41 @@
 //! growth through MAX, ABS or STEP). Kinks follow the branch the value itself takes:
 //! see the module documentation of [`crate::expr`].
 
+use std::cell::Cell;
 use std::f64::consts::{FRAC_PI_2, LN_10, PI};
 
 use super::ast::{BinOp, Func, Kind, Node};
 use super::simplify::{add, call, div, if3, is_zero, mul, neg, num, pow, sub};
+
+thread_local! {
+    /// Nodes the derivative being built may still copy ([`derivative_within`]).
+    static BUDGET: Cell<usize> = const { Cell::new(usize::MAX) };
+}
+
+/// A copy of `n` for the derivative, charged to the budget; once the budget is spent,
+/// a zero stands in (the result is discarded by [`derivative_within`]).
+fn cl(n: &Node) -> Node {
+    let left = BUDGET.with(Cell::get);
+    if left == usize::MAX {
+        return n.clone();
+    }
+    let size = n.size();
+    BUDGET.with(|b| b.set(left.saturating_sub(size)));
+    if size >= left {
+        num(0.0, n.span)
+    } else {
+        n.clone()
+    }
+}
+
+/// [`derivative`] copying at most about `budget` nodes: `None` when it would need more
+/// (a derivative of an expression of size `n` and depth `d` can have `n * d` nodes).
+pub(crate) fn derivative_within(n: &Node, budget: usize) -> Option<Node> {
+    let outer = BUDGET.with(|b| b.replace(budget.min(usize::MAX - 1)));
+    let d = derivative(n);
+    let left = BUDGET.with(|b| b.replace(outer));
+    (left > 0 && d.size() <= budget).then_some(d)
+}
 
 /// `d node / d TIME`, simplified.
 pub(crate) fn derivative(n: &Node) -> Node {
@@ -33,8 +64,8 @@ pub(crate) fn derivative(n: &Node) -> Node {
             let inner = Node::new(
                 Kind::Spline {
                     kind: *kind,
-                    x: x.clone(),
-                    z: z.clone(),
+                    x: Box::new(cl(x)),
+                    z: Box::new(cl(z)),
                     table: table.clone(),
                     order: order + 1,
                 },
@@ -51,7 +82,7 @@ fn times(d: Node, x: &Node) -> Node {
         d
     } else {
         let s = d.span;
-        mul(d, x.clone(), s)
+        mul(d, cl(x), s)
     }
 }
 
@@ -65,40 +96,40 @@ fn binary(op: BinOp, a: &Node, b: &Node, n: &Node) -> Node {
     match op {
         BinOp::Add => add(da, db, s),
         BinOp::Sub => sub(da, db, s),
-        BinOp::Mul => add(times(da, b), mul(a.clone(), db, s), s),
+        BinOp::Mul => add(times(da, b), mul(cl(a), db, s), s),
         BinOp::Div => {
             if is_zero(&db) {
-                return div(da, b.clone(), s);
+                return div(da, cl(b), s);
             }
-            let numerator = sub(times(da, b), mul(a.clone(), db, s), s);
-            div(numerator, pow(b.clone(), num(2.0, s), s), s)
+            let numerator = sub(times(da, b), mul(cl(a), db, s), s);
+            div(numerator, pow(cl(b), num(2.0, s), s), s)
         }
         BinOp::Pow => match (is_zero(&da), is_zero(&db)) {
             (true, true) => num(0.0, s),
             (false, true) => {
-                let lowered = sub(b.clone(), num(1.0, s), s);
-                let scale = mul(b.clone(), pow(a.clone(), lowered, s), s);
+                let lowered = sub(cl(b), num(1.0, s), s);
+                let scale = mul(cl(b), pow(cl(a), lowered, s), s);
                 mul(scale, da, s)
             }
             (true, false) => {
-                let log = call(Func::Log, vec![a.clone()], s);
-                mul(mul(n.clone(), log, s), db, s)
+                let log = call(Func::Log, vec![cl(a)], s);
+                mul(mul(cl(n), log, s), db, s)
             }
             (false, false) => {
-                let log = call(Func::Log, vec![a.clone()], s);
-                let inner = add(mul(db, log, s), div(mul(b.clone(), da, s), a.clone(), s), s);
-                mul(n.clone(), inner, s)
+                let log = call(Func::Log, vec![cl(a)], s);
+                let inner = add(mul(db, log, s), div(mul(cl(b), da, s), cl(a), s), s);
+                mul(cl(n), inner, s)
             }
         },
     }
 }
 
 fn f1(func: Func, u: &Node, s: super::error::Span) -> Node {
-    call(func, vec![u.clone()], s)
+    call(func, vec![cl(u)], s)
 }
 
 fn square(u: &Node, s: super::error::Span) -> Node {
-    pow(u.clone(), num(2.0, s), s)
+    pow(cl(u), num(2.0, s), s)
 }
 
 /// `IF(c: a, b, d)` with constant branches.
@@ -126,7 +157,7 @@ fn function(func: Func, args: &[Node], n: &Node) -> Node {
                 (Some(a), Some(b), Some(c)) => (a, b, c),
                 _ => return num(0.0, s),
             };
-            return if3(args[0].clone(), e2, e3, e4, s);
+            return if3(cl(&args[0]), e2, e3, e4, s);
         }
         _ => {}
     }
@@ -148,11 +179,11 @@ fn function(func: Func, args: &[Node], n: &Node) -> Node {
         Func::Sinh => mul(f1(Func::Cosh, u, s), du, s),
         Func::Cosh => mul(f1(Func::Sinh, u, s), du, s),
         Func::Tanh => div(du, square(&f1(Func::Cosh, u, s), s), s),
-        Func::Exp => mul(n.clone(), du, s),
-        Func::Log => div(du, u.clone(), s),
-        Func::Log10 => div(du, mul(num(LN_10, s), u.clone(), s), s),
-        Func::Sqrt => div(du, mul(num(2.0, s), n.clone(), s), s),
-        Func::Abs => mul(du, gate(u.clone(), -1.0, 1.0, 1.0, s), s),
+        Func::Exp => mul(cl(n), du, s),
+        Func::Log => div(du, cl(u), s),
+        Func::Log10 => div(du, mul(num(LN_10, s), cl(u), s), s),
+        Func::Sqrt => div(du, mul(num(2.0, s), cl(n), s), s),
+        Func::Abs => mul(du, gate(cl(u), -1.0, 1.0, 1.0, s), s),
         // AINT and ANINT are piecewise constant.
         _ => num(0.0, s),
     }
@@ -165,11 +196,11 @@ fn binary_function(func: Func, a: &Node, b: &Node, n: &Node) -> Node {
     if is_zero(&da) && is_zero(&db) {
         return da;
     }
-    let diff = || sub(a.clone(), b.clone(), s);
+    let diff = || sub(cl(a), cl(b), s);
     match func {
         Func::Atan2 => {
             // a = y, b = x: (x*y' - y*x') / (x^2 + y^2)
-            let numerator = sub(mul(b.clone(), da, s), mul(a.clone(), db, s), s);
+            let numerator = sub(mul(cl(b), da, s), mul(cl(a), db, s), s);
             div(numerator, add(square(b, s), square(a, s), s), s)
         }
         Func::Dim => mul(sub(da, db, s), gate(diff(), 0.0, 0.0, 1.0, s), s),
@@ -184,12 +215,12 @@ fn binary_function(func: Func, a: &Node, b: &Node, n: &Node) -> Node {
             s,
         ),
         Func::Mod => {
-            let whole = call(Func::Aint, vec![div(a.clone(), b.clone(), s)], s);
+            let whole = call(Func::Aint, vec![div(cl(a), cl(b), s)], s);
             sub(da, times(db, &whole), s)
         }
         Func::Sign => {
-            let d = times(da, &gate(a.clone(), -1.0, 1.0, 1.0, s));
-            times(d, &gate(b.clone(), -1.0, 1.0, 1.0, s))
+            let d = times(da, &gate(cl(a), -1.0, 1.0, 1.0, s));
+            times(d, &gate(cl(b), -1.0, 1.0, 1.0, s))
         }
         _ => num(0.0, s),
     }
@@ -209,13 +240,13 @@ fn step(func: Func, args: &[Node], n: &Node) -> Node {
         derivative(x1),
         derivative(h1),
     );
-    let ends = call(func, vec![x.clone(), x0.clone(), dh0, x1.clone(), dh1], s);
-    let q = sub(x1.clone(), x0.clone(), s);
-    let d = div(sub(x.clone(), x0.clone(), s), q.clone(), s);
+    let ends = call(func, vec![cl(x), cl(x0), dh0, cl(x1), dh1], s);
+    let q = sub(cl(x1), cl(x0), s);
+    let d = div(sub(cl(x), cl(x0), s), cl(&q), s);
     // D' = (x' - x1' D - x0' (1 - D)) / (x1 - x0): each derivative used once.
     let rate = sub(
         sub(dx, times(dx1, &d), s),
-        times(dx0, &sub(num(1.0, s), d.clone(), s)),
+        times(dx0, &sub(num(1.0, s), cl(&d), s)),
         s,
     );
     if is_zero(&rate) {
@@ -223,37 +254,21 @@ fn step(func: Func, args: &[Node], n: &Node) -> Node {
     }
     let rate = div(rate, q, s);
     let shape = match func {
-        Func::Step => mul(
-            num(6.0, s),
-            mul(d.clone(), sub(num(1.0, s), d.clone(), s), s),
-            s,
-        ),
+        Func::Step => mul(num(6.0, s), mul(cl(&d), sub(num(1.0, s), cl(&d), s), s), s),
         Func::Step5 => mul(
             num(30.0, s),
-            square(&mul(d.clone(), sub(num(1.0, s), d.clone(), s), s), s),
+            square(&mul(cl(&d), sub(num(1.0, s), cl(&d), s), s), s),
             s,
         ),
         _ => mul(
             num(FRAC_PI_2, s),
-            f1(Func::Sin, &mul(num(PI, s), d.clone(), s), s),
+            f1(Func::Sin, &mul(num(PI, s), cl(&d), s), s),
             s,
         ),
     };
-    let middle = mul(sub(h1.clone(), h0.clone(), s), mul(shape, rate, s), s);
-    let inner = if3(
-        sub(x.clone(), x1.clone(), s),
-        middle,
-        num(0.0, s),
-        num(0.0, s),
-        s,
-    );
-    let gated = if3(
-        sub(x.clone(), x0.clone(), s),
-        num(0.0, s),
-        num(0.0, s),
-        inner,
-        s,
-    );
+    let middle = mul(sub(cl(h1), cl(h0), s), mul(shape, rate, s), s);
+    let inner = if3(sub(cl(x), cl(x1), s), middle, num(0.0, s), num(0.0, s), s);
+    let gated = if3(sub(cl(x), cl(x0), s), num(0.0, s), num(0.0, s), inner, s);
     add(ends, gated, s)
 }
 
@@ -261,11 +276,11 @@ fn step(func: Func, args: &[Node], n: &Node) -> Node {
 fn shf(args: &[Node], n: &Node) -> Node {
     let s = n.span;
     let (x, x0, a, w, phi, b) = (&args[0], &args[1], &args[2], &args[3], &args[4], &args[5]);
-    let u = sub(x.clone(), x0.clone(), s);
-    let angle = sub(mul(w.clone(), u.clone(), s), phi.clone(), s);
+    let u = sub(cl(x), cl(x0), s);
+    let angle = sub(mul(cl(w), cl(&u), s), cl(phi), s);
     let du = sub(derivative(x), derivative(x0), s);
     let dangle = sub(
-        add(times(derivative(w), &u), mul(w.clone(), du, s), s),
+        add(times(derivative(w), &u), mul(cl(w), du, s), s),
         derivative(phi),
         s,
     );
@@ -273,7 +288,7 @@ fn shf(args: &[Node], n: &Node) -> Node {
     let cos = f1(Func::Cos, &angle, s);
     let amplitude = add(
         times(derivative(a), &sin),
-        mul(a.clone(), mul(cos, dangle, s), s),
+        mul(cl(a), mul(cos, dangle, s), s),
         s,
     );
     add(amplitude, derivative(b), s)
@@ -285,7 +300,7 @@ fn series(func: Func, args: &[Node], n: &Node) -> Node {
     let s = n.span;
     let (x, x0, coeffs) = (&args[0], &args[1], &args[2..]);
     let du = sub(derivative(x), derivative(x0), s);
-    let head = || vec![x.clone(), x0.clone()];
+    let head = || vec![cl(x), cl(x0)];
     let mut own = head();
     own.extend(coeffs.iter().map(derivative));
     let own = call(func, own, s);
@@ -295,16 +310,16 @@ fn series(func: Func, args: &[Node], n: &Node) -> Node {
     let m = coeffs.len() - 1; // highest degree
     let lowered: Vec<Node> = match func {
         Func::Poly => (1..=m)
-            .map(|j| mul(num(j as f64, s), coeffs[j].clone(), s))
+            .map(|j| mul(num(j as f64, s), cl(&coeffs[j]), s))
             .collect(),
         _ => {
             // Chebyshev derivative recurrence: c[k-1] = c[k+1] + 2k a[k], c[0] halved.
             let mut c = vec![num(0.0, s); m + 2];
             for k in (1..=m).rev() {
-                let twice = mul(num(2.0 * k as f64, s), coeffs[k].clone(), s);
-                c[k - 1] = add(c[k + 1].clone(), twice, s);
+                let twice = mul(num(2.0 * k as f64, s), cl(&coeffs[k]), s);
+                c[k - 1] = add(cl(&c[k + 1]), twice, s);
             }
-            c[0] = mul(num(0.5, s), c[0].clone(), s);
+            c[0] = mul(num(0.5, s), cl(&c[0]), s);
             c.truncate(m);
             c
         }
@@ -318,14 +333,14 @@ fn series(func: Func, args: &[Node], n: &Node) -> Node {
 fn fourier(func: Func, args: &[Node], n: &Node) -> Node {
     let s = n.span;
     let (x, x0, w, coeffs) = (&args[0], &args[1], &args[2], &args[3..]);
-    let head = || vec![x.clone(), x0.clone(), w.clone()];
+    let head = || vec![cl(x), cl(x0), cl(w)];
     let mut own = head();
     own.extend(coeffs.iter().map(derivative));
     let own = call(func, own, s);
     // d(w*(x - x0)) / dt
-    let u = sub(x.clone(), x0.clone(), s);
+    let u = sub(cl(x), cl(x0), s);
     let du = sub(derivative(x), derivative(x0), s);
-    let dphase = add(times(derivative(w), &u), mul(w.clone(), du, s), s);
+    let dphase = add(times(derivative(w), &u), mul(cl(w), du, s), s);
     if is_zero(&dphase) || coeffs.len() < 2 {
         return own;
     }
@@ -340,7 +355,7 @@ fn fourier(func: Func, args: &[Node], n: &Node) -> Node {
         coeffs[1..]
             .iter()
             .enumerate()
-            .map(|(j, c)| mul(num((j + 1) as f64, s), c.clone(), s)),
+            .map(|(j, c)| mul(num((j + 1) as f64, s), cl(c), s)),
     );
     let swing = mul(call(other, args, s), dphase, s);
     if func == Func::Forcos {

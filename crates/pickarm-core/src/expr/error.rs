@@ -139,6 +139,18 @@ pub enum ParseError {
         /// The argument's span.
         span: Span,
     },
+    /// More tokens than [`MAX_EXPRESSION_NODES`](crate::limits::MAX_EXPRESSION_NODES).
+    #[error(
+        "expression of {tokens} tokens is longer than the limit of {limit} (see the README's Limits section)"
+    )]
+    TooLong {
+        /// Tokens in the expression.
+        tokens: usize,
+        /// The limit.
+        limit: usize,
+        /// The whole expression.
+        span: Span,
+    },
     /// Nesting deeper than [`MAX_DEPTH`](super::MAX_DEPTH) levels.
     #[error("expression nested more than {limit} levels deep")]
     TooDeep {
@@ -170,6 +182,7 @@ impl ParseError {
             | ParseError::NotAFunction { span, .. }
             | ParseError::MissingArguments { span, .. }
             | ParseError::InvalidSplineArgument { span, .. }
+            | ParseError::TooLong { span, .. }
             | ParseError::TooDeep { span, .. } => *span,
         }
     }
@@ -263,6 +276,27 @@ pub enum ExprError {
         /// Why.
         reason: String,
     },
+    /// The expression (with its derivatives) has more nodes than
+    /// [`MAX_EXPRESSION_NODES`](crate::limits::MAX_EXPRESSION_NODES).
+    #[error(
+        "the expression's derivatives would need more than {limit} nodes (the limit on expression size; see the README's Limits section)"
+    )]
+    TooLarge {
+        /// The limit.
+        limit: usize,
+        /// The whole expression.
+        span: Span,
+    },
+    /// A value that is not a finite number (an overflow such as `10**400`).
+    #[error("`{expression}` is {value}: the value is beyond the floating-point range")]
+    NotFinite {
+        /// The value (infinite or NaN).
+        value: f64,
+        /// The sub-expression that first went non-finite, as text (at most 60 characters).
+        expression: String,
+        /// Its span.
+        span: Span,
+    },
 }
 
 impl ExprError {
@@ -270,7 +304,10 @@ impl ExprError {
     pub fn span(&self) -> Option<Span> {
         match self {
             ExprError::Parse(e) => Some(e.span()),
-            ExprError::Domain { span, .. } | ExprError::UnknownTable { span, .. } => Some(*span),
+            ExprError::Domain { span, .. }
+            | ExprError::UnknownTable { span, .. }
+            | ExprError::NotFinite { span, .. }
+            | ExprError::TooLarge { span, .. } => Some(*span),
             ExprError::InvalidTable { .. } => None,
         }
     }
@@ -295,17 +332,47 @@ pub(crate) fn render_at(message: &str, source: &str, span: Span) -> String {
     let line_end = source[start..]
         .find('\n')
         .map_or(source.len(), |i| start + i);
-    let line = source[line_start..line_end].trim_end_matches('\r');
-    let pad: String = source[line_start..start]
+    let line: Vec<char> = source[line_start..line_end]
+        .trim_end_matches('\r')
         .chars()
-        .map(|c| if c == '\t' { '\t' } else { ' ' })
         .collect();
+    let col = source[line_start..start].chars().count();
     let width = source[start..end.min(line_end).max(start)]
         .chars()
         .count()
         .max(1);
-    format!("{message}\n  {line}\n  {pad}{}", "^".repeat(width))
+    // A long line is shown as a window around the span, marked with `...`.
+    let (from, to) = if line.len() <= RENDER_WIDTH {
+        (0, line.len())
+    } else {
+        let from = col
+            .saturating_sub(RENDER_WIDTH / 4)
+            .min(line.len() - RENDER_WIDTH);
+        (from, from + RENDER_WIDTH)
+    };
+    let shown: String = line[from..to].iter().collect();
+    let (head, tail) = (
+        if from > 0 { "..." } else { "" },
+        if to < line.len() { "..." } else { "" },
+    );
+    let pad: String = head
+        .chars()
+        .map(|_| ' ')
+        .chain(
+            line[from..col.clamp(from, to)]
+                .iter()
+                .map(|&c| if c == '\t' { '\t' } else { ' ' }),
+        )
+        .collect();
+    let carets = width.min(to.saturating_sub(col).max(1));
+    format!(
+        "{message}\n  {head}{shown}{tail}\n  {pad}{}",
+        "^".repeat(carets)
+    )
 }
+
+/// Characters of a source line [`render_at`] shows in full; longer lines are windowed.
+const RENDER_WIDTH: usize = 100;
 
 fn floor_char_boundary(s: &str, mut i: usize) -> usize {
     while i > 0 && !s.is_char_boundary(i) {

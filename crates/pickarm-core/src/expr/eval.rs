@@ -56,13 +56,20 @@ const INLINE_STACK: usize = 16;
 pub struct CompiledExpr {
     ops: Vec<Op>,
     spans: Vec<Span>,
+    /// The span of the node each instruction computes (for a non-finite result).
+    op_spans: Vec<Span>,
     tables: Vec<Arc<SplineTable>>,
     stack_size: usize,
+    /// The tree, to name the sub-expression of a non-finite result.
+    tree: Arc<Node>,
 }
 
 struct Compiler<'t> {
     ops: Vec<Op>,
     spans: Vec<Span>,
+    op_spans: Vec<Span>,
+    /// The span of the node being compiled.
+    cur: Span,
     available: &'t SplineTables,
     tables: Vec<Arc<SplineTable>>,
     names: Vec<String>,
@@ -75,6 +82,8 @@ pub(crate) fn compile(node: &Node, tables: &SplineTables) -> Result<CompiledExpr
     let mut c = Compiler {
         ops: Vec::new(),
         spans: Vec::new(),
+        op_spans: Vec::new(),
+        cur: node.span,
         available: tables,
         tables: Vec::new(),
         names: Vec::new(),
@@ -85,8 +94,10 @@ pub(crate) fn compile(node: &Node, tables: &SplineTables) -> Result<CompiledExpr
     Ok(CompiledExpr {
         ops: c.ops,
         spans: c.spans,
+        op_spans: c.op_spans,
         tables: c.tables,
         stack_size: c.max_depth + 2,
+        tree: Arc::new(node.clone()),
     })
 }
 
@@ -103,6 +114,7 @@ fn binop_value(op: BinOp, a: f64, b: f64) -> Result<f64, DomainError> {
 impl Compiler<'_> {
     fn emit(&mut self, op: Op, delta: isize) {
         self.ops.push(op);
+        self.op_spans.push(self.cur);
         self.depth = self.depth.saturating_add_signed(delta);
         self.max_depth = self.max_depth.max(self.depth);
     }
@@ -121,12 +133,20 @@ impl Compiler<'_> {
     /// Removes the last `n` instructions, which are constants.
     fn pop_consts(&mut self, n: usize) {
         self.ops.truncate(self.ops.len().saturating_sub(n));
+        self.op_spans.truncate(self.ops.len());
         self.depth = self.depth.saturating_sub(n);
     }
 
     /// Emits code leaving the value of `n` on the stack; returns its value when that
     /// code is a single constant (the last instruction).
     fn node(&mut self, n: &Node) -> Result<Option<f64>, ExprError> {
+        let outer = std::mem::replace(&mut self.cur, n.span);
+        let result = self.node_here(n);
+        self.cur = outer;
+        result
+    }
+
+    fn node_here(&mut self, n: &Node) -> Result<Option<f64>, ExprError> {
         Ok(match &n.kind {
             Kind::Num { .. } => self.constant(n.num_value().unwrap_or(f64::NAN)),
             Kind::Const(c) => self.constant(c.value()),
@@ -335,13 +355,47 @@ fn generic(op: BinOp, span: u32) -> Op {
 impl CompiledExpr {
     /// The value at `time`.
     #[inline]
+    ///
+    /// A result that is not finite (an overflow: `10**400`, `EXP(1000*TIME)` at 1 s) is
+    /// [`ExprError::NotFinite`], naming the first sub-expression that overflowed.
     pub fn eval(&self, time: f64) -> Result<f64, ExprError> {
+        let v = self.eval_with::<false>(time)?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            self.diagnose(time, v)
+        }
+    }
+
+    fn eval_with<const CHECK: bool>(&self, time: f64) -> Result<f64, ExprError> {
         if self.stack_size <= INLINE_STACK {
             let mut stack = [0.0; INLINE_STACK];
-            self.run(time, &mut stack)
+            self.run::<CHECK>(time, &mut stack)
         } else {
             let mut stack = vec![0.0; self.stack_size];
-            self.run(time, &mut stack)
+            self.run::<CHECK>(time, &mut stack)
+        }
+    }
+
+    /// Runs again checking every instruction, for the first non-finite value.
+    #[cold]
+    fn diagnose(&self, time: f64, value: f64) -> Result<f64, ExprError> {
+        match self.eval_with::<true>(time) {
+            Err(e) => Err(e),
+            Ok(_) => Err(self.not_finite(value, self.tree.span)),
+        }
+    }
+
+    #[cold]
+    fn not_finite(&self, value: f64, span: Span) -> ExprError {
+        let expression = self
+            .tree
+            .find_span(span)
+            .map_or_else(String::new, |n| super::print::node_text(n, 0));
+        ExprError::NotFinite {
+            value,
+            expression: shorten(&expression),
+            span,
         }
     }
 
@@ -365,12 +419,16 @@ impl CompiledExpr {
 
     /// Runs the program. `top` caches the top of the stack; `stack[..sp]` holds the
     /// values below it (the first slot is a dummy).
-    fn run(&self, time: f64, stack: &mut [f64]) -> Result<f64, ExprError> {
+    fn run<const CHECK: bool>(&self, time: f64, stack: &mut [f64]) -> Result<f64, ExprError> {
         let ops = &self.ops[..];
-        let mut top = 0.0;
+        let mut top: f64 = 0.0;
         let mut sp = 0;
         let mut pc = 0;
         while let Some(&op) = ops.get(pc) {
+            if CHECK && pc > 0 && !top.is_finite() {
+                let span = self.op_spans.get(pc - 1).copied().unwrap_or_default();
+                return Err(self.not_finite(top, span));
+            }
             pc += 1;
             match op {
                 Op::Const(c) => {
@@ -447,7 +505,25 @@ impl CompiledExpr {
                 Op::Jump(target) => pc = target as usize,
             }
         }
+        if CHECK && !top.is_finite() {
+            let span = self
+                .op_spans
+                .get(pc.saturating_sub(1))
+                .copied()
+                .unwrap_or_default();
+            return Err(self.not_finite(top, span));
+        }
         Ok(top)
+    }
+}
+
+/// At most 60 characters of `text`, with an ellipsis when cut.
+fn shorten(text: &str) -> String {
+    if text.chars().count() <= 60 {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(57).collect();
+        format!("{head}...")
     }
 }
 

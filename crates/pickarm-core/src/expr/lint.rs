@@ -135,14 +135,25 @@ fn large_bare(n: &Node) -> Option<f64> {
 }
 
 fn unit_warning(role: &str, lit: f64, span: Span) -> Warning {
-    let text = number_text(lit);
     Warning {
-        message: format!(
-            "{role} of {text} rad ({:.0} deg): did you mean {text}d?",
-            lit.to_degrees()
-        ),
+        message: format!("{role} of {}", angle_hint(lit)),
         span,
     }
+}
+
+fn angle_hint(lit: f64) -> String {
+    let text = number_text(lit);
+    format!(
+        "{text} rad ({:.0} deg): did you mean {text}d?",
+        lit.to_degrees()
+    )
+}
+
+/// The unit lint of a bare number read as an angle in radians (a joint value on the
+/// command line, a term of a drive): above 2 pi in magnitude it is more likely degrees
+/// without their `d`. Returns `"30 rad (1719 deg): did you mean 30d?"`, or `None`.
+pub fn bare_angle_hint(value: f64) -> Option<String> {
+    (value.is_finite() && value.abs() > TAU).then(|| angle_hint(value))
 }
 
 /// Walks the parts of a revolute drive whose value is an angle: terms of sums,

@@ -44,8 +44,10 @@
 //! allocation. Evaluation fails with [`ExprError::Domain`], carrying the span of the
 //! offending call or operator, on: SQRT of a negative, LOG/LOG10 of a non-positive,
 //! ASIN/ACOS outside [-1, 1], STEP/STEP5/HAVSIN with x0 >= x1, division by zero, MOD by
-//! zero, ATAN2(0, 0), `0**negative` and `negative**non-integer`. Other overflow follows
-//! IEEE arithmetic (EXP(1000) is infinite). An unknown spline table is reported when
+//! zero, ATAN2(0, 0), `0**negative` and `negative**non-integer`. A result that is not a
+//! finite number (an overflow: `10**400`, EXP(1000)) is [`ExprError::NotFinite`],
+//! naming the first sub-expression that overflowed; an overflow that the result does
+//! not depend on (`1/EXP(1000)` is 0) is not an error. An unknown spline table is reported when
 //! compiling ([`ExprError::UnknownTable`]).
 //!
 //! # Derivatives
@@ -81,6 +83,11 @@
 //! added to or subtracted from an angle (`145d - time`: "seconds added to an angle: did
 //! you mean 145d*time?") and SIN/COS/TAN of a bare TIME.
 //!
+//! # Reports
+//!
+//! [`ExprReport::evaluate`] samples a drive and its derivatives on a time grid, with
+//! the lint warnings: the JSON of `pickarm expr --json`.
+//!
 //! # Printing
 //!
 //! [`Expr`]'s `Display` writes canonical lower-case text (`180d*sin(75d*time - 90d) +
@@ -107,7 +114,7 @@ use std::fmt;
 
 pub use self::error::{DomainError, ExprError, ParseError, Span};
 pub use self::eval::{CompiledExpr, EvalContext};
-pub use self::lint::{LintMode, Warning};
+pub use self::lint::{LintMode, Warning, bare_angle_hint};
 pub use self::spline::{SplineTable, SplineTables};
 
 /// Deepest nesting the parser accepts (parentheses, calls, operator chains). Keeps
@@ -143,6 +150,20 @@ impl Expr {
         Expr {
             root: derivative::derivative(&self.root),
         }
+    }
+
+    /// [`Expr::derivative`] when it has at most
+    /// [`MAX_EXPRESSION_NODES`](crate::limits::MAX_EXPRESSION_NODES) nodes, else
+    /// [`ExprError::TooLarge`] (derivatives of long, deeply nested expressions grow with
+    /// size times depth).
+    pub fn try_derivative(&self) -> Result<Expr, ExprError> {
+        let limit = crate::limits::MAX_EXPRESSION_NODES;
+        derivative::derivative_within(&self.root, limit)
+            .map(|root| Expr { root })
+            .ok_or(ExprError::TooLarge {
+                limit,
+                span: self.root.span,
+            })
     }
 
     /// Unit lint warnings, sorted by position.
@@ -209,9 +230,13 @@ pub struct DriveSample {
 
 impl DriveFunction {
     /// Differentiates `expr` twice and compiles all three against `tables`.
+    ///
+    /// An expression whose derivatives would need more than
+    /// [`MAX_EXPRESSION_NODES`](crate::limits::MAX_EXPRESSION_NODES) nodes is
+    /// [`ExprError::TooLarge`].
     pub fn new(expr: &Expr, tables: &SplineTables) -> Result<DriveFunction, ExprError> {
-        let d1 = expr.derivative();
-        let d2 = d1.derivative();
+        let d1 = expr.try_derivative()?;
+        let d2 = d1.try_derivative()?;
         Ok(DriveFunction {
             value: expr.compile(tables)?,
             d1: d1.compile(tables)?,
@@ -242,5 +267,182 @@ impl DriveFunction {
     /// The compiled second time derivative.
     pub fn d2(&self) -> &CompiledExpr {
         &self.d2
+    }
+}
+
+/// One sample of [`ExprReport`]: the value and its exact first and second time
+/// derivatives (raw values: rad for angles, per s, per s^2).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ExprSample {
+    /// Time (s).
+    pub time: f64,
+    /// The value.
+    pub value: f64,
+    /// First time derivative.
+    pub d1: f64,
+    /// Second time derivative.
+    pub d2: f64,
+}
+
+/// A lint [`Warning`] in report form: the message and its byte range in the source.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+pub struct WarningReport {
+    /// What looks wrong, with a suggested fix.
+    pub message: String,
+    /// First byte of the span.
+    pub start: usize,
+    /// One past its last byte.
+    pub end: usize,
+}
+
+impl From<&Warning> for WarningReport {
+    fn from(w: &Warning) -> Self {
+        Self {
+            message: w.message.clone(),
+            start: w.span.start,
+            end: w.span.end,
+        }
+    }
+}
+
+/// Which of a drive's three functions failed in [`ExprReport::evaluate`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SampleStage {
+    /// The value.
+    Value,
+    /// The first time derivative.
+    FirstDerivative,
+    /// The second time derivative.
+    SecondDerivative,
+}
+
+impl SampleStage {
+    /// `value`, `first derivative`, `second derivative`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Value => "value",
+            Self::FirstDerivative => "first derivative",
+            Self::SecondDerivative => "second derivative",
+        }
+    }
+}
+
+/// A sample that failed: when, which function, and the evaluation error.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("at time {time} s, the {}: {error}", stage.name())]
+pub struct SampleError {
+    /// The time (s).
+    pub time: f64,
+    /// Value, first or second derivative.
+    pub stage: SampleStage,
+    /// The evaluation error (its span points into the source).
+    pub error: ExprError,
+}
+
+impl SampleError {
+    /// The message with the error rendered under `source` with carets.
+    pub fn render(&self, source: &str) -> String {
+        format!(
+            "at time {} s, the {}: {}",
+            self.time,
+            self.stage.name(),
+            self.error.render(source)
+        )
+    }
+}
+
+/// An expression sampled on a time grid with its lint warnings: what `pickarm expr
+/// --json` prints.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ExprReport {
+    /// The source text.
+    pub expression: String,
+    /// One sample per time, in order.
+    pub samples: Vec<ExprSample>,
+    /// Lint warnings, by position (byte offsets into `expression`).
+    pub warnings: Vec<WarningReport>,
+}
+
+impl ExprReport {
+    /// Samples `drive` (compiled from `expr`, parsed from `source`) at every time of
+    /// `times` and lints `expr` in `mode`. Each of value, first and second derivative
+    /// can fail on its own (SQRT(TIME) at 0 has a value but no finite derivative): the
+    /// error says which, and when.
+    pub fn evaluate(
+        source: &str,
+        expr: &Expr,
+        drive: &DriveFunction,
+        times: &[f64],
+        mode: LintMode,
+    ) -> Result<Self, SampleError> {
+        let mut samples = Vec::with_capacity(times.len());
+        for &time in times {
+            let at = |stage: SampleStage, f: &CompiledExpr| {
+                f.eval(time)
+                    .map_err(|error| SampleError { time, stage, error })
+            };
+            samples.push(ExprSample {
+                time,
+                value: at(SampleStage::Value, drive.value())?,
+                d1: at(SampleStage::FirstDerivative, drive.d1())?,
+                d2: at(SampleStage::SecondDerivative, drive.d2())?,
+            });
+        }
+        Ok(Self {
+            expression: source.to_string(),
+            samples,
+            warnings: expr.lint(mode).iter().map(WarningReport::from).collect(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod report_tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn report(src: &str, times: &[f64], mode: LintMode) -> Result<ExprReport, SampleError> {
+        let expr = Expr::parse(src).unwrap();
+        let drive = DriveFunction::new(&expr, SplineTables::empty()).unwrap();
+        ExprReport::evaluate(src, &expr, &drive, times, mode)
+    }
+
+    #[test]
+    fn expr_report_samples_the_paper_drive_by_hand() {
+        // f = pi sin(w t - pi/2) + pi with w = 75 deg/s; at t = 1.2 s the sine's argument
+        // is 0: f = pi, f' = pi w, f'' = 0; at t = 0: f = 0, f' = 0, f'' = pi w^2.
+        let src = "180d*sin(75d*time - 90d) + 180d";
+        let w = 75f64.to_radians();
+        let r = report(src, &[0.0, 1.2], LintMode::Revolute).unwrap();
+        assert_eq!(r.expression, src);
+        let (s0, s1) = (r.samples[0], r.samples[1]);
+        assert_eq!(s0.time, 0.0);
+        assert!(s0.value.abs() < 1e-12 && s0.d1.abs() < 1e-12);
+        assert!((s0.d2 - PI * w * w).abs() < 1e-12);
+        assert!((s1.value - PI).abs() < 1e-12 && (s1.d1 - PI * w).abs() < 1e-12);
+        assert!(s1.d2.abs() < 1e-12);
+        assert!(r.warnings.is_empty());
+        // The printed drive's bare 180: one warning over those three bytes.
+        let r = report("180*sin(75d*time - 90d) + 180d", &[0.0], LintMode::Revolute).unwrap();
+        assert_eq!(
+            (r.warnings.len(), r.warnings[0].start, r.warnings[0].end),
+            (1, 0, 3)
+        );
+        assert!(r.warnings[0].message.contains("did you mean 180d?"));
+        let v = serde_json::to_value(&r).unwrap();
+        assert_eq!(v["warnings"][0]["end"], 3);
+        assert_eq!(v["samples"][0]["time"], 0.0);
+    }
+
+    #[test]
+    fn expr_report_says_which_derivative_failed() {
+        let e = report("sqrt(time)", &[1.0, 0.0], LintMode::None).unwrap_err();
+        assert_eq!((e.time, e.stage), (0.0, SampleStage::FirstDerivative));
+        assert!(
+            e.render("sqrt(time)")
+                .starts_with("at time 0 s, the first derivative: division by zero"),
+            "{}",
+            e.render("sqrt(time)")
+        );
     }
 }

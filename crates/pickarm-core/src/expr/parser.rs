@@ -20,12 +20,22 @@ use super::lexer::{Tok, Token, tokenize};
 
 /// Names that are not functions.
 const NAMES: [&str; 4] = ["TIME", "PI", "DTOR", "RTOD"];
+/// Longest run of a sum or product joined left to right; longer chains are balanced.
+pub(crate) const CHAIN_RUN: usize = 16;
 /// Spline functions (parsed into their own node).
 const SPLINES: [&str; 2] = ["CUBSPL", "AKISPL"];
 
 /// Parses `src` into a tree.
 pub(crate) fn parse(src: &str) -> Result<Node, ParseError> {
     let toks = tokenize(src)?;
+    let limit = crate::limits::MAX_EXPRESSION_NODES;
+    if toks.len() > limit {
+        return Err(ParseError::TooLong {
+            tokens: toks.len(),
+            limit,
+            span: Span::new(0, src.len()),
+        });
+    }
     let mut parser = Parser {
         toks,
         pos: 0,
@@ -95,32 +105,74 @@ impl<'a> Parser<'a> {
 
     fn expr(&mut self) -> Parsed {
         use super::ast::BinOp;
-        let mut lhs = self.term()?;
+        let mut items = vec![(BinOp::Add, Some(self.term()?))];
         loop {
             let op = match self.peek().tok {
                 Tok::Plus => BinOp::Add,
                 Tok::Minus => BinOp::Sub,
-                _ => return Ok(lhs),
+                _ => return Self::chain(&mut items),
             };
             self.advance();
-            let rhs = self.term()?;
-            lhs = Self::binary(op, lhs, rhs)?;
+            items.push((op, Some(self.term()?)));
         }
     }
 
     fn term(&mut self) -> Parsed {
         use super::ast::BinOp;
-        let mut lhs = self.unary()?;
+        let mut items = vec![(BinOp::Mul, Some(self.unary()?))];
         loop {
             let op = match self.peek().tok {
                 Tok::Star => BinOp::Mul,
                 Tok::Slash => BinOp::Div,
-                _ => return Ok(lhs),
+                _ => return Self::chain(&mut items),
             };
             self.advance();
-            let rhs = self.unary()?;
-            lhs = Self::binary(op, lhs, rhs)?;
+            items.push((op, Some(self.unary()?)));
         }
+    }
+
+    /// Joins a flat chain of sums or of products: up to [`CHAIN_RUN`] operands left to
+    /// right as written (`a - b + c = (a - b) + c`), a longer chain as a balanced tree of
+    /// such runs, so its depth grows with the logarithm of its length (a sum of 20,000
+    /// terms is about 15 levels deep, not 20,000). `items[0].0` is ignored; each other
+    /// operator applies to its operand. A group that starts with `-` (`/`) has the
+    /// operators inside it inverted: `a - b + c - d = (a - b) - (c - d)`.
+    fn chain(items: &mut [(super::ast::BinOp, Option<(Node, usize)>)]) -> Parsed {
+        use super::ast::BinOp;
+        let positive = |op: BinOp| matches!(op, BinOp::Add | BinOp::Mul);
+        // The operator of item `i` relative to the first item of its group.
+        let relative = |first: BinOp, op: BinOp| {
+            if positive(first) == positive(op) {
+                if matches!(op, BinOp::Add | BinOp::Sub) {
+                    BinOp::Add
+                } else {
+                    BinOp::Mul
+                }
+            } else if matches!(op, BinOp::Add | BinOp::Sub) {
+                BinOp::Sub
+            } else {
+                BinOp::Div
+            }
+        };
+        let take = |item: &mut (BinOp, Option<(Node, usize)>)| {
+            item.1.take().expect("each operand is joined once")
+        };
+        if items.len() <= CHAIN_RUN {
+            let first = items[0].0;
+            let mut lhs = take(&mut items[0]);
+            for item in items[1..].iter_mut() {
+                let op = relative(first, item.0);
+                lhs = Self::binary(op, lhs, take(item))?;
+            }
+            return Ok(lhs);
+        }
+        let first = items[0].0;
+        let mid = items.len() / 2;
+        let op = relative(first, items[mid].0);
+        let (left, right) = items.split_at_mut(mid);
+        let lhs = Self::chain(left)?;
+        let rhs = Self::chain(right)?;
+        Self::binary(op, lhs, rhs)
     }
 
     fn unary(&mut self) -> Parsed {

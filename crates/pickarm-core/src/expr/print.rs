@@ -60,13 +60,25 @@ pub(crate) fn write_node(out: &mut impl Write, node: &Node, min: u8) -> fmt::Res
             write_node(out, x, UNARY)?;
         }
         Kind::Binary(op, l, r) => {
-            let (text, lmin, rmin) = match op {
+            let (text, mut lmin, rmin) = match op {
                 BinOp::Add => (" + ", ADD, MUL),
                 BinOp::Sub => (" - ", ADD, MUL),
                 BinOp::Mul => ("*", MUL, UNARY),
                 BinOp::Div => ("/", MUL, UNARY),
                 BinOp::Pow => ("**", ATOM, UNARY),
             };
+            // A join of two groups of the same level (a long chain the parser balanced,
+            // or `a + b + (c + d)`) parenthesises both sides, so that the text parses
+            // back to the same tree: `(a + b) + (c + d)`.
+            // A left-to-right run longer than the parser keeps as written
+            // (`CHAIN_RUN`) is written with its left part in parentheses for the same
+            // reason.
+            if lmin < ATOM
+                && precedence(l) == lmin
+                && (precedence(r) == lmin || run_length(node, lmin) > super::parser::CHAIN_RUN)
+            {
+                lmin = rmin;
+            }
             write_node(out, l, lmin)?;
             out.write_str(text)?;
             write_node(out, r, rmin)?;
@@ -109,6 +121,23 @@ pub(crate) fn write_node(out: &mut impl Write, node: &Node, min: u8) -> fmt::Res
         out.write_char(')')?;
     }
     Ok(())
+}
+
+/// The operands of the left-to-right run of level `level` (sums or products) that ends
+/// at `node`, as printed without parentheses.
+fn run_length(node: &Node, level: u8) -> usize {
+    let mut n = 1;
+    let mut at = node;
+    while precedence(at) == level {
+        match &at.kind {
+            Kind::Binary(_, l, _) => {
+                n += 1;
+                at = l;
+            }
+            _ => break,
+        }
+    }
+    n
 }
 
 /// `node` as text, in parentheses when its precedence is below `min`.

@@ -266,3 +266,161 @@ pub(crate) fn joint_axis(
     };
     (f.rotation.column(2).into_owned(), f.translation)
 }
+
+/// A pose in report form, SI: the origin (m), the homogeneous matrix as 4 rows
+/// (`world_from_frame`, translation in m) and the fixed-axis roll-pitch-yaw (rad,
+/// `R = Rz(yaw) Ry(pitch) Rx(roll)`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PoseReport {
+    /// Origin `[x, y, z]` (m).
+    pub position: [f64; 3],
+    /// The 4 x 4 matrix, row by row.
+    pub matrix: [[f64; 4]; 4],
+    /// Roll, pitch, yaw (rad).
+    pub rpy: [f64; 3],
+}
+
+impl PoseReport {
+    /// The report form of `pose`.
+    pub fn new(pose: &Pose) -> Self {
+        let t = &pose.translation;
+        Self {
+            position: [t.x, t.y, t.z],
+            matrix: pose.to_rows(1.0),
+            rpy: crate::spatial::rpy_from_rotation(&pose.rotation),
+        }
+    }
+}
+
+/// One frame of [`FkReport::frames`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FrameReport {
+    /// `base`, then the joint names (frame i after joint i).
+    pub name: String,
+    /// `world_from_frame` as 4 rows (translation in m).
+    pub matrix: [[f64; 4]; 4],
+}
+
+/// Forward kinematics at one configuration in report form: what `pickarm fk --json`
+/// prints. SI: joints in rad / m, translations in m; `length_unit` is the model's
+/// length unit, a display hint only.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FkReport {
+    /// The model's name.
+    pub model: String,
+    /// The model's length unit (`mm`, `m`): a display hint, the numbers are SI.
+    pub length_unit: &'static str,
+    /// The joint values (rad / m).
+    pub joints: Vec<f64>,
+    /// The joint names, base to tip.
+    pub joint_names: Vec<String>,
+    /// The gripper (tool) pose.
+    pub tool: PoseReport,
+    /// Every joint frame, base first (only when asked for).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frames: Option<Vec<FrameReport>>,
+}
+
+/// [`FkReport`] of `model` at `q` (rad / m), with every joint frame when `frames`.
+/// Errors: `q` of the wrong length ([`IkError::WrongJointCount`](super::ik::IkError)).
+pub fn fk_report(model: &Model, q: &[f64], frames: bool) -> Result<FkReport, super::ik::IkError> {
+    super::check_len(model, q)?;
+    let mut data = KinematicsData::new(model);
+    compute_forward_kinematics(model, &mut data, q);
+    let frames = frames.then(|| {
+        (0..=model.dof())
+            .map(|i| FrameReport {
+                name: if i == 0 {
+                    "base".to_string()
+                } else {
+                    model.joints()[i - 1].name().to_string()
+                },
+                matrix: get_frame(&data, i).to_rows(1.0),
+            })
+            .collect()
+    });
+    Ok(FkReport {
+        model: model.name().to_string(),
+        length_unit: model.display_units().length.symbol(),
+        joints: q.to_vec(),
+        joint_names: model
+            .joints()
+            .iter()
+            .map(|j| j.name().to_string())
+            .collect(),
+        tool: PoseReport::new(get_gripper_pose(&data)),
+        frames,
+    })
+}
+
+#[cfg(test)]
+mod report_tests {
+    use super::*;
+
+    /// The paper's eq. 4 in closed form (m): a planar arm in the waist's vertical plane,
+    /// `r = L2 c2 + L3 c23 + L4 c234`, `z = L1 + L2 s2 + L3 s23 + L4 s234`.
+    fn eq4(q: &[f64]) -> [f64; 3] {
+        let (l1, l2, l3, l4) = (0.340, 0.350, 0.350, 0.180);
+        let (a2, a23, a234) = (q[1], q[1] + q[2], q[1] + q[2] + q[3]);
+        let r = l2 * a2.cos() + l3 * a23.cos() + l4 * a234.cos();
+        let z = l1 + l2 * a2.sin() + l3 * a23.sin() + l4 * a234.sin();
+        [r * q[0].cos(), r * q[0].sin(), z]
+    }
+
+    #[test]
+    fn fk_report_is_si_and_matches_eq_4() {
+        let model = crate::model::builtin_model("eggplant").unwrap();
+        let q = [
+            0.4,
+            30f64.to_radians(),
+            -45f64.to_radians(),
+            -40f64.to_radians(),
+        ];
+        let r = fk_report(&model, &q, true).unwrap();
+        let want = eq4(&q);
+        for (k, w) in want.iter().enumerate() {
+            assert!((r.tool.position[k] - w).abs() < 1e-12, "{k}: {r:?}");
+            assert_eq!(r.tool.matrix[k][3], r.tool.position[k]);
+        }
+        // The approach (gripper z) is the last link's direction (C1 C234, S1 C234, S234).
+        let a234 = q[1] + q[2] + q[3];
+        let approach = [q[0].cos() * a234.cos(), q[0].sin() * a234.cos(), a234.sin()];
+        for (k, a) in approach.iter().enumerate() {
+            assert!((r.tool.matrix[k][2] - a).abs() < 1e-12);
+        }
+        // rpy rebuilds the rotation.
+        let back = crate::spatial::rotation_from_rpy(r.tool.rpy);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((back[(i, j)] - r.tool.matrix[i][j]).abs() < 1e-12);
+            }
+        }
+        assert_eq!(r.length_unit, "mm");
+        assert_eq!(r.joints, q.to_vec());
+        assert_eq!(r.joint_names, ["waist", "shoulder", "elbow", "wrist"]);
+        let frames = r.frames.as_ref().unwrap();
+        let names: Vec<&str> = frames.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names, ["base", "waist", "shoulder", "elbow", "wrist"]);
+        // Frame 0 is the base: the shoulder axis 340 mm up.
+        assert!((frames[0].matrix[2][3] - 0.34).abs() < 1e-15);
+        // Frame 4 (wrist) is the gripper centre here (zero tool translation).
+        assert!((frames[4].matrix[0][3] - want[0]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn fk_report_serializes_the_documented_keys() {
+        let model = crate::model::builtin_model("eggplant").unwrap();
+        let v = serde_json::to_value(fk_report(&model, &[0.0; 4], false).unwrap()).unwrap();
+        let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        assert_eq!(
+            keys,
+            ["joint_names", "joints", "length_unit", "model", "tool"],
+            "no frames unless asked"
+        );
+        // SI: 880 mm out, 340 mm up.
+        let p = &v["tool"]["position"];
+        assert!((p[0].as_f64().unwrap() - 0.88).abs() < 1e-12, "{p}");
+        assert!((p[2].as_f64().unwrap() - 0.34).abs() < 1e-12, "{p}");
+        assert!(fk_report(&model, &[0.0; 3], false).is_err());
+    }
+}

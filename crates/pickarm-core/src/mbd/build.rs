@@ -4,10 +4,10 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::equations::{MarkerGeom, Source, displacement_primitive, joint_equations};
 use super::function::MotionFunction;
-use super::mechanism::MassOrigin;
+use super::mechanism::{DEFAULT_END_TIME, MassOrigin};
 use super::mechanism::{
     Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId,
-    MotionType, Part, PartId, SimulationSettings,
+    MotionType, Part, PartId,
 };
 use crate::kinematics::gripper_pose;
 use crate::model::{DisplayUnits, JointKind, Model, Shape, Visual, rotation_z_to};
@@ -30,18 +30,15 @@ pub(crate) struct Draft {
     pub motions: Vec<Motion>,
 }
 
-/// Everything besides the draft that a mechanism carries.
+/// Everything besides the draft that a mechanism carries (run settings and load
+/// warnings are not part of it: see [`super::LoadedMechanism`]).
 pub(crate) struct Settings {
     pub name: String,
     pub gravity: V3,
     pub floor: Option<f64>,
-    pub end: f64,
-    pub steps: usize,
-    pub outputs: Option<Vec<MarkerId>>,
     pub display: DisplayUnits,
     pub robot: Option<Model>,
     pub generated: bool,
-    pub warnings: Vec<String>,
 }
 
 impl Draft {
@@ -109,19 +106,7 @@ impl Draft {
                 prim,
             });
         }
-        let outputs = s.outputs.unwrap_or_else(|| {
-            match markers
-                .iter()
-                .position(|m| m.name == "gripper" && s.generated)
-            {
-                Some(g) => vec![MarkerId(g)],
-                None => (0..markers.len())
-                    .filter(|&k| markers[k].part != PartId::GROUND)
-                    .map(MarkerId)
-                    .collect(),
-            }
-        });
-        Mechanism {
+        let mut mech = Mechanism {
             name: s.name,
             parts: self.parts,
             markers,
@@ -129,18 +114,15 @@ impl Draft {
             motions: self.motions,
             gravity: s.gravity,
             floor: s.floor,
-            simulation: SimulationSettings {
-                end: s.end,
-                steps: s.steps,
-                outputs,
-            },
             display: s.display,
             robot: s.robot,
             generated: s.generated,
-            warnings: s.warnings,
             equations,
             measures,
-        }
+            tree: None,
+        };
+        mech.tree = super::recursive::Tree::of(&mech);
+        mech
     }
 }
 
@@ -293,23 +275,19 @@ fn visuals_geometry(
     }
 }
 
-/// The automatic mechanism of a robot chain (see [`draft_from_model`]): parts, markers
+/// The automatic mechanism of a robot chain (see `draft_from_model`): parts, markers
 /// and joints generated from the chain, standard gravity, no floor, no motions (so it
 /// has as many degrees of freedom as the robot has joints until motions are added in
 /// the model file's `[mechanism]`), output marker `gripper`.
 pub fn mechanism_from_model(model: &Model) -> Mechanism {
-    let (draft, warnings) = draft_from_model(model);
+    let (draft, _warnings) = draft_from_model(model);
     draft.finish(Settings {
         name: model.name().to_string(),
         gravity: V3::from(STANDARD_GRAVITY),
         floor: None,
-        end: 5.0,
-        steps: 500,
-        outputs: None,
         display: model.display_units(),
         robot: Some(model.clone()),
         generated: true,
-        warnings,
     })
 }
 
@@ -401,9 +379,10 @@ pub fn sweep_motions(mech: &Mechanism, duration: f64) -> Mechanism {
 }
 
 /// A mechanism ready to simulate: a robot's mechanism without motions (generated, or
-/// with parts whose joints are the robot's) gets the [`sweep_motions`] over its run's
-/// end time, with a note saying so; any other one is returned as it is.
-pub fn with_default_drive(mech: Mechanism) -> (Mechanism, Option<String>) {
+/// with parts whose joints are the robot's) gets the [`sweep_motions`] over
+/// `duration` seconds (the run's end time), with a note saying so; any other one is
+/// returned as it is.
+pub fn with_default_drive_over(mech: Mechanism, duration: f64) -> (Mechanism, Option<String>) {
     let chain_joints = mech.robot.as_ref().is_some_and(|robot| {
         mech.joints
             .iter()
@@ -413,13 +392,19 @@ pub fn with_default_drive(mech: Mechanism) -> (Mechanism, Option<String>) {
     if !(mech.motions.is_empty() && chain_joints) {
         return (mech, None);
     }
-    let end = mech.simulation.end;
-    let driven = sweep_motions(&mech, end);
+    let driven = sweep_motions(&mech, duration);
     let note = format!(
-        "the model has no motions: every joint is driven by a smooth rest-to-rest move over {end} s \
+        "the model has no motions: every joint is driven by a smooth rest-to-rest move over {duration} s \
          (45 deg or 0.1 m toward its farther limit); add [[mechanism.motions]] or use `traj` for your own"
     );
     (driven, Some(note))
+}
+
+/// [`with_default_drive_over`] the built-in run of [`DEFAULT_END_TIME`] s (for a
+/// mechanism loaded without its settings; [`super::LoadedMechanism::with_default_drive`]
+/// sweeps over the file's end time).
+pub fn with_default_drive(mech: Mechanism) -> (Mechanism, Option<String>) {
+    with_default_drive_over(mech, DEFAULT_END_TIME)
 }
 
 /// Recompiles the equations of a mechanism whose motions changed.
@@ -447,12 +432,8 @@ pub(crate) fn rebuild(mech: Mechanism) -> Mechanism {
         name: mech.name,
         gravity: mech.gravity,
         floor: mech.floor,
-        end: mech.simulation.end,
-        steps: mech.simulation.steps,
-        outputs: Some(mech.simulation.outputs),
         display: mech.display,
         robot: mech.robot,
         generated: mech.generated,
-        warnings: mech.warnings,
     })
 }

@@ -7,7 +7,10 @@ use toml::Spanned;
 use super::build::{Draft, STANDARD_GRAVITY, Settings, draft_from_model};
 use super::compile_parts;
 use super::function::MotionFunction;
-use super::mechanism::{Freedom, JointId, JointType, Mechanism, Motion, MotionType};
+use super::mechanism::{
+    DEFAULT_END_TIME, DEFAULT_STEPS, Freedom, JointId, JointType, LoadedMechanism, Mechanism,
+    Motion, MotionType, SimulationSettings,
+};
 use crate::expr::{DriveFunction, Expr, LintMode, SplineTables};
 use crate::model::{
     DisplayUnits, MechanismSpec, Model, ModelError, ModelSpec, SourcePos, UrdfOptions,
@@ -19,32 +22,52 @@ type V3 = Vector3<f64>;
 pub(super) use crate::model::Locator as Loc;
 
 /// A built-in model name or a model-file path (what `--model` takes), compiled with its
-/// mechanism: the file's `[mechanism]`, or the one generated from its robot chain.
+/// mechanism: the file's `[mechanism]`, or the one generated from its robot chain. The
+/// mechanism only: [`LoadedMechanism::load`] also gives the file's `[simulation]`
+/// settings and the load warnings.
 pub fn load_mechanism(name_or_path: &str) -> Result<Mechanism, ModelError> {
     load_mechanism_with(name_or_path, &UrdfOptions::default())
 }
 
 /// [`load_mechanism`] with the URDF chain options; a URDF model's mechanism is generated
-/// from its chain (parts with the URDF's inertials), with the load warnings.
+/// from its chain (parts with the URDF's inertials). The mechanism only (see
+/// [`LoadedMechanism::load`]).
 pub fn load_mechanism_with(
     name_or_path: &str,
     options: &UrdfOptions,
 ) -> Result<Mechanism, ModelError> {
+    Ok(load(name_or_path, options)?.mechanism)
+}
+
+/// Parses and compiles model-file text with its mechanism. The `[robot]` section is
+/// optional here (a file may hold only a mechanism). `file` names the source in errors.
+/// The mechanism only (see [`LoadedMechanism::parse`]).
+pub fn load_mechanism_str(text: &str, file: &str) -> Result<Mechanism, ModelError> {
+    Ok(parse(text, file)?.mechanism)
+}
+
+/// [`LoadedMechanism::load`].
+pub(super) fn load(
+    name_or_path: &str,
+    options: &UrdfOptions,
+) -> Result<LoadedMechanism, ModelError> {
     let source = resolve_model_source(name_or_path)?;
     check_toml_options(&source, options)?;
     if source.urdf {
         let (model, warnings) =
             load_urdf_str(&source.text, &source.file, source.dir.as_deref(), options)?;
-        let mut mech = super::build::mechanism_from_model(&model);
-        mech.warnings.splice(0..0, warnings);
-        return Ok(mech);
+        let mechanism = super::build::mechanism_from_model(&model);
+        return Ok(LoadedMechanism {
+            settings: SimulationSettings::defaults(&mechanism),
+            mechanism,
+            warnings,
+        });
     }
-    load_mechanism_str(&source.text, &source.file)
+    parse(&source.text, &source.file)
 }
 
-/// Parses and compiles model-file text with its mechanism. The `[robot]` section is
-/// optional here (a file may hold only a mechanism). `file` names the source in errors.
-pub fn load_mechanism_str(text: &str, file: &str) -> Result<Mechanism, ModelError> {
+/// [`LoadedMechanism::parse`].
+pub(super) fn parse(text: &str, file: &str) -> Result<LoadedMechanism, ModelError> {
     let spec = parse_spec(text, file)?;
     let robot = match spec.robot {
         Some(_) => Some(compile(&spec, text, file)?),
@@ -55,13 +78,14 @@ pub fn load_mechanism_str(text: &str, file: &str) -> Result<Mechanism, ModelErro
 
 /// Checks a mechanism spec and converts it to SI. `robot` is the file's compiled D-H
 /// model, if any (it supplies joint limits by name, or the whole mechanism when
-/// `[mechanism]` lists no parts). `text` and `file` place errors.
+/// `[mechanism]` lists no parts). `text` and `file` place errors. Returns the
+/// mechanism with the `[simulation]` settings and the load warnings.
 pub fn compile_mechanism(
     spec: &ModelSpec,
     robot: Option<Model>,
     text: &str,
     file: &str,
-) -> Result<Mechanism, ModelError> {
+) -> Result<LoadedMechanism, ModelError> {
     let loc = Loc { file, text };
     let DisplayUnits { length, angle } = compile_units(spec, &loc)?;
     let u = Units {
@@ -119,7 +143,7 @@ pub fn compile_mechanism(
     };
     let sim = spec.simulation.as_ref().map(|s| s.get_ref());
     let end = match sim.and_then(|s| s.end.as_ref()) {
-        None => 5.0,
+        None => DEFAULT_END_TIME,
         Some(e) if e.get_ref().is_finite() && *e.get_ref() > 0.0 => *e.get_ref(),
         Some(e) => {
             return Err(loc.at(
@@ -132,7 +156,7 @@ pub fn compile_mechanism(
         }
     };
     let steps = match sim.and_then(|s| s.steps.as_ref()) {
-        None => 500,
+        None => DEFAULT_STEPS,
         Some(n) if (1..=10_000_000).contains(n.get_ref()) => *n.get_ref() as usize,
         Some(n) => {
             return Err(loc.at(
@@ -161,18 +185,24 @@ pub fn compile_mechanism(
             Some(ids)
         }
     };
-    Ok(draft.finish(Settings {
+    let mechanism = draft.finish(Settings {
         name: spec.name.get_ref().clone(),
         gravity,
         floor,
-        end,
-        steps,
-        outputs,
         display: DisplayUnits { length, angle },
         robot,
         generated,
+    });
+    let outputs = outputs.unwrap_or_else(|| mechanism.default_outputs());
+    Ok(LoadedMechanism {
+        mechanism,
+        settings: SimulationSettings {
+            end,
+            steps,
+            outputs,
+        },
         warnings,
-    }))
+    })
 }
 
 #[derive(Clone, Copy)]

@@ -10,27 +10,81 @@ use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame};
 use crate::model::JointKind;
 use crate::spatial::{Pose, rotation_log};
 
-/// What [`crosscheck`] found. Lengths in m, angles in rad.
-#[derive(Debug, Clone, PartialEq)]
+/// What [`crosscheck`] found. Lengths in m, angles in rad. Serializes as the JSON of
+/// `pickarm crosscheck --json` without the verdict (see [`CrosscheckVerdict`]): the
+/// errors with their unit in the key (`max_position_error_m`, `axis_angle_rad`, ...),
+/// the places as `{"time", "marker"}`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CrosscheckReport {
+    /// The model's name.
+    pub model: String,
     /// Steps compared (instants minus one).
     pub steps: usize,
     /// Markers compared (every marker on a part moved by a D-H joint).
     pub compared: Vec<String>,
     /// Largest distance between a marker's multibody position and its D-H position.
+    #[serde(rename = "max_position_error_m")]
     pub max_position_error: f64,
     /// When and for which marker.
+    #[serde(serialize_with = "time_and_marker")]
     pub max_position_at: (f64, String),
     /// Largest rotation angle between a marker's multibody and D-H orientation.
+    #[serde(rename = "max_orientation_error_rad")]
     pub max_orientation_error: f64,
     /// When and for which marker.
+    #[serde(serialize_with = "time_and_marker")]
     pub max_orientation_at: (f64, String),
     /// Largest distance, at assembly, from a joint's marker j origin to the D-H axis.
+    #[serde(rename = "axis_offset_m")]
     pub axis_offset: f64,
     /// Largest angle, at assembly, between a joint's z_j and the D-H axis direction.
+    #[serde(rename = "axis_angle_rad")]
     pub axis_angle: f64,
     /// The robot's reach bound (m), to judge the errors against.
+    #[serde(rename = "reach_m")]
     pub reach: f64,
+}
+
+fn time_and_marker<S: serde::Serializer>(v: &(f64, String), s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeStruct;
+    let mut st = s.serialize_struct("At", 2)?;
+    st.serialize_field("time", &v.0)?;
+    st.serialize_field("marker", &v.1)?;
+    st.end()
+}
+
+impl CrosscheckReport {
+    /// The largest position difference as a fraction of the reach.
+    pub fn relative_position_error(&self) -> f64 {
+        self.max_position_error / self.reach.max(f64::MIN_POSITIVE)
+    }
+
+    /// The verdict at `tolerance`: pass when the relative position difference and the
+    /// orientation difference (rad) are both at most `tolerance`.
+    pub fn judge(&self, tolerance: f64) -> CrosscheckVerdict {
+        let relative = self.relative_position_error();
+        CrosscheckVerdict {
+            report: self.clone(),
+            max_position_error_relative: relative,
+            tolerance,
+            pass: relative <= tolerance && self.max_orientation_error <= tolerance,
+        }
+    }
+}
+
+/// A [`CrosscheckReport`] judged against a tolerance: what `pickarm crosscheck --json`
+/// prints (the report's fields, then these).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CrosscheckVerdict {
+    /// The comparison.
+    #[serde(flatten)]
+    pub report: CrosscheckReport,
+    /// [`CrosscheckReport::relative_position_error`].
+    pub max_position_error_relative: f64,
+    /// Largest accepted relative position difference and orientation difference (rad).
+    pub tolerance: f64,
+    /// Whether both are within the tolerance.
+    pub pass: bool,
 }
 
 /// Runs the mechanism over the simulation grid and compares it with D-H forward
@@ -83,7 +137,7 @@ pub fn crosscheck(
         ));
     }
 
-    let (end, steps) = grid(mech, options)?;
+    let (end, steps) = grid(options)?;
     let opts = &options.solver;
     let mut data = MechanismData::new(mech);
     let assembly = assemble(mech, &mut data, opts)?;
@@ -127,6 +181,7 @@ pub fn crosscheck(
     }
 
     let mut report = CrosscheckReport {
+        model: mech.name.clone(),
         steps,
         compared: markers
             .iter()
@@ -170,4 +225,65 @@ pub fn crosscheck(
         }
     }
     Ok(report)
+}
+
+#[cfg(test)]
+mod report_tests {
+    use super::*;
+
+    fn report(position_error: f64, orientation_error: f64) -> CrosscheckReport {
+        CrosscheckReport {
+            model: "m".into(),
+            steps: 10,
+            compared: vec!["gripper".into()],
+            max_position_error: position_error,
+            max_position_at: (0.5, "gripper".into()),
+            max_orientation_error: orientation_error,
+            max_orientation_at: (0.25, "gripper".into()),
+            axis_offset: 0.0,
+            axis_angle: 0.0,
+            reach: 0.8,
+        }
+    }
+
+    #[test]
+    fn the_verdict_judges_the_error_against_the_reach() {
+        // 0.4 nm on a 0.8 m reach is 5e-10 of it.
+        let v = report(4e-10, 1e-10).judge(1e-9);
+        assert!((v.max_position_error_relative - 5e-10).abs() < 1e-24);
+        assert!(v.pass);
+        assert!(
+            !report(1e-9, 1e-10).judge(1e-9).pass,
+            "1.25e-9 of the reach"
+        );
+        assert!(!report(1e-10, 2e-9).judge(1e-9).pass, "orientation");
+        let json = serde_json::to_value(report(4e-10, 1e-10).judge(1e-9)).unwrap();
+        assert_eq!(json["max_position_error_m"], 4e-10);
+        assert_eq!(json["reach_m"], 0.8);
+        assert_eq!(
+            json["max_orientation_at"],
+            serde_json::json!({ "time": 0.25, "marker": "gripper" })
+        );
+        assert_eq!(
+            (json["tolerance"].as_f64(), json["pass"].as_bool()),
+            (Some(1e-9), Some(true))
+        );
+        assert_eq!(json["model"], "m");
+    }
+
+    #[test]
+    fn crosscheck_of_the_paper_model_passes() {
+        let c = crosscheck(
+            &crate::mbd::load_mechanism("eggplant").unwrap(),
+            &SimulationOptions {
+                steps: Some(20),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(c.model, "eggplant");
+        // The reach bound: 350 + 350 + 180 mm (SI).
+        assert!((c.reach - 0.88).abs() < 1e-12);
+        assert!(c.judge(1e-9).pass, "{c:?}");
+    }
 }

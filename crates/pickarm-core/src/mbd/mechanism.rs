@@ -344,7 +344,17 @@ impl Motion {
     }
 }
 
-/// The `[simulation]` settings of a model file (defaults: 5 s, 500 steps).
+/// Built-in end time of a run (s) when neither the caller nor the model file gives one.
+pub const DEFAULT_END_TIME: f64 = 5.0;
+
+/// Built-in number of output steps of a run.
+pub const DEFAULT_STEPS: usize = 500;
+
+/// The `[simulation]` settings of a model file: how to run its mechanism, not part of
+/// the mechanism itself (defaults [`DEFAULT_END_TIME`], [`DEFAULT_STEPS`], and
+/// [`Mechanism::default_outputs`]). [`SimulationSettings::options`] turns them into the
+/// [`SimulationOptions`](super::SimulationOptions) that [`simulate`](super::simulate)
+/// takes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationSettings {
     /// End time (s).
@@ -355,8 +365,91 @@ pub struct SimulationSettings {
     pub outputs: Vec<MarkerId>,
 }
 
+impl SimulationSettings {
+    /// The built-in settings for `mech`: 5 s, 500 steps, its default outputs.
+    pub fn defaults(mech: &Mechanism) -> Self {
+        Self {
+            end: DEFAULT_END_TIME,
+            steps: DEFAULT_STEPS,
+            outputs: mech.default_outputs(),
+        }
+    }
+
+    /// Simulation options with this grid and these outputs, every other option at its
+    /// default.
+    pub fn options(&self) -> super::SimulationOptions {
+        super::SimulationOptions {
+            end: Some(self.end),
+            steps: Some(self.steps),
+            outputs: Some(self.outputs.clone()),
+            ..Default::default()
+        }
+    }
+}
+
+/// A model file's mechanism as loaded: the compiled, immutable [`Mechanism`], the run
+/// settings of its `[simulation]` section, and the warnings found while loading
+/// (likely unit mistakes in motion functions, each located `file:line:column`; URDF
+/// chain warnings), rendered for printing. Made by [`LoadedMechanism::load`] /
+/// [`LoadedMechanism::parse`] (and [`compile_mechanism`](super::compile_mechanism));
+/// [`load_mechanism`](super::load_mechanism) returns the mechanism alone.
+#[derive(Debug, Clone)]
+pub struct LoadedMechanism {
+    /// The compiled mechanism.
+    pub mechanism: Mechanism,
+    /// The `[simulation]` settings (the defaults where the file gives none).
+    pub settings: SimulationSettings,
+    /// Load warnings, rendered.
+    pub warnings: Vec<String>,
+}
+
+impl LoadedMechanism {
+    /// A built-in model name or a model-file path (TOML or URDF), with the URDF chain
+    /// options; see [`load_mechanism_with`](super::load_mechanism_with).
+    pub fn load(
+        name_or_path: &str,
+        options: &crate::model::UrdfOptions,
+    ) -> Result<Self, crate::model::ModelError> {
+        super::compile::load(name_or_path, options)
+    }
+
+    /// Parses and compiles model-file text (`file` names it in errors); see
+    /// [`load_mechanism_str`](super::load_mechanism_str).
+    pub fn parse(text: &str, file: &str) -> Result<Self, crate::model::ModelError> {
+        super::compile::parse(text, file)
+    }
+
+    /// [`verify`](super::verify) of the mechanism, with the load warnings in the report.
+    pub fn verify(&self, options: &super::VerifyOptions) -> super::VerifyReport {
+        let mut report = super::verify(&self.mechanism, options);
+        report.warnings.splice(0..0, self.warnings.iter().cloned());
+        report
+    }
+
+    /// [`SimulationSettings::options`] of the file's settings.
+    pub fn simulation_options(&self) -> super::SimulationOptions {
+        self.settings.options()
+    }
+
+    /// [`with_default_drive_over`](super::with_default_drive_over) the settings' end
+    /// time: a robot's mechanism without motions gets the default sweep over the run.
+    pub fn with_default_drive(self) -> (Self, Option<String>) {
+        let (mechanism, note) = super::with_default_drive_over(self.mechanism, self.settings.end);
+        (
+            Self {
+                mechanism,
+                settings: self.settings,
+                warnings: self.warnings,
+            },
+            note,
+        )
+    }
+}
+
 /// A compiled multibody mechanism, SI units, immutable (`Send + Sync`). State and
-/// scratch live in [`MechanismData`](super::MechanismData).
+/// scratch live in [`MechanismData`](super::MechanismData); how to run it (end time,
+/// steps, output markers) in [`SimulationOptions`](super::SimulationOptions), and
+/// what its file said about that in [`LoadedMechanism`].
 #[derive(Debug, Clone)]
 pub struct Mechanism {
     pub(crate) name: String,
@@ -366,14 +459,14 @@ pub struct Mechanism {
     pub(crate) motions: Vec<Motion>,
     pub(crate) gravity: Vector3<f64>,
     pub(crate) floor: Option<f64>,
-    pub(crate) simulation: SimulationSettings,
     pub(crate) display: DisplayUnits,
     pub(crate) robot: Option<Model>,
     pub(crate) generated: bool,
-    pub(crate) warnings: Vec<String>,
     pub(crate) equations: Vec<Equation>,
     /// Per joint, the primitive measuring its displacement (when it has a freedom).
     pub(crate) measures: Vec<Option<Primitive>>,
+    /// The joint tree of the recursive solver, when it applies.
+    pub(crate) tree: Option<super::recursive::Tree>,
 }
 
 impl Mechanism {
@@ -421,10 +514,6 @@ impl Mechanism {
     pub fn floor(&self) -> Option<f64> {
         self.floor
     }
-    /// The `[simulation]` settings.
-    pub fn simulation(&self) -> &SimulationSettings {
-        &self.simulation
-    }
     /// The units of the model file (for printing).
     pub fn display_units(&self) -> DisplayUnits {
         self.display
@@ -437,10 +526,26 @@ impl Mechanism {
     pub fn is_generated(&self) -> bool {
         self.generated
     }
-    /// Warnings found while loading (likely unit mistakes in motion functions), each
-    /// located `file:line:column`.
-    pub fn warnings(&self) -> &[String] {
-        &self.warnings
+    /// The markers a run reports when nothing else is asked for: the `gripper` marker of
+    /// a generated mechanism, else every marker not on ground.
+    pub fn default_outputs(&self) -> Vec<MarkerId> {
+        match self
+            .markers
+            .iter()
+            .position(|m| m.name == "gripper" && self.generated)
+        {
+            Some(g) => vec![MarkerId(g)],
+            None => (0..self.markers.len())
+                .filter(|&k| self.markers[k].part != PartId::GROUND)
+                .map(MarkerId)
+                .collect(),
+        }
+    }
+    /// Whether the recursive (joint-coordinate) solver applies: an open chain grown
+    /// from ground with every revolute and translational joint driven by a
+    /// displacement motion ([`Formulation::Auto`](super::Formulation::Auto) then uses it).
+    pub fn is_recursive(&self) -> bool {
+        self.tree.is_some()
     }
     /// Number of scalar constraint equations (joints, then motions).
     pub fn equation_count(&self) -> usize {

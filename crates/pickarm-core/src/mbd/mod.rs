@@ -4,7 +4,11 @@
 //! A mechanism comes from a model file's `[mechanism]` section ([`load_mechanism`]) or
 //! is generated from a D-H robot ([`mechanism_from_model`]: one part per link, markers at
 //! the joint axes, revolute or translational joints). It compiles into an immutable
-//! [`Mechanism`]; state and scratch live in a [`MechanismData`].
+//! [`Mechanism`]; state and scratch live in a [`MechanismData`]; how to run it (time
+//! grid, output markers, solver) in [`SimulationOptions`]. Loading a file gives a
+//! [`LoadedMechanism`]: the mechanism, the file's `[simulation]` settings
+//! ([`SimulationSettings`], turned into options by [`SimulationSettings::options`]) and
+//! the rendered load warnings, kept apart from the mechanism.
 //!
 //! # Formulation
 //!
@@ -26,8 +30,11 @@
 //! [`solve_acceleration`] (`J a = gamma`, quadratic velocity terms plus the drives'
 //! second derivatives), [`solve_forces`] (`J^T lambda = Q - M a`: driver torques and
 //! joint reactions from the Lagrange multipliers, gravity and inertia included).
-//! [`simulate`] runs them over a time grid into [`SimulationResults`], [`verify`]
-//! reports like ADAMS's model verify and [`crosscheck`] compares with D-H kinematics.
+//! [`forward`] runs every stage at one instant in one call (as MuJoCo's `mj_forward`),
+//! by the recursive joint-coordinate solver where it applies ([`Formulation`]).
+//! [`simulate`] runs [`forward`] over a time grid into [`SimulationResults`]
+//! ([`SimulationSummary`] is its JSON report), [`verify`] reports like ADAMS's model
+//! verify and [`crosscheck`] compares with D-H kinematics.
 //!
 //! ```
 //! use pickarm_core::mbd::{load_mechanism, verify, VerifyOptions};
@@ -60,10 +67,10 @@ mod violations;
 
 pub use build::{
     ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_model, sweep_motions,
-    with_default_drive,
+    with_default_drive, with_default_drive_over,
 };
 pub use compile::{compile_mechanism, load_mechanism, load_mechanism_str, load_mechanism_with};
-pub use crosscheck::{CrosscheckReport, crosscheck};
+pub use crosscheck::{CrosscheckReport, CrosscheckVerdict, crosscheck};
 pub use data::{
     MechanismData, SolverOptions, get_driver_force, get_joint_displacement, get_joint_reaction,
     get_marker_acceleration, get_marker_pose, get_marker_velocity, get_part_pose,
@@ -74,16 +81,18 @@ pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
 pub use geometry::MassProperties;
 pub use mass::{PartMassProperties, has_default_masses, mass_properties_table};
 pub use mechanism::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Mechanism, Motion,
-    MotionId, MotionType, Part, PartId, SimulationSettings,
+    DEFAULT_END_TIME, DEFAULT_STEPS, Freedom, Geometry, Joint, JointId, JointType, LoadedMechanism,
+    Marker, MarkerId, MassOrigin, Mechanism, Motion, MotionId, MotionType, Part, PartId,
+    SimulationSettings,
 };
 pub use simulate::{
-    Formulation, JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate,
+    JointSeries, MarkerReading, MarkerSeries, PeakDriver, Reading, SimulationOptions,
+    SimulationResults, SimulationSummary, ViolationSummary, simulate,
 };
 pub use solve::{Assembly, assemble, solve_position};
 pub use stages::{
-    compute_constraint_jacobian, compute_residuals, displace, get_joint_rates, get_residuals,
-    solve_acceleration, solve_forces, solve_velocity,
+    Formulation, ForwardOptions, compute_constraint_jacobian, compute_residuals, displace, forward,
+    get_joint_rates, get_residuals, solve_acceleration, solve_forces, solve_velocity,
 };
 pub use trajectory_drive::with_trajectory;
 pub use verify::{RedundantEquation, VerifyOptions, VerifyReport, verify};

@@ -428,7 +428,10 @@ pub fn solve_position(
     factor(mech, data, opts)
 }
 
-fn position_in_steps(
+/// [`newton_position`] with continuation: when Newton does not converge over the step
+/// from `data.time` to `time`, it is retried as two halves (down to 1/1024 of it),
+/// velocities and accelerations refreshed in between.
+pub(crate) fn position_in_steps(
     mech: &Mechanism,
     data: &mut MechanismData,
     time: f64,

@@ -28,10 +28,10 @@ impl TimeFunction for TrajectoryJoint {
 /// robot's order, which is the trajectory's), the mechanism joint of the same name
 /// loses any motion it had and gets a displacement motion that follows the trajectory
 /// joint (its exact value, first and second derivative: the piecewise-cubic Ruckig
-/// profile). Other motions are kept. The run's end time becomes the trajectory's
-/// duration (when positive), so [`simulate`](super::simulate) with default options
-/// covers it; then it gives the driver torques and the joint-limit and floor violations
-/// of the trajectory.
+/// profile). Other motions are kept. Simulated over `[0, traj.duration()]`
+/// ([`SimulationOptions::end`](super::SimulationOptions::end); the mechanism carries no
+/// run settings), [`simulate`](super::simulate) gives the driver torques and the
+/// joint-limit and floor violations of the trajectory.
 ///
 /// Errors ([`MbdError::Options`]): the mechanism has no robot, the trajectory has a
 /// different number of joints, a robot joint has no mechanism joint of that name, or
@@ -100,9 +100,6 @@ pub fn with_trajectory(mech: &Mechanism, traj: &Trajectory) -> Result<Mechanism,
             initial: None,
             initial_velocity: 0.0,
         });
-    }
-    if traj.duration() > 0.0 {
-        out.simulation.end = traj.duration();
     }
     Ok(rebuild(out))
 }

@@ -17,7 +17,7 @@ pub struct VerifyOptions {
 }
 
 /// A redundant equation, dropped by the solver.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
 pub struct RedundantEquation {
     /// The joint it belongs to (for a motion's driver equation, the driven joint).
     pub joint: String,
@@ -25,9 +25,12 @@ pub struct RedundantEquation {
     pub equation: String,
 }
 
-/// What [`verify`] found.
-#[derive(Debug, Clone, PartialEq)]
+/// What [`verify`] found. Serializes as the JSON of `pickarm verify --json`, with
+/// `joints` as an object from type name to count (`{"fixed": 1, "revolute": 4}`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct VerifyReport {
+    /// The model's name.
+    pub model: String,
     /// Gruebler count: 6 x moving parts - joint equations - motions (may be negative).
     pub gruebler: i64,
     /// True degrees of freedom: 6 x moving parts - rank of the constraint Jacobian.
@@ -35,6 +38,7 @@ pub struct VerifyReport {
     /// Moving parts (all but ground; parts fixed to ground count, as in ADAMS).
     pub moving_parts: usize,
     /// Joints by type, in [`JointType::ALL`] order, types present only.
+    #[serde(serialize_with = "joints_by_name")]
     pub joints: Vec<(JointType, usize)>,
     /// Number of motions.
     pub motions: usize,
@@ -50,11 +54,20 @@ pub struct VerifyReport {
     pub assembly_error: Option<String>,
     /// Everything that failed (empty when verified).
     pub failures: Vec<String>,
-    /// Load warnings (likely unit mistakes in motion functions).
+    /// Load warnings (likely unit mistakes in motion functions): empty from [`verify`],
+    /// which sees only the mechanism; [`LoadedMechanism::verify`](super::LoadedMechanism::verify)
+    /// fills them in from the loader.
     pub warnings: Vec<String>,
     /// True when nothing failed: the mechanism assembles, is connected to ground and
     /// has 0 degrees of freedom (and masses, when dynamics is asked for).
     pub verified: bool,
+}
+
+fn joints_by_name<S: serde::Serializer>(
+    joints: &[(JointType, usize)],
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    s.collect_map(joints.iter().map(|(t, n)| (t.name(), n)))
 }
 
 /// Verifies a mechanism (assembles a fresh [`MechanismData`] at t = 0).
@@ -136,6 +149,7 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         ));
     }
     VerifyReport {
+        model: mech.name.clone(),
         gruebler,
         dof,
         moving_parts: moving,
@@ -148,7 +162,7 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         assembly_error,
         verified: failures.is_empty(),
         failures,
-        warnings: mech.warnings.clone(),
+        warnings: Vec::new(),
     }
 }
 
@@ -173,4 +187,45 @@ fn unconnected(mech: &Mechanism) -> Vec<String> {
         .filter(|&k| !reached[k])
         .map(|k| mech.parts[k].name.clone())
         .collect()
+}
+
+#[cfg(test)]
+mod report_tests {
+    use crate::mbd::{LoadedMechanism, VerifyOptions, verify};
+
+    #[test]
+    fn verify_report_serializes_joints_by_type_and_takes_the_load_warnings() {
+        let loaded = LoadedMechanism::load("eggplant", &Default::default()).unwrap();
+        let r = loaded.verify(&VerifyOptions::default());
+        // Gruebler by hand: 6 x 5 moving parts - 6 (fixed bed) - 4 x 5 (revolutes) - 4
+        // motions = 0.
+        assert_eq!((r.gruebler, r.dof, r.moving_parts), (0, 0, 5));
+        let v = serde_json::to_value(&r).unwrap();
+        assert_eq!(
+            v["joints"],
+            serde_json::json!({ "fixed": 1, "revolute": 4 })
+        );
+        assert_eq!(v["model"], "eggplant");
+        assert_eq!(v["verified"], true);
+        assert_eq!(v["redundant"], serde_json::json!([]));
+        // The printed paper drive `180*sin(...)` warns at load; the mechanism does not
+        // carry it, the loaded verify reports it.
+        let text = crate::model::builtin_source("eggplant").unwrap().replacen(
+            "180d*sin(75d*time - 90d) + 180d",
+            "180*sin(75d*time - 90d) + 180d",
+            1,
+        );
+        let loaded = LoadedMechanism::parse(&text, "printed.toml").unwrap();
+        assert_eq!(loaded.warnings.len(), 1, "{:?}", loaded.warnings);
+        assert!(loaded.warnings[0].starts_with("printed.toml:"));
+        assert!(
+            verify(&loaded.mechanism, &VerifyOptions::default())
+                .warnings
+                .is_empty()
+        );
+        assert_eq!(
+            loaded.verify(&VerifyOptions::default()).warnings,
+            loaded.warnings
+        );
+    }
 }

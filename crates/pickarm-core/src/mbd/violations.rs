@@ -1,9 +1,14 @@
-//! Joint-limit and floor-clearance violations found during a simulation, with the first
-//! crossing located by root-finding between steps (re-solving the positions).
+//! Joint-limit, joint-speed and floor-clearance violations found during a simulation,
+//! with the first crossing located by root-finding between steps (re-solving the
+//! positions, or evaluating the drive).
+//!
+//! A joint's speed is checked against the `max_velocity` its robot link declares (the
+//! `[robot]` link, or the URDF joint, of the same name); the defaults that `traj` fills
+//! in are not limits a simulation is held to.
 use super::data::{MechanismData, SolverOptions, get_part_pose};
 use super::error::MbdError;
 use super::mechanism::{JointId, MarkerId, Mechanism, PartId};
-use super::solve::newton_position;
+use super::solve::position_in_steps;
 use super::stages::get_joint_rates;
 
 /// Depth below the floor (m) tolerated before a clearance violation is reported.
@@ -38,6 +43,19 @@ pub enum Violation {
         /// When it was reached.
         extreme_time: f64,
     },
+    /// A joint moved faster than its declared `max_velocity`.
+    Speed {
+        /// Joint name.
+        joint: String,
+        /// First time above the limit (root-found between steps).
+        time: f64,
+        /// The speed limit (rad/s or m/s).
+        limit: f64,
+        /// The highest speed over the run (rad/s or m/s, a magnitude).
+        peak: f64,
+        /// When it was reached.
+        peak_time: f64,
+    },
     /// A part or marker went below the floor.
     Floor {
         /// Part or marker.
@@ -56,23 +74,26 @@ pub enum Violation {
 }
 
 impl Violation {
-    /// `"joint_limit"` or `"floor"`.
+    /// `"joint_limit"`, `"speed"` or `"floor"`.
     pub fn kind(&self) -> &'static str {
         match self {
             Self::JointLimit { .. } => "joint_limit",
+            Self::Speed { .. } => "speed",
             Self::Floor { .. } => "floor",
         }
     }
     /// First time of the violation (s).
     pub fn time(&self) -> f64 {
         match self {
-            Self::JointLimit { time, .. } | Self::Floor { time, .. } => *time,
+            Self::JointLimit { time, .. } | Self::Speed { time, .. } | Self::Floor { time, .. } => {
+                *time
+            }
         }
     }
     /// The joint, part or marker name.
     pub fn name(&self) -> &str {
         match self {
-            Self::JointLimit { joint, .. } => joint,
+            Self::JointLimit { joint, .. } | Self::Speed { joint, .. } => joint,
             Self::Floor { name, .. } => name,
         }
     }
@@ -93,6 +114,21 @@ struct JointTrack {
 }
 
 #[derive(Debug, Clone)]
+struct SpeedTrack {
+    joint: JointId,
+    /// The declared speed limit (SI).
+    limit: f64,
+    /// The displacement motion driving the joint: its velocity is the drive's exact
+    /// derivative.
+    motion: Option<usize>,
+    /// Time and speed at the last step.
+    last: Option<(f64, f64)>,
+    first: Option<f64>,
+    /// Highest speed and its time.
+    peak: (f64, f64),
+}
+
+#[derive(Debug, Clone)]
 struct FloorTrack {
     subject: Subject,
     first: Option<f64>,
@@ -105,8 +141,77 @@ pub(crate) struct Tracker {
     scratch: MechanismData,
     snap: MechanismData,
     joints: Vec<JointTrack>,
+    speeds: Vec<SpeedTrack>,
     floors: Vec<FloorTrack>,
     step: f64,
+}
+
+/// Largest motion of a rotational drive (rad) within one looked-at piece of a step: a
+/// step over which a drive moves more is also looked at in between.
+pub const SUBSTEP_ANGLE: f64 = 0.1;
+
+/// Largest motion of a translational drive (m) within one looked-at piece of a step.
+pub const SUBSTEP_LENGTH: f64 = 0.01;
+
+/// Most pieces a step is looked at in.
+const MAX_SUBSTEPS: usize = 1024;
+
+/// Into how many pieces the step `(t0, t1]` is looked at: the drives' travel over the
+/// step (sampled at 16 points), at most [`SUBSTEP_ANGLE`] or [`SUBSTEP_LENGTH`] a piece.
+fn substeps(mech: &Mechanism, t0: f64, t1: f64) -> usize {
+    const SAMPLES: usize = 16;
+    let mut pieces = 1.0f64;
+    for m in &mech.motions {
+        let limit = match m.freedom {
+            super::mechanism::Freedom::Rotational => SUBSTEP_ANGLE,
+            super::mechanism::Freedom::Translational => SUBSTEP_LENGTH,
+        };
+        let h = (t1 - t0) / SAMPLES as f64;
+        let mut travel = 0.0;
+        let mut last: Option<f64> = None;
+        for i in 0..=SAMPLES {
+            let t = t0 + h * i as f64;
+            let Ok([x, v, _]) = m.function.eval(t) else {
+                continue;
+            };
+            match m.kind {
+                super::mechanism::MotionType::Displacement => {
+                    if let Some(l) = last {
+                        travel += (x - l).abs();
+                    }
+                    last = Some(x);
+                }
+                // The function is the velocity (or acceleration): travel from speed.
+                super::mechanism::MotionType::Velocity => travel += x.abs() * h,
+                super::mechanism::MotionType::Acceleration => travel += v.abs() * h * h,
+            }
+        }
+        if travel.is_finite() {
+            pieces = pieces.max((travel / limit).ceil());
+        }
+    }
+    (pieces as usize).clamp(1, MAX_SUBSTEPS)
+}
+
+/// Relative excess over a speed limit tolerated before a violation is reported.
+const SPEED_TOLERANCE: f64 = 1e-9;
+
+/// The speed of joint `j` in `data` (a magnitude; from the drive when `motion` drives it).
+fn joint_speed(mech: &Mechanism, data: &MechanismData, j: JointId, motion: Option<usize>) -> f64 {
+    match motion {
+        Some(m) => data.drive[m][1].abs(),
+        None => get_joint_rates(mech, data, j).map_or(0.0, |(v, _)| v.abs()),
+    }
+}
+
+/// The speed of a displacement motion at `t` (from its function), if it evaluates.
+fn drive_speed(mech: &Mechanism, motion: usize, t: f64) -> Option<f64> {
+    mech.motions[motion]
+        .function
+        .eval(t)
+        .ok()
+        .map(|[_, v, _]| v.abs())
+        .filter(|v| v.is_finite())
 }
 
 fn copy_state(dst: &mut MechanismData, src: &MechanismData) {
@@ -161,6 +266,27 @@ impl Tracker {
                 extreme: (0.0, 0.0, 0.0, 0.0, 0.0),
             })
             .collect();
+        let speeds = match mech.robot.as_ref() {
+            None => Vec::new(),
+            Some(robot) => (0..mech.joints.len())
+                .filter_map(|k| {
+                    let j = &mech.joints[k];
+                    j.freedom?;
+                    let limit = robot.joints()[robot.joint_index(&j.name)?].max_velocity()?;
+                    let motion = mech.motion_of(JointId(k)).map(|m| m.0).filter(|&m| {
+                        mech.motions[m].kind == super::mechanism::MotionType::Displacement
+                    });
+                    Some(SpeedTrack {
+                        joint: JointId(k),
+                        limit,
+                        motion,
+                        last: None,
+                        first: None,
+                        peak: (0.0, 0.0),
+                    })
+                })
+                .collect(),
+        };
         let mut floors = Vec::new();
         if mech.floor.is_some() {
             for p in 1..mech.parts.len() {
@@ -186,6 +312,7 @@ impl Tracker {
             scratch: data.clone(),
             snap: data.clone(),
             joints,
+            speeds,
             floors,
             step: 0.0,
         }
@@ -212,7 +339,9 @@ impl Tracker {
             copy_state(&mut this.scratch, &this.snap);
             // The recursive solver leaves only rotation matrices; Newton needs quaternions.
             this.scratch.sync_quaternions();
-            newton_position(mech, &mut this.scratch, t, opts)?;
+            // From the last step's state: over a coarse step Newton may need to get
+            // there in sub-steps (continuation), as the run itself does.
+            position_in_steps(mech, &mut this.scratch, t, opts, 0)?;
             Ok(g(mech, &this.scratch))
         };
         let (mut a, mut b) = (t0, t1);
@@ -251,6 +380,11 @@ impl Tracker {
     }
 
     /// Looks at step `k` (data solved through forces at its time).
+    ///
+    /// A coarse step (the drives move more than [`SUBSTEP_ANGLE`] or [`SUBSTEP_LENGTH`]
+    /// within it) is also looked at in between, at positions re-solved from the last
+    /// step, so that a limit or the floor passed and left again within the step is not
+    /// missed.
     pub(crate) fn check(
         &mut self,
         mech: &Mechanism,
@@ -260,8 +394,40 @@ impl Tracker {
     ) -> Result<(), MbdError> {
         let t = data.time;
         if k > 0 {
-            self.step = t - self.snap.time;
+            let t0 = self.snap.time;
+            let m = substeps(mech, t0, t);
+            self.step = (t - t0) / m as f64;
+            if m > 1 {
+                let mut left = self.snap.clone();
+                for j in 1..m {
+                    let tj = t0 + (t - t0) * j as f64 / m as f64;
+                    copy_state(&mut self.scratch, &left);
+                    self.scratch.sync_quaternions();
+                    position_in_steps(mech, &mut self.scratch, tj, opts, 0)?;
+                    let mid = self.scratch.clone();
+                    self.snap = left;
+                    self.check_state(mech, &mid, false, false, opts)?;
+                    left = mid;
+                }
+                // The last piece, (t_(m-1), t], is looked at below.
+                self.snap = left;
+            }
         }
+        self.check_state(mech, data, k == 0, true, opts)
+    }
+
+    /// Looks at one state: `first` for the first step (nothing before it), `rates` when
+    /// velocities are solved in `data` (a step, not a position-only sub-step).
+    fn check_state(
+        &mut self,
+        mech: &Mechanism,
+        data: &MechanismData,
+        first: bool,
+        rates: bool,
+        opts: &SolverOptions,
+    ) -> Result<(), MbdError> {
+        let t = data.time;
+        let k = usize::from(!first);
         for idx in 0..self.joints.len() {
             let jid = self.joints[idx].joint;
             let [lo, hi] = mech.joints[jid.0].limits;
@@ -289,9 +455,49 @@ impl Tracker {
                 self.joints[idx].first = Some((time, limit));
             }
             if excess > self.joints[idx].extreme.0 {
-                let (v, a) = get_joint_rates(mech, data, jid).unwrap_or((0.0, 0.0));
+                let (v, a) = if rates {
+                    get_joint_rates(mech, data, jid).unwrap_or((0.0, 0.0))
+                } else {
+                    (0.0, 0.0)
+                };
                 self.joints[idx].extreme = (excess, x, t, v, a);
             }
+        }
+        for track in &mut self.speeds {
+            if !rates && track.motion.is_none() {
+                continue;
+            }
+            let speed = joint_speed(mech, data, track.joint, track.motion);
+            let limit = track.limit * (1.0 + SPEED_TOLERANCE);
+            if speed > limit && track.first.is_none() {
+                track.first = Some(match (track.last, track.motion) {
+                    (None, _) => t,
+                    (Some((t0, _)), Some(m)) => {
+                        // Bisection on the drive's own speed: exact.
+                        let (mut a, mut b) = (t0, t);
+                        for _ in 0..100 {
+                            let c = 0.5 * (a + b);
+                            if drive_speed(mech, m, c).is_some_and(|v| v > limit) {
+                                b = c;
+                            } else {
+                                a = c;
+                            }
+                            if b - a <= 1e-13 * (1.0 + b.abs()) {
+                                break;
+                            }
+                        }
+                        b
+                    }
+                    (Some((t0, s0)), None) if speed > s0 => {
+                        t0 + (t - t0) * (limit - s0) / (speed - s0)
+                    }
+                    (Some(_), None) => t,
+                });
+            }
+            if speed > track.peak.0 {
+                track.peak = (speed, t);
+            }
+            track.last = Some((t, speed));
         }
         if let Some(floor) = mech.floor {
             for idx in 0..self.floors.len() {
@@ -341,6 +547,37 @@ impl Tracker {
                 limit,
                 extreme,
                 extreme_time,
+            });
+        }
+        for sp in &self.speeds {
+            let Some(time) = sp.first else { continue };
+            let (mut peak, mut peak_time) = sp.peak;
+            if let (Some(m), Some((t_end, _))) = (sp.motion, sp.last) {
+                // The drive's peak speed near the highest sample (golden-section search).
+                let lo = (peak_time - self.step).max(0.0);
+                let hi = (peak_time + self.step).min(t_end);
+                let f = |t: f64| drive_speed(mech, m, t).unwrap_or(0.0);
+                let g = 0.5 * (5f64.sqrt() - 1.0);
+                let (mut a, mut b) = (lo, hi);
+                for _ in 0..80 {
+                    let (c, d) = (b - g * (b - a), a + g * (b - a));
+                    if f(c) > f(d) {
+                        b = d;
+                    } else {
+                        a = c;
+                    }
+                }
+                let t = 0.5 * (a + b);
+                if f(t) > peak {
+                    (peak, peak_time) = (f(t), t);
+                }
+            }
+            out.push(Violation::Speed {
+                joint: mech.joints[sp.joint.0].name.clone(),
+                time,
+                limit: sp.limit,
+                peak,
+                peak_time,
             });
         }
         for f in &self.floors {

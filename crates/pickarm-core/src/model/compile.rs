@@ -18,15 +18,169 @@ use crate::spatial::Pose;
 
 /// Parses model-file text into a spec (no checks beyond the schema).
 /// `file` names the source in error messages.
+/// `file` names the source in error messages. Besides the schema (exact array lengths,
+/// finite numbers), the sizes of [`crate::limits`] are checked: the number of links and
+/// of mechanism items, and the magnitude of every length.
 pub fn parse_spec(text: &str, file: &str) -> Result<ModelSpec, ModelError> {
-    toml::from_str::<ModelSpec>(text).map_err(|e| {
+    let spec = toml::from_str::<ModelSpec>(text).map_err(|e| {
         let pos = SourcePos::from_offset(text, e.span().map_or(0, |s| s.start));
         ModelError::Invalid {
             file: file.to_string(),
             pos,
             message: e.message().trim().to_string(),
         }
-    })
+    })?;
+    check_sizes(&spec, &Locator { file, text })?;
+    Ok(spec)
+}
+
+/// The limits of [`crate::limits`] on a parsed spec: counts, and lengths in the file's
+/// unit (skipped when the unit is unknown: [`compile_units`] reports that).
+fn check_sizes(spec: &ModelSpec, loc: &Locator) -> Result<(), ModelError> {
+    use crate::limits::{MAX_JOINTS, MAX_LENGTH, MAX_MARKERS, MAX_MECHANISM_ITEMS, exceeded};
+    if let Some(robot) = &spec.robot {
+        let n = robot.get_ref().links.len();
+        if n > MAX_JOINTS {
+            let at = robot.get_ref().links[MAX_JOINTS].span();
+            return Err(loc.at(at, exceeded("the number of [[robot.links]]", n, MAX_JOINTS)));
+        }
+    }
+    if let Some(m) = &spec.mechanism {
+        let m = m.get_ref();
+        for (what, spans, max) in [
+            (
+                "[[mechanism.parts]]",
+                m.parts.iter().map(|p| p.span()).collect::<Vec<_>>(),
+                MAX_MECHANISM_ITEMS,
+            ),
+            (
+                "[[mechanism.markers]]",
+                m.markers.iter().map(|p| p.span()).collect(),
+                MAX_MARKERS,
+            ),
+            (
+                "[[mechanism.joints]]",
+                m.joints.iter().map(|p| p.span()).collect(),
+                MAX_MECHANISM_ITEMS,
+            ),
+            (
+                "[[mechanism.motions]]",
+                m.motions.iter().map(|p| p.span()).collect(),
+                MAX_MECHANISM_ITEMS,
+            ),
+        ] {
+            if spans.len() > max {
+                return Err(loc.at(
+                    spans[max].clone(),
+                    exceeded(&format!("the number of {what}"), spans.len(), max),
+                ));
+            }
+        }
+    }
+    let Some(length) = LengthUnit::parse(spec.units.get_ref().length.get_ref()) else {
+        return Ok(());
+    };
+    let max = MAX_LENGTH * length.from_si();
+    let unit = length.symbol();
+    let check = |v: &Spanned<f64>, what: &str| -> Result<(), ModelError> {
+        let x = *v.get_ref();
+        if x.abs() > max {
+            Err(loc.at(
+                v.span(),
+                exceeded(
+                    what,
+                    format!("{x:e} {unit}"),
+                    format!("{max:e} {unit} (1000 km)"),
+                ),
+            ))
+        } else {
+            Ok(())
+        }
+    };
+    let check3 = |v: &Spanned<[f64; 3]>, what: &str| -> Result<(), ModelError> {
+        let worst = v.get_ref().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if worst > max {
+            Err(loc.at(
+                v.span(),
+                exceeded(
+                    &format!("a coordinate of {what}"),
+                    format!("{worst:e} {unit}"),
+                    format!("{max:e} {unit} (1000 km)"),
+                ),
+            ))
+        } else {
+            Ok(())
+        }
+    };
+    if let Some(robot) = &spec.robot {
+        let r = robot.get_ref();
+        for (f, what) in [
+            (&r.base, "the base translation"),
+            (&r.tool, "the tool translation"),
+        ] {
+            if let Some(t) = f.as_ref().and_then(|f| f.get_ref().translation.as_ref()) {
+                check3(t, what)?;
+            }
+        }
+        for link in &r.links {
+            let l = link.get_ref();
+            let name = l.name.get_ref();
+            for (v, field) in [(&l.a, "a"), (&l.d, "d")] {
+                if let Some(v) = v {
+                    check(v, &format!("link `{name}`: {field}"))?;
+                }
+            }
+            if l.kind.as_ref().is_some_and(|k| k.get_ref() == "prismatic") {
+                if let Some(lim) = &l.limits {
+                    let worst = lim.get_ref().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                    if worst > max {
+                        return Err(loc.at(
+                            lim.span(),
+                            exceeded(
+                                &format!("link `{name}`: a limit"),
+                                format!("{worst:e} {unit}"),
+                                format!("{max:e} {unit} (1000 km)"),
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    if let Some(m) = &spec.mechanism {
+        let m = m.get_ref();
+        if let Some(f) = &m.floor {
+            check(f, "the floor height")?;
+        }
+        for p in &m.parts {
+            let p = p.get_ref();
+            let name = p.name.get_ref();
+            if let Some(cm) = &p.cm {
+                check3(cm, &format!("part `{name}`: cm"))?;
+            }
+            if let Some(g) = &p.geometry {
+                let g = g.get_ref();
+                if let Some(c) = &g.cylinder {
+                    let c = c.get_ref();
+                    check3(&c.from, &format!("part `{name}`: cylinder from"))?;
+                    check3(&c.to, &format!("part `{name}`: cylinder to"))?;
+                    check(&c.radius, &format!("part `{name}`: cylinder radius"))?;
+                }
+                if let Some(b) = &g.cuboid {
+                    let b = b.get_ref();
+                    check3(&b.center, &format!("part `{name}`: box center"))?;
+                    check3(&b.size, &format!("part `{name}`: box size"))?;
+                }
+            }
+        }
+        for mk in &m.markers {
+            let mk = mk.get_ref();
+            if let Some(p) = &mk.position {
+                check3(p, &format!("marker `{}`: position", mk.name.get_ref()))?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Parses, checks and compiles model-file text.
@@ -35,8 +189,9 @@ pub fn load_model_str(text: &str, file: &str) -> Result<Model, ModelError> {
     compile(&spec, text, file)
 }
 
-/// Largest model, zone, study or scenario file read (bytes).
-pub const MAX_MODEL_FILE_BYTES: u64 = 64 << 20;
+/// Largest model, zone, study or scenario file read (bytes):
+/// [`limits::MAX_FILE_BYTES`](crate::limits::MAX_FILE_BYTES).
+pub const MAX_MODEL_FILE_BYTES: u64 = crate::limits::MAX_FILE_BYTES;
 
 /// Reads a text file of at most [`MAX_MODEL_FILE_BYTES`]: a larger file (or a device that
 /// never ends) and a file that is not UTF-8 are errors naming the file (and the line and
@@ -286,9 +441,11 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
             }
         };
         let a = num(&l.a, "a", ls)?;
-        let alpha = num(&l.alpha, "alpha", as_)?;
+        // Angles are reduced to one turn exactly: `theta + q` must keep the joint value
+        // (an offset of 1e17 would swallow it).
+        let alpha = reduce_turn(num(&l.alpha, "alpha", 1.0)?, angle);
         let d = num(&l.d, "d", ls)?;
-        let theta = num(&l.theta, "theta", as_)?;
+        let theta = reduce_turn(num(&l.theta, "theta", 1.0)?, angle);
         let value_scale = match kind {
             JointKind::Revolute => as_,
             JointKind::Prismatic => ls,
@@ -304,6 +461,20 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
                     return Err(loc.at(
                         lim.span(),
                         format!("link `{name}`: limits reversed: lower {lo} > upper {hi}"),
+                    ));
+                }
+                let worst = lo.abs().max(hi.abs()) * value_scale;
+                if kind == JointKind::Revolute && worst > crate::limits::MAX_ANGLE {
+                    return Err(loc.at(
+                        lim.span(),
+                        crate::limits::exceeded(
+                            &format!("link `{name}`: a limit"),
+                            format!("{worst:e} rad"),
+                            format!(
+                                "{:e} rad; an unlimited joint leaves `limits` out",
+                                crate::limits::MAX_ANGLE
+                            ),
+                        ),
                     ));
                 }
                 [lo * value_scale, hi * value_scale]
@@ -432,6 +603,18 @@ pub(crate) fn assemble_model(p: ModelParts) -> Model {
         redundant,
         arm_reason,
         display: p.display,
+    }
+}
+
+/// An angle written in `unit`, in radians, reduced exactly to within one turn when it
+/// is beyond one: degrees by `%` 360 (exact in floating point), radians by the exact
+/// argument reduction of `sin` and `cos`. Angles within a turn are kept as written.
+pub(crate) fn reduce_turn(x: f64, unit: AngleUnit) -> f64 {
+    match unit {
+        AngleUnit::Degree if x.abs() > 360.0 => (x % 360.0) * unit.to_si(),
+        AngleUnit::Degree => x * unit.to_si(),
+        AngleUnit::Radian if x.abs() > std::f64::consts::TAU => x.sin().atan2(x.cos()),
+        AngleUnit::Radian => x,
     }
 }
 

@@ -16,10 +16,10 @@ use toml::Spanned;
 #[serde(deny_unknown_fields)]
 pub struct MechanismSpec {
     /// Gravity `[gx, gy, gz]` in m/s^2 (always SI); default `[0, 0, -9.80665]`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub gravity: Option<Spanned<[f64; 3]>>,
     /// Height of the floor plane z = floor (length unit), checked for clearance.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub floor: Option<Spanned<f64>>,
     /// Rigid parts (the part `ground` exists implicitly).
     #[serde(default)]
@@ -42,20 +42,20 @@ pub struct PartSpec {
     /// Part name (unique; `ground` is reserved).
     pub name: Spanned<String>,
     /// Mass (kg); optional for kinematics, needed for torques.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub mass: Option<Spanned<f64>>,
     /// Centre of mass in world coordinates at assembly (length unit).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub cm: Option<Spanned<[f64; 3]>>,
     /// `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` about the centre of mass, world axes at assembly,
     /// kg * (length unit)^2.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub inertia: Option<Spanned<[f64; 6]>>,
     /// Shape, for mass properties (with `density`), floor checks and drawing.
     #[serde(default)]
     pub geometry: Option<Spanned<GeometrySpec>>,
     /// Density (kg/m^3): mass, centre of mass and inertia from the geometry.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub density: Option<Spanned<f64>>,
 }
 
@@ -76,13 +76,16 @@ pub struct GeometrySpec {
 #[serde(deny_unknown_fields)]
 pub struct CylinderSpec {
     /// Centre of one end face (length unit).
+    #[serde(deserialize_with = "super::numbers::array")]
     pub from: Spanned<[f64; 3]>,
     /// Centre of the other end face (length unit).
+    #[serde(deserialize_with = "super::numbers::array")]
     pub to: Spanned<[f64; 3]>,
     /// Outer radius (length unit).
+    #[serde(deserialize_with = "super::numbers::number")]
     pub radius: Spanned<f64>,
     /// Inner radius of a tube (length unit), default 0 (solid).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub inner_radius: Option<Spanned<f64>>,
 }
 
@@ -91,11 +94,13 @@ pub struct CylinderSpec {
 #[serde(deny_unknown_fields)]
 pub struct BoxSpec {
     /// Centre (length unit).
+    #[serde(deserialize_with = "super::numbers::array")]
     pub center: Spanned<[f64; 3]>,
     /// Edge lengths along the box axes (length unit).
+    #[serde(deserialize_with = "super::numbers::array")]
     pub size: Spanned<[f64; 3]>,
     /// Box axes as roll-pitch-yaw (angle unit), default aligned with the world.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub rpy: Option<Spanned<[f64; 3]>>,
 }
 
@@ -108,11 +113,11 @@ pub struct MarkerSpec {
     /// The part it is fixed on, or `"ground"`.
     pub part: Spanned<String>,
     /// Origin in world coordinates at assembly (length unit), default zero.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub position: Option<Spanned<[f64; 3]>>,
     /// Axes as roll-pitch-yaw in world coordinates at assembly (angle unit), default
     /// zero; z is a revolute, cylindrical or translational joint's axis.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub rpy: Option<Spanned<[f64; 3]>>,
 }
 
@@ -132,7 +137,7 @@ pub struct MechanismJointSpec {
     pub j: Spanned<String>,
     /// Range of the joint displacement `[lower, upper]` (angle or length unit); when
     /// absent, the robot link of the same name gives it.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_limits")]
     pub limits: Option<Spanned<[f64; 2]>>,
 }
 
@@ -155,10 +160,10 @@ pub struct MotionSpec {
     pub function: Spanned<String>,
     /// Initial displacement of a velocity or acceleration motion (angle or length unit);
     /// default: the displacement at the declared positions.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub initial: Option<Spanned<f64>>,
     /// Initial velocity of an acceleration motion (unit per second), default 0.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub initial_velocity: Option<Spanned<f64>>,
 }
 
@@ -167,10 +172,10 @@ pub struct MotionSpec {
 #[serde(deny_unknown_fields)]
 pub struct SimulationSpec {
     /// End time (s), default 5.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub end: Option<Spanned<f64>>,
     /// Number of output steps (the run reports `steps + 1` instants), default 500.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_steps")]
     pub steps: Option<Spanned<i64>>,
     /// Markers whose motion is reported.
     #[serde(default)]

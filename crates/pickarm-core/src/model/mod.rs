@@ -16,6 +16,7 @@ mod dh;
 mod error;
 mod info;
 mod mechanism_spec;
+pub(crate) mod numbers;
 mod robot;
 mod spec;
 mod units;

@@ -70,10 +70,10 @@ pub struct RobotSpec {
 #[serde(deny_unknown_fields)]
 pub struct FrameSpec {
     /// `[x, y, z]`, default zero.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub translation: Option<Spanned<[f64; 3]>>,
     /// `[roll, pitch, yaw]`, `R = Rz(yaw) Ry(pitch) Rx(roll)`, default zero.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_array")]
     pub rpy: Option<Spanned<[f64; 3]>>,
 }
 
@@ -87,28 +87,28 @@ pub struct LinkSpec {
     #[serde(default, rename = "type")]
     pub kind: Option<Spanned<String>>,
     /// Link length a (length unit).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub a: Option<Spanned<f64>>,
     /// Link twist alpha (angle unit).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub alpha: Option<Spanned<f64>>,
     /// Link offset d (length unit); for a prismatic joint, added to the joint value.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub d: Option<Spanned<f64>>,
     /// Joint angle offset theta (angle unit); for a prismatic joint, the fixed angle.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub theta: Option<Spanned<f64>>,
     /// Joint range `[lower, upper]` (angle unit for revolute, length unit for prismatic);
     /// absent means unlimited.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_limits")]
     pub limits: Option<Spanned<[f64; 2]>>,
     /// Speed limit (angle or length unit per second), used to time motions.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub max_velocity: Option<Spanned<f64>>,
     /// Acceleration limit (angle or length unit per second squared), used to time motions.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub max_acceleration: Option<Spanned<f64>>,
     /// Jerk limit (angle or length unit per second cubed), used to time motions.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub max_jerk: Option<Spanned<f64>>,
 }

@@ -43,10 +43,12 @@ pub use error::WorkspaceError;
 pub use grid::{Estimate, GridAxis, OccupancyGrid, VoxelGrid};
 pub use reach::{
     ANY_PITCH_STEP, Approach, ApproachRequirement, PITCH_STEP, ReachChecker, Reachability,
-    UnreachableReason, position_manipulability, reach_ik_options,
+    UnreachableReason, approach_cone, position_manipulability, reach_ik_options, solve_ik_within,
 };
 pub use sample::{
-    WorkspaceMap, WorkspaceOptions, compute_workspace, compute_workspace_with_progress, point_cloud,
+    BoundingBox, CoverageSummary, DexteritySummary, EstimateReport, UncoveredSummary,
+    WorkspaceEstimates, WorkspaceMap, WorkspaceOptions, WorkspaceReport, compute_workspace,
+    compute_workspace_with_progress, point_cloud,
 };
 pub use section::{SectionFrame, SectionKind};
 pub use sequence::JointSampler;

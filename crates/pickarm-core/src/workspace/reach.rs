@@ -4,10 +4,14 @@
 use nalgebra::{DMatrix, Vector3};
 
 use crate::kinematics::ik::{
-    ArmGeometry, GripperTarget, IkError, IkOptions, PoseTarget, TargetOrientation, TaskMask,
-    UnreachableKind, solve_arm, solve_numeric,
+    ArmGeometry, GripperTarget, IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal,
+    PoseTarget, TargetOrientation, TaskMask, UnreachableKind, solve_arm, solve_ik_with,
+    solve_numeric,
 };
-use crate::kinematics::{JacobianFrame, KinematicsData, compute_jacobian, get_jacobian};
+use crate::kinematics::{
+    JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian, get_gripper_pose,
+    get_jacobian,
+};
 use crate::model::Model;
 
 /// The approach direction the gripper must have.
@@ -142,9 +146,12 @@ impl<'a> ReachChecker<'a> {
     /// Closed form: the required approach becomes a set of pitches in the arm plane
     /// (horizontal: `[-tol, tol]`; a vector: the in-plane directions within `tol` of it;
     /// any: the full turn), scanned at [`PITCH_STEP`] (exact for `tol = 0`); each pitch is
-    /// solved exactly with every branch. Numeric: the nominal approach only (any: position
-    /// only), from the zero configuration and seeded restarts; a numeric failure cannot
-    /// tell a joint limit from the reach, so it reports `OutOfReach`.
+    /// solved exactly with every branch. Numeric: the nominal approach (any: position
+    /// only), from the zero configuration and seeded restarts; with a tolerance, then any
+    /// approach within it ([`approach_cone`]: the position-only solution when its approach
+    /// is inside, the cone's edge toward it, rings of directions), each solution checked
+    /// by forward kinematics. A numeric failure cannot tell a joint limit from the reach,
+    /// so it reports `OutOfReach`.
     pub fn check(
         &self,
         data: &mut KinematicsData,
@@ -356,7 +363,14 @@ impl<'a> ReachChecker<'a> {
                 .is_ok()
             }
         };
-        if solve(dir, data, &mut q) {
+        let tol = self.requirement.tolerance.max(0.0);
+        let found = match dir {
+            Some(a) if tol > 0.0 && a.norm() > 0.0 => {
+                self.solve_in_cone(data, p, a.normalize(), tol, &q0, &mut q)
+            }
+            _ => solve(dir, data, &mut q),
+        };
+        if found {
             let m = if manip {
                 position_manipulability(self.model, data, &q)
             } else {
@@ -369,6 +383,249 @@ impl<'a> ReachChecker<'a> {
         }
         Reachability::Unreachable(UnreachableReason::OutOfReach)
     }
+}
+
+impl ReachChecker<'_> {
+    /// Numeric IK for `p` with the approach within `tol` (rad) of the unit vector `a`:
+    /// the directions of [`approach_cone`] in turn (the position-only solution first
+    /// checked as it is), each solution verified by forward kinematics. `q` holds the
+    /// solution when it returns true.
+    fn solve_in_cone(
+        &self,
+        data: &mut KinematicsData,
+        p: Vector3<f64>,
+        a: Vector3<f64>,
+        tol: f64,
+        q0: &[f64],
+        q: &mut [f64],
+    ) -> bool {
+        let ok = |data: &mut KinematicsData, q: &[f64]| {
+            within_cone(
+                self.model,
+                data,
+                q,
+                p,
+                a,
+                tol,
+                self.numeric.position_tolerance,
+            )
+        };
+        let exact = |dir: Vector3<f64>, start: &[f64], data: &mut KinematicsData, q: &mut [f64]| {
+            let t = PoseTarget::position_approach(p, dir);
+            solve_numeric(
+                self.model,
+                data,
+                &t,
+                TaskMask::PositionApproach,
+                start,
+                &self.numeric,
+                q,
+            )
+            .is_ok()
+        };
+        if exact(a, q0, data, q) && ok(data, q) {
+            return true;
+        }
+        // Position only: its approach may already be inside the cone.
+        let t = PoseTarget::new(crate::spatial::Pose::from_translation(p));
+        let mut free = vec![0.0; q.len()];
+        let free_ok = solve_numeric(
+            self.model,
+            data,
+            &t,
+            TaskMask::Position,
+            q0,
+            &self.numeric,
+            &mut free,
+        )
+        .is_ok();
+        if free_ok {
+            if ok(data, &free) {
+                q.copy_from_slice(&free);
+                return true;
+            }
+            compute_forward_kinematics(self.model, data, &free);
+            let got = get_gripper_pose(data).rotation.column(2).into_owned();
+            // The cone's edge toward the approach the arm takes there, from there.
+            if let Some(edge) = toward(a, got, tol) {
+                if exact(edge, &free, data, q) && ok(data, q) {
+                    return true;
+                }
+            }
+        }
+        let start: Vec<f64> = if free_ok { free } else { q0.to_vec() };
+        for dir in approach_cone(a, tol).into_iter().skip(1) {
+            if exact(dir, &start, data, q) && ok(data, q) {
+                return true;
+            }
+        }
+        false
+    }
+}
+
+/// The unit vector at angle `tol` from unit `a` toward `b` (`None` when `b` is
+/// parallel to `a`).
+fn toward(a: Vector3<f64>, b: Vector3<f64>, tol: f64) -> Option<Vector3<f64>> {
+    let side = (b - a * a.dot(&b)).try_normalize(1e-12)?;
+    Some(a * tol.cos() + side * tol.sin())
+}
+
+/// Directions within `tol` (rad) of the unit vector `a`, nominal first: rings at the
+/// full and at half the tolerance, 8 and 4 directions (the edge first: where a limited
+/// arm most often gets).
+pub fn approach_cone(a: Vector3<f64>, tol: f64) -> Vec<Vector3<f64>> {
+    let a = a.normalize();
+    let mut out = vec![a];
+    if tol <= 0.0 {
+        return out;
+    }
+    let helper = if a.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let u = a.cross(&helper).normalize();
+    let v = a.cross(&u);
+    for (angle, count) in [(tol, 8), (0.5 * tol, 4)] {
+        for k in 0..count {
+            let phi = std::f64::consts::TAU * k as f64 / count as f64;
+            let side = u * phi.cos() + v * phi.sin();
+            out.push(a * angle.cos() + side * angle.sin());
+        }
+    }
+    out
+}
+
+/// Whether the gripper at `q` is at `p` (within `position_tolerance`, m) with its
+/// approach within `tol` (rad) of `a`, by forward kinematics.
+fn within_cone(
+    model: &Model,
+    data: &mut KinematicsData,
+    q: &[f64],
+    p: Vector3<f64>,
+    a: Vector3<f64>,
+    tol: f64,
+    position_tolerance: f64,
+) -> bool {
+    if !model
+        .joints()
+        .iter()
+        .zip(q)
+        .all(|(j, &v)| v >= j.limits()[0] && v <= j.limits()[1])
+    {
+        return false;
+    }
+    compute_forward_kinematics(model, data, q);
+    let pose = get_gripper_pose(data);
+    let approach = pose.rotation.column(2).into_owned();
+    let angle = approach.dot(&a).clamp(-1.0, 1.0).acos();
+    (pose.translation - p).norm() <= 10.0 * position_tolerance.max(1e-9) && angle <= tol + 1e-9
+}
+
+/// [`solve_ik`](crate::kinematics::ik::solve_ik) with any approach within `tolerance`
+/// (rad) of the requested one (`request.orientation` an approach or a pitch; other goals
+/// are solved as they are): the requested approach first, then in-plane pitches within
+/// the tolerance by increasing deviation (what the closed forms take), then the
+/// position-only solution when its approach is within the tolerance, then the
+/// directions of [`approach_cone`]. The first answer with a solution inside the joint
+/// limits is returned, its approach checked by forward kinematics to be within the
+/// tolerance, with a note saying how far off the requested approach it is; when none
+/// has one, the answer (or error) for the requested approach.
+pub fn solve_ik_within(
+    model: &Model,
+    request: &IkRequest,
+    tolerance: f64,
+) -> Result<IkAnswer, IkError> {
+    let mut data = KinematicsData::new(model);
+    let nominal = solve_ik_with(model, &mut data, request);
+    if tolerance <= 0.0 || matches!(&nominal, Ok(a) if a.chosen.is_some()) {
+        return nominal;
+    }
+    let p = request.position;
+    let o = model.world_from_base().translation;
+    let outward = Vector3::new(p.x - o.x, p.y - o.y, 0.0)
+        .try_normalize(1e-12)
+        .unwrap_or(Vector3::x());
+    let axis = match request.orientation {
+        OrientationGoal::Approach(v) => match v.try_normalize(1e-300) {
+            Some(v) => v,
+            None => return nominal,
+        },
+        OrientationGoal::Pitch(psi) => outward * psi.cos() + Vector3::z() * psi.sin(),
+        _ => return nominal,
+    };
+    let accept = |answer: IkAnswer, data: &mut KinematicsData| -> Option<IkAnswer> {
+        let chosen = answer.chosen?;
+        let q = &answer.solutions[chosen].joints;
+        compute_forward_kinematics(model, data, q);
+        let pose = get_gripper_pose(data);
+        let got = pose.rotation.column(2).into_owned();
+        let off = got.dot(&axis).clamp(-1.0, 1.0).acos();
+        if off > tolerance + 1e-9 || (pose.translation - p).norm() > 1e-6 {
+            return None;
+        }
+        let mut answer = answer;
+        let note = format!(
+            "approach {:.3} deg from the requested one (tolerance {:.3} deg)",
+            off.to_degrees(),
+            tolerance.to_degrees()
+        );
+        answer.note = Some(match answer.note.take() {
+            Some(n) => format!("{n}; {note}"),
+            None => note,
+        });
+        Some(answer)
+    };
+    let with = |goal: OrientationGoal| IkRequest {
+        orientation: goal,
+        ..request.clone()
+    };
+    // In the vertical plane through the target: pitches within the tolerance.
+    let centre = axis.z.atan2(axis.dot(&outward));
+    let lateral = axis
+        .dot(&Vector3::z().cross(&outward))
+        .clamp(-1.0, 1.0)
+        .asin()
+        .abs();
+    if lateral <= tolerance {
+        let half = (tolerance.cos() / lateral.cos()).clamp(-1.0, 1.0).acos();
+        let steps = (half / PITCH_STEP).ceil() as usize;
+        for k in 1..=steps {
+            let d = (k as f64 * PITCH_STEP).min(half);
+            for psi in [centre + d, centre - d] {
+                let dir = outward * psi.cos() + Vector3::z() * psi.sin();
+                if let Ok(a) =
+                    solve_ik_with(model, &mut data, &with(OrientationGoal::Approach(dir)))
+                {
+                    if let Some(a) = accept(a, &mut data) {
+                        return Ok(a);
+                    }
+                }
+            }
+        }
+    }
+    let numeric = |goal: OrientationGoal| IkRequest {
+        method: IkMethod::Numeric,
+        ..with(goal)
+    };
+    if let Ok(a) = solve_ik_with(model, &mut data, &numeric(OrientationGoal::Free)) {
+        if let Some(a) = accept(a, &mut data) {
+            return Ok(a);
+        }
+    }
+    for dir in approach_cone(axis, tolerance).into_iter().skip(1) {
+        for req in [
+            with(OrientationGoal::Approach(dir)),
+            numeric(OrientationGoal::Approach(dir)),
+        ] {
+            if let Ok(a) = solve_ik_with(model, &mut data, &req) {
+                if let Some(a) = accept(a, &mut data) {
+                    return Ok(a);
+                }
+            }
+        }
+    }
+    nominal
 }
 
 /// Yoshikawa's manipulability of the 3 x n position rows of the world Jacobian at `q`.

@@ -19,7 +19,7 @@ use toml::Spanned;
 
 use super::error::{WorkspaceError, located};
 use super::reach::Approach;
-use crate::model::{LengthUnit, ModelError};
+use crate::model::LengthUnit;
 
 /// The required zone's shape, in SI units.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,30 +90,60 @@ pub(crate) struct ZoneSpec {
     cuboid: Option<Spanned<BoxSpec>>,
     points: Option<Spanned<String>>,
     approach: Option<Spanned<ApproachSpec>>,
+    #[serde(default, deserialize_with = "crate::model::numbers::opt_number")]
     tolerance: Option<Spanned<f64>>,
     unit: Option<Spanned<String>>,
+    #[serde(default, deserialize_with = "crate::model::numbers::opt_number")]
     spacing: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RectangleSpec {
+    #[serde(deserialize_with = "crate::model::numbers::array")]
     r: Spanned<[f64; 2]>,
+    #[serde(deserialize_with = "crate::model::numbers::array")]
     z: Spanned<[f64; 2]>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct BoxSpec {
+    #[serde(deserialize_with = "crate::model::numbers::array")]
     min: Spanned<[f64; 3]>,
+    #[serde(deserialize_with = "crate::model::numbers::array")]
     max: Spanned<[f64; 3]>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone)]
 enum ApproachSpec {
     Name(String),
     Vector([f64; 3]),
+}
+
+/// A name or exactly three finite numbers (errors point at the value or the element).
+impl<'de> Deserialize<'de> for ApproachSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = ApproachSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("\"horizontal\", \"any\" or an approach vector [ax, ay, az]")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<ApproachSpec, E> {
+                Ok(ApproachSpec::Name(v.to_string()))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                seq: A,
+            ) -> Result<ApproachSpec, A::Error> {
+                let crate::model::numbers::Exact(v) =
+                    Deserialize::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))?;
+                Ok(ApproachSpec::Vector(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -144,10 +174,7 @@ pub fn parse_zone_str(
 /// Reads a zone file (a relative `points` path is relative to the file).
 pub fn load_zone_file(path: &Path, default_unit: LengthUnit) -> Result<Zone, WorkspaceError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
-        file: file.clone(),
-        message: e.to_string(),
-    })?;
+    let text = crate::model::read_model_text(path)?;
     parse_zone_str(&text, &file, default_unit, path.parent())
 }
 
@@ -162,7 +189,8 @@ pub fn load_zone(name_or_path: &str, default_unit: LengthUnit) -> Result<Zone, W
         );
     }
     let path = Path::new(name_or_path);
-    if path.exists() {
+    // A file, or something there that is not one (a directory, a link loop): its error.
+    if std::fs::symlink_metadata(path).is_ok() {
         return load_zone_file(path, default_unit);
     }
     Err(WorkspaceError::UnknownZone {
@@ -263,7 +291,7 @@ pub(crate) fn compile_zone(
             _ => rel.to_path_buf(),
         };
         let csv_file = path.display().to_string();
-        let csv = std::fs::read_to_string(&path).map_err(|e| {
+        let csv = crate::model::read_model_text(&path).map_err(|e| {
             at(
                 p.span(),
                 format!("cannot read points file `{csv_file}`: {e}"),

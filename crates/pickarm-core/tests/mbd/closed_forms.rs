@@ -6,14 +6,15 @@ use super::*;
 
 #[test]
 fn four_bar_follows_freudenstein_over_a_full_crank_turn() {
-    let mech = load_mechanism_str(&four_bar(true), "fourbar.toml").unwrap();
-    let report = verify(&mech, &VerifyOptions::default());
+    let loaded = LoadedMechanism::parse(&four_bar(true), "fourbar.toml").unwrap();
+    let mech = &loaded.mechanism;
+    let report = verify(mech, &VerifyOptions::default());
     assert_eq!(
         (report.gruebler, report.dof, report.redundant.len()),
         (-3, 0, 3),
         "{report:#?}"
     );
-    let res = simulate(&mech, &SimulationOptions::default()).unwrap();
+    let res = simulate(mech, &loaded.simulation_options()).unwrap();
     assert_eq!(res.times.len(), 201);
     let c = res.marker("C_r").unwrap();
     let (a, b, cc, d) = FOUR_BAR;
@@ -113,8 +114,8 @@ outputs = ["slider_C"]
         r = r * 1e3,
         c = (r + l) * 1e3
     );
-    let mech = load_mechanism_str(&text, "slider.toml").unwrap();
-    let res = simulate(&mech, &SimulationOptions::default()).unwrap();
+    let loaded = LoadedMechanism::parse(&text, "slider.toml").unwrap();
+    let res = simulate(&loaded.mechanism, &loaded.simulation_options()).unwrap();
     let slide = res.joint("slide").unwrap();
     let w = TAU;
     for (k, &t) in res.times.iter().enumerate() {
@@ -179,8 +180,8 @@ function = "30d*sin(360d*time)"
 end = 1
 steps = 100
 "#;
-    let mech = load_mechanism_str(text, "pendulum.toml").unwrap();
-    let res = simulate(&mech, &SimulationOptions::default()).unwrap();
+    let loaded = LoadedMechanism::parse(text, "pendulum.toml").unwrap();
+    let res = simulate(&loaded.mechanism, &loaded.simulation_options()).unwrap();
     let (m, l, g) = (2.0, 0.5, 9.80665);
     let pivot_inertia = 0.2 + m * l * l;
     let s = res.joint("pivot").unwrap();
@@ -249,8 +250,8 @@ steps = 50
     ];
     let amp = 30f64.to_radians();
     for drive in drives {
-        let mech = load_mechanism_str(&format!("{base}{drive}"), "p.toml").unwrap();
-        let res = simulate(&mech, &SimulationOptions::default()).unwrap();
+        let loaded = LoadedMechanism::parse(&format!("{base}{drive}"), "p.toml").unwrap();
+        let res = simulate(&loaded.mechanism, &loaded.simulation_options()).unwrap();
         let s = res.joint("pivot").unwrap();
         for (k, &t) in res.times.iter().enumerate() {
             let (sn, cs) = (TAU * t).sin_cos();

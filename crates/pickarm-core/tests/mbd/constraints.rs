@@ -66,8 +66,8 @@ fn a_linkage_driven_past_its_toggle_fails_with_time_and_equation() {
     let cx = (b * b - c * c + d * d - a * a) / (2.0 * (d - a));
     let cy = (b * b - (cx - a).powi(2)).sqrt();
     let text = four_bar_at(a, d, (cx, cy), true).replace("360d*time + 10d", "360d*time");
-    let mech = load_mechanism_str(&text, "toggle.toml").unwrap();
-    match simulate(&mech, &SimulationOptions::default()) {
+    let loaded = LoadedMechanism::parse(&text, "toggle.toml").unwrap();
+    match simulate(&loaded.mechanism, &loaded.simulation_options()) {
         Err(MbdError::NotConverged { time, equation, .. })
         | Err(MbdError::LockUp { time, equation }) => {
             assert!(time > 0.0 && time < 1.0, "{time}");

@@ -80,10 +80,7 @@ fn compare(a: &SimulationResults, b: &SimulationResults) {
     }
     assert_eq!(a.violations.len(), b.violations.len());
     for (u, v) in a.violations.iter().zip(&b.violations) {
-        let t = |x: &Violation| match x {
-            Violation::JointLimit { time, .. } => *time,
-            Violation::Floor { time, .. } => *time,
-        };
+        let t = |x: &Violation| x.time();
         assert!((t(u) - t(v)).abs() < 1e-9, "{u:?} vs {v:?}");
     }
 }

@@ -140,8 +140,9 @@ fn other_parse_errors() {
 fn nesting_is_limited() {
     let deep = format!("{}1{}", "(".repeat(200), ")".repeat(200));
     assert!(matches!(parse_err(&deep), ParseError::TooDeep { .. }));
+    // Sums and products are flat: long chains are not nesting (issue 14).
     let long = format!("1{}", "+1".repeat(200));
-    assert!(matches!(parse_err(&long), ParseError::TooDeep { .. }));
+    assert_eq!(super::ev(&long, 0.0), 201.0);
     let minus = format!("{}1", "-".repeat(1000));
     assert!(matches!(parse_err(&minus), ParseError::TooDeep { .. }));
     // Within the limit is fine.

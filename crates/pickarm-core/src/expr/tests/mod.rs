@@ -4,6 +4,7 @@ mod derivatives;
 mod drives;
 mod errors;
 mod functions;
+mod hostile;
 mod lint;
 mod parse;
 mod roundtrip;

@@ -36,7 +36,29 @@ pub fn load_urdf_str(
 ) -> Result<(Model, Vec<String>), ModelError> {
     let loc = Locator { file, text };
     let robot = parse::parse_urdf(&loc)?;
-    chain::urdf_model(&robot, &loc, urdf_dir, options)
+    let elements = robot.links.len() + robot.joints.len();
+    if elements > crate::limits::MAX_URDF_ELEMENTS {
+        return Err(ModelError::Chain {
+            file: file.to_string(),
+            message: crate::limits::exceeded(
+                "the number of links and joints",
+                elements,
+                crate::limits::MAX_URDF_ELEMENTS,
+            ),
+        });
+    }
+    let (model, warnings) = chain::urdf_model(&robot, &loc, urdf_dir, options)?;
+    if model.dof() > crate::limits::MAX_JOINTS {
+        return Err(ModelError::Chain {
+            file: file.to_string(),
+            message: crate::limits::exceeded(
+                "the number of movable joints of the chain",
+                model.dof(),
+                crate::limits::MAX_JOINTS,
+            ),
+        });
+    }
+    Ok((model, warnings))
 }
 
 /// Reads a URDF file (see [`load_urdf_str`]).

@@ -15,6 +15,9 @@ use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
 
+/// Largest magnitude of any number in a URDF (masses, inertias, efforts, sizes...).
+const MAX_NUMBER: f64 = 1e12;
+
 /// A URDF `<geometry>` as written.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum UrdfGeometry {
@@ -197,6 +200,17 @@ impl Reader<'_> {
         let mut out = Vec::with_capacity(n);
         for item in text.split_whitespace() {
             match item.parse::<f64>() {
+                Ok(v) if v.is_finite() && v.abs() > MAX_NUMBER => {
+                    return Err(self.attr_err(
+                        node,
+                        attr,
+                        format!(
+                            "<{} {attr}>: {}",
+                            node.tag_name().name(),
+                            crate::limits::exceeded("a number", item, format!("{MAX_NUMBER:e}"))
+                        ),
+                    ));
+                }
                 Ok(v) if v.is_finite() => out.push(v),
                 _ => {
                     return Err(self.attr_err(
@@ -245,6 +259,20 @@ impl Reader<'_> {
             return Ok(Pose::IDENTITY);
         };
         let xyz = self.vec3(o, "xyz", V3::zeros())?;
+        if xyz.amax() > crate::limits::MAX_LENGTH {
+            return Err(self.attr_err(
+                o,
+                "xyz",
+                format!(
+                    "<origin xyz>: {}",
+                    crate::limits::exceeded(
+                        "a coordinate",
+                        format!("{:e} m", xyz.amax()),
+                        format!("{:e} m (1000 km)", crate::limits::MAX_LENGTH)
+                    )
+                ),
+            ));
+        }
         let rpy = self.vec3(o, "rpy", V3::zeros())?;
         Ok(Pose::from_xyz_rpy(
             [xyz.x, xyz.y, xyz.z],
@@ -440,6 +468,23 @@ impl Reader<'_> {
             Some(l) => {
                 let lower = self.number(l, "lower")?.unwrap_or(0.0);
                 let upper = self.number(l, "upper")?.unwrap_or(0.0);
+                let max = match kind {
+                    UrdfJointType::Prismatic => crate::limits::MAX_LENGTH,
+                    _ => crate::limits::MAX_ANGLE,
+                };
+                if lower.abs().max(upper.abs()) > max {
+                    return Err(self.err(
+                        l,
+                        format!(
+                            "joint `{name}`: {}",
+                            crate::limits::exceeded(
+                                "a limit",
+                                format!("{:e}", lower.abs().max(upper.abs())),
+                                format!("{max:e} (m or rad)")
+                            )
+                        ),
+                    ));
+                }
                 if lower > upper && kind != UrdfJointType::Continuous {
                     return Err(self.err(
                         l,

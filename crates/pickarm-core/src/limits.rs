@@ -1,0 +1,202 @@
+//! Resource limits: the one table of the largest inputs pickarm accepts.
+//!
+//! Every loader and every command checks its inputs against these constants, so a model
+//! file and the command-line flag for the same quantity agree (a `[simulation] steps`
+//! and `simulate --steps` share [`MAX_STEPS`]). An input beyond a limit is an error that
+//! names the limit ([`exceeded`]); nothing is cut down silently. The README's "Limits"
+//! section prints the same table ([`TABLE`]).
+//!
+//! The limits keep every command within a few GiB of memory and a few minutes on a small
+//! machine, far above what a picking-arm study needs.
+
+/// Largest model, URDF, zone, study, points or results file read (bytes): 64 MiB.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// Most joints in a robot chain: D-H rows of a model file, movable joints of a URDF chain.
+pub const MAX_JOINTS: usize = 256;
+
+/// Most links plus joints in a URDF file (the chain is picked from them).
+pub const MAX_URDF_ELEMENTS: usize = 100_000;
+
+/// Most parts, joints or motions in a `[mechanism]` (each counted alone): model verify
+/// and assembly factor a dense Jacobian of 6 columns per part.
+pub const MAX_MECHANISM_ITEMS: usize = 256;
+
+/// Most markers in a `[mechanism]`.
+pub const MAX_MARKERS: usize = 1024;
+
+/// Largest length magnitude in a model or zone file (m): 1000 km. Link lengths, offsets,
+/// translations and positions beyond this are errors (they overflow grids and plots).
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// Largest magnitude of a finite joint limit of a revolute joint (rad), about 160,000
+/// turns; leave `limits` out for an unlimited joint.
+pub const MAX_ANGLE: f64 = 1e6;
+
+/// Most joint-space samples of a workspace map (`workspace --samples`, a study's
+/// `[workspace] samples`).
+pub const MAX_SAMPLES: u64 = 1_000_000_000;
+
+/// Most steps of a simulation or trajectory (`simulate --steps`, `[simulation] steps`,
+/// `traj` samples).
+pub const MAX_STEPS: usize = 1_000_000;
+
+/// Most values a simulation keeps (steps + 1, times the values of one step: each joint's
+/// series, each output marker's, each part's pose): about 1.6 GB of results.
+pub const MAX_RESULT_VALUES: u64 = 200_000_000;
+
+/// Most cells along the height of the workspace section map.
+pub const MAX_SECTION_CELLS: usize = 8192;
+
+/// Most voxels along a side of the workspace volume grid.
+pub const MAX_VOXEL_CELLS: usize = 1024;
+
+/// Most cells along the height of the dexterity map.
+pub const MAX_DEXTERITY_CELLS: usize = 2048;
+
+/// Most points in an exported workspace point cloud.
+pub const MAX_CLOUD_POINTS: u64 = 10_000_000;
+
+/// Most check points of a required zone (grid or points file).
+pub const MAX_ZONE_POINTS: usize = 2_000_000;
+
+/// Most nodes of an expression tree, its derivatives included (a 20,000-term sum has
+/// about 60,000).
+pub const MAX_EXPRESSION_NODES: usize = 16_000_000;
+
+/// One row of [`TABLE`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limit {
+    /// What is limited.
+    pub what: &'static str,
+    /// The limit, as printed.
+    pub value: &'static str,
+    /// Where it applies (flags and file keys).
+    pub applies_to: &'static str,
+}
+
+/// The limits, as the README lists them.
+pub const TABLE: &[Limit] = &[
+    Limit {
+        what: "input file size",
+        value: "64 MiB",
+        applies_to: "--model, URDF, zone, study, points and results.csv files",
+    },
+    Limit {
+        what: "joints in a robot chain",
+        value: "256",
+        applies_to: "[[robot.links]], URDF chain",
+    },
+    Limit {
+        what: "links + joints in a URDF file",
+        value: "100000",
+        applies_to: "URDF files",
+    },
+    Limit {
+        what: "parts, joints, motions of a mechanism (each)",
+        value: "256",
+        applies_to: "[mechanism]",
+    },
+    Limit {
+        what: "markers of a mechanism",
+        value: "1024",
+        applies_to: "[mechanism]",
+    },
+    Limit {
+        what: "length magnitude",
+        value: "1e6 m (1000 km)",
+        applies_to: "a, d, translations, positions, zone coordinates, prismatic limits",
+    },
+    Limit {
+        what: "revolute joint limit magnitude",
+        value: "1e6 rad",
+        applies_to: "limits (angle offsets and twists are reduced to one turn instead)",
+    },
+    Limit {
+        what: "workspace samples",
+        value: "1000000000",
+        applies_to: "workspace --samples, study [workspace] samples",
+    },
+    Limit {
+        what: "simulation / trajectory steps",
+        value: "1000000",
+        applies_to: "simulate/crosscheck --steps, [simulation] steps, traj samples",
+    },
+    Limit {
+        what: "values kept by a simulation",
+        value: "200000000",
+        applies_to: "(steps + 1) x values per step",
+    },
+    Limit {
+        what: "section cells along the height",
+        value: "8192",
+        applies_to: "workspace --section-cells, study section_cells",
+    },
+    Limit {
+        what: "voxels along a side",
+        value: "1024",
+        applies_to: "workspace --voxel-cells, study voxel_cells",
+    },
+    Limit {
+        what: "dexterity cells along the height",
+        value: "2048",
+        applies_to: "workspace --dexterity-cells",
+    },
+    Limit {
+        what: "point-cloud points",
+        value: "10000000",
+        applies_to: "workspace --cloud",
+    },
+    Limit {
+        what: "zone check points",
+        value: "2000000",
+        applies_to: "zone spacing, points files",
+    },
+    Limit {
+        what: "expression nodes (with derivatives)",
+        value: "16000000",
+        applies_to: "expr, motion functions",
+    },
+];
+
+/// The message for a value beyond a limit: `"{what} is {value}; the limit is {max}"`.
+pub fn exceeded(what: &str, value: impl std::fmt::Display, max: impl std::fmt::Display) -> String {
+    format!("{what} is {value}, more than the limit of {max} (see the README's Limits section)")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_prints_the_constants() {
+        let find = |w: &str| TABLE.iter().find(|l| l.what.starts_with(w)).unwrap().value;
+        assert_eq!(find("input file size"), "64 MiB");
+        assert_eq!(MAX_FILE_BYTES, 64 * 1024 * 1024);
+        assert_eq!(find("joints in"), MAX_JOINTS.to_string());
+        assert_eq!(find("links + joints"), MAX_URDF_ELEMENTS.to_string());
+        assert_eq!(find("parts, joints"), MAX_MECHANISM_ITEMS.to_string());
+        assert_eq!(find("markers"), MAX_MARKERS.to_string());
+        assert_eq!(find("workspace samples"), MAX_SAMPLES.to_string());
+        assert_eq!(find("simulation"), MAX_STEPS.to_string());
+        assert_eq!(find("values kept"), MAX_RESULT_VALUES.to_string());
+        assert_eq!(find("section cells"), MAX_SECTION_CELLS.to_string());
+        assert_eq!(find("voxels"), MAX_VOXEL_CELLS.to_string());
+        assert_eq!(find("dexterity"), MAX_DEXTERITY_CELLS.to_string());
+        assert_eq!(find("point-cloud"), MAX_CLOUD_POINTS.to_string());
+        assert_eq!(find("zone check"), MAX_ZONE_POINTS.to_string());
+        assert_eq!(find("expression"), MAX_EXPRESSION_NODES.to_string());
+        assert!(find("length").starts_with("1e6 m"));
+        assert_eq!(MAX_LENGTH, 1e6);
+        assert!(find("revolute").starts_with("1e6 rad"));
+        assert_eq!(MAX_ANGLE, 1e6);
+    }
+
+    #[test]
+    fn messages_name_the_limit() {
+        assert_eq!(
+            exceeded("steps", 5, MAX_STEPS),
+            "steps is 5, more than the limit of 1000000 (see the README's Limits section)"
+        );
+    }
+}
