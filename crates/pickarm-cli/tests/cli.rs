@@ -3,6 +3,7 @@
 mod hostile_cli;
 mod kinematics_cli;
 mod mbd_cli;
+mod pick_cli;
 mod post_cli;
 mod traj_cli;
 mod urdf_cli;

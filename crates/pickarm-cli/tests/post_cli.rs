@@ -272,12 +272,13 @@ fn report_of_a_custom_arm_without_zone_or_study_says_how_to_add_them() {
     let md = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
     assert!(md.contains("No required zone given") && md.contains("`--zone FILE`"));
     assert!(md.contains("No design study given") && md.contains("`--study FILE`"));
-    assert!(md.contains("Picking tasks are not available"));
+    assert!(md.contains("No picking scenario given") && md.contains("`--scenario FILE`"));
+    assert!(!dir.join("out/picking").exists());
     assert!(!md.contains("Required zone ("));
     assert!(!dir.join("out/figures/design_objective.svg").exists());
     assert!(dir.join("out/figures/workspace_section.png").exists());
 
-    // A scenario is accepted and recorded; a missing one is an error (exit 2).
+    // A bad scenario is a located error (exit 2) before anything is written.
     std::fs::write(dir.join("row.toml"), "name = \"row\"\n").unwrap();
     let o = run_in(
         &dir,
@@ -293,9 +294,32 @@ fn report_of_a_custom_arm_without_zone_or_study_says_how_to_add_them() {
             "out2",
         ],
     );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("row.toml:1:1: missing field"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.join("out2").exists());
+    // A scenario of another arm runs on its own arm, and the section says so.
+    let o = run_in(
+        &dir,
+        &[
+            "report",
+            "--model",
+            model.to_str().unwrap(),
+            "--samples",
+            "20000",
+            "--scenario",
+            "eggplant-row",
+            "--out",
+            "out3",
+        ],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
-    let md = std::fs::read_to_string(dir.join("out2/report.md")).unwrap();
-    assert!(md.contains("Scenario `row.toml` given"));
+    let md = std::fs::read_to_string(dir.join("out3/report.md")).unwrap();
+    assert!(md.contains("## Picking task") && md.contains("runs on its own arm `eggplant`"));
+    assert!(dir.join("out3/picking/summary.json").is_file());
     let o = run_in(
         &dir,
         &[

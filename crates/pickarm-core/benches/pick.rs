@@ -10,7 +10,7 @@ use pickarm_core::pick::{compile_pick_task, parse_scenario_str, plan_picks};
 
 /// The example scenario with the row and the stops extended.
 fn long_row() -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/eggplant_row.toml");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/eggplant_row.toml");
     let text = std::fs::read_to_string(path).expect("example scenario");
     let stops: Vec<String> = (0..=200).map(|k| (800 * k).to_string()).collect();
     let out = text
@@ -28,7 +28,7 @@ fn long_row() -> String {
 
 fn thousand_fruit(c: &mut Criterion) {
     let text = long_row();
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
     let scenario = parse_scenario_str(&text, "long_row.toml", Some(&dir)).expect("parses");
     assert!(
         (950..=1050).contains(&scenario.fruits.len()),

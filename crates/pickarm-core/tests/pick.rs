@@ -414,7 +414,7 @@ fn permutations(p: &mut Vec<usize>, k: usize, f: &mut dyn FnMut(&[usize])) {
 
 #[test]
 fn the_example_row_is_picked_from_home_to_home() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/eggplant_row.toml");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/eggplant_row.toml");
     let task = load_pick_task(&path).unwrap();
     let plan = plan_picks(&task).unwrap();
     check_run(&task, &plan);

@@ -43,6 +43,9 @@ pub enum PostError {
     /// Inverse kinematics failed.
     #[error(transparent)]
     Ik(#[from] pickarm_core::kinematics::ik::IkError),
+    /// The picking task could not run.
+    #[error(transparent)]
+    Pick(#[from] pickarm_core::pick::PickError),
     /// Something else, said in a sentence.
     #[error("{0}")]
     Other(String),

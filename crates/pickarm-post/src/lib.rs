@@ -58,4 +58,6 @@ pub mod study;
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_mass;
 #[cfg(all(feature = "plots", feature = "gif"))]
+pub mod study_picking;
+#[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_sections;

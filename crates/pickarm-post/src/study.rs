@@ -21,6 +21,7 @@ use super::scene::{Scene, scene_from_simulation};
 use super::sim_plots::{SimFigureOptions, simulation_figures};
 pub use super::study_mass::AddedMass;
 use super::study_mass::{AddedMasses, mass_blocks, with_added_masses};
+use super::study_picking::{picking_blocks, write_pick_outputs};
 use super::study_sections::{
     design_section, ik_section, is_paper_model, paper_differences, verify_text, violation_row,
     workspace_section,
@@ -71,9 +72,9 @@ pub struct StudyOptions {
     /// The link-length design study: a built-in study name or a study file. `None`: the
     /// paper's study for the paper's arm, else none.
     pub study: Option<String>,
-    /// A picking scenario file. Stored and named in the report; picking tasks are not
-    /// run by the study yet.
-    pub scenario: Option<PathBuf>,
+    /// A picking scenario: a scenario file or a built-in scenario name (`eggplant-row`).
+    /// `None`: the built-in eggplant row for the paper's arm, else no picking task.
+    pub scenario: Option<String>,
     /// A payload (the fruit held) added to the arm's last part.
     pub payload: Option<AddedMass>,
     /// A gripper added to the arm's last part.
@@ -227,9 +228,8 @@ fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
 /// Runs the whole study, reporting each stage through `progress` (stage name, stages
 /// done, stages in all).
 pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> Result<StudyOutput> {
-    const STAGES: u64 = 8;
+    const STAGES: u64 = 9;
     let dir = &options.out;
-    std::fs::create_dir_all(dir).map_err(|e| PostError::io(dir, format!("cannot create: {e}")))?;
     let (model, _) = pickarm_core::model::load_model_with(&options.model, &options.urdf)?;
     let (ls, lsym) = (
         model.display_units().length.from_si(),
@@ -240,6 +240,17 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     // The paper's own arm (by structure, not by name): captions and the differences
     // from the paper only then.
     let paper = is_paper_model(&model, &loaded.mechanism);
+    // The picking task is loaded before anything is written: a bad scenario is an
+    // error with nothing left behind.
+    let pick_task = match options
+        .scenario
+        .clone()
+        .or_else(|| paper.then(|| "eggplant-row".to_string()))
+    {
+        Some(name) => Some(pickarm_core::pick::load_pick_task_named(&name)?),
+        None => None,
+    };
+    std::fs::create_dir_all(dir).map_err(|e| PostError::io(dir, format!("cannot create: {e}")))?;
     let mut files = Vec::new();
     let mut summary = Vec::new();
     let mut report = Report {
@@ -493,32 +504,59 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         }
     }
 
-    // 7. Picking (a scenario is accepted; picking tasks are not run by the study yet),
-    // before the differences from the paper.
+    // 7. The picking task (the scenario given, or the built-in eggplant row for the
+    // paper's arm), before the differences from the paper.
+    progress("picking", 8, STAGES);
     let at = report
         .sections
         .iter()
         .position(|s| s.title == "Differences from the paper")
         .unwrap_or(report.sections.len());
+    let blocks = match &pick_task {
+        Some(task) => {
+            let plan = pickarm_core::pick::plan_picks(task)?;
+            let pick_dir = dir.join("picking");
+            let outputs = write_pick_outputs(&pick_dir, task, &plan, 0.02)?;
+            let r = &plan.report;
+            summary.push(format!(
+                "picking `{}`: {} of {} fruit in {:.1} s{}",
+                r.scenario,
+                r.picked,
+                r.fruits,
+                r.total_time,
+                r.mean_cycle_time
+                    .map(|c| format!(", {c:.2} s per fruit, {:.0} fruit/h", r.fruit_per_hour))
+                    .unwrap_or_default()
+            ));
+            let mut blocks = picking_blocks(task, &plan, &outputs, &pick_dir, "picking")?;
+            if task.model.name() != model.name() {
+                blocks.insert(
+                    0,
+                    Block::Paragraph(format!(
+                        "The scenario names its own arm: it runs on its own arm `{}` (home, bin and limits are \
+                         that arm's), not on `{}`.",
+                        task.model.name(),
+                        model.name()
+                    )),
+                );
+            }
+            files.extend(outputs.files);
+            blocks
+        }
+        None => vec![Block::Paragraph(
+            "No picking scenario given. `--scenario FILE` runs a picking task (fruit, reachability, \
+             time-optimal moves, pick order, cycle time) and reports it here; see \
+             `models/eggplant_row.toml` for an example, or `--scenario eggplant-row` for the built-in one."
+                .into(),
+        )],
+    };
     report.sections.insert(
         at,
         super::report::Section {
-            title: "Picking".into(),
-            blocks: Vec::new(),
+            title: "Picking task".into(),
+            blocks,
         },
     );
-    let s = &mut report.sections[at].blocks;
-    s.push(Block::Paragraph(match &options.scenario {
-        Some(p) => format!(
-            "Scenario `{}` given. Picking tasks (fruit list, reachability, time-optimal trajectories, pick order, \
-             cycle time) are not available in this version of the study yet: the scenario is recorded here and \
-             not run.",
-            p.display()
-        ),
-        None => "No picking scenario given. Picking tasks are not available in this version of the study yet; \
-                 `--scenario FILE` is accepted and recorded."
-            .into(),
-    }));
 
     let html_path = dir.join("report.html");
     write_atomic(&html_path, report.to_html().as_bytes())?;
@@ -590,7 +628,7 @@ fn simulation_sections(
     summary: &mut Vec<String>,
     progress: &dyn Fn(&str, u64, u64),
 ) -> Result<()> {
-    const STAGES: u64 = 8;
+    const STAGES: u64 = 9;
     let dir = &options.out;
     let (ls, lsym) = (
         results.display.length.from_si(),
@@ -703,8 +741,9 @@ fn simulation_sections(
         frame: &w.frame,
         section: &w.section,
     });
-    // Until picking runs are part of the study, the zone's listed fruit are shown (grey:
-    // reached with the required approach; red: not reached).
+    // The viewer plays the simulation; the zone's listed fruit are shown with it (grey:
+    // reached with the required approach; red: not reached). The picking run has its
+    // own section, GIF and glTF (picking/pick.glb).
     let zone_fruit = (!context.zone_points.is_empty()).then(|| PickingView {
         fruits: context
             .zone_points
@@ -743,8 +782,8 @@ fn simulation_sections(
     ));
     if zone_fruit.is_some() {
         s.push(Block::Paragraph(
-            "The required zone's fruit are shown as spheres (under \"Picking\", until picking runs are part of \
-             the study): grey where the arm reaches them with the required approach, red where it does not; \
+            "The required zone's fruit are shown as spheres (the viewer's \"Picking\" layer; the picking run \
+             itself is in the section \"Picking task\" and picking/pick.glb): grey where the arm reaches them with the required approach, red where it does not; \
              hover or tap one for its position."
                 .into(),
         ));

@@ -1,20 +1,20 @@
 //! `pickarm pick`: will this arm pick the fruit in this scenario, and how fast?
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::pick::{PickPlan, PickReport, PickTask, load_pick_task, plan_picks};
+use pickarm_core::pick::{PickReport, PickTask, load_pick_task_named, plan_picks};
 
 use super::common::positive_seconds;
-use crate::post::write_atomic;
+use crate::post::study_picking::write_pick_outputs;
 
 /// Arguments of `pickarm pick`.
 #[derive(clap::Args, Debug)]
 pub struct PickArgs {
     /// The scenario file (TOML): arm, fruit, approach, times, bin, home, obstacles,
-    /// order, platform stops (see the README).
-    scenario: PathBuf,
+    /// order, platform stops (see the README); or `eggplant-row`, the built-in example.
+    scenario: String,
     /// Write picks.csv, summary.json, trajectory.csv and the figures into DIR.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
@@ -28,13 +28,13 @@ pub struct PickArgs {
 
 /// Runs `pickarm pick`.
 pub fn run(args: &PickArgs) -> Result<ExitCode> {
-    let task = load_pick_task(&args.scenario)?;
+    let task = load_pick_task_named(&args.scenario)?;
     for w in &task.model_warnings {
         eprintln!("warning: {w}");
     }
     let plan = plan_picks(&task)?;
     let written = match &args.out {
-        Some(dir) => write_outputs(dir, &task, &plan, args.dt)?,
+        Some(dir) => write_pick_outputs(dir, &task, &plan, args.dt)?.files,
         None => Vec::new(),
     };
     if args.json {
@@ -46,32 +46,6 @@ pub fn run(args: &PickArgs) -> Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// Writes the tables and the figures of a run into `dir`; returns the paths written.
-pub(crate) fn write_outputs(
-    dir: &Path,
-    task: &PickTask,
-    plan: &PickPlan,
-    dt: f64,
-) -> Result<Vec<PathBuf>> {
-    let names: Vec<&str> = task.model.joints().iter().map(|j| j.name()).collect();
-    let mut written = Vec::new();
-    let mut put = |name: &str, bytes: &[u8]| -> Result<()> {
-        let path = dir.join(name);
-        write_atomic(&path, bytes)?;
-        written.push(path);
-        Ok(())
-    };
-    put("picks.csv", plan.report.picks_csv(&names).as_bytes())?;
-    put(
-        "summary.json",
-        serde_json::to_string_pretty(&plan.report)?.as_bytes(),
-    )?;
-    put("trajectory.csv", plan.trajectory_csv(task, dt).as_bytes())?;
-    written.extend(crate::post::pick_plots::pick_figures(dir, task, plan)?);
-    written.extend(crate::post::pick_scene::write_pick_animation(dir, task, plan)?.files);
-    Ok(written)
 }
 
 /// The text answer: harvest, time, throughput, the order comparison, the breakdown and

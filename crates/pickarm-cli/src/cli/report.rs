@@ -20,10 +20,11 @@ pub struct StudyArgs {
     /// paper's study runs for the paper's arm, and none for any other.
     #[arg(long, value_name = "FILE")]
     pub study: Option<String>,
-    /// A picking scenario file: recorded in the report (picking tasks are not part of
-    /// the study yet).
+    /// A picking scenario file (or `eggplant-row`, the built-in one): its picking task
+    /// runs and gets its report section and `picking/` folder. Without it the built-in
+    /// eggplant row runs for the paper's arm, and no picking task for any other.
     #[arg(long, value_name = "FILE")]
-    pub scenario: Option<PathBuf>,
+    pub scenario: Option<String>,
     /// A payload (the fruit) on the arm's last part: `KG` (at the gripper centre) or
     /// `KG@X,Y,Z` (centre of mass in the gripper frame, model length unit).
     #[arg(long, value_name = "KG[@X,Y,Z]")]
@@ -53,8 +54,10 @@ impl StudyArgs {
             options.workspace_samples = n;
         }
         if let Some(s) = &self.scenario {
-            if !s.is_file() {
-                bail!("--scenario {}: no such file", s.display());
+            if pickarm_core::pick::builtin_scenario_source(s).is_none()
+                && !std::path::Path::new(s).is_file()
+            {
+                bail!("--scenario {s}: no such file (and not a built-in scenario)");
             }
         }
         if let Some(z) = &self.zone {

@@ -1,0 +1,228 @@
+//! The picking task of a run: its files (`pickarm pick --out` and the study's
+//! `picking/` folder write the same set) and the report's "Picking task" section.
+//! Times in s; positions in the scenario's length unit.
+use std::path::{Path, PathBuf};
+
+use pickarm_core::pick::{PickPlan, PickTask};
+
+use crate::error::{PostError, Result};
+use crate::pick_plots::pick_figures;
+use crate::pick_scene::write_pick_animation;
+use crate::report::Block;
+use crate::viewer::base64;
+use crate::write_atomic;
+
+/// What [`write_pick_outputs`] wrote.
+#[derive(Debug, Clone)]
+pub struct PickOutputs {
+    /// Every file written, in order.
+    pub files: Vec<PathBuf>,
+    /// The time-lapse GIF's bytes (for the report).
+    pub gif: Vec<u8>,
+}
+
+/// Writes the tables, figures and animations of a picking run into `dir` (created):
+/// `picks.csv`, `summary.json` (the [`pickarm_core::pick::PickReport`] as `pick --json`
+/// prints it), `trajectory.csv` (sampled every `dt` s), the four figures (SVG and PNG),
+/// `pick.gif` and `pick.glb`.
+pub fn write_pick_outputs(
+    dir: &Path,
+    task: &PickTask,
+    plan: &PickPlan,
+    dt: f64,
+) -> Result<PickOutputs> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| PostError::Other(format!("cannot create {}: {e}", dir.display())))?;
+    let names: Vec<&str> = task.model.joints().iter().map(|j| j.name()).collect();
+    let mut files = Vec::new();
+    let mut put = |name: &str, bytes: &[u8]| -> Result<()> {
+        let path = dir.join(name);
+        write_atomic(&path, bytes)?;
+        files.push(path);
+        Ok(())
+    };
+    put("picks.csv", plan.report.picks_csv(&names).as_bytes())?;
+    let summary = serde_json::to_string_pretty(&plan.report)
+        .map_err(|e| PostError::Other(format!("summary.json: {e}")))?;
+    put("summary.json", summary.as_bytes())?;
+    put("trajectory.csv", plan.trajectory_csv(task, dt).as_bytes())?;
+    files.extend(pick_figures(dir, task, plan)?);
+    let animation = write_pick_animation(dir, task, plan)?;
+    files.extend(animation.files);
+    Ok(PickOutputs {
+        files,
+        gif: animation.gif,
+    })
+}
+
+/// The figures of [`write_pick_outputs`] with their captions, in report order.
+const FIGURES: [(&str, &str); 4] = [
+    (
+        "pick_map_top",
+        "Top view of the row: the plants, every fruit coloured by its outcome, the platform stops and the picking path",
+    ),
+    (
+        "pick_map_side",
+        "Side view of the row (x along the row, z up): fruit heights by outcome",
+    ),
+    (
+        "pick_cycle_times",
+        "Cycle time per picked fruit (from the end of the previous pick), mean marked",
+    ),
+    (
+        "pick_breakdown",
+        "Where the time goes: the run's total time by segment kind",
+    ),
+];
+
+/// The blocks of the report's "Picking task" section. `files_dir` is where
+/// [`write_pick_outputs`] wrote (its figures are inlined), `rel` the same folder
+/// relative to the report (for the Markdown links).
+pub fn picking_blocks(
+    task: &PickTask,
+    plan: &PickPlan,
+    outputs: &PickOutputs,
+    files_dir: &Path,
+    rel: &str,
+) -> Result<Vec<Block>> {
+    let r = &plan.report;
+    let s = &task.scenario;
+    let unit = s.length_unit.symbol();
+    let k = s.length_unit.from_si();
+    let mut blocks = Vec::new();
+    let stops = s.platform_stops.len().max(1);
+    blocks.push(Block::Paragraph(format!(
+        "Scenario `{}`: the arm `{}` ({} joints), {} fruit, {} platform stop{}, order `{}`. Every fruit is \
+         checked for an in-limit, collision-free grasp with its approach; picked fruit are reached by \
+         time-optimal jerk-limited joint moves (Ruckig), a straight approach and retreat along the approach \
+         direction, and the fixed grip, detach and release times. The run starts and ends at home.",
+        r.scenario,
+        r.model,
+        task.model.dof(),
+        r.fruits,
+        stops,
+        if stops == 1 { "" } else { "s" },
+        order_name(r)
+    )));
+    let mut rows = vec![
+        vec![
+            "fruit picked".to_string(),
+            format!(
+                "{} of {} ({:.1} %)",
+                r.picked,
+                r.fruits,
+                100.0 * r.harvest_rate
+            ),
+        ],
+        vec!["total time".into(), format!("{:.1} s", r.total_time)],
+    ];
+    if let Some(c) = r.mean_cycle_time {
+        rows.push(vec![
+            "mean cycle time".into(),
+            format!("{c:.2} s per fruit"),
+        ]);
+        rows.push(vec![
+            "throughput".into(),
+            format!("{:.0} fruit per hour", r.fruit_per_hour),
+        ]);
+    }
+    let o = &r.order_times;
+    rows.push(vec![
+        "run time by order (given / nearest / optimized)".into(),
+        format!(
+            "{:.1} s / {:.1} s / {:.1} s",
+            o.given, o.nearest, o.optimized
+        ),
+    ]);
+    blocks.push(Block::Table {
+        header: vec!["quantity".into(), "value".into()],
+        rows,
+    });
+    if r.total_time > 0.0 {
+        blocks.push(Block::Table {
+            header: vec!["segment".into(), "time (s)".into(), "share".into()],
+            rows: r
+                .breakdown
+                .iter()
+                .map(|(kind, secs)| {
+                    vec![
+                        kind.name().to_string(),
+                        format!("{secs:.2}"),
+                        format!("{:.1} %", 100.0 * secs / r.total_time),
+                    ]
+                })
+                .collect(),
+        });
+    }
+    let unpicked: Vec<Vec<String>> = r
+        .picks
+        .iter()
+        .filter(|p| !p.picked)
+        .map(|p| {
+            vec![
+                p.id.clone(),
+                p.position
+                    .iter()
+                    .map(|v| format!("{:.0}", v * k))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                p.reason.clone().unwrap_or_default(),
+                p.detail.clone().unwrap_or_default(),
+            ]
+        })
+        .collect();
+    if unpicked.is_empty() {
+        blocks.push(Block::Paragraph("Every fruit is picked.".into()));
+    } else {
+        blocks.push(Block::Paragraph(format!(
+            "Fruit not picked ({}), each with its reason:",
+            unpicked.len()
+        )));
+        blocks.push(Block::Table {
+            header: vec![
+                "fruit".into(),
+                format!("position ({unit})"),
+                "reason".into(),
+                "detail".into(),
+            ],
+            rows: unpicked,
+        });
+    }
+    for (name, caption) in FIGURES {
+        let svg_path = files_dir.join(format!("{name}.svg"));
+        let svg = std::fs::read_to_string(&svg_path)
+            .map_err(|e| PostError::Other(format!("cannot read {}: {e}", svg_path.display())))?;
+        blocks.push(Block::Figure {
+            caption: caption.to_string(),
+            svg,
+            file: format!("{rel}/{name}.svg"),
+        });
+    }
+    blocks.push(Block::Image {
+        caption: "pick.gif: a time lapse of the first platform stops (fruit leave their plant when detached, \
+                  ride in the gripper and land in the bin); pick.glb holds the whole run in real time"
+            .into(),
+        mime: "image/gif".into(),
+        base64: base64(&outputs.gif),
+        file: format!("{rel}/pick.gif"),
+        size: (
+            crate::animation::AnimationOptions::default().width as u32,
+            crate::animation::AnimationOptions::default().height as u32,
+        ),
+    });
+    blocks.push(Block::Paragraph(format!(
+        "Files in `{rel}/`: picks.csv (one row per fruit: outcome, reason, stop, branch, joints, cycle time), \
+         summary.json (what `pickarm pick --json` prints, SI), trajectory.csv (the whole run sampled: time, \
+         joints, joint speeds, gripper position), the figures, pick.gif and pick.glb. Not modelled: \
+         self-collision of the arm, the gripper's own shape beyond its clearance, and paths other than the \
+         direct, folded, through-home and through-bin moves."
+    )));
+    Ok(blocks)
+}
+
+fn order_name(r: &pickarm_core::pick::PickReport) -> String {
+    serde_json::to_value(r.order_rule)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
