@@ -41,6 +41,34 @@ fn verify_paper_model_succeeds_with_zero_dof() {
     assert_eq!(v["assembly_error"], serde_json::Value::Null);
 }
 
+/// `verify` prints and serializes every part's mass properties, the same as `info`,
+/// and says when they were made up (the apple5 example declares none).
+#[test]
+fn verify_lists_mass_properties_and_the_default_caveat() {
+    let v = json(&pickarm(&["verify", "--json"]));
+    let i = json(&pickarm(&["info", "--json"]));
+    assert_eq!(v["mass_properties"], i["parts"]);
+    assert_eq!(v["default_masses"], false);
+    assert_eq!(v["mass_properties"][0]["origin"], "density");
+    let apple = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../pickarm-core/models/examples/apple5.toml"
+    );
+    let o = pickarm(&["verify", "--model", apple]);
+    let text = stdout(&o);
+    assert!(
+        text.contains("mass properties (world axes at q = 0; CoM in mm"),
+        "{text}"
+    );
+    assert!(
+        text.contains("default") && text.contains("torques are estimates"),
+        "{text}"
+    );
+    let v = json(&pickarm(&["verify", "--model", apple, "--json"]));
+    assert_eq!(v["default_masses"], true);
+    assert_eq!(v["mass_properties"].as_array().unwrap().len(), 5);
+}
+
 #[test]
 fn verify_under_driven_model_fails_with_exit_1() {
     let dir = temp_dir("mbd-under");

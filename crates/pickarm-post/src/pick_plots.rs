@@ -150,7 +150,7 @@ impl Plot for CycleHistogram {
             .x_label_formatter(&xf)
             .y_label_formatter(&yf)
             .x_desc("cycle time [s]")
-            .y_desc("fruit")
+            .y_desc("number of fruit")
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 15))
             .light_line_style(WHITE)
@@ -291,6 +291,8 @@ pub struct PickMap {
     path: Vec<[f64; 3]>,
     floor: Option<f64>,
     picked: usize,
+    /// The scenario's length unit: symbol (coordinates above are in it).
+    unit: &'static str,
 }
 
 impl PickMap {
@@ -298,13 +300,13 @@ impl PickMap {
     pub fn new(task: &PickTask, plan: &PickPlan) -> Self {
         let s = &task.scenario;
         let r = &plan.report;
-        let fruit = r
+        let fruit: Vec<([f64; 3], usize)> = r
             .picks
             .iter()
             .map(|p| (p.position, outcome_index(p.reason.as_deref())))
             .collect();
         let w = s.world_from_robot;
-        let stems = s
+        let stems: Vec<([f64; 3], f64, f64)> = s
             .stems
             .iter()
             .map(|st| {
@@ -313,9 +315,9 @@ impl PickMap {
             })
             .collect();
         let base = w.transform_point(&task.model.world_from_base().translation);
-        let stops = plan.stops.iter().map(|st| [st.x, base.y, base.z]).collect();
+        let stops: Vec<[f64; 3]> = plan.stops.iter().map(|st| [st.x, base.y, base.z]).collect();
         let steps = 2000usize;
-        let path = (0..=steps)
+        let path: Vec<[f64; 3]> = (0..=steps)
             .map(|k| {
                 let g = plan
                     .state_at(task, r.total_time * k as f64 / steps as f64)
@@ -324,14 +326,25 @@ impl PickMap {
             })
             .collect();
         let floor = s.floor.map(|f| f + w.translation.z);
+        // Drawn in the scenario's length unit.
+        let k = s.length_unit.from_si();
+        let scaled = |p: [f64; 3]| [p[0] * k, p[1] * k, p[2] * k];
         Self {
             name: s.name.clone(),
-            fruit,
-            stems,
-            stops,
-            path: if r.total_time > 0.0 { path } else { Vec::new() },
-            floor,
+            fruit: fruit.into_iter().map(|(p, c)| (scaled(p), c)).collect(),
+            stems: stems
+                .into_iter()
+                .map(|(b, h, r): ([f64; 3], f64, f64)| (scaled(b), h * k, r * k))
+                .collect(),
+            stops: stops.into_iter().map(scaled).collect(),
+            path: if r.total_time > 0.0 {
+                path.into_iter().map(scaled).collect()
+            } else {
+                Vec::new()
+            },
+            floor: floor.map(|f| f * k),
             picked: r.picked,
+            unit: s.length_unit.symbol(),
         }
     }
 
@@ -352,8 +365,8 @@ impl Plot for MapView<'_> {
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
         let m = self.map;
         let (v, label) = match self.view {
-            View::Top => (1usize, "y [m]"),
-            View::Side => (2usize, "z [m]"),
+            View::Top => (1usize, format!("y [{}]", m.unit)),
+            View::Side => (2usize, format!("z [{}]", m.unit)),
         };
         let what = match self.view {
             View::Top => "top view",
@@ -368,7 +381,7 @@ impl Plot for MapView<'_> {
         let present: Vec<usize> = (0..OUTCOMES.len())
             .filter(|k| m.fruit.iter().any(|f| f.1 == *k))
             .collect();
-        let entries: Vec<LegendEntry> = present
+        let mut entries: Vec<LegendEntry> = present
             .iter()
             .map(|&k| LegendEntry {
                 key: if k == 0 {
@@ -379,6 +392,15 @@ impl Plot for MapView<'_> {
                 label: OUTCOMES[k].0.to_string(),
             })
             .collect();
+        if !m.stems.is_empty() {
+            entries.push(LegendEntry {
+                key: match self.view {
+                    View::Top => LegendKey::Dot(STEM),
+                    View::Side => LegendKey::Fill(STEM, 1.0),
+                },
+                label: "plant stem".into(),
+            });
+        }
         let (w, h) = body.dim_in_pixel();
         let lh = legend_height(entries.len(), 3);
         let (plot, legend) = body.split_vertically(h.saturating_sub(lh));
@@ -404,7 +426,12 @@ impl Plot for MapView<'_> {
         xs.extend(m.path.iter().map(|p| p[0]));
         ys.extend(m.path.iter().map(|p| p[v]));
         let (px, py) = (padded_range(xs.into_iter()), padded_range(ys.into_iter()));
-        let (ew, eh) = (w.saturating_sub(100), h.saturating_sub(lh + 60));
+        // The plotting area inside the margins (12 px) and label areas (70 px left,
+        // 44 px below): equal aspect on it exactly.
+        let (ew, eh) = (
+            w.saturating_sub(2 * 12 + 70),
+            h.saturating_sub(lh + 2 * 12 + 44),
+        );
         let (px, py) = equal_aspect(px, py, (ew, eh));
         let mut chart = ChartBuilder::on(&plot)
             .margin(12)
@@ -421,7 +448,7 @@ impl Plot for MapView<'_> {
             .y_labels(8)
             .x_label_formatter(&xf)
             .y_label_formatter(&yf)
-            .x_desc("x [m] (along the row)")
+            .x_desc(format!("x [{}] (along the row)", m.unit))
             .y_desc(label)
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 15))
@@ -465,8 +492,12 @@ impl Plot for MapView<'_> {
         for (k, s) in m.stops.iter().enumerate() {
             chart
                 .draw_series([EmptyElement::at((s[0], s[v]))
-                    + Rectangle::new([(-6, -6), (6, 6)], PATH.filled())
-                    + Text::new(format!("stop {}", k + 1), (8, -16), ("sans-serif", 13))])
+                    + Rectangle::new([(-6, -6), (6, 6)], PATH.filled())])
+                .map_err(plot_err)?;
+            // The label along the bottom edge, clear of the path.
+            chart
+                .draw_series([EmptyElement::at((s[0], py.0))
+                    + Text::new(format!("stop {}", k + 1), (-20, -18), ("sans-serif", 13))])
                 .map_err(plot_err)?;
         }
         for (p, k) in &m.fruit {

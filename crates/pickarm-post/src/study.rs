@@ -546,7 +546,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         None => vec![Block::Paragraph(
             "No picking scenario given. `--scenario FILE` runs a picking task (fruit, reachability, \
              time-optimal moves, pick order, cycle time) and reports it here; see \
-             `models/eggplant_row.toml` for an example, or `--scenario eggplant-row` for the built-in one."
+             `crates/pickarm-core/models/eggplant_row.toml` for an example, or `--scenario eggplant-row` for the built-in one."
                 .into(),
         )],
     };

@@ -67,7 +67,7 @@ const FIGURES: [(&str, &str); 4] = [
     ),
     (
         "pick_cycle_times",
-        "Cycle time per picked fruit (from the end of the previous pick), mean marked",
+        "Distribution of the cycle time per picked fruit (from the end of the previous pick), mean marked",
     ),
     (
         "pick_breakdown",

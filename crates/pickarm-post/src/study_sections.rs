@@ -177,8 +177,12 @@ pub(super) fn workspace_section(
     };
     let map = compute_workspace(model, &ws)?;
     let mut dex_options = DexterityOptions::default();
-    if let Some((z, _)) = &zone {
-        dex_options.requirement = zone_requirement(model, z);
+    match &zone {
+        Some((z, _)) => dex_options.requirement = zone_requirement(model, z),
+        // No zone: no approach is required of any arm but the paper's (whose fruit are
+        // approached horizontally), so the dexterity map is the reach with any approach.
+        None if !paper => dex_options.requirement.approach = Approach::Any,
+        None => {}
     }
     let approach_name = match dex_options.requirement.approach {
         Approach::Horizontal => "horizontal".to_string(),
@@ -257,7 +261,8 @@ pub(super) fn workspace_section(
             summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
         }
         None => blocks.push(Block::Paragraph(
-            "No required zone given, so zone coverage is left out (the approach defaults to horizontal). \
+            "No required zone given, so zone coverage is left out and no approach is required (the \
+             dexterity map is the reach with any approach). \
              Add `--zone FILE` (a zone file: a section rectangle, a world box or a CSV of fruit positions, \
              with the required approach; see `crates/pickarm-core/models/eggplant_zone.toml`) to check \
              coverage and draw the zone."

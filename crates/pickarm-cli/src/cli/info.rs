@@ -206,49 +206,63 @@ pub fn describe(model: &Model, info: &ModelInfo) -> String {
     let _ = writeln!(s, "analytic IK: {family}");
     if !info.parts.is_empty() {
         let _ = writeln!(s);
+        s.push_str(&mass_table_text(&info.parts, info.default_masses, ls, lsym));
+    }
+    s
+}
+
+/// The mass-properties table `info` and `verify` print: every part's mass, centre of
+/// mass (model length unit) and inertia about it (kg·m²), where each came from, and the
+/// caveat when some were made up.
+pub(crate) fn mass_table_text(
+    parts: &[pickarm_core::mbd::PartMassProperties],
+    default_masses: bool,
+    ls: f64,
+    lsym: &str,
+) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "mass properties (world axes at q = 0; CoM in {lsym}, inertia about the CoM in kg·m²):"
+    );
+    let rows: Vec<Vec<String>> = parts
+        .iter()
+        .map(|p| {
+            let i = p.inertia;
+            vec![
+                p.name.clone(),
+                format!("{:?}", p.origin).to_lowercase(),
+                String::new(),
+                p.mass.map_or("-".into(), |m| format!("{m:.4}")),
+                format!(
+                    "{:.dig$} {:.dig$} {:.dig$}",
+                    p.cm[0] * ls,
+                    p.cm[1] * ls,
+                    p.cm[2] * ls,
+                    dig = if ls < 10.0 { 4 } else { 1 }
+                ),
+                [i[0][0], i[1][1], i[2][2]].map(sci).join(" "),
+                [i[0][1], i[0][2], i[1][2]].map(sci).join(" "),
+            ]
+        })
+        .collect();
+    let header = [
+        "part",
+        "from",
+        "",
+        "mass [kg]",
+        "CoM",
+        "Ixx Iyy Izz",
+        "Ixy Ixz Iyz",
+    ]
+    .map(String::from);
+    s.push_str(&table(&header, &rows));
+    if default_masses {
         let _ = writeln!(
             s,
-            "mass properties (world axes at q = 0; cm in {lsym}, inertia about the cm in kg·m²):"
+            "note: parts marked `default` were made up (solid aluminium cylinders along the links): torques are estimates"
         );
-        let rows: Vec<Vec<String>> = info
-            .parts
-            .iter()
-            .map(|p| {
-                let i = p.inertia;
-                vec![
-                    p.name.clone(),
-                    format!("{:?}", p.origin).to_lowercase(),
-                    String::new(),
-                    p.mass.map_or("-".into(), |m| format!("{m:.4}")),
-                    format!(
-                        "{:.dig$} {:.dig$} {:.dig$}",
-                        p.cm[0] * ls,
-                        p.cm[1] * ls,
-                        p.cm[2] * ls,
-                        dig = if ls < 10.0 { 4 } else { 1 }
-                    ),
-                    [i[0][0], i[1][1], i[2][2]].map(sci).join(" "),
-                    [i[0][1], i[0][2], i[1][2]].map(sci).join(" "),
-                ]
-            })
-            .collect();
-        let header = [
-            "part",
-            "from",
-            "",
-            "mass [kg]",
-            "cm",
-            "Ixx Iyy Izz",
-            "Ixy Ixz Iyz",
-        ]
-        .map(String::from);
-        s.push_str(&table(&header, &rows));
-        if info.default_masses {
-            let _ = writeln!(
-                s,
-                "note: parts marked `default` were made up (solid aluminium cylinders along the links): torques are estimates"
-            );
-        }
     }
     s
 }

@@ -39,6 +39,16 @@ pub fn run(args: &VerifyArgs) -> Result<ExitCode> {
                 ""
             }
         );
+        let length = mech.display_units().length;
+        print!(
+            "{}",
+            super::info::mass_table_text(
+                &report.mass_properties,
+                report.default_masses,
+                length.from_si(),
+                length.symbol()
+            )
+        );
         print!("{}", describe(&report));
     }
     Ok(if report.verified {

@@ -61,6 +61,12 @@ pub struct VerifyReport {
     /// True when nothing failed: the mechanism assembles, is connected to ground and
     /// has 0 degrees of freedom (and masses, when dynamics is asked for).
     pub verified: bool,
+    /// Every moving part's mass, centre of mass and inertia (SI, world axes at the
+    /// assembly positions), with where each came from.
+    pub mass_properties: Vec<super::PartMassProperties>,
+    /// Whether any part's mass properties were made up from defaults (torques and
+    /// reactions are then estimates).
+    pub default_masses: bool,
 }
 
 fn joints_by_name<S: serde::Serializer>(
@@ -148,7 +154,13 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
             massless_parts.join(", ")
         ));
     }
+    let mass_properties = super::mass_properties_table(mech);
+    let default_masses = mass_properties
+        .iter()
+        .any(|p| p.origin == super::MassOrigin::Default);
     VerifyReport {
+        mass_properties,
+        default_masses,
         model: mech.name.clone(),
         gruebler,
         dof,
