@@ -205,4 +205,17 @@ fn demo_includes_the_picking_task() {
         }
     }
     assert!(stdout(&o).contains("picking `eggplant-row`: "));
+    // The picking run's own viewer: its scene with the glb of the whole run.
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(html.contains("class=\"pickarm-viewer\" data-scene=\"pickarm-scene-2\""));
+    let start = html
+        .find("<script type=\"application/json\" id=\"pickarm-scene-2\">")
+        .expect("picking scene");
+    let scene = &html[start..];
+    let scene = &scene[scene.find('>').unwrap() + 1..scene.find("</script>").unwrap()];
+    let scene: Value = serde_json::from_str(&scene.replace("<\\/", "</")).unwrap();
+    let times = scene["times"].as_array().unwrap();
+    let last = times.last().unwrap().as_f64().unwrap();
+    assert!((last - direct["total_time"].as_f64().unwrap()).abs() < 1e-6);
+    assert!(scene["glb"].as_str().is_some_and(|g| g.len() > 1000));
 }

@@ -237,6 +237,8 @@ pub struct PickAnimation {
     pub gif: Vec<u8>,
     /// The glTF's bytes (Y-up).
     pub glb: Vec<u8>,
+    /// The real-time scene the glTF holds.
+    pub realtime: Scene,
 }
 
 /// Frames per second of the picking GIF.
@@ -278,12 +280,14 @@ pub fn write_pick_animation(
     crate::write_atomic(&gif_path, &gif)?;
     let total = plan.report.total_time;
     let frames = ((total / 0.1).ceil() as usize + 1).clamp(2, 3000);
-    let glb = crate::gltf::scene_to_glb(&pick_scene(task, plan, total, frames, total.max(1e-3)));
+    let realtime = pick_scene(task, plan, total, frames, total.max(1e-3));
+    let glb = crate::gltf::scene_to_glb(&realtime);
     let glb_path = dir.join("pick.glb");
     crate::write_atomic(&glb_path, &glb)?;
     Ok(PickAnimation {
         files: vec![gif_path, glb_path],
         gif,
         glb,
+        realtime,
     })
 }

@@ -43,7 +43,8 @@ pub enum Block {
         /// Width and height in pixels.
         size: (u32, u32),
     },
-    /// The interactive 3-D viewer with its scene (at most one per report).
+    /// An interactive 3-D viewer with its scene (the first in a report is the main one,
+    /// `#pickarm-viewer`; later ones, such as the picking run, mount beside it).
     Viewer {
         /// The scene JSON, already safe inside a `<script>` element
         /// ([`crate::viewer::scene_script_text`]).
@@ -155,7 +156,7 @@ impl Report {
             let _ = writeln!(s, "<li><a href=\"#s{i}\">{}</a></li>", esc(&sec.title));
         }
         let _ = writeln!(s, "</ol></nav>");
-        let mut viewer = false;
+        let mut viewers = 0usize;
         for (i, sec) in self.sections.iter().enumerate() {
             let _ = writeln!(s, "<section id=\"s{i}\"><h2>{}</h2>", esc(&sec.title));
             for b in &sec.blocks {
@@ -222,11 +223,26 @@ impl Report {
                         );
                     }
                     Block::Viewer { scene, note } => {
-                        viewer = true;
+                        // The first viewer is the main one (`#pickarm-viewer`); others
+                        // name their scene element in `data-scene`.
+                        let (host, data) = if viewers == 0 {
+                            ("pickarm-viewer".to_string(), "pickarm-scene".to_string())
+                        } else {
+                            (
+                                format!("pickarm-viewer-{}", viewers + 1),
+                                format!("pickarm-scene-{}", viewers + 1),
+                            )
+                        };
+                        let attr = if viewers == 0 {
+                            String::new()
+                        } else {
+                            format!(" data-scene=\"{data}\"")
+                        };
+                        viewers += 1;
                         let _ = writeln!(
                             s,
-                            "<p class=\"print-only\">{}</p>\n<div id=\"pickarm-viewer\" class=\"pickarm-viewer\"></div>\n\
-                             <script type=\"application/json\" id=\"pickarm-scene\">{scene}</script>",
+                            "<p class=\"print-only\">{}</p>\n<div id=\"{host}\" class=\"pickarm-viewer\"{attr}></div>\n\
+                             <script type=\"application/json\" id=\"{data}\">{scene}</script>",
                             inline(note)
                         );
                     }
@@ -234,8 +250,8 @@ impl Report {
             }
             let _ = writeln!(s, "</section>");
         }
-        if viewer {
-            // The viewer's style and script once, after its host and scene.
+        if viewers > 0 {
+            // The viewer's style and script once, after every host and scene.
             let _ = writeln!(
                 s,
                 "<style>{}</style>\n<script>{}</script>",

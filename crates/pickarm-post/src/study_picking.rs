@@ -9,7 +9,7 @@ use crate::error::{PostError, Result};
 use crate::pick_plots::pick_figures;
 use crate::pick_scene::write_pick_animation;
 use crate::report::Block;
-use crate::viewer::base64;
+use crate::viewer::{animated_scene_json, base64, scene_script_text};
 use crate::write_atomic;
 
 /// What [`write_pick_outputs`] wrote.
@@ -19,6 +19,8 @@ pub struct PickOutputs {
     pub files: Vec<PathBuf>,
     /// The time-lapse GIF's bytes (for the report).
     pub gif: Vec<u8>,
+    /// The viewer's scene JSON of the whole run (real time; `pick.glb` embedded).
+    pub viewer_scene: serde_json::Value,
 }
 
 /// Writes the tables, figures and animations of a picking run into `dir` (created):
@@ -49,9 +51,15 @@ pub fn write_pick_outputs(
     files.extend(pick_figures(dir, task, plan)?);
     let animation = write_pick_animation(dir, task, plan)?;
     files.extend(animation.files);
+    let viewer_scene = animated_scene_json(
+        &animation.realtime,
+        &animation.glb,
+        task.scenario.length_unit,
+    );
     Ok(PickOutputs {
         files,
         gif: animation.gif,
+        viewer_scene,
     })
 }
 
@@ -198,6 +206,19 @@ pub fn picking_blocks(
             file: format!("{rel}/{name}.svg"),
         });
     }
+    blocks.push(Block::Paragraph(
+        "The whole run in real time (picking/pick.glb): the arm as its collision capsules on the platform, \
+         the stems, and the fruit, which leave their plant when detached, ride in the gripper and land in the \
+         bin; the line is the gripper centre's path. Drag to orbit, scroll to zoom; the timeline plays, pauses \
+         and scrubs the run (speed up to 2x)."
+            .into(),
+    ));
+    blocks.push(Block::Viewer {
+        scene: scene_script_text(&outputs.viewer_scene),
+        note: "Interactive 3-D view of the picking run: open report.html in a browser (WebGL 2), or load \
+               picking/pick.glb in any glTF viewer."
+            .into(),
+    });
     blocks.push(Block::Image {
         caption: "pick.gif: a time lapse of the first platform stops (fruit leave their plant when detached, \
                   ride in the gripper and land in the bin); pick.glb holds the whole run in real time"

@@ -310,6 +310,29 @@ pub fn viewer_scene(
     out
 }
 
+/// The scene JSON of an animated scene with no mechanism behind it (a picking run,
+/// [`crate::pick_scene::pick_scene`]): its glTF plays on the timeline, the trace is the
+/// gripper centre, and there are no joint sliders (the arm rides a moving platform, so
+/// no fixed joint lines exist). Lengths read out in `length`.
+pub fn animated_scene_json(
+    scene: &Scene,
+    glb: &[u8],
+    length: pickarm_core::model::LengthUnit,
+) -> Value {
+    json!({
+        "title": scene.title,
+        "length_unit": length.symbol(),
+        "length_scale": length.from_si(),
+        "angle_unit": "deg",
+        "glb": base64(glb),
+        "times": scene.times.iter().map(|&t| rounded(t)).collect::<Vec<_>>(),
+        "floor": rounded(scene.floor),
+        "joints": [],
+        "bodies": [],
+        "trace": scene.trace.iter().map(|p| vec_json(y_up(p))).collect::<Vec<_>>(),
+    })
+}
+
 /// The section cells as horizontal runs `[r0, h0, r1, h1]` (m), `h` the world height.
 fn workspace_json(w: &WorkspaceView) -> Value {
     let g = w.section;

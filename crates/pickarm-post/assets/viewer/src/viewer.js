@@ -1129,35 +1129,71 @@ function mount(host, data) {
   return api;
 }
 
-function boot() {
-  const host = document.getElementById(HOST_ID);
-  if (!host || host.dataset.pvMounted) return;
-  host.dataset.pvMounted = '1';
-  const src = document.getElementById(SCENE_ID);
+/** Reads the scene JSON of element `id`, or writes why not into `host` and returns null. */
+function readScene(host, id) {
+  const src = document.getElementById(id);
   if (!src) {
-    showMessage(host, 'The 3-D viewer found no scene data (#pickarm-scene).');
-    return;
+    showMessage(host, `The 3-D viewer found no scene data (#${id}).`);
+    return null;
   }
   let data;
   try {
     data = JSON.parse(src.textContent);
   } catch (e) {
     showMessage(host, `The 3-D viewer could not read its scene data: ${e.message}`);
-    return;
+    return null;
   }
   if (!data || typeof data !== 'object') {
     showMessage(host, 'The 3-D viewer could not read its scene data.');
-    return;
+    return null;
   }
+  return data;
+}
+
+/** Mounts one viewer into `host` from the scene in element `sceneId`; its API or null. */
+function bootOne(host, sceneId) {
+  if (!host || host.dataset.pvMounted) return null;
+  host.dataset.pvMounted = '1';
+  const data = readScene(host, sceneId);
+  if (!data) return null;
   if (!webgl2Available()) {
     showMessage(host, 'The 3-D viewer needs WebGL 2, which this browser does not provide or has turned off (check hardware acceleration). The rest of the report is unaffected.');
-    return;
+    return null;
   }
   try {
-    window.pickarmViewer = mount(host, data);
+    return mount(host, data);
   } catch (e) {
     console.error('pickarm viewer:', e);
     showMessage(host, `The 3-D viewer failed to start: ${e && e.message ? e.message : e}`);
+    return null;
+  }
+}
+
+// The main viewer (#pickarm-viewer with #pickarm-scene) is `window.pickarmViewer`; further
+// viewers are hosts with a `data-scene` attribute naming their scene element (a report's
+// picking run), all of them in `window.pickarmViewers` in page order.
+function boot() {
+  const all = [];
+  const main = bootOne(document.getElementById(HOST_ID), SCENE_ID);
+  if (main) {
+    window.pickarmViewer = main;
+    all.push(main);
+  }
+  window.pickarmViewers = all;
+  // Further viewers mount when asked (a button in their host): one WebGL context until
+  // then, and the page's main viewer stays the only one a script finds at load.
+  for (const host of document.querySelectorAll('.pickarm-viewer[data-scene]')) {
+    if (host.dataset.pvMounted) continue;
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'pv-open';
+    button.textContent = host.dataset.label || 'Open the 3-D view';
+    button.addEventListener('click', () => {
+      button.remove();
+      const api = bootOne(host, host.dataset.scene);
+      if (api) all.push(api);
+    });
+    host.appendChild(button);
   }
 }
 
