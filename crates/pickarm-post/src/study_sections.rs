@@ -350,17 +350,41 @@ pub(super) fn design_section(
             .collect::<Vec<_>>()
             .join(", ")
     };
+    // The objective in the study's length unit to its power (a weighted sum of terms of
+    // different dimensions has no unit).
+    let dims: Vec<i32> = study
+        .objective
+        .terms
+        .iter()
+        .map(|(t, _)| t.length_dimension())
+        .collect();
+    let unit = match dims.first() {
+        Some(&k) if dims.iter().all(|d| *d == k) => match k {
+            1 => format!(" {lsym}"),
+            2 => format!(" {lsym}²"),
+            3 => format!(" {lsym}³"),
+            _ => String::new(),
+        },
+        _ => String::new(),
+    };
+    let objective_text = |v: f64| {
+        if v.abs() >= 1e7 || (v != 0.0 && v.abs() < 1e-2) {
+            format!("{v:.4e}{unit}")
+        } else {
+            format!("{}{unit}", fmt(v, 1))
+        }
+    };
     let mut rows = vec![
         vec![
             "as built (model file)".into(),
             show(&report.initial.x),
-            format!("{:.5e}", report.initial.objective),
+            objective_text(report.initial.objective),
             format!("{:.2} %", report.initial.coverage * 100.0),
         ],
         vec![
             "optimum".into(),
             show(&report.optimum.x),
-            format!("{:.5e}", report.optimum.objective),
+            objective_text(report.optimum.objective),
             format!("{:.2} %", report.optimum.coverage * 100.0),
         ],
     ];
@@ -371,7 +395,7 @@ pub(super) fn design_section(
                 fmt(study.rounding_step.unwrap_or(0.0), 0)
             ),
             show(&r.x),
-            format!("{:.5e}", r.objective),
+            objective_text(r.objective),
             format!("{:.2} %", r.coverage * 100.0),
         ]);
     }
@@ -642,7 +666,11 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
                                     .map(|(i, v)| fmt(v * joint_unit(i).0, 2)),
                             )
                             .chain([
-                                format!("{:.1e}", c.position_error * ls),
+                                if c.position_error < 1e-12 {
+                                    "< 1e-12 m".to_string()
+                                } else {
+                                    format!("{:.1e}", c.position_error * ls)
+                                },
                                 if c.within_limits {
                                     "yes".to_string()
                                 } else {

@@ -885,7 +885,14 @@ pub fn uncovered_text(
     lsym: &str,
 ) -> String {
     let prec = length_decimals(ls);
-    let range = if rectangle {
+    let range = if !rectangle && u.count == 1 {
+        format!(
+            "at x {:.prec$}, y {:.prec$}, z {:.prec$} {lsym}",
+            u.min.x * ls,
+            u.min.y * ls,
+            u.min.z * ls
+        )
+    } else if rectangle {
         format!(
             "r {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
             u.min.x * ls,
@@ -905,9 +912,10 @@ pub fn uncovered_text(
         )
     };
     format!(
-        "unreachable ({}): {} points, {range}",
+        "unreachable ({}): {} point{}, {range}",
         u.reason.name(),
-        u.count
+        u.count,
+        if u.count == 1 { "" } else { "s" }
     )
 }
 
