@@ -41,6 +41,10 @@ pub const MAX_SAMPLES: u64 = 1_000_000_000;
 /// `traj` samples).
 pub const MAX_STEPS: usize = 1_000_000;
 
+/// Latest end time of a simulation (`simulate --end`, `[simulation] end`), s: about 11.6
+/// days of motion.
+pub const MAX_END_TIME: f64 = 1e6;
+
 /// Most values a simulation keeps (steps + 1, times the values of one step: each joint's
 /// series, each output marker's, each part's pose): about 1.6 GB of results.
 pub const MAX_RESULT_VALUES: u64 = 200_000_000;
@@ -121,6 +125,26 @@ pub const TABLE: &[Limit] = &[
         what: "simulation / trajectory steps",
         value: "1000000",
         applies_to: "simulate/crosscheck --steps, [simulation] steps, traj samples",
+    },
+    Limit {
+        what: "simulation end time",
+        value: "1e6 s",
+        applies_to: "simulate/crosscheck --end, [simulation] end",
+    },
+    Limit {
+        what: "fruit of a picking scenario",
+        value: "10000",
+        applies_to: "scenario fruit CSV, generated [row]",
+    },
+    Limit {
+        what: "numbers of a picking scenario",
+        value: "1e6 m (1000 km) in its length unit",
+        applies_to: "every number of a scenario file and its fruit CSV",
+    },
+    Limit {
+        what: "rows of pick's trajectory.csv",
+        value: "1000000",
+        applies_to: "pick --dt",
     },
     Limit {
         what: "values kept by a simulation",

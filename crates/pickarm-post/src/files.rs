@@ -16,7 +16,30 @@ static WRITES: AtomicU64 = AtomicU64::new(0);
 
 /// Writes `bytes` to `path` atomically, creating the parent folder if needed. A reader
 /// sees either the old file or the complete new one.
+///
+/// An existing `path` must be a regular file, or a symbolic link to one (the file it
+/// points to is replaced and the link kept). A device (`/dev/full`, `/dev/null`), a FIFO
+/// or a folder there is refused: renaming over it would replace it.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let resolved;
+    let path = match std::fs::symlink_metadata(path) {
+        Err(_) => path,
+        Ok(meta) if meta.file_type().is_symlink() => {
+            resolved = std::fs::canonicalize(path).map_err(|e| {
+                PostError::io(path, format!("cannot write through the symbolic link: {e}"))
+            })?;
+            resolved.as_path()
+        }
+        Ok(_) => path,
+    };
+    if let Ok(meta) = std::fs::metadata(path) {
+        if !meta.is_file() {
+            return Err(PostError::io(
+                path,
+                "cannot write: not a regular file (a folder, device or FIFO is never replaced)",
+            ));
+        }
+    }
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),

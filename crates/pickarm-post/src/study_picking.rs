@@ -33,6 +33,14 @@ pub fn write_pick_outputs(
     plan: &PickPlan,
     dt: f64,
 ) -> Result<PickOutputs> {
+    let rows = (plan.report.total_time / dt).ceil();
+    if !(dt > 0.0 && dt.is_finite()) || rows > pickarm_core::limits::MAX_STEPS as f64 {
+        return Err(PostError::Options(pickarm_core::limits::exceeded(
+            &format!("the number of trajectory.csv rows at a step of {dt:e} s"),
+            format!("{rows:.0}"),
+            pickarm_core::limits::MAX_STEPS,
+        )));
+    }
     std::fs::create_dir_all(dir)
         .map_err(|e| PostError::Other(format!("cannot create {}: {e}", dir.display())))?;
     let names: Vec<&str> = task.model.joints().iter().map(|j| j.name()).collect();

@@ -262,10 +262,29 @@ pub fn parse_joints(model: &Model, text: &str, flag: &str) -> Result<Vec<f64>> {
         .enumerate()
         .map(|(i, (j, s))| {
             let what = format!("{flag} value {} ({})", i + 1, j.name());
-            match j.kind() {
-                JointKind::Revolute => parse_number(s, true, &what),
-                JointKind::Prismatic => Ok(parse_number(s, false, &what)? * ls),
+            let (v, max, unit) = match j.kind() {
+                JointKind::Revolute => (
+                    parse_number(s, true, &what)?,
+                    pickarm_core::limits::MAX_ANGLE,
+                    "rad",
+                ),
+                JointKind::Prismatic => (
+                    parse_number(s, false, &what)? * ls,
+                    pickarm_core::limits::MAX_LENGTH,
+                    "m",
+                ),
+            };
+            if v.abs() > max {
+                bail!(
+                    "{}",
+                    pickarm_core::limits::exceeded(
+                        &what,
+                        format!("{v:e} {unit}"),
+                        format!("{max:e} {unit}")
+                    )
+                );
             }
+            Ok(v)
         })
         .collect()
 }

@@ -69,7 +69,7 @@ pub struct IkArgs {
     #[arg(long, value_enum, default_value = "nearest")]
     select: SelectArg,
     /// Per-joint weights for `nearest` (default n, n-1, ..., 1 from the base).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     weights: Option<String>,
     /// Speed for joints without `max_velocity` in the model, for `shortest` (rad/s or m/s).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = super::common::positive_number)]
@@ -135,7 +135,13 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         if v.norm().is_nan() || v.norm() <= 0.0 {
             bail!("--approach: the vector has zero length");
         }
-        OrientationGoal::Approach(v)
+        // Scaled by its largest component first: a vector of huge (finite) components
+        // has an infinite norm but a direction.
+        let v = v / v.amax();
+        if !(v.norm().is_finite() && v.norm() > 0.0) {
+            bail!("--approach: the vector has no direction (`{a}`)");
+        }
+        OrientationGoal::Approach(v.normalize())
     } else if let Some(p) = &args.pitch {
         OrientationGoal::Pitch(parse_number(p, true, "--pitch")?)
     } else if let Some(r) = &args.rpy {

@@ -3,7 +3,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use pickarm_core::pick::{PickReport, PickTask, load_pick_task_named, plan_picks};
 
 use super::common::positive_seconds;
@@ -19,7 +19,7 @@ pub struct PickArgs {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Sample step of trajectory.csv (s).
-    #[arg(long, default_value_t = 0.02, value_parser = positive_seconds, value_name = "S")]
+    #[arg(long, default_value_t = 0.02, allow_negative_numbers = true, value_parser = positive_seconds, value_name = "S")]
     dt: f64,
     /// Print the report as JSON (SI units) instead of text.
     #[arg(long)]
@@ -34,7 +34,11 @@ pub fn run(args: &PickArgs) -> Result<ExitCode> {
     }
     let plan = plan_picks(&task)?;
     let written = match &args.out {
-        Some(dir) => write_pick_outputs(dir, &task, &plan, args.dt)?.files,
+        Some(dir) => {
+            write_pick_outputs(dir, &task, &plan, args.dt)
+                .with_context(|| format!("--dt {}", args.dt))?
+                .files
+        }
         None => Vec::new(),
     };
     if args.json {

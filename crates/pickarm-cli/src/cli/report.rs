@@ -27,13 +27,13 @@ pub struct StudyArgs {
     pub scenario: Option<String>,
     /// A payload (the fruit) on the arm's last part: `KG` (at the gripper centre) or
     /// `KG@X,Y,Z` (centre of mass in the gripper frame, model length unit).
-    #[arg(long, value_name = "KG[@X,Y,Z]")]
+    #[arg(long, value_name = "KG[@X,Y,Z]", allow_negative_numbers = true)]
     pub payload: Option<String>,
     /// A gripper on the arm's last part, as `--payload`.
-    #[arg(long, value_name = "KG[@X,Y,Z]")]
+    #[arg(long, value_name = "KG[@X,Y,Z]", allow_negative_numbers = true)]
     pub gripper: Option<String>,
     /// Joint-space samples of the workspace map (default 4000000).
-    #[arg(long, value_parser = super::common::samples)]
+    #[arg(long, allow_negative_numbers = true, value_parser = super::common::samples)]
     pub samples: Option<u64>,
 }
 
@@ -57,14 +57,14 @@ impl StudyArgs {
             if pickarm_core::pick::builtin_scenario_source(s).is_none()
                 && !std::path::Path::new(s).is_file()
             {
-                bail!("--scenario {s}: no such file (and not a built-in scenario)");
+                bail!("--scenario {s}: {}", missing_file(s, "scenario"));
             }
         }
         if let Some(z) = &self.zone {
             if pickarm_core::workspace::builtin_zone_source(z).is_none()
                 && !std::path::Path::new(z).is_file()
             {
-                bail!("--zone {z}: no such file (and not a built-in zone)");
+                bail!("--zone {z}: {}", missing_file(z, "zone"));
             }
         }
         if self.payload.is_some() || self.gripper.is_some() {
@@ -81,6 +81,15 @@ impl StudyArgs {
                 .transpose()?;
         }
         Ok(options)
+    }
+}
+
+/// Why `path` (not a built-in name) cannot be read: missing, or not a regular file.
+fn missing_file(path: &str, what: &str) -> String {
+    if std::fs::metadata(path).is_ok() {
+        "not a regular file".to_string()
+    } else {
+        format!("no such file (and not a built-in {what})")
     }
 }
 

@@ -409,6 +409,18 @@ pub fn parse_study_str(
                 format!("bounds [{lo}, {hi}] must be finite with lower < upper"),
             ));
         }
+        let unit = base.display_units().length;
+        let max = crate::limits::MAX_LENGTH * unit.from_si();
+        if lo.abs().max(hi.abs()) > max {
+            return Err(at(
+                vs.bounds.span(),
+                crate::limits::exceeded(
+                    "a design bound",
+                    format!("{:e} {}", lo.abs().max(hi.abs()), unit.symbol()),
+                    format!("{max:e} {} (1000 km)", unit.symbol()),
+                ),
+            ));
+        }
         variables.push(DesignVariable {
             name,
             link,
@@ -435,15 +447,27 @@ pub fn parse_study_str(
             ));
         }
     };
+    // Steps between 1 um and the length limit, in the model's length unit.
+    let unit = base.display_units().length;
+    let (step_min, step_max) = (
+        1e-6 * unit.from_si(),
+        crate::limits::MAX_LENGTH * unit.from_si(),
+    );
     let rounding_step = match &spec.rounding {
         None => None,
-        Some(r) if r.step.get_ref().is_finite() && *r.step.get_ref() > 0.0 => {
+        Some(r)
+            if r.step.get_ref().is_finite() && (step_min..=step_max).contains(r.step.get_ref()) =>
+        {
             Some(*r.step.get_ref())
         }
         Some(r) => {
             return Err(at(
                 r.step.span(),
-                format!("rounding step must be positive, got {}", r.step.get_ref()),
+                format!(
+                    "rounding step must be between {step_min:e} and {step_max:e} {} (1 um to 1000 km), got {:e}",
+                    unit.symbol(),
+                    r.step.get_ref()
+                ),
             ));
         }
     };
@@ -467,8 +491,15 @@ pub fn parse_study_str(
             solver.grid = g as usize;
         }
         if let Some(m) = &s.min_step {
-            if !(m.get_ref().is_finite() && *m.get_ref() > 0.0) {
-                return Err(at(m.span(), "solver min_step must be positive".into()));
+            if !(m.get_ref().is_finite() && (step_min..=step_max).contains(m.get_ref())) {
+                return Err(at(
+                    m.span(),
+                    format!(
+                        "solver min_step must be between {step_min:e} and {step_max:e} {} (1 um to 1000 km), got {:e}",
+                        unit.symbol(),
+                        m.get_ref()
+                    ),
+                ));
             }
             solver.min_step = *m.get_ref();
         }

@@ -194,6 +194,7 @@ pub fn compile_mechanism(
         generated,
     });
     let outputs = outputs.unwrap_or_else(|| mechanism.default_outputs());
+    warnings.extend(declared_joint_gaps(&mechanism));
     Ok(LoadedMechanism {
         mechanism,
         settings: SimulationSettings {
@@ -421,4 +422,54 @@ fn finite(
             format!("motion `{motion}`: {what} must be a finite number"),
         ))
     }
+}
+
+/// Joints whose markers do not meet where they are declared: the origins of a fixed,
+/// revolute, spherical or universal joint apart, or a translational or cylindrical
+/// joint's origins off its axis (by more than 1 um, or 1 mrad between the axes of a
+/// fixed, revolute, cylindrical or translational joint). Assembly closes such gaps by
+/// moving parts, so the model that runs is not the one written: each gap is a warning.
+pub(crate) fn declared_joint_gaps(mech: &Mechanism) -> Vec<String> {
+    let unit = mech.display_units().length;
+    let mut out = Vec::new();
+    for j in mech.joints() {
+        let pi = mech.declared_marker_pose(j.i());
+        let pj = mech.declared_marker_pose(j.j());
+        let d = pi.translation - pj.translation;
+        let zj = pj.rotation.column(2).into_owned();
+        let zi = pi.rotation.column(2).into_owned();
+        let gap = match j.kind() {
+            JointType::Translational | JointType::Cylindrical => (d - zj * zj.dot(&d)).norm(),
+            JointType::Planar => zj.dot(&d).abs(),
+            _ => d.norm(),
+        };
+        let tilt = match j.kind() {
+            JointType::Fixed
+            | JointType::Revolute
+            | JointType::Cylindrical
+            | JointType::Translational => zi.cross(&zj).norm().asin(),
+            _ => 0.0,
+        };
+        let marker = |id| mech.marker(id).name().to_string();
+        if gap > 1e-6 {
+            out.push(format!(
+                "joint `{}`: markers `{}` and `{}` are {:.3} {} apart as declared; assembly moves the parts to close the gap, so the parts do not start where the file puts them",
+                j.name(),
+                marker(j.i()),
+                marker(j.j()),
+                gap * unit.from_si(),
+                unit.symbol()
+            ));
+        }
+        if tilt > 1e-3 {
+            out.push(format!(
+                "joint `{}`: the z axes of markers `{}` and `{}` are {:.3} deg apart as declared; assembly turns the parts to align them",
+                j.name(),
+                marker(j.i()),
+                marker(j.j()),
+                tilt.to_degrees()
+            ));
+        }
+    }
+    out
 }

@@ -158,16 +158,25 @@ pub(super) fn compile_parts(
                     let v = *i.get_ref();
                     let s = u.ls * u.ls;
                     let t = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]) * s;
-                    let ok = v.iter().all(|x| x.is_finite())
-                        && SymmetricEigen::new(t)
-                            .eigenvalues
-                            .iter()
-                            .all(|e| *e >= -1e-12 * t.trace().abs().max(1e-300));
+                    let eig = SymmetricEigen::new(t).eigenvalues;
+                    let tol = 1e-12 * t.trace().abs().max(1e-300);
+                    let ok = v.iter().all(|x| x.is_finite()) && eig.iter().all(|e| *e >= -tol);
                     if !ok {
                         return Err(loc.at(
                             i.span(),
                             format!(
                                 "part `{name}`: inertia must be finite and positive semi-definite"
+                            ),
+                        ));
+                    }
+                    // A rigid body's principal moments satisfy the triangle inequality
+                    // (each at most the sum of the other two).
+                    let (a, b, c) = (eig[0], eig[1], eig[2]);
+                    if a > b + c + tol || b > a + c + tol || c > a + b + tol {
+                        return Err(loc.at(
+                            i.span(),
+                            format!(
+                                "part `{name}`: no rigid body has this inertia: its principal moments {a:.4e}, {b:.4e}, {c:.4e} kg m² break the triangle inequality (each must be at most the sum of the other two)"
                             ),
                         ));
                     }

@@ -195,6 +195,7 @@ pub fn crosscheck(
         axis_angle,
         reach: model.reach_bound(),
     };
+    let mut last = 0.0;
     for k in 0..=steps {
         let t = if k == steps {
             end
@@ -202,8 +203,18 @@ pub fn crosscheck(
             end * k as f64 / steps as f64
         };
         if k > 0 {
+            // Over a coarse step the drives are followed in pieces (as the run's
+            // violation check does), so Newton stays on the branch it started on.
+            let pieces = super::violations::substeps(mech, last, t);
+            for j in 1..pieces {
+                let tj = last + (t - last) * j as f64 / pieces as f64;
+                solve_position(mech, &mut data, tj, opts)?;
+                solve_velocity(mech, &mut data)?;
+                solve_acceleration(mech, &mut data)?;
+            }
             solve_position(mech, &mut data, t, opts)?;
         }
+        last = t;
         // Velocities and accelerations only feed the next step's predictor.
         solve_velocity(mech, &mut data)?;
         solve_acceleration(mech, &mut data)?;

@@ -193,9 +193,17 @@ pub(crate) fn grid(options: &SimulationOptions) -> Result<(f64, usize), MbdError
             "end time must be a positive number of seconds, got {end}"
         )));
     }
-    if steps == 0 || steps > 100_000_000 {
+    if end > crate::limits::MAX_END_TIME {
+        return Err(MbdError::Options(crate::limits::exceeded(
+            "the end time",
+            format!("{end:e} s"),
+            format!("{:e} s", crate::limits::MAX_END_TIME),
+        )));
+    }
+    if steps == 0 || steps > crate::limits::MAX_STEPS {
         return Err(MbdError::Options(format!(
-            "steps must be 1 to 100000000, got {steps}"
+            "steps must be 1 to {}, got {steps}",
+            crate::limits::MAX_STEPS
         )));
     }
     Ok((end, steps))
@@ -233,6 +241,22 @@ pub fn simulate(
     let opts = &options.solver;
     let forward_options = options.forward_options();
     let n = steps + 1;
+    // What the run keeps per step: each free joint's value, speed, acceleration and
+    // torque, every joint's reaction (6), each output marker's position, velocity,
+    // acceleration and orientation (13), each part's pose (12).
+    let per_step = mech.joints.iter().filter(|j| j.freedom.is_some()).count() * 4
+        + mech.joints.len() * 6
+        + outputs.len() * 13
+        + (mech.parts.len() - 1) * 12
+        + 1;
+    let values = n as u64 * per_step as u64;
+    if values > crate::limits::MAX_RESULT_VALUES {
+        return Err(MbdError::Options(crate::limits::exceeded(
+            &format!("the number of values {n} steps of this mechanism keep ({per_step} a step)"),
+            values,
+            crate::limits::MAX_RESULT_VALUES,
+        )));
+    }
     let mut data = MechanismData::new(mech);
     let assembly = assemble(mech, &mut data, opts)?;
     if assembly.dof > 0 {

@@ -158,7 +158,7 @@ const MAX_SUBSTEPS: usize = 1024;
 
 /// Into how many pieces the step `(t0, t1]` is looked at: the drives' travel over the
 /// step (sampled at 16 points), at most [`SUBSTEP_ANGLE`] or [`SUBSTEP_LENGTH`] a piece.
-fn substeps(mech: &Mechanism, t0: f64, t1: f64) -> usize {
+pub(crate) fn substeps(mech: &Mechanism, t0: f64, t1: f64) -> usize {
     const SAMPLES: usize = 16;
     let mut pieces = 1.0f64;
     for m in &mech.motions {

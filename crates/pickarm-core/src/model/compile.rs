@@ -203,6 +203,15 @@ pub fn read_model_text(path: &Path) -> Result<String, ModelError> {
         file: file.clone(),
         message: e.to_string(),
     };
+    // A FIFO, a device or a directory is refused before it is opened: opening a FIFO
+    // blocks until something writes to it, and a device never ends.
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(ModelError::Io {
+            file,
+            message: "not a regular file".into(),
+        });
+    }
     let f = std::fs::File::open(path).map_err(io)?;
     let mut bytes = Vec::new();
     f.take(MAX_MODEL_FILE_BYTES + 1)

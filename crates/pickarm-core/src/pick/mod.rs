@@ -293,7 +293,7 @@ impl PickPlan {
         out.push_str(",platform_x_m,gripper_x_m,gripper_y_m,gripper_z_m\n");
         let total = self.report.total_time;
         let steps = if dt > 0.0 {
-            ((total / dt).ceil() as usize).min(10_000_000)
+            ((total / dt).ceil() as usize).min(crate::limits::MAX_STEPS)
         } else {
             0
         };

@@ -353,8 +353,9 @@ pub struct ScenarioPositions {
     pub limit_overrides: [Option<SourcePos>; 3],
 }
 
-/// Fruit per scenario are capped (a run's cost grows with their number).
-pub const MAX_FRUITS: usize = 100_000;
+/// Fruit per scenario are capped (a run's cost grows faster than their number: 1000
+/// fruit plan in about 0.5 s, 10,000 in about 30 s on 2 cores).
+pub const MAX_FRUITS: usize = 10_000;
 
 /// Default times (s) when a scenario gives none.
 pub const DEFAULT_GRIP: f64 = 0.5;
@@ -401,7 +402,13 @@ pub fn parse_scenario_str(
         )
     })?;
     let (ls, asc) = (length.to_si(), angle.to_si());
-    let c = Checker { loc: &loc };
+    // Every number of a scenario within the length limit in its length unit (1e9 mm,
+    // 1e6 m): lengths beyond it lose the precision picking needs, and times, speeds and
+    // angles that large are nonsense too.
+    let c = Checker {
+        loc: &loc,
+        max_abs: crate::limits::MAX_LENGTH / ls,
+    };
 
     let name = spec.name.get_ref().trim().to_string();
     if name.is_empty() {
@@ -778,15 +785,30 @@ pub fn parse_scenario_str(
 /// Value checks with located errors.
 pub(crate) struct Checker<'a> {
     pub loc: &'a Locator<'a>,
+    /// Largest magnitude of any number.
+    pub max_abs: f64,
 }
 
 impl Checker<'_> {
+    fn too_large(&self, x: f64, what: &str) -> String {
+        crate::limits::exceeded(
+            what,
+            format!("{x:e}"),
+            format!(
+                "{:e} (1000 km in the scenario's length unit; every number of a scenario is held to it)",
+                self.max_abs
+            ),
+        )
+    }
     pub fn finite(&self, v: &Spanned<f64>, what: &str) -> Result<f64, ModelError> {
         let x = *v.get_ref();
         if !x.is_finite() {
             return Err(self
                 .loc
                 .at(v.span(), format!("{what} must be a finite number, got {x}")));
+        }
+        if x.abs() > self.max_abs {
+            return Err(self.loc.at(v.span(), self.too_large(x, what)));
         }
         Ok(x)
     }
@@ -813,6 +835,9 @@ impl Checker<'_> {
             return Err(self
                 .loc
                 .at(v.span(), format!("{what}: {x} is not a finite number")));
+        }
+        if let Some(x) = v.get_ref().iter().find(|x| x.abs() > self.max_abs) {
+            return Err(self.loc.at(v.span(), self.too_large(*x, what)));
         }
         Ok(v.get_ref().clone())
     }
@@ -919,6 +944,20 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
                         i + 1,
                         col,
                         format!("`{}` is not a finite number", c.trim()),
+                    ));
+                }
+                if x.abs() * scale > crate::limits::MAX_LENGTH {
+                    return Err(err(
+                        i + 1,
+                        col,
+                        crate::limits::exceeded(
+                            "a coordinate",
+                            format!("{x:e}"),
+                            format!(
+                                "{:e} (1000 km in the scenario's length unit)",
+                                crate::limits::MAX_LENGTH / scale
+                            ),
+                        ),
                     ));
                 }
                 v.push(x);

@@ -27,7 +27,9 @@ pub enum TrajError {
         got: usize,
     },
     /// A waypoint value is NaN or infinite.
-    #[error("waypoint {waypoint} ({role}), joint {joint}: {value} is not a finite number")]
+    #[error(
+        "waypoint {waypoint} ({role}), joint {joint}: {value:e} is not a finite number within 1e6 (rad or m; see the README's Limits section)"
+    )]
     NonFinite {
         /// Waypoint index (0 = start).
         waypoint: usize,
@@ -39,7 +41,9 @@ pub enum TrajError {
         value: f64,
     },
     /// A velocity, acceleration or jerk limit is not a positive finite number.
-    #[error("joint {joint}: max {which} {value} must be a positive finite number")]
+    #[error(
+        "joint {joint}: max {which} {value:e} must be a finite number from 1e-9 to 1e12 (SI: rad or m per s, s², s³)"
+    )]
     InvalidLimit {
         /// The joint.
         joint: String,

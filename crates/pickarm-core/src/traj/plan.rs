@@ -18,6 +18,11 @@ fn role(index: usize, count: usize) -> String {
 }
 
 /// Checks the limits and the waypoints (counts, finite values, joint ranges).
+/// Smallest velocity, acceleration or jerk limit a trajectory is planned with (SI).
+pub const MIN_LIMIT: f64 = 1e-9;
+/// Largest velocity, acceleration or jerk limit a trajectory is planned with (SI).
+pub const MAX_LIMIT: f64 = 1e12;
+
 fn check(limits: &[MotionLimits], waypoints: &[Vec<f64>]) -> Result<(), TrajError> {
     if limits.is_empty() {
         return Err(TrajError::NoJoints);
@@ -28,7 +33,8 @@ fn check(limits: &[MotionLimits], waypoints: &[Vec<f64>]) -> Result<(), TrajErro
             ("acceleration", l.acceleration),
             ("jerk", l.jerk),
         ] {
-            if !(value.is_finite() && value > 0.0) {
+            // Limits far beyond any arm's make Ruckig's arithmetic fail: refused here.
+            if !(value.is_finite() && (MIN_LIMIT..=MAX_LIMIT).contains(&value)) {
                 return Err(TrajError::InvalidLimit {
                     joint: l.label(k),
                     which,
@@ -53,7 +59,7 @@ fn check(limits: &[MotionLimits], waypoints: &[Vec<f64>]) -> Result<(), TrajErro
             });
         }
         for (k, (&value, l)) in q.iter().zip(limits).enumerate() {
-            if !value.is_finite() {
+            if !value.is_finite() || value.abs() > crate::limits::MAX_ANGLE {
                 return Err(TrajError::NonFinite {
                     waypoint: w,
                     role: role(w, count),

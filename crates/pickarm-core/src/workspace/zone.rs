@@ -231,13 +231,25 @@ pub(crate) fn compile_zone(
             format!("a zone needs exactly one of `rectangle`, `box`, `points` (got {given})"),
         ));
     }
+    // Finite, and within the length limit (a larger zone overflows the check grid).
+    let max_length = crate::limits::MAX_LENGTH / ls;
     let finite =
         |v: &[f64], span: std::ops::Range<usize>, what: &str| -> Result<(), WorkspaceError> {
-            if v.iter().all(|x| x.is_finite()) {
-                Ok(())
-            } else {
-                Err(at(span, format!("{what} must be finite numbers")))
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(at(span, format!("{what} must be finite numbers")));
             }
+            let worst = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            if worst > max_length {
+                return Err(at(
+                    span,
+                    crate::limits::exceeded(
+                        &format!("a coordinate of {what}"),
+                        format!("{worst:e} {}", unit.symbol()),
+                        format!("{max_length:e} {} (1000 km)", unit.symbol()),
+                    ),
+                ));
+            }
+            Ok(())
         };
     let (shape, side) = if let Some(rect) = &z.rectangle {
         let rs = rect.get_ref();
@@ -297,10 +309,23 @@ pub(crate) fn compile_zone(
                 format!("cannot read points file `{csv_file}`: {e}"),
             )
         })?;
-        (
-            ZoneShape::Points(parse_points_csv(&csv, &csv_file, ls)?),
-            (0.0, 1.0),
-        )
+        let points = parse_points_csv(&csv, &csv_file, ls)?;
+        if let Some((k, worst)) = points
+            .iter()
+            .map(|q| q.position.amax())
+            .enumerate()
+            .find(|(_, m)| *m > crate::limits::MAX_LENGTH)
+        {
+            return Err(at(
+                p.span(),
+                crate::limits::exceeded(
+                    &format!("a coordinate of point {} of `{csv_file}`", k + 1),
+                    format!("{:e} {}", worst / ls, unit.symbol()),
+                    format!("{max_length:e} {} (1000 km)", unit.symbol()),
+                ),
+            ));
+        }
+        (ZoneShape::Points(points), (0.0, 1.0))
     };
     let approach = match &z.approach {
         None => Approach::Horizontal,
@@ -352,11 +377,16 @@ pub(crate) fn compile_zone(
             ));
         }
     };
-    if let (Some(s), Some(n)) = (&z.spacing, grid_count(&shape, spacing)) {
-        if n > 2_000_000 {
+    if let Some(n) = grid_count(&shape, spacing) {
+        if n > crate::limits::MAX_ZONE_POINTS as f64 {
+            let span = z.spacing.as_ref().map_or(spec.span(), |s| s.span());
             return Err(at(
-                s.span(),
-                format!("spacing gives {n} check points (at most 2000000)"),
+                span,
+                crate::limits::exceeded(
+                    "the number of check points the spacing gives",
+                    format!("{n:.0}"),
+                    crate::limits::MAX_ZONE_POINTS,
+                ),
             ));
         }
     }
@@ -369,9 +399,10 @@ pub(crate) fn compile_zone(
     })
 }
 
-/// Number of check points of a rectangle or box at `spacing`.
-fn grid_count(shape: &ZoneShape, spacing: f64) -> Option<usize> {
-    let n = |a: f64, b: f64| ((b - a) / spacing - 1e-9).ceil().max(0.0) as usize + 1;
+/// Number of check points of a rectangle or box at `spacing` (as a float: it cannot
+/// overflow, whatever the extent).
+fn grid_count(shape: &ZoneShape, spacing: f64) -> Option<f64> {
+    let n = |a: f64, b: f64| ((b - a) / spacing - 1e-9).ceil().max(0.0) + 1.0;
     match shape {
         ZoneShape::Rectangle { r, z } => Some(n(r[0], r[1]) * n(z[0], z[1])),
         ZoneShape::Box { min, max } => Some((0..3).map(|k| n(min[k], max[k])).product()),

@@ -134,10 +134,18 @@ pub(crate) fn urdf_model(
                     return Err(chain_err(format!(
                         "several end links are {best} movable joints from `{}`: choose one with --tip ({})",
                         link_names[base],
-                        many.iter()
-                            .map(|&l| link_names[l])
-                            .collect::<Vec<_>>()
-                            .join(", ")
+                        {
+                            // At most 20 named; the rest counted.
+                            let mut names = many
+                                .iter()
+                                .take(20)
+                                .map(|&l| link_names[l].to_string())
+                                .collect::<Vec<_>>();
+                            if many.len() > 20 {
+                                names.push(format!("and {} more", many.len() - 20));
+                            }
+                            names.join(", ")
+                        }
                     )));
                 }
             }

@@ -38,7 +38,11 @@ pub fn resolve_mesh(
 
 /// Reads an STL file. `Err` says why it could not be used.
 pub fn read_stl(path: &Path) -> Result<TriangleMesh, String> {
-    let len = std::fs::metadata(path).map_err(|e| e.to_string())?.len();
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err("not a regular file".into());
+    }
+    let len = meta.len();
     if len > MAX_MESH_BYTES {
         return Err(format!(
             "{len} bytes, more than the {MAX_MESH_BYTES}-byte limit"

@@ -491,11 +491,20 @@ impl Reader<'_> {
                         format!("joint `{name}`: limits reversed: lower {lower} > upper {upper}"),
                     ));
                 }
+                let velocity = self.number(l, "velocity")?.unwrap_or(0.0);
+                let effort = self.number(l, "effort")?.unwrap_or(0.0);
+                for (what, v) in [("velocity", velocity), ("effort", effort)] {
+                    if v < 0.0 {
+                        return Err(
+                            self.err(l, format!("joint `{name}`: limit {what} {v} is negative"))
+                        );
+                    }
+                }
                 Some(UrdfLimit {
                     lower,
                     upper,
-                    velocity: self.number(l, "velocity")?.unwrap_or(0.0),
-                    effort: self.number(l, "effort")?.unwrap_or(0.0),
+                    velocity,
+                    effort,
                 })
             }
         };
