@@ -591,3 +591,257 @@ fn a_closed_stdout_ends_the_run_quietly() {
         assert_eq!(stderr(&out), "", "{args:?}");
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// A second audit's cases, by class: each ends in a clear error or a correct answer.
+
+/// Class 3: zone, study and scenario numbers beyond the length limit are located errors
+/// (a zone to 1e20 mm used to overflow the check grid's capacity and panic).
+#[test]
+fn huge_zone_study_and_scenario_lengths_are_located_errors() {
+    let dir = temp_dir("hostile-huge-zone");
+    let zone = write(
+        &dir,
+        "z.toml",
+        "[zone]\nunit = \"mm\"\nrectangle = { r = [450, 1e20], z = [200, 800] }\n",
+    );
+    for cmd in [
+        vec!["workspace", "--samples", "20000", "--zone", zone.as_str()],
+        vec!["report", "--zone", zone.as_str(), "--out", "/nonexistent/x"],
+    ] {
+        fails_with(
+            &pickarm(&cmd),
+            2,
+            &format!(
+                "{zone}:3:19: a coordinate of rectangle r is 1e20 mm, more than the limit of 1e9 mm"
+            ),
+        );
+    }
+    let boxed = write(
+        &dir,
+        "b.toml",
+        "[zone]\nunit = \"mm\"\nbox = { min = [0, 0, 0], max = [1e20, 10, 10] }\n",
+    );
+    fails_with(
+        &pickarm(&["workspace", "--samples", "20000", "--zone", &boxed]),
+        2,
+        "a coordinate of box max is 1e20 mm",
+    );
+    // A study's design bounds.
+    let study = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../pickarm-core/models/eggplant_study.toml"
+    ))
+    .unwrap();
+    let text = study.replacen("bounds = [200, 500]", "bounds = [200, 1e20]", 1);
+    assert_ne!(text, study);
+    let path = write(&dir, "s.toml", &text);
+    fails_with(
+        &pickarm(&["optimize", &path]),
+        2,
+        "a design bound is 1e20 mm, more than the limit of 1e9 mm",
+    );
+    // A scenario's base far away, and a fruit CSV coordinate.
+    let row = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../pickarm-core/models/eggplant_row.toml"
+    );
+    let text = std::fs::read_to_string(row).unwrap();
+    let far = text.replacen("stops = [0, 800, 1600]", "stops = [0, 1e300, 1600]", 1);
+    assert_ne!(far, text);
+    let path = write(&dir, "far.toml", &far);
+    fails_with(
+        &pickarm(&["pick", &path]),
+        2,
+        "platform stops is 1e300, more than the limit",
+    );
+    write(&dir, "f.csv", "id,x,y,z\na,500,0,400\nb,1e300,0,400\n");
+    let csv = "name = \"x\"\nmodel = \"eggplant\"\n[units]\nlength = \"mm\"\nangle = \"deg\"\n\
+               [fruits]\nfile = \"f.csv\"\n[home]\njoints = [0, 30, -60, 30]\n\
+               [drop]\njoints = [90, 0, -30, 30]\n";
+    let path = write(&dir, "csv.toml", csv);
+    fails_with(
+        &pickarm(&["pick", &path]),
+        2,
+        "f.csv:3:3: a coordinate is 1e300",
+    );
+}
+
+/// Class 4: a FIFO given as a zone, study, scenario or results file is refused at once
+/// (opening it used to block forever); outputs never replace a FIFO or a device.
+#[test]
+fn fifos_and_devices_are_refused_in_and_out() {
+    let dir = temp_dir("hostile-fifo");
+    let fifo = dir.join("fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        return; // no mkfifo here
+    }
+    let f = fifo.to_str().unwrap();
+    let started = std::time::Instant::now();
+    for cmd in [
+        vec!["workspace", "--samples", "1000", "--zone", f],
+        vec!["optimize", f],
+        vec!["pick", f],
+        vec!["plot", "--results", f, "--out", dir.to_str().unwrap()],
+    ] {
+        fails_with(&pickarm(&cmd), 2, "not a regular file");
+    }
+    assert!(started.elapsed().as_secs() < 20, "a loader blocked");
+    fails_with(
+        &pickarm(&["convert", "eggplant", "--to", "urdf", "--out", f]),
+        2,
+        "not a regular file (a folder, device or FIFO is never replaced)",
+    );
+    assert!(
+        std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo_like()
+    );
+    // Through a symbolic link, the file it points to is written and the link kept.
+    let real = dir.join("real.urdf");
+    std::fs::write(&real, "").unwrap();
+    let link = dir.join("link.urdf");
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let o = pickarm(&[
+        "convert",
+        "eggplant",
+        "--to",
+        "urdf",
+        "--out",
+        link.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(std::fs::read_to_string(&real).unwrap().contains("<robot"));
+}
+
+trait FifoLike {
+    fn is_fifo_like(&self) -> bool;
+}
+
+impl FifoLike for std::fs::FileType {
+    fn is_fifo_like(&self) -> bool {
+        use std::os::unix::fs::FileTypeExt;
+        self.is_fifo()
+    }
+}
+
+/// Classes 1, 3, 5, 7: a joint's markers apart as declared are named; crosscheck agrees
+/// at coarse steps; pick's `--dt` and simulate's `--end` have limits; absurd joint values,
+/// waypoints and motion limits are named.
+#[test]
+fn second_audit_cases_end_in_clear_answers() {
+    let dir = temp_dir("hostile-audit2");
+    // A joint marker 50 mm off its partner: verify says so (and still verifies).
+    let text = eggplant();
+    let at = text.find("name = \"upper_arm_at_elbow\"").expect("marker");
+    let pos = at + text[at..].find("position = [").unwrap() + "position = [".len();
+    let end = pos + text[pos..].find(']').unwrap();
+    let coords: Vec<f64> = text[pos..end]
+        .split(',')
+        .map(|s| s.trim().parse().unwrap())
+        .collect();
+    let moved = format!(
+        "{}{}, {}, {}{}",
+        &text[..pos],
+        coords[0],
+        coords[1] + 50.0,
+        coords[2],
+        &text[end..]
+    );
+    let path = write(&dir, "gap.toml", &moved);
+    let o = pickarm(&["verify", "--model", &path]);
+    assert!(
+        stdout(&o).contains("joint `elbow`: markers `forearm_at_elbow` and `upper_arm_at_elbow` are 50.000 mm apart as declared"),
+        "{}",
+        stdout(&o)
+    );
+    let v = json(&pickarm(&["verify", "--model", &path, "--json"]));
+    assert!(
+        v["warnings"][0]
+            .as_str()
+            .unwrap()
+            .contains("50.000 mm apart")
+    );
+    // Coarse crosscheck steps stay on the branch.
+    for steps in ["2", "5", "10"] {
+        let o = pickarm(&["crosscheck", "--steps", steps]);
+        assert_eq!(o.status.code(), Some(0), "--steps {steps}: {}", stdout(&o));
+    }
+    fails_with(
+        &pickarm(&[
+            "pick",
+            "eggplant-row",
+            "--dt",
+            "1e-9",
+            "--out",
+            dir.join("p").to_str().unwrap(),
+        ]),
+        2,
+        "--dt 0.000000001: the number of trajectory.csv rows at a step of 1e-9 s is",
+    );
+    assert!(!dir.join("p").exists(), "no partial output");
+    fails_with(
+        &pickarm(&["simulate", "--end", "1e300", "--steps", "5"]),
+        2,
+        "the end time is 1e300 s, more than the limit of 1e6 s",
+    );
+    fails_with(
+        &pickarm(&["fk", "--joints", "0,1e300,0,0"]),
+        2,
+        "--joints value 2 (shoulder) is 1e300 rad, more than the limit of 1e6 rad",
+    );
+    fails_with(
+        &pickarm(&["traj", "--from", "0,0,0,0", "--to", "0,0,0,1e300"]),
+        2,
+        "--to value 4 (wrist) is 1e300 rad, more than the limit of 1e6 rad",
+    );
+    let slow = text.replacen(
+        "name = \"waist\"",
+        "name = \"waist\"\nmax_velocity = 1e-300",
+        1,
+    );
+    let path = write(&dir, "slow.toml", &slow);
+    fails_with(
+        &pickarm(&[
+            "traj", "--model", &path, "--from", "0,0,0,0", "--to", "1,0,0,0",
+        ]),
+        2,
+        "max velocity 1.7453292519943295e-302 must be a finite number from 1e-9 to 1e12",
+    );
+    for args in [
+        vec!["report", "--samples", "-1"],
+        vec!["report", "--payload", "-1"],
+        vec!["pick", "eggplant-row", "--dt", "-1"],
+    ] {
+        let o = pickarm(&args);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            !stderr(&o).contains("unexpected argument"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
+    // Huge approach components still give a direction (45 deg out of the arm plane: no
+    // solution, said so, exit 1).
+    let o = pickarm(&[
+        "ik",
+        "--position",
+        "600,0,500",
+        "--approach",
+        "1e308,1e308,0",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let said = format!("{}{}", stdout(&o), stderr(&o));
+    assert!(
+        said.contains("45.0000 deg out of the arm's vertical plane"),
+        "{said}"
+    );
+}
