@@ -1,0 +1,951 @@
+//! `pickarm.Model`: a compiled arm with forward and inverse kinematics, Jacobians and
+//! workspace analysis, SI units throughout (m, rad).
+use std::path::PathBuf;
+
+use nalgebra::Vector3;
+use numpy::{PyArray1, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
+use pickarm_core::kinematics::ik::{
+    IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection, solve_ik,
+};
+use pickarm_core::kinematics::{
+    IkReport, JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian,
+    describe_ik_error, fk_batch, fk_report, get_frame, get_jacobian, gripper_pose, ik_report,
+};
+use pickarm_core::mbd::Mechanism;
+use pickarm_core::model::{
+    Model, ModelError, UrdfOptions, load_model_str, load_model_with, model_info,
+};
+use pickarm_core::spatial::{Pose, rotation_from_rpy};
+use pickarm_core::workspace::{
+    Approach, ApproachRequirement, CoverageSummary, DexterityOptions, WorkspaceError,
+    WorkspaceOptions, WorkspaceReport, compute_coverage, compute_dexterity, compute_workspace,
+    load_zone, solve_ik_within, zone_requirement,
+};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyTuple};
+
+use crate::arrays::{self, shape_text};
+use crate::convert::{report_to_dict, report_to_py};
+use crate::errors::{
+    guard, guarded, model_error, pickarm_error, unreachable, value_error, workspace_error,
+};
+
+/// Where a model came from: what `simulate` and `info` reload its mechanism from.
+#[derive(Debug, Clone)]
+pub enum Source {
+    /// A built-in name or a file path, with the URDF chain options.
+    Named {
+        /// The name or path as given.
+        name: String,
+        /// `tip`, `base`, `package_path`.
+        options: UrdfOptions,
+    },
+    /// Model-file text (`Model.from_toml`).
+    Text {
+        /// The TOML text.
+        text: String,
+        /// The name errors give.
+        file: String,
+    },
+}
+
+impl Source {
+    /// The model's mechanism (its `[mechanism]`, or generated from the chain).
+    pub fn mechanism(&self) -> Result<Mechanism, ModelError> {
+        match self {
+            Source::Named { name, options } => {
+                pickarm_core::mbd::load_mechanism_with(name, options)
+            }
+            Source::Text { text, file } => pickarm_core::mbd::load_mechanism_str(text, file),
+        }
+    }
+}
+
+/// A path or name argument (`str` or `os.PathLike`) as text.
+pub fn path_text(path: &std::path::Path, what: &str) -> PyResult<String> {
+    path.to_str()
+        .map(str::to_string)
+        .ok_or_else(|| value_error(format!("{what}: the path is not valid UTF-8")))
+}
+
+/// Emits each load warning as a Python `UserWarning`.
+pub fn emit_warnings(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    for w in warnings {
+        let text = std::ffi::CString::new(w.replace('\0', " "))
+            .map_err(|e| pickarm_error(e.to_string()))?;
+        PyErr::warn(py, category.as_any(), &text, 1)?;
+    }
+    Ok(())
+}
+
+/// A flat row-major buffer as an array of `shape`, without a copy.
+pub fn array_from<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, data).reshape(shape)?.into_any())
+}
+
+/// A pose's 4 x 4 matrix, row by row.
+fn push_pose(out: &mut Vec<f64>, pose: &Pose) {
+    for row in pose.to_rows(1.0) {
+        out.extend_from_slice(&row);
+    }
+}
+
+/// A compiled serial arm (SI units: m, rad).
+///
+/// ``Model(model="eggplant", tip=None, base=None, package_path=())``: ``model`` is a
+/// built-in name (``pickarm.BUILTIN_MODELS``), a model file (TOML) or a URDF file
+/// (``.urdf``), as the CLI's ``--model``; ``tip`` and ``base`` choose a URDF chain, and
+/// ``package_path`` lists folders ``package://PKG/...`` meshes are found in. Raises
+/// ``ModelError`` (naming the file, line and column) for a file that cannot be loaded;
+/// load warnings are issued as ``UserWarning`` and kept in ``warnings``.
+///
+/// Every method is SI: joint values in rad (revolute) or m (prismatic), positions in m,
+/// whatever units the model file was written in (``length_unit`` names them, for
+/// display only). Long computations release the GIL.
+#[pyclass(frozen, module = "pickarm", name = "Model")]
+pub struct PyModel {
+    pub model: Model,
+    pub source: Source,
+    pub warnings: Vec<String>,
+}
+
+/// The IK arguments of `ik` and `ik_report`, checked.
+struct IkArgs {
+    request: IkRequest,
+    tolerance: f64,
+}
+
+impl PyModel {
+    fn n_joints(&self) -> usize {
+        self.model.dof()
+    }
+
+    fn joints_arg(&self, py: Python<'_>, q: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+        arrays::vector(py, q, self.n_joints(), name)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn ik_args(
+        &self,
+        py: Python<'_>,
+        position: &Bound<'_, PyAny>,
+        approach: Option<&Bound<'_, PyAny>>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        pitch: Option<f64>,
+        start: Option<&Bound<'_, PyAny>>,
+        select: &str,
+        weights: Option<&Bound<'_, PyAny>>,
+        default_speed: f64,
+        method: &str,
+        seed: u64,
+        approach_tolerance: f64,
+        redundant: Option<f64>,
+        redundant_samples: usize,
+    ) -> PyResult<IkArgs> {
+        let dof = self.n_joints();
+        let position = arrays::finite_vector(py, position, 3, "position")?;
+        let max = pickarm_core::limits::MAX_LENGTH;
+        if let Some(x) = position.iter().find(|x| x.abs() > max) {
+            return Err(value_error(format!(
+                "position: {}",
+                pickarm_core::limits::exceeded(
+                    "a coordinate",
+                    format!("{x:e} m"),
+                    format!("{max:e} m (1000 km)")
+                )
+            )));
+        }
+        let given = [approach.is_some(), rpy.is_some(), pitch.is_some()];
+        if given.iter().filter(|g| **g).count() > 1 {
+            return Err(value_error(
+                "give at most one of approach, rpy and pitch".to_string(),
+            ));
+        }
+        let orientation = if let Some(a) = approach {
+            let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
+            if v.norm().is_nan() || v.norm() <= 0.0 {
+                return Err(value_error("approach: the vector has zero length"));
+            }
+            OrientationGoal::Approach(v)
+        } else if let Some(p) = pitch {
+            if !p.is_finite() {
+                return Err(value_error(format!("pitch: {p} is not a finite number")));
+            }
+            OrientationGoal::Pitch(p)
+        } else if let Some(r) = rpy {
+            let r = arrays::finite_vector(py, r, 3, "rpy")?;
+            OrientationGoal::Rotation(rotation_from_rpy([r[0], r[1], r[2]]))
+        } else {
+            OrientationGoal::Free
+        };
+        if !(approach_tolerance.is_finite()
+            && (0.0..=std::f64::consts::PI).contains(&approach_tolerance))
+        {
+            return Err(value_error(format!(
+                "approach_tolerance: must be 0 to pi rad, got {approach_tolerance}"
+            )));
+        }
+        if approach_tolerance > 0.0 && approach.is_none() && pitch.is_none() {
+            return Err(value_error(
+                "approach_tolerance needs approach or pitch (a cone around that approach)",
+            ));
+        }
+        let from = match start {
+            Some(s) => arrays::finite_vector(py, s, dof, "start")?,
+            None => self.model.zero_configuration(),
+        };
+        let selection = match select {
+            "nearest" => {
+                let w = match weights {
+                    None => None,
+                    Some(w) => {
+                        let w = arrays::finite_vector(py, w, dof, "weights")?;
+                        if let Some(x) = w.iter().find(|x| **x < 0.0) {
+                            return Err(value_error(format!("weights: `{x}` is negative")));
+                        }
+                        Some(w)
+                    }
+                };
+                Selection::Nearest(w)
+            }
+            "shortest" => {
+                if !(default_speed.is_finite() && default_speed > 0.0) {
+                    return Err(value_error(format!(
+                        "default_speed: must be positive, got {default_speed}"
+                    )));
+                }
+                Selection::Shortest(default_speed)
+            }
+            other => {
+                return Err(value_error(format!(
+                    "select: expected \"nearest\" or \"shortest\", got {other:?}"
+                )));
+            }
+        };
+        let method = match method {
+            "auto" => IkMethod::Auto,
+            "analytic" => IkMethod::Analytic,
+            "numeric" => IkMethod::Numeric,
+            other => {
+                return Err(value_error(format!(
+                    "method: expected \"auto\", \"analytic\" or \"numeric\", got {other:?}"
+                )));
+            }
+        };
+        let redundancy = match redundant {
+            Some(v) if v.is_finite() => Redundancy::Fixed(v),
+            Some(v) => {
+                return Err(value_error(format!(
+                    "redundant: {v} is not a finite number"
+                )));
+            }
+            None => {
+                if !(1..=4096).contains(&redundant_samples) {
+                    return Err(value_error(format!(
+                        "redundant_samples: must be 1 to 4096, got {redundant_samples}"
+                    )));
+                }
+                Redundancy::Sampled(redundant_samples)
+            }
+        };
+        Ok(IkArgs {
+            request: IkRequest {
+                position: Vector3::from_column_slice(&position),
+                orientation,
+                from,
+                method,
+                selection,
+                options: IkOptions {
+                    seed,
+                    ..IkOptions::default()
+                },
+                redundancy,
+            },
+            tolerance: approach_tolerance,
+        })
+    }
+
+    /// Solves, releasing the GIL; a malformed request (wrong joint count, a closed form
+    /// asked of an arm outside its family, a zero approach) is a `ValueError`.
+    fn solve(
+        &self,
+        py: Python<'_>,
+        args: &IkArgs,
+    ) -> PyResult<(
+        Result<pickarm_core::kinematics::ik::IkAnswer, IkError>,
+        IkReport,
+    )> {
+        let model = &self.model;
+        let (result, report) = py
+            .detach(|| {
+                guarded(|| {
+                    let result = if args.tolerance > 0.0 {
+                        solve_ik_within(model, &args.request, args.tolerance)
+                    } else {
+                        solve_ik(model, &args.request)
+                    };
+                    let report = ik_report(model, &args.request, &result);
+                    (result, report)
+                })
+            })
+            .map_err(pickarm_error)?;
+        if let Err(
+            e @ (IkError::WrongJointCount { .. }
+            | IkError::NotInFamily { .. }
+            | IkError::ZeroApproach
+            | IkError::BadTarget { .. }),
+        ) = &result
+        {
+            return Err(value_error(e.to_string()));
+        }
+        Ok((result, report))
+    }
+}
+
+#[pymethods]
+impl PyModel {
+    #[new]
+    #[pyo3(signature = (model = PathBuf::from("eggplant"), tip = None, base = None, package_path = Vec::new()),
+           text_signature = "(model='eggplant', tip=None, base=None, package_path=())")]
+    fn new(
+        py: Python<'_>,
+        model: PathBuf,
+        tip: Option<String>,
+        base: Option<String>,
+        package_path: Vec<PathBuf>,
+    ) -> PyResult<Self> {
+        let name = path_text(&model, "model")?;
+        let options = UrdfOptions {
+            tip,
+            base,
+            package_paths: package_path,
+        };
+        let loaded = py
+            .detach(|| guarded(|| load_model_with(&name, &options)))
+            .map_err(pickarm_error)?;
+        let (model, warnings) = loaded.map_err(|e| model_error(&e))?;
+        emit_warnings(py, &warnings)?;
+        Ok(Self {
+            model,
+            source: Source::Named { name, options },
+            warnings,
+        })
+    }
+
+    /// Model.from_toml(text, file="<string>") -> Model
+    ///
+    /// A model from model-file text (TOML); ``file`` names it in error messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, file = "<string>"))]
+    fn from_toml(text: String, file: &str) -> PyResult<Self> {
+        let file = file.to_string();
+        let model = guard(|| load_model_str(&text, &file))?.map_err(|e| model_error(&e))?;
+        Ok(Self {
+            model,
+            source: Source::Text { text, file },
+            warnings: Vec::new(),
+        })
+    }
+
+    /// The model's name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.model.name()
+    }
+
+    /// Number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    /// Joint names, base to tip.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.model
+            .joints()
+            .iter()
+            .map(|j| j.name().to_string())
+            .collect()
+    }
+
+    /// Joint types, base to tip: ``"revolute"`` or ``"prismatic"``.
+    #[getter]
+    fn joint_types(&self) -> Vec<&'static str> {
+        self.model
+            .joints()
+            .iter()
+            .map(|j| j.kind().name())
+            .collect()
+    }
+
+    /// The model file's length unit (``"mm"`` or ``"m"``): a display hint, every number
+    /// here is SI.
+    #[getter]
+    fn length_unit(&self) -> &'static str {
+        self.model.display_units().length.symbol()
+    }
+
+    /// The model file's angle unit (``"deg"`` or ``"rad"``): a display hint.
+    #[getter]
+    fn angle_unit(&self) -> &'static str {
+        self.model.display_units().angle.symbol()
+    }
+
+    /// Joint ranges, ``(dof, 2)`` array of ``[lower, upper]`` in rad / m (``-inf``,
+    /// ``inf`` for an unlimited joint).
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let data: Vec<f64> = self
+            .model
+            .joints()
+            .iter()
+            .flat_map(|j| j.limits())
+            .collect();
+        array_from(py, data, &[self.n_joints(), 2])
+    }
+
+    /// Joint speed limits, ``(dof,)`` array in rad/s or m/s (``nan`` where the file
+    /// gives none).
+    #[getter]
+    fn max_velocity<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let data: Vec<f64> = self
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.max_velocity().unwrap_or(f64::NAN))
+            .collect();
+        array_from(py, data, &[self.n_joints()])
+    }
+
+    /// ``"toml"`` or ``"urdf"``.
+    #[getter]
+    fn format(&self) -> &'static str {
+        match self.model.format() {
+            pickarm_core::model::ModelFormat::Toml => "toml",
+            pickarm_core::model::ModelFormat::Urdf => "urdf",
+        }
+    }
+
+    /// The closed-form inverse kinematics that applies (``None`` when only the numeric
+    /// solver does).
+    #[getter]
+    fn analytic_family(&self) -> Option<String> {
+        self.model.analytic_family()
+    }
+
+    /// The load warnings (also issued as ``UserWarning`` when the model was loaded).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
+
+    /// The built-in name or path the model was loaded from (``None`` for
+    /// ``Model.from_toml``).
+    #[getter]
+    fn source(&self) -> Option<String> {
+        match &self.source {
+            Source::Named { name, .. } => Some(name.clone()),
+            Source::Text { .. } => None,
+        }
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Model({:?}, dof={}, joints={:?})",
+            self.model.name(),
+            self.model.dof(),
+            self.joint_names()
+        )
+    }
+
+    /// Pickles by source: the name or path (reloaded where unpickled) or the TOML text.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let me = slf.get();
+        match &me.source {
+            Source::Named { name, options } => {
+                let paths: Vec<String> = options
+                    .package_paths
+                    .iter()
+                    .map(|p| p.display().to_string())
+                    .collect();
+                let args = (
+                    name.clone(),
+                    options.tip.clone(),
+                    options.base.clone(),
+                    paths,
+                )
+                    .into_pyobject(py)?;
+                PyTuple::new(py, [slf.get_type().into_any(), args.into_any()])
+            }
+            Source::Text { text, file } => {
+                let ctor = slf.get_type().getattr("from_toml")?;
+                let args = (text.clone(), file.clone()).into_pyobject(py)?;
+                PyTuple::new(py, [ctor, args.into_any()])
+            }
+        }
+    }
+
+    /// info() -> dict
+    ///
+    /// The model description of ``pickarm info --json`` (``model::ModelInfo``): joints
+    /// with limits and placements, D-H table, reach, closed-form IK family, parts' mass
+    /// properties (SI).
+    fn info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let info = py
+            .detach(|| {
+                guarded(|| {
+                    let mech = self.source.mechanism().ok();
+                    model_info(&self.model, mech.as_ref())
+                })
+            })
+            .map_err(pickarm_error)?;
+        report_to_dict(py, &info)
+    }
+
+    /// fk(q) -> ndarray (4, 4)
+    ///
+    /// Gripper pose ``world_from_gripper`` at joint values ``q`` (shape ``(dof,)``, rad /
+    /// m): a homogeneous matrix, translation in m.
+    fn fk<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let q = self.joints_arg(py, q, "q")?;
+        let pose = guard(|| gripper_pose(&self.model, &q))?;
+        let mut out = Vec::with_capacity(16);
+        push_pose(&mut out, &pose);
+        array_from(py, out, &[4, 4])
+    }
+
+    /// fk_batch(qs, out=None) -> ndarray (n, 4, 4)
+    ///
+    /// Gripper poses of ``n`` configurations ``qs`` (shape ``(n, dof)``), computed in
+    /// parallel with the GIL released, written straight into the result's buffer (or
+    /// into ``out``, a C-contiguous writable float64 array of shape ``(n, 4, 4)``, which
+    /// is returned). Each pose equals ``fk`` of its row bit for bit.
+    #[pyo3(signature = (qs, out = None))]
+    fn fk_batch<'py>(
+        &self,
+        py: Python<'py>,
+        qs: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let dof = self.n_joints();
+        let qa = arrays::float_array(py, qs, "qs")?;
+        let shape = qa.shape().to_vec();
+        if shape.len() != 2 || shape[1] != dof {
+            return Err(value_error(format!(
+                "qs: expected shape (n, {dof}), got {}",
+                shape_text(&shape)
+            )));
+        }
+        let n = shape[0];
+        let q = qa.as_slice().map_err(|e| value_error(format!("qs: {e}")))?;
+        let poses = match out {
+            None => PyArray3::<f64>::zeros(py, [n, 4, 4], false),
+            Some(o) => {
+                let a = o.cast::<PyArray3<f64>>().map_err(|_| {
+                    value_error(format!(
+                        "out: expected a float64 numpy array of shape ({n}, 4, 4)"
+                    ))
+                })?;
+                if a.shape() != [n, 4, 4] {
+                    return Err(value_error(format!(
+                        "out: expected shape ({n}, 4, 4), got {}",
+                        shape_text(a.shape())
+                    )));
+                }
+                a.clone()
+            }
+        };
+        {
+            let mut rw = poses
+                .try_readwrite()
+                .map_err(|e| value_error(format!("out: {e}")))?;
+            let o = rw
+                .as_slice_mut()
+                .map_err(|e| value_error(format!("out: {e}")))?;
+            let model = &self.model;
+            py.detach(|| guarded(|| fk_batch(model, q, o)))
+                .map_err(pickarm_error)?
+                .map_err(|e| value_error(e.to_string()))?;
+        }
+        Ok(poses.into_any())
+    }
+
+    /// frames(q) -> ndarray (dof + 1, 4, 4)
+    ///
+    /// Every joint frame at ``q``: the base frame, then frame i after joint i
+    /// (``world_from_frame``, translation in m).
+    fn frames<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let q = self.joints_arg(py, q, "q")?;
+        let dof = self.n_joints();
+        let out = guard(|| {
+            let mut data = KinematicsData::new(&self.model);
+            compute_forward_kinematics(&self.model, &mut data, &q);
+            let mut out = Vec::with_capacity((dof + 1) * 16);
+            for i in 0..=dof {
+                push_pose(&mut out, get_frame(&data, i));
+            }
+            out
+        })?;
+        array_from(py, out, &[dof + 1, 4, 4])
+    }
+
+    /// jacobian(q, frame="world") -> ndarray (6, dof)
+    ///
+    /// Geometric Jacobian at ``q`` with the gripper centre as reference point: rows
+    /// ``v_x, v_y, v_z, w_x, w_y, w_z`` (linear rows first), so ``[v; w] = J @ qdot``.
+    /// ``frame="world"`` gives world axes (Pinocchio's ``LOCAL_WORLD_ALIGNED``),
+    /// ``"gripper"`` the gripper's axes (``LOCAL``).
+    #[pyo3(signature = (q, frame = "world"))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let q = self.joints_arg(py, q, "q")?;
+        let frame = match frame {
+            "world" => JacobianFrame::World,
+            "gripper" => JacobianFrame::Gripper,
+            other => {
+                return Err(value_error(format!(
+                    "frame: expected \"world\" or \"gripper\", got {other:?}"
+                )));
+            }
+        };
+        let dof = self.n_joints();
+        let out = guard(|| {
+            let mut data = KinematicsData::new(&self.model);
+            compute_jacobian(&self.model, &mut data, &q, frame);
+            let j = get_jacobian(&data);
+            let mut out = Vec::with_capacity(6 * dof);
+            for r in 0..6 {
+                for c in 0..dof {
+                    out.push(j[(r, c)]);
+                }
+            }
+            out
+        })?;
+        array_from(py, out, &[6, dof])
+    }
+
+    /// fk_report(q, frames=False) -> dict
+    ///
+    /// The dictionary of ``pickarm fk --json`` (``kinematics::FkReport``): model,
+    /// length_unit, joints, joint_names, tool {position, matrix, rpy}, and with
+    /// ``frames`` every joint frame.
+    #[pyo3(signature = (q, frames = false))]
+    fn fk_report<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frames: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let q = self.joints_arg(py, q, "q")?;
+        let report = guard(|| fk_report(&self.model, &q, frames))?
+            .map_err(|e| value_error(e.to_string()))?;
+        report_to_dict(py, &report)
+    }
+
+    /// ik(position, approach=None, rpy=None, pitch=None, all=True, *, start=None,
+    /// select="nearest", weights=None, default_speed=1.0, method="auto", seed=DEFAULT_SEED,
+    /// approach_tolerance=0.0, redundant=None, redundant_samples=16) -> list[dict]
+    ///
+    /// Joint values that put the gripper centre at ``position`` (m, world), with at most
+    /// one of: ``approach`` (gripper z axis, world), ``pitch`` (rad above the horizontal,
+    /// away from the waist axis) or ``rpy`` (full orientation, rad); none is position
+    /// only. Every closed-form solution where one applies, else the numeric solver's.
+    ///
+    /// Returns the solutions of ``pickarm ik --json`` (``IkSolutionReport``: joints as an
+    /// array, within_limits, branch, violations, singular, redundant, position_error,
+    /// orientation_error) each with ``"chosen"``, the one the selection rule picks;
+    /// with ``all=False`` only the chosen one. Raises ``Unreachable`` (``.report`` the
+    /// full ``ik --json`` dictionary) when there is no solution (or, with
+    /// ``all=False``, none within the joint limits); ``ValueError`` for bad arguments.
+    /// ``start`` is the current configuration (default zeros); ``approach_tolerance``
+    /// (rad) accepts any approach within that cone.
+    #[pyo3(signature = (position, approach = None, rpy = None, pitch = None, all = true, *, start = None, select = "nearest", weights = None, default_speed = 1.0, method = "auto", seed = pickarm_core::rng::DEFAULT_SEED, approach_tolerance = 0.0, redundant = None, redundant_samples = 16))]
+    #[allow(clippy::too_many_arguments)]
+    fn ik<'py>(
+        &self,
+        py: Python<'py>,
+        position: &Bound<'py, PyAny>,
+        approach: Option<&Bound<'py, PyAny>>,
+        rpy: Option<&Bound<'py, PyAny>>,
+        pitch: Option<f64>,
+        all: bool,
+        start: Option<&Bound<'py, PyAny>>,
+        select: &str,
+        weights: Option<&Bound<'py, PyAny>>,
+        default_speed: f64,
+        method: &str,
+        seed: u64,
+        approach_tolerance: f64,
+        redundant: Option<f64>,
+        redundant_samples: usize,
+    ) -> PyResult<Bound<'py, PyList>> {
+        let args = self.ik_args(
+            py,
+            position,
+            approach,
+            rpy,
+            pitch,
+            start,
+            select,
+            weights,
+            default_speed,
+            method,
+            seed,
+            approach_tolerance,
+            redundant,
+            redundant_samples,
+        )?;
+        let (result, report) = self.solve(py, &args)?;
+        let answer = match &result {
+            Ok(a) => a,
+            Err(e) => {
+                let dict = report_to_py(py, &report)?.unbind();
+                return Err(unreachable(
+                    format!("no solution: {}", describe_ik_error(&self.model, e)),
+                    dict,
+                ));
+            }
+        };
+        if !all && answer.chosen.is_none() {
+            let dict = report_to_py(py, &report)?.unbind();
+            return Err(unreachable(
+                format!(
+                    "no solution within the joint limits ({} found outside them)",
+                    answer.solutions.len()
+                ),
+                dict,
+            ));
+        }
+        let list = PyList::empty(py);
+        for (i, s) in report.solutions.iter().enumerate() {
+            let chosen = report.chosen == Some(i);
+            if !all && !chosen {
+                continue;
+            }
+            let d = report_to_dict(py, s)?;
+            d.set_item("joints", PyArray1::from_slice(py, &s.joints))?;
+            d.set_item("chosen", chosen)?;
+            list.append(d)?;
+        }
+        Ok(list)
+    }
+
+    /// ik_report(position, approach=None, rpy=None, pitch=None, *, ...) -> dict
+    ///
+    /// The dictionary of ``pickarm ik --json`` (``kinematics::IkReport``) for the same
+    /// arguments as ``ik``; an unreachable target is not an exception here
+    /// (``"reachable": False``, ``"status": "unreachable"``, ``"error"``).
+    #[pyo3(signature = (position, approach = None, rpy = None, pitch = None, *, start = None, select = "nearest", weights = None, default_speed = 1.0, method = "auto", seed = pickarm_core::rng::DEFAULT_SEED, approach_tolerance = 0.0, redundant = None, redundant_samples = 16))]
+    #[allow(clippy::too_many_arguments)]
+    fn ik_report<'py>(
+        &self,
+        py: Python<'py>,
+        position: &Bound<'py, PyAny>,
+        approach: Option<&Bound<'py, PyAny>>,
+        rpy: Option<&Bound<'py, PyAny>>,
+        pitch: Option<f64>,
+        start: Option<&Bound<'py, PyAny>>,
+        select: &str,
+        weights: Option<&Bound<'py, PyAny>>,
+        default_speed: f64,
+        method: &str,
+        seed: u64,
+        approach_tolerance: f64,
+        redundant: Option<f64>,
+        redundant_samples: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let args = self.ik_args(
+            py,
+            position,
+            approach,
+            rpy,
+            pitch,
+            start,
+            select,
+            weights,
+            default_speed,
+            method,
+            seed,
+            approach_tolerance,
+            redundant,
+            redundant_samples,
+        )?;
+        let (_, report) = self.solve(py, &args)?;
+        report_to_dict(py, &report)
+    }
+
+    /// workspace(samples=4_000_000, seed=DEFAULT_SEED, zone=None, approach="horizontal",
+    /// tolerance=0.0, section_cells=256, voxel_cells=96, dexterity_cells=128) -> dict
+    ///
+    /// The dictionary of ``pickarm workspace --json`` (``workspace::WorkspaceReport``,
+    /// SI: m, m^2, m^3): reach, bbox, section_area, approach_area, volume, estimates,
+    /// dexterity, and with ``zone`` (a built-in zone name such as ``"eggplant"`` or a
+    /// zone file) coverage and coverage_detail. The defaults are the CLI's. Without a
+    /// zone, ``approach`` (``"horizontal"``, ``"any"`` or a 3-vector) and ``tolerance``
+    /// (rad) set the dexterity requirement. Runs in parallel with the GIL released.
+    #[pyo3(signature = (samples = 4_000_000, seed = pickarm_core::rng::DEFAULT_SEED, zone = None, approach = None, tolerance = 0.0, section_cells = 256, voxel_cells = 96, dexterity_cells = 128))]
+    #[allow(clippy::too_many_arguments)]
+    fn workspace<'py>(
+        &self,
+        py: Python<'py>,
+        samples: u64,
+        seed: u64,
+        zone: Option<PathBuf>,
+        approach: Option<&Bound<'py, PyAny>>,
+        tolerance: f64,
+        section_cells: usize,
+        voxel_cells: usize,
+        dexterity_cells: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        use pickarm_core::limits::{
+            MAX_DEXTERITY_CELLS, MAX_SAMPLES, MAX_SECTION_CELLS, MAX_VOXEL_CELLS,
+        };
+        let range = |name: &str, v: u64, lo: u64, hi: u64| -> PyResult<()> {
+            if v < lo || v > hi {
+                return Err(value_error(format!(
+                    "{name}: must be {lo} to {hi}, got {v}"
+                )));
+            }
+            Ok(())
+        };
+        range("samples", samples, 1, MAX_SAMPLES)?;
+        range(
+            "section_cells",
+            section_cells as u64,
+            4,
+            MAX_SECTION_CELLS as u64,
+        )?;
+        range("voxel_cells", voxel_cells as u64, 0, MAX_VOXEL_CELLS as u64)?;
+        range(
+            "dexterity_cells",
+            dexterity_cells as u64,
+            4,
+            MAX_DEXTERITY_CELLS as u64,
+        )?;
+        if !(tolerance.is_finite() && (0.0..=std::f64::consts::PI).contains(&tolerance)) {
+            return Err(value_error(format!(
+                "tolerance: must be 0 to pi rad, got {tolerance}"
+            )));
+        }
+        let approach = match approach {
+            None => Approach::Horizontal,
+            Some(a) => approach_arg(py, a)?,
+        };
+        let zone = zone.map(|z| path_text(&z, "zone")).transpose()?;
+        let model = &self.model;
+        let options = WorkspaceOptions {
+            samples,
+            seed,
+            section_cells,
+            voxel_cells,
+        };
+        let report = py
+            .detach(|| {
+                guarded(|| -> Result<WorkspaceReport, WorkspaceError> {
+                    let zone = match &zone {
+                        Some(z) => Some(load_zone(z, model.display_units().length)?),
+                        None => None,
+                    };
+                    let requirement = match &zone {
+                        Some(z) => zone_requirement(model, z),
+                        None => ApproachRequirement {
+                            approach,
+                            tolerance,
+                        },
+                    };
+                    let map = compute_workspace(model, &options)?;
+                    let dex = compute_dexterity(
+                        model,
+                        &map,
+                        &DexterityOptions {
+                            cells: dexterity_cells,
+                            requirement,
+                        },
+                    );
+                    let coverage = zone.as_ref().map(|z| compute_coverage(model, z));
+                    Ok(WorkspaceReport::new(
+                        model,
+                        &options,
+                        &map,
+                        &dex,
+                        coverage.as_ref(),
+                    ))
+                })
+            })
+            .map_err(pickarm_error)?
+            .map_err(|e| workspace_error(&e))?;
+        report_to_dict(py, &report)
+    }
+
+    /// coverage(zone="eggplant") -> dict
+    ///
+    /// How much of a crop's required zone the gripper reaches with the zone's approach
+    /// inside the joint limits: ``coverage_detail`` of ``pickarm workspace --zone ZONE
+    /// --json`` (``workspace::CoverageSummary``: points, covered, fraction, spacing,
+    /// analytic, uncovered by reason), without sampling the workspace. ``zone`` is a
+    /// built-in zone name or a zone file.
+    #[pyo3(signature = (zone = PathBuf::from("eggplant")), text_signature = "($self, zone='eggplant')")]
+    fn coverage<'py>(&self, py: Python<'py>, zone: PathBuf) -> PyResult<Bound<'py, PyDict>> {
+        let zone = path_text(&zone, "zone")?;
+        let model = &self.model;
+        let summary = py
+            .detach(|| {
+                guarded(|| -> Result<CoverageSummary, WorkspaceError> {
+                    let z = load_zone(&zone, model.display_units().length)?;
+                    Ok(CoverageSummary::from(&compute_coverage(model, &z)))
+                })
+            })
+            .map_err(pickarm_error)?
+            .map_err(|e| workspace_error(&e))?;
+        report_to_dict(py, &summary)
+    }
+}
+
+/// `"horizontal"`, `"any"` or a 3-vector.
+fn approach_arg(py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<Approach> {
+    if let Ok(s) = a.extract::<String>() {
+        return match s.as_str() {
+            "horizontal" => Ok(Approach::Horizontal),
+            "any" => Ok(Approach::Any),
+            other => Err(value_error(format!(
+                "approach: expected \"horizontal\", \"any\" or a 3-vector, got {other:?}"
+            ))),
+        };
+    }
+    let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
+    if v.norm().is_nan() || v.norm() <= 0.0 {
+        return Err(value_error("approach: the vector is zero"));
+    }
+    Ok(Approach::Vector(v.normalize()))
+}
+
+/// `obj` as a model source: a `Model`'s, or a name / path.
+pub fn source_of(obj: &Bound<'_, PyAny>) -> PyResult<Source> {
+    if let Ok(m) = obj.cast::<PyModel>() {
+        return Ok(m.get().source.clone());
+    }
+    let path: PathBuf = obj.extract().map_err(|_| {
+        value_error(format!(
+            "model: expected a pickarm.Model, a built-in name or a path, got {}",
+            obj.get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_else(|_| "?".into())
+        ))
+    })?;
+    Ok(Source::Named {
+        name: path_text(&path, "model")?,
+        options: UrdfOptions::default(),
+    })
+}
