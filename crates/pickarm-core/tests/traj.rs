@@ -599,8 +599,25 @@ fn errors_name_the_problem() {
     let e = err(&[MotionLimits::new(1.0, 1.0, 0.0)], &[vec![0.0], vec![1.0]]);
     assert_eq!(
         e.to_string(),
-        "joint 1: max jerk 0 must be a positive finite number"
+        "joint 1: max jerk 0e0 must be a finite number from 1e-9 to 1e12 (SI: rad or m per s, s², s³)"
     );
+    // Limits so small or large that Ruckig's arithmetic fails are refused the same way.
+    for tiny in [1e-300, 1e-10, 1e13] {
+        let e = err(
+            &[MotionLimits::new(tiny, 1.0, 1.0)],
+            &[vec![0.0], vec![1.0]],
+        );
+        assert!(
+            matches!(
+                e,
+                TrajError::InvalidLimit {
+                    which: "velocity",
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+    }
     // Ruckig's own failures come back as errors with its message, not panics: a move
     // longer than Ruckig's 7600 s.
     let e = err(

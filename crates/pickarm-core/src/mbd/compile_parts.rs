@@ -170,13 +170,15 @@ pub(super) fn compile_parts(
                         ));
                     }
                     // A rigid body's principal moments satisfy the triangle inequality
-                    // (each at most the sum of the other two).
+                    // (each at most the sum of the other two). Real files round and
+                    // estimate inertias, so only a clear breach (10 %) is an error.
                     let (a, b, c) = (eig[0], eig[1], eig[2]);
-                    if a > b + c + tol || b > a + c + tol || c > a + b + tol {
+                    let over = |x: f64, y: f64, z: f64| x > 1.1 * (y + z) + tol;
+                    if over(a, b, c) || over(b, a, c) || over(c, a, b) {
                         return Err(loc.at(
                             i.span(),
                             format!(
-                                "part `{name}`: no rigid body has this inertia: its principal moments {a:.4e}, {b:.4e}, {c:.4e} kg m² break the triangle inequality (each must be at most the sum of the other two)"
+                                "part `{name}`: no rigid body has this inertia: its principal moments {a:.4e}, {b:.4e}, {c:.4e} kg m² break the triangle inequality (each must be at most the sum of the other two; 10 % is allowed for rounding)"
                             ),
                         ));
                     }

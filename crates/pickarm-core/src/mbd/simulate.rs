@@ -661,7 +661,7 @@ gravity = [0, 0, -9.80665]
 name = "rod"
 mass = 2
 cm = [0, 0, -0.5]
-inertia = [0.1, 0.2, 0.05, 0, 0, 0]
+inertia = [0.18, 0.2, 0.05, 0, 0, 0]
 [[mechanism.markers]]
 name = "pivot_rod"
 part = "rod"
