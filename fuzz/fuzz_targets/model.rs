@@ -23,16 +23,29 @@ fuzz_target!(|data: &[u8]| {
     let zero = model.zero_configuration();
     compute_forward_kinematics(&model, &mut kin, &zero);
     let p = get_gripper_pose(&kin).translation;
-    assert!(p.iter().all(|x| x.is_finite()), "FK at zero is not finite: {p:?}");
+    assert!(
+        p.iter().all(|x| x.is_finite()),
+        "FK at zero is not finite: {p:?}"
+    );
     let limits: Vec<f64> = model
         .joints()
         .iter()
         .map(|j| {
             let [lo, hi] = j.limits();
-            if hi.is_finite() { hi } else if lo.is_finite() { lo } else { 1.0 }
+            if hi.is_finite() {
+                hi
+            } else if lo.is_finite() {
+                lo
+            } else {
+                1.0
+            }
         })
         .collect();
     compute_forward_kinematics(&model, &mut kin, &limits);
     let _ = model_info(&model, None);
-    let _ = pickarm_core::convert::model_to_toml(&model, None, pickarm_core::model::Convention::Standard);
+    let _ = pickarm_core::convert::model_to_toml(
+        &model,
+        None,
+        pickarm_core::model::Convention::Standard,
+    );
 });

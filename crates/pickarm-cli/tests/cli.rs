@@ -55,8 +55,39 @@ pub mod run {
         }
     }
 
-    /// A fresh empty temporary folder for one test (see [`TempDir`]).
+    /// Removes `pickarm-test-<pid>-*` folders of processes that are gone (a test binary
+    /// killed before its guards dropped), leaving those of live processes alone.
+    fn remove_stale_temp_dirs() {
+        let Ok(entries) = std::fs::read_dir(std::env::temp_dir()) else {
+            return;
+        };
+        for entry in entries.flatten() {
+            let name = entry.file_name();
+            let Some(rest) = name.to_str().and_then(|n| n.strip_prefix("pickarm-test-")) else {
+                continue;
+            };
+            let Some(pid) = rest
+                .split_once('-')
+                .and_then(|(pid, _)| pid.parse::<u32>().ok())
+            else {
+                continue;
+            };
+            let live =
+                pid == std::process::id() || std::path::Path::new(&format!("/proc/{pid}")).exists();
+            if !live && entry.file_type().is_ok_and(|t| t.is_dir()) {
+                let _ = std::fs::remove_dir_all(entry.path());
+            }
+        }
+    }
+
+    /// A fresh empty temporary folder for one test (see [`TempDir`]). The first call of
+    /// a run also removes the folders that killed runs left behind.
     pub fn temp_dir(name: &str) -> TempDir {
+        static STALE: std::sync::Once = std::sync::Once::new();
+        // Only where /proc tells which processes live (Linux).
+        if std::path::Path::new("/proc/self").exists() {
+            STALE.call_once(remove_stale_temp_dirs);
+        }
         let dir = std::env::temp_dir().join(format!("pickarm-test-{}-{name}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();

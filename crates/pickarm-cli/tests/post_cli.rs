@@ -142,7 +142,7 @@ fn bad_results_file_is_a_located_error() {
     let o = run_in(&dir, &["plot", "--results", "r.csv", "--out", "f"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("r.csv:3:5: `oops` is not a number"),
+        stderr(&o).contains("r.csv:3: column 5: `oops` is not a number"),
         "{}",
         stderr(&o)
     );

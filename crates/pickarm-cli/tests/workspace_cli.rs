@@ -1,6 +1,8 @@
 //! `pickarm workspace` and `pickarm optimize` end to end (issue 6).
 use std::process::Command;
 
+use crate::run::temp_dir;
+
 fn pickarm(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_pickarm"))
         .args(args)
@@ -15,7 +17,8 @@ fn pickarm(args: &[&str]) -> (i32, String, String) {
 
 #[test]
 fn workspace_json_has_the_documented_keys_and_writes_figures() {
-    let dir = std::env::temp_dir().join(format!("pickarm-ws-cli-{}", std::process::id()));
+    // Removed when the test ends, passed or failed.
+    let dir = temp_dir("ws-cli");
     let d = dir.to_str().unwrap();
     let (code, out, err) = pickarm(&[
         "workspace",
@@ -73,13 +76,11 @@ fn workspace_json_has_the_documented_keys_and_writes_figures() {
     }
     let png = std::fs::read(dir.join("section.png")).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn workspace_reports_a_bad_zone_file_with_its_position() {
-    let dir = std::env::temp_dir().join(format!("pickarm-zone-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("zone-cli");
     let zone = dir.join("zone.toml");
     std::fs::write(
         &zone,
@@ -98,13 +99,11 @@ fn workspace_reports_a_bad_zone_file_with_its_position() {
         err.contains("zone.toml:3:12:") && err.contains("unknown approach"),
         "{err}"
     );
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn optimize_runs_a_study_file_and_prints_json() {
-    let dir = std::env::temp_dir().join(format!("pickarm-opt-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("opt-cli");
     let study = dir.join("study.toml");
     std::fs::write(
         &study,
@@ -135,7 +134,6 @@ fn optimize_runs_a_study_file_and_prints_json() {
     assert_eq!(v["objective_unit"], "m");
     assert!((v["objective"].as_f64().unwrap() - (0.270 + 0.350 + 0.180)).abs() < 1e-5);
     assert!(dir.join("objective.png").exists());
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -4,6 +4,8 @@
 //! home, the order rules against a brute-force best order, and located scenario errors.
 use std::path::{Path, PathBuf};
 
+use crate::common::TempDir as Scratch;
+
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::model::builtin_source;
 use pickarm_core::pick::{
@@ -11,28 +13,6 @@ use pickarm_core::pick::{
     load_pick_task, move_time, parse_scenario_str, plan_picks,
 };
 use pickarm_core::traj::{MotionLimits, plan_trajectory};
-
-/// A scratch folder for scenario files (removed at the end of each test).
-struct Scratch(PathBuf);
-
-impl Scratch {
-    fn new(name: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("pickarm-pick-{name}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        Self(dir)
-    }
-    fn write(&self, name: &str, text: &str) -> PathBuf {
-        let p = self.0.join(name);
-        std::fs::write(&p, text).unwrap();
-        p
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
 
 /// The eggplant arm with its waist limited to [-90, 90] deg (so fruit behind it need
 /// joints outside their ranges).
@@ -270,11 +250,12 @@ fn every_kind_of_unpicked_fruit_has_its_reason() {
     );
     // A CSV approach out of the 4-DOF arm's plane: approach impossible; within a wide
     // enough tolerance cone it is projected into the plane and picked.
-    let text = std::fs::read_to_string(dir.0.join("reasons.toml"))
+    let text = std::fs::read_to_string(dir.join("reasons.toml"))
         .unwrap()
         .replace("fruits.csv", "plane.csv");
     let task =
-        compile_pick_task(parse_scenario_str(&text, "plane.toml", Some(&dir.0)).unwrap()).unwrap();
+        compile_pick_task(parse_scenario_str(&text, "plane.toml", Some(dir.path())).unwrap())
+            .unwrap();
     let plan = plan_picks(&task).unwrap();
     assert_eq!(
         plan.report.picks[0].reason.as_deref(),
@@ -285,7 +266,8 @@ fn every_kind_of_unpicked_fruit_has_its_reason() {
         "direction = \"radial\"\ntolerance = 60",
     );
     let task =
-        compile_pick_task(parse_scenario_str(&wide, "plane.toml", Some(&dir.0)).unwrap()).unwrap();
+        compile_pick_task(parse_scenario_str(&wide, "plane.toml", Some(dir.path())).unwrap())
+            .unwrap();
     let plan = plan_picks(&task).unwrap();
     let p = &plan.report.picks[0];
     assert!(p.picked, "{:?}", p.detail);
@@ -302,7 +284,7 @@ fn every_kind_of_unpicked_fruit_has_its_reason() {
 
 /// Fruit on an arc at one radius and height, at waist angles `deg`, on-board storage:
 /// the pick order is the only freedom.
-fn arc_scenario(deg: &[f64], order: &str, tag: &str) -> String {
+fn arc_scenario(deg: &[f64], order: &str, dir: &Scratch) -> String {
     let mut csv = String::from("id,x,y,z\n");
     for (k, a) in deg.iter().enumerate() {
         let a = a.to_radians();
@@ -312,8 +294,8 @@ fn arc_scenario(deg: &[f64], order: &str, tag: &str) -> String {
             600.0 * a.sin()
         ));
     }
-    let name = format!("pickarm-arc-{tag}-{}.csv", std::process::id());
-    std::fs::write(std::env::temp_dir().join(&name), &csv).unwrap();
+    let name = "arc.csv";
+    dir.write(name, &csv);
     format!(
         "name = \"arc\"\nmodel = \"eggplant\"\norder = \"{order}\"\n[units]\nlength = \"mm\"\nangle = \"deg\"\n\
          [fruits]\nfile = \"{name}\"\n{}",
@@ -328,11 +310,12 @@ fn optimized_order_is_the_brute_force_best() {
     // back, sweeping 20 + 60 + 125 + 85 deg; -40, 20, 85 sweeps 40 + 60 + 65 + 85.
     // Brute force over all six orders.
     let deg = [20.0, -40.0, 85.0];
-    let dir = std::env::temp_dir();
+    let dir = Scratch::new("arc-best");
     let run = |order: &str| {
-        let text = arc_scenario(&deg, order, "best");
+        let text = arc_scenario(&deg, order, &dir);
         let task =
-            compile_pick_task(parse_scenario_str(&text, "arc.toml", Some(&dir)).unwrap()).unwrap();
+            compile_pick_task(parse_scenario_str(&text, "arc.toml", Some(dir.path())).unwrap())
+                .unwrap();
         let plan = plan_picks(&task).unwrap();
         check_run(&task, &plan);
         (task, plan)
@@ -397,7 +380,6 @@ fn optimized_order_is_the_brute_force_best() {
         optimized.report.order_times,
         pre
     );
-    let _ = std::fs::remove_file(dir.join(format!("pickarm-arc-best-{}.csv", std::process::id())));
 }
 
 fn permutations(p: &mut Vec<usize>, k: usize, f: &mut dyn FnMut(&[usize])) {
@@ -438,9 +420,9 @@ fn the_example_row_is_picked_from_home_to_home() {
 
 #[test]
 fn scenario_errors_name_file_line_and_column() {
-    let base = arc_scenario(&[10.0], "given", "errors");
-    let dir = std::env::temp_dir();
-    let err = |text: &str| match parse_scenario_str(text, "s.toml", Some(&dir)) {
+    let dir = Scratch::new("arc-errors");
+    let base = arc_scenario(&[10.0], "given", &dir);
+    let err = |text: &str| match parse_scenario_str(text, "s.toml", Some(dir.path())) {
         Ok(s) => match compile_pick_task(s) {
             Ok(_) => panic!("accepted"),
             Err(e) => e.to_string(),
@@ -486,18 +468,11 @@ fn scenario_errors_name_file_line_and_column() {
     let e = err(&no_model);
     assert!(e.starts_with("s.toml:2:9:"), "{e}");
     // The fruit CSV's own line and column.
-    let csv = dir.join(format!("pickarm-badcsv-{}.csv", std::process::id()));
-    std::fs::write(&csv, "id,x,y,z\na,1,2,3\nb,1,two,3\n").unwrap();
-    let bad_csv = base.replace(
-        &format!("pickarm-arc-errors-{}.csv", std::process::id()),
-        csv.file_name().unwrap().to_str().unwrap(),
-    );
+    dir.write("bad.csv", "id,x,y,z\na,1,2,3\nb,1,two,3\n");
+    let bad_csv = base.replace("arc.csv", "bad.csv");
     let e = err(&bad_csv);
     assert!(
         e.contains(":3:5:") && e.contains("`two` is not a number"),
         "{e}"
     );
-    let _ = std::fs::remove_file(&csv);
-    let _ =
-        std::fs::remove_file(dir.join(format!("pickarm-arc-errors-{}.csv", std::process::id())));
 }

@@ -7,12 +7,20 @@ use std::fmt::Write as _;
 
 use crate::error::{PostError, Result};
 
-macro_rules! csv_err {
-    ($($t:tt)*) => { PostError::Other(format!($($t)*)) };
+/// A located error of a results CSV: `line` is 1-based; `column` (1-based character
+/// column, 0 for the whole line) starts the message as `column N: `.
+fn csv_error(file: &str, line: usize, column: usize, message: impl std::fmt::Display) -> PostError {
+    PostError::Csv {
+        file: file.to_string(),
+        line: line.max(1),
+        message: if column == 0 {
+            message.to_string()
+        } else {
+            format!("column {column}: {message}")
+        },
+    }
 }
-macro_rules! csv_bail {
-    ($($t:tt)*) => { return Err(PostError::Other(format!($($t)*))) };
-}
+
 use nalgebra::{Matrix3, Vector3};
 use pickarm_core::mbd::{Freedom, JointSeries, JointType, MarkerSeries, SimulationResults};
 use pickarm_core::model::{AngleUnit, DisplayUnits, LengthUnit};
@@ -119,45 +127,44 @@ fn unit_factor(unit: &str) -> Option<(f64, Option<bool>)> {
 
 /// Parses a results CSV (`file` names it in errors) into simulation results with
 /// unlimited joint ranges (a CSV carries no limits) and no part poses.
+///
+/// Every error is a [`PostError::Csv`] naming the line (and column): a header without
+/// `time [s]` first or without any joint or marker column, a column name twice, half
+/// of a marker's vector, a header without rows, a row of the wrong length, a value that
+/// is not a finite number, a time not after the previous row's, a column empty in some
+/// rows only. A column empty in every row is a series the run does not have (the writer
+/// leaves those fields empty), so what [`results_csv`] writes reads back.
 pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
         .from_reader(text.as_bytes());
     let mut records = reader.records();
-    let line_of = |e: &csv::Error| e.position().map_or(0, |p| p.line());
+    let line_of = |e: &csv::Error| e.position().map_or(0, |p| p.line() as usize);
     let header = match records.next() {
-        None => csv_bail!("{file}: empty file"),
-        Some(Err(e)) => csv_bail!("{file}:{}: {e}", line_of(&e)),
+        None => {
+            return Err(csv_error(
+                file,
+                1,
+                0,
+                "empty file: expected a header `time [s],...`",
+            ));
+        }
+        Some(Err(e)) => return Err(csv_error(file, line_of(&e), 0, &e)),
         Some(Ok(h)) => h,
     };
+    let header_line = header.position().map_or(1, |p| p.line() as usize);
     let names: Vec<String> = header.iter().map(|s| s.trim().to_string()).collect();
     if names.first().map(String::as_str) != Some("time [s]") {
-        csv_bail!(
-            "{file}:1:1: the first column must be `time [s]`, found `{}`",
-            names.first().map_or("", |s| s.as_str())
-        );
-    }
-    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    for record in records {
-        let record = record.map_err(|e| csv_err!("{file}:{}: {e}", line_of(&e)))?;
-        let line = record.position().map_or(0, |p| p.line());
-        if record.len() != names.len() {
-            csv_bail!(
-                "{file}:{line}: expected {} values, found {}",
-                names.len(),
-                record.len()
-            );
-        }
-        let mut col = 1;
-        for (k, c) in record.iter().enumerate() {
-            let v: f64 = c
-                .trim()
-                .parse()
-                .map_err(|_| csv_err!("{file}:{line}:{col}: `{}` is not a number", c.trim()))?;
-            columns[k].push(v);
-            col += c.len() + 1;
-        }
+        return Err(csv_error(
+            file,
+            header_line,
+            1,
+            format!(
+                "the first column must be `time [s]`, found `{}`",
+                names.first().map_or("", |s| s.as_str())
+            ),
+        ));
     }
     // (object, quantity) -> (column, SI factor).
     let mut display = DisplayUnits {
@@ -166,16 +173,24 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
     };
     let mut fields: BTreeMap<(String, String), (usize, f64, Option<bool>)> = BTreeMap::new();
     let mut order: Vec<String> = Vec::new();
+    // The character column where each header field starts.
+    let mut starts = Vec::with_capacity(names.len());
+    let mut col = 1;
+    for raw in header.iter() {
+        starts.push(col);
+        col += raw.chars().count() + 1;
+    }
     for (k, name) in names.iter().enumerate().skip(1) {
+        let at = |message: String| csv_error(file, header_line, starts[k], message);
         let (head, unit) = name
             .rsplit_once(" [")
             .and_then(|(h, u)| u.strip_suffix(']').map(|u| (h, u)))
-            .ok_or_else(|| csv_err!("{file}:1: column `{name}` has no [unit]"))?;
+            .ok_or_else(|| at(format!("column `{name}` has no [unit]")))?;
         let (object, quantity) = head
             .rsplit_once('.')
-            .ok_or_else(|| csv_err!("{file}:1: column `{name}` is not OBJECT.QUANTITY [unit]"))?;
+            .ok_or_else(|| at(format!("column `{name}` is not OBJECT.QUANTITY [unit]")))?;
         let (factor, angle) = unit_factor(unit)
-            .ok_or_else(|| csv_err!("{file}:1: unknown unit `{unit}` in column `{name}`"))?;
+            .ok_or_else(|| at(format!("unknown unit `{unit}` in column `{name}`")))?;
         match (angle, unit.split('/').next()) {
             (Some(false), Some("mm")) => display.length = LengthUnit::Millimetre,
             (Some(true), Some("deg")) => display.angle = AngleUnit::Degree,
@@ -184,10 +199,139 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         if !order.iter().any(|o| o == object) {
             order.push(object.to_string());
         }
-        fields.insert(
-            (object.to_string(), quantity.to_string()),
-            (k, factor, angle),
-        );
+        let key = (object.to_string(), quantity.to_string());
+        if let Some(&(first, _, _)) = fields.get(&key) {
+            return Err(at(format!(
+                "`{object}.{quantity}` appears twice (columns {} and {})",
+                first + 1,
+                k + 1
+            )));
+        }
+        fields.insert(key, (k, factor, angle));
+    }
+    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    // Where each column first has an empty value: a column is either complete or empty
+    // (the writer leaves the fields of a series it does not have empty).
+    let mut first_empty: Vec<Option<(usize, usize)>> = vec![None; names.len()];
+    let mut last_line = header_line;
+    for record in records {
+        let record = record.map_err(|e| csv_error(file, line_of(&e), 0, &e))?;
+        let line = record
+            .position()
+            .map_or(last_line + 1, |p| p.line() as usize);
+        last_line = line;
+        if record.len() != names.len() {
+            return Err(csv_error(
+                file,
+                line,
+                0,
+                format!("expected {} values, found {}", names.len(), record.len()),
+            ));
+        }
+        let mut col = 1;
+        for (k, c) in record.iter().enumerate() {
+            if k > 0 && c.trim().is_empty() {
+                first_empty[k].get_or_insert((line, col));
+                col += c.chars().count() + 1;
+                continue;
+            }
+            let v: f64 = c.trim().parse().map_err(|_| {
+                csv_error(file, line, col, format!("`{}` is not a number", c.trim()))
+            })?;
+            if !v.is_finite() {
+                return Err(csv_error(
+                    file,
+                    line,
+                    col,
+                    format!(
+                        "`{}` in column `{}` is not a finite number",
+                        c.trim(),
+                        names[k]
+                    ),
+                ));
+            }
+            if k == 0 {
+                if let Some(&prev) = columns[0].last() {
+                    if v <= prev {
+                        return Err(csv_error(
+                            file,
+                            line,
+                            col,
+                            format!(
+                                "time {v} s is not after the previous row's {prev} s \
+                                 (times must increase from row to row)"
+                            ),
+                        ));
+                    }
+                }
+            }
+            columns[k].push(v);
+            col += c.chars().count() + 1;
+        }
+    }
+    if columns[0].is_empty() {
+        return Err(csv_error(
+            file,
+            header_line,
+            0,
+            "a header without rows: no instant to plot",
+        ));
+    }
+    for (k, at) in first_empty.iter().enumerate() {
+        if let (Some((line, col)), false) = (at, columns[k].is_empty()) {
+            return Err(csv_error(
+                file,
+                *line,
+                *col,
+                format!(
+                    "empty value in column `{}`, which has values in other rows \
+                     (a column is either complete or empty)",
+                    names[k]
+                ),
+            ));
+        }
+    }
+    // A column without values is a series the run does not have.
+    fields.retain(|_, &mut (k, _, _)| !columns[k].is_empty());
+    let has = |object: &str, q: &str| fields.contains_key(&(object.to_string(), q.to_string()));
+    let mut plottable = false;
+    for object in &order {
+        if has(object, "displacement") {
+            plottable = true;
+        } else if has(object, "x") {
+            plottable = true;
+            // A marker's vectors are read whole (or not at all).
+            for group in [
+                ["x", "y", "z"],
+                ["vx", "vy", "vz"],
+                ["ax", "ay", "az"],
+                ["roll", "pitch", "yaw"],
+            ] {
+                let Some(given) = group.iter().find(|q| has(object, q)) else {
+                    continue;
+                };
+                if let Some(q) = group.iter().find(|q| !has(object, q)) {
+                    return Err(csv_error(
+                        file,
+                        header_line,
+                        0,
+                        format!(
+                            "marker `{object}` has `{object}.{given}` values but no \
+                             `{object}.{q}` values"
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    if !plottable {
+        return Err(csv_error(
+            file,
+            header_line,
+            0,
+            "no joint (`NAME.displacement [unit]`) or marker (`NAME.x [unit]`) column: \
+             nothing to plot",
+        ));
     }
     let get = |object: &str, q: &str| {
         fields
@@ -346,13 +490,152 @@ mod tests {
         )
         .unwrap_err();
         assert!(
-            e.to_string().starts_with("r.csv:3:7: `x` is not a number"),
+            e.to_string()
+                .starts_with("r.csv:3: column 7: `x` is not a number"),
             "{e}"
         );
         let e = results_from_csv("t,a\n", "r.csv").unwrap_err();
         assert!(
             e.to_string().contains("first column must be `time [s]`"),
             "{e}"
+        );
+    }
+
+    /// The file, line and message of a results CSV error (panics on success or on
+    /// another kind of error).
+    fn located(text: &str) -> (String, usize, String) {
+        match results_from_csv(text, "r.csv") {
+            Err(PostError::Csv {
+                file,
+                line,
+                message,
+            }) => (file, line, message),
+            other => panic!("expected a located CSV error, got {other:?}"),
+        }
+    }
+
+    const HEAD: &str = "time [s],j.displacement [deg],j.velocity [deg/s]\n";
+
+    #[test]
+    fn non_finite_values_are_located_errors() {
+        for bad in ["NaN", "nan", "inf", "-inf", "+infinity"] {
+            let text = format!("{HEAD}0,1,2\n0.1,1,{bad}\n");
+            let (file, line, message) = located(&text);
+            assert_eq!((file.as_str(), line), ("r.csv", 3), "{message}");
+            assert_eq!(
+                message,
+                format!("column 7: `{bad}` in column `j.velocity [deg/s]` is not a finite number")
+            );
+        }
+        // In the time column too.
+        let (_, line, message) = located(&format!("{HEAD}0,1,2\nNaN,1,2\n"));
+        assert_eq!(line, 3);
+        assert!(
+            message.starts_with("column 1: `NaN` in column `time [s]`"),
+            "{message}"
+        );
+        let e = results_from_csv(&format!("{HEAD}inf,1,2\n"), "r.csv").unwrap_err();
+        assert!(e.to_string().starts_with("r.csv:2: column 1: `inf`"), "{e}");
+    }
+
+    #[test]
+    fn a_header_without_rows_is_a_located_error() {
+        for text in [HEAD.to_string(), format!("{HEAD}\n\n")] {
+            let (file, line, message) = located(&text);
+            assert_eq!((file.as_str(), line), ("r.csv", 1));
+            assert!(message.contains("a header without rows"), "{message}");
+        }
+        let (_, line, message) = located("");
+        assert_eq!(line, 1);
+        assert!(message.starts_with("empty file"), "{message}");
+    }
+
+    #[test]
+    fn time_must_increase_strictly() {
+        // Decreasing.
+        let (_, line, message) = located(&format!("{HEAD}0,1,2\n0.2,1,2\n0.1,1,2\n"));
+        assert_eq!(line, 4);
+        assert!(
+            message.starts_with("column 1: time 0.1 s is not after the previous row's 0.2 s"),
+            "{message}"
+        );
+        // Duplicated.
+        let (_, line, message) = located(&format!("{HEAD}0,1,2\n0.1,1,2\n0.1,3,4\n"));
+        assert_eq!(line, 4);
+        assert!(message.contains("time 0.1 s is not after"), "{message}");
+        // Increasing, from a negative start, reads.
+        let res = results_from_csv(&format!("{HEAD}-1,1,2\n0,1,2\n2.5,1,2\n"), "r.csv").unwrap();
+        assert_eq!(res.times, vec![-1.0, 0.0, 2.5]);
+    }
+
+    #[test]
+    fn only_a_time_column_is_a_located_error() {
+        for text in [
+            "time [s]\n0\n0.1\n",
+            // Columns that are neither a joint nor a marker.
+            "time [s],j.torque [N*m]\n0,1\n",
+        ] {
+            let (file, line, message) = located(text);
+            assert_eq!((file.as_str(), line), ("r.csv", 1), "{text}");
+            assert!(message.contains("nothing to plot"), "{message}");
+        }
+    }
+
+    #[test]
+    fn duplicated_and_incomplete_columns_are_located_errors() {
+        let (_, line, message) =
+            located("time [s],j.displacement [deg],j.displacement [rad]\n0,1,2\n");
+        assert_eq!(line, 1);
+        assert_eq!(
+            message,
+            "column 31: `j.displacement` appears twice (columns 2 and 3)"
+        );
+        let (_, line, message) = located("time [s],m.x [mm],m.z [mm]\n0,1,2\n");
+        assert_eq!(line, 1);
+        assert!(message.contains("no `m.y` values"), "{message}");
+        let (_, line, message) = located("time [s],m.x [furlong]\n0,1\n");
+        assert_eq!(line, 1);
+        assert_eq!(
+            message,
+            "column 10: unknown unit `furlong` in column `m.x [furlong]`"
+        );
+    }
+
+    #[test]
+    fn a_row_of_the_wrong_length_is_a_located_error() {
+        let (_, line, message) = located(&format!("{HEAD}0,1,2\n0.1,1\n"));
+        assert_eq!(line, 3);
+        assert_eq!(message, "expected 3 values, found 2");
+    }
+
+    #[test]
+    fn missing_series_round_trip_as_empty_columns() {
+        // A joint without acceleration and torque, a marker without orientation: written
+        // back with those fields empty, read again the same.
+        let text = "time [s],s.displacement [m],s.velocity [m/s],m.x [m],m.y [m],m.z [m]\n0,0,0,1,2,3\n0.5,0.1,0.2,1,2,3\n";
+        let res = results_from_csv(text, "p.csv").unwrap();
+        assert!(res.joints[0].acceleration.is_empty());
+        let written = results_csv(&res);
+        assert!(written.lines().nth(1).unwrap().contains(",,"), "{written}");
+        let again = results_from_csv(&written, "p.csv").unwrap();
+        assert_eq!(again.times, res.times);
+        assert_eq!(again.joints[0].displacement, res.joints[0].displacement);
+        assert!(again.joints[0].acceleration.is_empty());
+        assert_eq!(again.markers[0].position, res.markers[0].position);
+        // A column empty in some rows only is an error at its first empty value.
+        let (_, line, message) = located("time [s],s.displacement [m]\n0,1\n1,\n2,3\n");
+        assert_eq!(line, 3);
+        assert!(
+            message.starts_with("column 3: empty value in column `s.displacement [m]`"),
+            "{message}"
+        );
+        // Half a vector.
+        let (_, line, message) =
+            located("time [s],m.x [m],m.y [m],m.z [m],m.vx [m/s]\n0,1,2,3,4\n");
+        assert_eq!(line, 1);
+        assert!(
+            message.contains("`m.vx` values but no `m.vy` values"),
+            "{message}"
         );
     }
 }

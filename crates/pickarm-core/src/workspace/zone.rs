@@ -310,6 +310,16 @@ pub(crate) fn compile_zone(
             )
         })?;
         let points = parse_points_csv(&csv, &csv_file, ls)?;
+        if points.len() > crate::limits::MAX_ZONE_POINTS {
+            return Err(at(
+                p.span(),
+                crate::limits::exceeded(
+                    &format!("the number of points in `{csv_file}`"),
+                    points.len(),
+                    crate::limits::MAX_ZONE_POINTS,
+                ),
+            ));
+        }
         if let Some((k, worst)) = points
             .iter()
             .map(|q| q.position.amax())

@@ -69,6 +69,9 @@ pub fn parse_stl(bytes: &[u8]) -> Result<TriangleMesh, String> {
                 }
                 triangles.push(t);
             }
+            if triangles.is_empty() {
+                return Err("binary STL without any triangle".into());
+            }
             return Ok(TriangleMesh { triangles });
         }
     }
