@@ -352,19 +352,10 @@ pub(super) fn design_section(
     };
     // The objective in the study's length unit to its power (a weighted sum of terms of
     // different dimensions has no unit).
-    let dims: Vec<i32> = study
-        .objective
-        .terms
-        .iter()
-        .map(|(t, _)| t.length_dimension())
-        .collect();
-    let unit = match dims.first() {
-        Some(&k) if dims.iter().all(|d| *d == k) => match k {
-            1 => format!(" {lsym}"),
-            2 => format!(" {lsym}²"),
-            3 => format!(" {lsym}³"),
-            _ => String::new(),
-        },
+    let unit = match study.objective.length_dimension() {
+        Some(1) => format!(" {lsym}"),
+        Some(2) => format!(" {lsym}²"),
+        Some(3) => format!(" {lsym}³"),
         _ => String::new(),
     };
     let objective_text = |v: f64| {

@@ -336,6 +336,20 @@ pub struct OptimizationSummary {
     pub final_step: Vec<f64>,
 }
 
+impl super::study::Objective {
+    /// The power of length the objective has when every term has the same one (`None`
+    /// for a weighted sum of terms of different dimensions: it has no unit).
+    pub fn length_dimension(&self) -> Option<i32> {
+        let dims: Vec<i32> = self
+            .terms
+            .iter()
+            .map(|(t, _)| t.length_dimension())
+            .collect();
+        let first = *dims.first()?;
+        dims.iter().all(|d| *d == first).then_some(first)
+    }
+}
+
 impl ObjectiveTerm {
     /// The power of length the term has (paper and area 2, volume 3, reach 1).
     pub fn length_dimension(self) -> i32 {
@@ -352,13 +366,7 @@ impl OptimizationSummary {
     pub fn new(study: &Study, report: &OptimizationReport) -> Self {
         let per_m = study.base.display_units().length.from_si();
         let si = |x: f64| x / per_m;
-        let dims: Vec<i32> = study
-            .objective
-            .terms
-            .iter()
-            .map(|(t, _)| t.length_dimension())
-            .collect();
-        let dim = dims.iter().all(|d| *d == dims[0]).then_some(dims[0]);
+        let dim = study.objective.length_dimension();
         let objective_si = |v: f64| dim.map_or(v, |k| v / per_m.powi(k));
         let values = |x: &[f64]| {
             report
