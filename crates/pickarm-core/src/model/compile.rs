@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 use super::body::Body;
 use super::dh::{Convention, DhRow, DhTable, dh_from_chain};
 use super::robot::{Joint, JointKind, Kernel, Model, ModelFormat};
-use super::spec::{FrameSpec, ModelSpec};
+use super::spec::{FrameSpec, ModelSpec, UnitsSpec};
 use super::units::{AngleUnit, DisplayUnits, LengthUnit};
 use super::urdf::{UrdfOptions, load_urdf_str};
 use crate::kinematics::ik::{ArmGeometry, RedundantJoint, SixGeometry};
@@ -340,7 +340,15 @@ pub fn load_model_with(
 
 /// The declared `[units]` of a spec, checked (errors point at the unit's value).
 pub(crate) fn compile_units(spec: &ModelSpec, loc: &Locator) -> Result<DisplayUnits, ModelError> {
-    let units = spec.units.get_ref();
+    check_units(&spec.units, loc)
+}
+
+/// A `[units]` table checked (model files and scenario files declare the same one).
+pub(crate) fn check_units(
+    units: &Spanned<UnitsSpec>,
+    loc: &Locator,
+) -> Result<DisplayUnits, ModelError> {
+    let units = units.get_ref();
     let length = LengthUnit::parse(units.length.get_ref()).ok_or_else(|| {
         loc.at(
             units.length.span(),

@@ -25,12 +25,12 @@ pub mod urdf;
 pub use body::{Body, Inertial, Shape, TriangleMesh, Visual};
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
 pub(crate) use compile::check_toml_options;
-pub(crate) use compile::compile_units;
 pub use compile::{
     MAX_MODEL_FILE_BYTES, ModelSource, compile, load_model, load_model_file, load_model_str,
     load_model_with, parse_spec, read_model_text, resolve_model_source,
 };
 pub(crate) use compile::{ModelParts, assemble_model};
+pub(crate) use compile::{check_units, compile_units};
 pub(crate) use dh::Twist;
 pub use dh::{
     Convention, ConvertedDh, DH_TOLERANCE, DhConversionError, DhRow, DhTable, dh_from_chain,

@@ -382,25 +382,8 @@ pub fn parse_scenario_str(
         pos: SourcePos::from_offset(text, e.span().map_or(0, |s| s.start)),
         message: e.message().trim().to_string(),
     })?;
-    let units = spec.units.get_ref();
-    let length = LengthUnit::parse(units.length.get_ref()).ok_or_else(|| {
-        loc.at(
-            units.length.span(),
-            format!(
-                "unknown length unit `{}` (expected \"mm\" or \"m\")",
-                units.length.get_ref()
-            ),
-        )
-    })?;
-    let angle = AngleUnit::parse(units.angle.get_ref()).ok_or_else(|| {
-        loc.at(
-            units.angle.span(),
-            format!(
-                "unknown angle unit `{}` (expected \"deg\" or \"rad\")",
-                units.angle.get_ref()
-            ),
-        )
-    })?;
+    let crate::model::DisplayUnits { length, angle } =
+        crate::model::check_units(&spec.units, &loc)?;
     let (ls, asc) = (length.to_si(), angle.to_si());
     // Every number of a scenario within the length limit in its length unit (1e9 mm,
     // 1e6 m): lengths beyond it lose the precision picking needs, and times, speeds and
