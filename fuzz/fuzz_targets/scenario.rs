@@ -1,6 +1,7 @@
 //! Fuzz target for picking-scenario files: parse and check the scenario, compile the
 //! picking task (arm, home, drop, limits, obstacles) for what parses, and plan the
-//! picks when there are few fruit (at most 20, to keep each run short). Nothing may
+//! picks when there are few fruit (at most 8, to keep each run short: planning
+//! costs about a millisecond per fruit under coverage instrumentation). Nothing may
 //! panic or hang.
 #![no_main]
 
@@ -12,7 +13,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(scenario) = parse_scenario_str(&text, "fuzz.toml", None) else {
         return;
     };
-    let few = scenario.fruits.len() <= 20;
+    let few = scenario.fruits.len() <= 8;
     let Ok(task) = compile_pick_task(scenario) else {
         return;
     };

@@ -68,6 +68,41 @@ pub const MAX_ZONE_POINTS: usize = 2_000_000;
 /// about 60,000).
 pub const MAX_EXPRESSION_NODES: usize = 16_000_000;
 
+/// Largest mesh file a URDF names (bytes): 256 MiB.
+pub const MAX_MESH_BYTES: u64 = 256 << 20;
+
+/// Largest magnitude of any number in a URDF (masses, inertias, efforts, sizes, ...).
+pub const MAX_URDF_NUMBER: f64 = 1e12;
+
+/// Deepest nesting the expression parser accepts (parentheses, calls, operator chains):
+/// keeps every recursive pass over a tree, and over its derivatives, within a small
+/// stack. Flat sums and products do not nest.
+pub const MAX_EXPRESSION_DEPTH: usize = 128;
+
+/// Most coefficients of `POLY`, `CHEBY`, `FORCOS`, `FORSIN` (ADAMS allows 30 plus the
+/// constant term).
+pub const MAX_COEFFICIENTS: usize = 31;
+
+/// Most samples of an expression table (`expr --time T0:T1:STEP`).
+pub const MAX_EXPRESSION_SAMPLES: usize = 1_000_000;
+
+/// Most samples of a sampled trajectory (`traj --dt`, `Trajectory::samples`).
+pub const MAX_TRAJECTORY_SAMPLES: usize = 1_000_000;
+
+/// Most fruit of a picking scenario (a run's cost grows faster than their number: 1000
+/// fruit plan in about 0.5 s, 10,000 in about 30 s on 2 cores).
+pub const MAX_FRUITS: usize = 10_000;
+
+/// Most plants of a generated row (a file asking for 1e12 plants is refused).
+pub const MAX_PLANTS: usize = 100_000;
+
+/// Most fruit per plant of a generated row.
+pub const MAX_FRUITS_PER_PLANT: i64 = 100;
+
+/// Most values of the redundant joint a 7-DOF analytic IK solves at
+/// (`ik --redundant-samples`).
+pub const MAX_REDUNDANT_SAMPLES: usize = 4096;
+
 /// One row of [`TABLE`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
@@ -132,13 +167,8 @@ pub const TABLE: &[Limit] = &[
         applies_to: "simulate/crosscheck --end, [simulation] end",
     },
     Limit {
-        what: "fruit of a picking scenario",
-        value: "10000",
-        applies_to: "scenario fruit CSV, generated [row]",
-    },
-    Limit {
         what: "numbers of a picking scenario",
-        value: "1e6 m (1000 km) in its length unit",
+        value: "1e6 m (1000 km) in the scenario's length unit",
         applies_to: "every number of a scenario file and its fruit CSV",
     },
     Limit {
@@ -181,6 +211,56 @@ pub const TABLE: &[Limit] = &[
         value: "16000000",
         applies_to: "expr, motion functions",
     },
+    Limit {
+        what: "mesh file size",
+        value: "256 MiB",
+        applies_to: "URDF <mesh filename=...stl>",
+    },
+    Limit {
+        what: "URDF number magnitude",
+        value: "1e12",
+        applies_to: "every numeric attribute of a URDF",
+    },
+    Limit {
+        what: "expression nesting",
+        value: "128",
+        applies_to: "expr, motion functions",
+    },
+    Limit {
+        what: "function coefficients",
+        value: "31",
+        applies_to: "POLY, CHEBY, FORCOS, FORSIN",
+    },
+    Limit {
+        what: "expression samples",
+        value: "1000000",
+        applies_to: "expr --time",
+    },
+    Limit {
+        what: "trajectory samples",
+        value: "1000000",
+        applies_to: "traj --dt",
+    },
+    Limit {
+        what: "fruit of a picking scenario",
+        value: "10000",
+        applies_to: "scenario fruit CSV, generated [row]",
+    },
+    Limit {
+        what: "plants of a generated row",
+        value: "100000",
+        applies_to: "[fruits.row]",
+    },
+    Limit {
+        what: "fruit per plant",
+        value: "100",
+        applies_to: "[fruits.row] fruits_per_plant",
+    },
+    Limit {
+        what: "redundant-joint samples",
+        value: "4096",
+        applies_to: "ik --redundant-samples",
+    },
 ];
 
 /// The message for a value beyond a limit: `"{what} is {value}; the limit is {max}"`.
@@ -214,6 +294,23 @@ mod tests {
         assert_eq!(MAX_LENGTH, 1e6);
         assert!(find("revolute").starts_with("1e6 rad"));
         assert_eq!(MAX_ANGLE, 1e6);
+        assert_eq!(find("mesh file"), "256 MiB");
+        assert_eq!(MAX_MESH_BYTES, 256 * 1024 * 1024);
+        assert_eq!(find("URDF number"), format!("{MAX_URDF_NUMBER:e}"));
+        assert_eq!(find("expression nesting"), MAX_EXPRESSION_DEPTH.to_string());
+        assert_eq!(find("function coeff"), MAX_COEFFICIENTS.to_string());
+        assert_eq!(
+            find("expression samples"),
+            MAX_EXPRESSION_SAMPLES.to_string()
+        );
+        assert_eq!(
+            find("trajectory samples"),
+            MAX_TRAJECTORY_SAMPLES.to_string()
+        );
+        assert_eq!(find("fruit of"), MAX_FRUITS.to_string());
+        assert_eq!(find("plants"), MAX_PLANTS.to_string());
+        assert_eq!(find("fruit per"), MAX_FRUITS_PER_PLANT.to_string());
+        assert_eq!(find("redundant"), MAX_REDUNDANT_SAMPLES.to_string());
     }
 
     #[test]

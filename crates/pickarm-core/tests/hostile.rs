@@ -226,3 +226,62 @@ fn joint_speeds_are_checked_against_max_velocity() {
     let res = run(eggplant_text(), 50, Formulation::Auto);
     assert!(res.violations.iter().all(|v| v.kind() != "speed"));
 }
+
+/// The README's Limits table is the one place the limits are documented: every row of
+/// `limits::TABLE` has its value in a row of that table (thousands separators aside).
+#[test]
+fn readme_limits_table_lists_every_limit_constant() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md"))
+        .expect("README.md");
+    let section = readme
+        .split("## Limits")
+        .nth(1)
+        .and_then(|s| s.split("\n## ").next())
+        .expect("a Limits section");
+    let limit_cells: Vec<String> = section
+        .lines()
+        .filter(|l| l.starts_with('|') && !l.starts_with("|---"))
+        .filter_map(|l| l.split('|').nth(2))
+        .map(|cell| cell.replace(',', ""))
+        .collect();
+    assert!(limit_cells.len() > 20, "{limit_cells:?}");
+    for limit in pickarm_core::limits::TABLE {
+        assert!(
+            limit_cells.iter().any(|c| c.contains(limit.value)),
+            "README Limits table has no row with {} = {}",
+            limit.what,
+            limit.value
+        );
+    }
+}
+
+/// `[simulation] end` and `steps` beyond their limits are refused when the file loads,
+/// at the key's line and column (the same limits as `simulate --end` / `--steps`).
+#[test]
+fn simulation_end_and_steps_limits_are_located_in_the_file() {
+    let base = eggplant_text();
+    let at = base
+        .find("[simulation]")
+        .expect("the eggplant model has [simulation]");
+    let line = base[..at].lines().count() + 1;
+    for (old, new, below, needle) in [
+        (
+            "end = 5 ",
+            "end = 2e6",
+            1,
+            "the end time is 2e6 s, more than the limit of 1e6 s",
+        ),
+        (
+            "steps = 500",
+            "steps = 1000001",
+            2,
+            "steps is 1000001, more than the limit of 1000000",
+        ),
+    ] {
+        let text = format!("{}{}", &base[..at], base[at..].replacen(old, new, 1));
+        let (l, col, message) = invalid(&text);
+        let column = old.find('=').unwrap() + 3;
+        assert_eq!((l, col), (line + below, column), "{message}");
+        assert!(message.contains(needle), "{message}");
+    }
+}

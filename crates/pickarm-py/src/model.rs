@@ -245,9 +245,10 @@ impl PyModel {
                 )));
             }
             None => {
-                if !(1..=4096).contains(&redundant_samples) {
+                let max = pickarm_core::limits::MAX_REDUNDANT_SAMPLES;
+                if !(1..=max).contains(&redundant_samples) {
                     return Err(value_error(format!(
-                        "redundant_samples: must be 1 to 4096, got {redundant_samples}"
+                        "redundant_samples: must be 1 to {max}, got {redundant_samples}"
                     )));
                 }
                 Redundancy::Sampled(redundant_samples)

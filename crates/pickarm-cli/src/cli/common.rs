@@ -139,9 +139,9 @@ pub fn seed(text: &str) -> Result<u64, String> {
     count_in(text, 0, u64::MAX)
 }
 
-/// `--redundant-samples`: 1 to 4096.
+/// `--redundant-samples`: 1 to [`MAX_REDUNDANT_SAMPLES`](pickarm_core::limits::MAX_REDUNDANT_SAMPLES).
 pub fn redundant_samples(text: &str) -> Result<usize, String> {
-    count_in(text, 1, 4096).map(|n| n as usize)
+    count_in(text, 1, pickarm_core::limits::MAX_REDUNDANT_SAMPLES as u64).map(|n| n as usize)
 }
 
 fn finite_number(text: &str) -> Result<f64, String> {

@@ -69,7 +69,7 @@ pub struct ExprArgs {
 /// Default grid: the paper's 5 s simulation.
 const DEFAULT_GRID: (f64, f64, f64) = (0.0, 5.0, 0.5);
 /// Most samples a grid may have.
-const MAX_SAMPLES: usize = 1_000_000;
+use pickarm_core::limits::MAX_EXPRESSION_SAMPLES as MAX_SAMPLES;
 
 /// The parsed expression and its report (samples and warnings).
 struct Evaluated {

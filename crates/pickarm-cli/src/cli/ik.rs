@@ -196,8 +196,9 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
     let redundancy = match &args.redundant {
         Some(v) => Redundancy::Fixed(parse_number(v, true, "--redundant")?),
         None => {
-            if args.redundant_samples == 0 || args.redundant_samples > 4096 {
-                bail!("--redundant-samples must be 1 to 4096");
+            let max = pickarm_core::limits::MAX_REDUNDANT_SAMPLES;
+            if args.redundant_samples == 0 || args.redundant_samples > max {
+                bail!("--redundant-samples must be 1 to {max}");
             }
             Redundancy::Sampled(args.redundant_samples)
         }

@@ -91,7 +91,7 @@ pub(crate) struct FuncInfo {
 }
 
 /// Most coefficients POLY, CHEBY, FORCOS and FORSIN take (a0 to a30, as in ADAMS).
-pub(crate) const MAX_COEFFICIENTS: usize = 31;
+pub(crate) use crate::limits::MAX_COEFFICIENTS;
 
 impl Func {
     pub(crate) const ALL: [Func; 31] = [

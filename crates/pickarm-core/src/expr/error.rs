@@ -58,7 +58,7 @@ pub enum ParseError {
         span: Span,
     },
     /// A malformed number, such as `1e+` (an exponent without digits).
-    #[error("invalid number {text}")]
+    #[error("invalid number {}", short_name(text))]
     InvalidNumber {
         /// The text of the number.
         text: String,
@@ -66,7 +66,7 @@ pub enum ParseError {
         span: Span,
     },
     /// A number too large for a 64-bit float.
-    #[error("number {text} is out of range")]
+    #[error("number {} is out of range", short_name(text))]
     NumberOutOfRange {
         /// The text of the number.
         text: String,
@@ -84,7 +84,7 @@ pub enum ParseError {
         span: Span,
     },
     /// A call of a function the language does not have.
-    #[error("unknown function {name}{}", suggest(suggestion))]
+    #[error("unknown function {}{}", short_name(name), suggest(suggestion))]
     UnknownFunction {
         /// The name as written.
         name: String,
@@ -94,7 +94,7 @@ pub enum ParseError {
         span: Span,
     },
     /// A name that is neither TIME nor a constant.
-    #[error("unknown name {name}{}", suggest(suggestion))]
+    #[error("unknown name {}{}", short_name(name), suggest(suggestion))]
     UnknownName {
         /// The name as written.
         name: String,
@@ -116,7 +116,7 @@ pub enum ParseError {
         span: Span,
     },
     /// A variable or constant written as a call, such as `TIME(1)`.
-    #[error("{name} is not a function")]
+    #[error("{} is not a function", short_name(name))]
     NotAFunction {
         /// The name as written.
         name: String,
@@ -124,7 +124,10 @@ pub enum ParseError {
         span: Span,
     },
     /// A function name used without an argument list, such as `SIN + 1`.
-    #[error("{name} is a function: it needs its arguments in parentheses")]
+    #[error(
+        "{} is a function: it needs its arguments in parentheses",
+        short_name(name)
+    )]
     MissingArguments {
         /// The name as written.
         name: String,
@@ -159,6 +162,18 @@ pub enum ParseError {
         /// Where the limit was passed.
         span: Span,
     },
+}
+
+/// A name (or number) as an error message quotes it: those longer than 40 characters are cut, with
+/// their length, so that a message stays one readable line.
+pub(crate) fn short_name(name: &str) -> String {
+    let n = name.chars().count();
+    if n > 40 {
+        let head: String = name.chars().take(40).collect();
+        format!("{head}... ({n} characters)")
+    } else {
+        name.to_string()
+    }
 }
 
 fn suggest(suggestion: &Option<String>) -> String {
@@ -263,7 +278,7 @@ pub enum ExprError {
         span: Span,
     },
     /// CUBSPL or AKISPL names a table that the caller did not supply.
-    #[error("unknown spline table {name}")]
+    #[error("unknown spline table {}", short_name(name))]
     UnknownTable {
         /// The table name as written.
         name: String,

@@ -31,11 +31,7 @@ impl Tok<'_> {
         match self {
             Tok::Num { .. } => "a number".to_string(),
             // A long name is cut (messages stay one readable line).
-            Tok::Ident(name) if name.chars().count() > 40 => {
-                let head: String = name.chars().take(40).collect();
-                format!("name {head}... ({} characters)", name.chars().count())
-            }
-            Tok::Ident(name) => format!("name {name}"),
+            Tok::Ident(name) => format!("name {}", super::error::short_name(name)),
             Tok::Plus => "'+'".to_string(),
             Tok::Minus => "'-'".to_string(),
             Tok::Star => "'*'".to_string(),

@@ -117,9 +117,8 @@ pub use self::eval::{CompiledExpr, EvalContext};
 pub use self::lint::{LintMode, Warning, bare_angle_hint};
 pub use self::spline::{SplineTable, SplineTables};
 
-/// Deepest nesting the parser accepts (parentheses, calls, operator chains). Keeps
-/// every recursive pass over a tree, and over its derivatives, within a small stack.
-pub const MAX_DEPTH: usize = 128;
+/// Deepest nesting the parser accepts: [`crate::limits::MAX_EXPRESSION_DEPTH`].
+pub use crate::limits::MAX_EXPRESSION_DEPTH as MAX_DEPTH;
 
 /// A parsed expression. Immutable; cheap to clone for small expressions.
 #[derive(Debug, Clone)]

@@ -494,6 +494,24 @@ mod tests {
         assert_eq!(nearest("XYZZY", Func::ALL.iter().map(|f| f.name())), None);
     }
 
+    /// Every message that quotes a name or number written by the user stays one short
+    /// line however long the name (found by the `parse` fuzz target).
+    #[test]
+    fn long_names_are_cut_in_every_message() {
+        let long = "Q".repeat(500);
+        for src in [
+            format!("{long}(1)"),
+            format!("2 * {long}"),
+            format!("1e99999{}", "9".repeat(400)),
+            format!("time {long}"),
+        ] {
+            let err = crate::expr::Expr::parse(&src).expect_err(&src[..20]);
+            let message = err.to_string();
+            assert!(message.chars().count() < 160, "{message}");
+            assert!(message.contains("characters)"), "{message}");
+        }
+    }
+
     #[test]
     fn counts_in_words() {
         assert_eq!(count_words(5, 5), "5 arguments");

@@ -144,6 +144,16 @@ pub fn compile_mechanism(
     let sim = spec.simulation.as_ref().map(|s| s.get_ref());
     let end = match sim.and_then(|s| s.end.as_ref()) {
         None => DEFAULT_END_TIME,
+        Some(e) if e.get_ref().is_finite() && *e.get_ref() > crate::limits::MAX_END_TIME => {
+            return Err(loc.at(
+                e.span(),
+                crate::limits::exceeded(
+                    "the end time",
+                    format!("{:e} s", e.get_ref()),
+                    format!("{:e} s", crate::limits::MAX_END_TIME),
+                ),
+            ));
+        }
         Some(e) if e.get_ref().is_finite() && *e.get_ref() > 0.0 => *e.get_ref(),
         Some(e) => {
             return Err(loc.at(
@@ -157,11 +167,18 @@ pub fn compile_mechanism(
     };
     let steps = match sim.and_then(|s| s.steps.as_ref()) {
         None => DEFAULT_STEPS,
-        Some(n) if (1..=10_000_000).contains(n.get_ref()) => *n.get_ref() as usize,
+        // `numbers::opt_steps` has held the value to 1..=MAX_STEPS already.
+        Some(n) if (1..=crate::limits::MAX_STEPS as i64).contains(n.get_ref()) => {
+            *n.get_ref() as usize
+        }
         Some(n) => {
             return Err(loc.at(
                 n.span(),
-                format!("steps must be 1 to 10000000, got {}", n.get_ref()),
+                format!(
+                    "steps must be 1 to {}, got {}",
+                    crate::limits::MAX_STEPS,
+                    n.get_ref()
+                ),
             ));
         }
     };

@@ -8,10 +8,7 @@ use super::scenario::{Checker, Fruit, RowSpec, Stem};
 use crate::model::ModelError;
 use crate::rng::SplitMix64;
 
-/// Plants along the row are capped (a hostile file asking for 1e12 plants is refused).
-pub const MAX_PLANTS: usize = 100_000;
-/// Fruit per plant are capped.
-pub const MAX_FRUITS_PER_PLANT: i64 = 100;
+pub use crate::limits::{MAX_FRUITS_PER_PLANT, MAX_PLANTS};
 
 /// The fruit and stems of `row` (lengths scaled by `ls` to metres). Fruit sit on the
 /// aisle side of their stem (offset direction within +-60 deg of the aisle normal), so a

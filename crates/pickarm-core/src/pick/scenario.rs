@@ -353,9 +353,7 @@ pub struct ScenarioPositions {
     pub limit_overrides: [Option<SourcePos>; 3],
 }
 
-/// Fruit per scenario are capped (a run's cost grows faster than their number: 1000
-/// fruit plan in about 0.5 s, 10,000 in about 30 s on 2 cores).
-pub const MAX_FRUITS: usize = 10_000;
+pub use crate::limits::MAX_FRUITS;
 
 /// Default times (s) when a scenario gives none.
 pub const DEFAULT_GRIP: f64 = 0.5;

@@ -1,8 +1,9 @@
 //! A planned trajectory: segments of jerk-limited profiles, sampled at any time.
 use super::error::TrajError;
 
-/// The most samples [`Trajectory::samples`] and [`TrajectoryReport::new`] produce.
-pub const MAX_SAMPLES: usize = 1_000_000;
+/// The most samples [`Trajectory::samples`] and [`TrajectoryReport::new`] produce:
+/// [`crate::limits::MAX_TRAJECTORY_SAMPLES`].
+pub use crate::limits::MAX_TRAJECTORY_SAMPLES as MAX_SAMPLES;
 
 /// One joint's motion over one segment: Ruckig's 7-phase profile of constant jerk.
 /// Phase `i` runs from `t_sum[i - 1]` (0 for the first) to `t_sum[i]` (segment time),

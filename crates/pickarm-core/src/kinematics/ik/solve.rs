@@ -459,7 +459,9 @@ fn redundancy_values(model: &Model, k: usize, r: Redundancy, start: f64) -> Vec<
         Redundancy::Sampled(n) => {
             let [lo, hi] = model.joints[k].limits();
             let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
-            let n = n.clamp(1, 4096);
+            // Front ends refuse 0 and more than the limit; the library keeps its
+            // caller's stack and time bounded the same way.
+            let n = n.clamp(1, crate::limits::MAX_REDUNDANT_SAMPLES);
             std::iter::once(start)
                 .chain((0..n).map(|i| lo + (hi - lo) * (i as f64 + 0.5) / n as f64))
                 .collect()

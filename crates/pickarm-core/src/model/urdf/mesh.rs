@@ -6,8 +6,7 @@ use nalgebra::Vector3;
 
 use crate::model::TriangleMesh;
 
-/// Largest mesh file read (bytes).
-pub const MAX_MESH_BYTES: u64 = 256 << 20;
+pub use crate::limits::MAX_MESH_BYTES;
 
 /// Where a URDF mesh `filename` points: `package://PKG/REL` is looked up as
 /// `DIR/PKG/REL` then `DIR/REL` for every package directory, `file://ABS` is `ABS`, and a

@@ -15,8 +15,7 @@ use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
 
-/// Largest magnitude of any number in a URDF (masses, inertias, efforts, sizes...).
-const MAX_NUMBER: f64 = 1e12;
+use crate::limits::MAX_URDF_NUMBER as MAX_NUMBER;
 
 /// A URDF `<geometry>` as written.
 #[derive(Debug, Clone, PartialEq)]
