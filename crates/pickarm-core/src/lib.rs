@@ -23,6 +23,7 @@
 #![warn(missing_docs)]
 
 pub mod convert;
+mod csv_header;
 pub mod design;
 pub mod expr;
 pub mod kinematics;

@@ -103,6 +103,20 @@ pub const MAX_FRUITS_PER_PLANT: i64 = 100;
 /// (`ik --redundant-samples`).
 pub const MAX_REDUNDANT_SAMPLES: usize = 4096;
 
+/// Smallest speed, acceleration, jerk, limit override or limit scale a picking scenario
+/// accepts (its own units per second, s², s³; a scale is a plain number): below it move
+/// times overflow to infinity (a subnormal `velocity_scale` gave NaN cycle times).
+pub const MIN_RATE: f64 = 1e-6;
+
+/// Largest magnitude of an objective weight of a study (`objective = { area = 1.0 }`):
+/// the weighted sum stays a finite number.
+pub const MAX_OBJECTIVE_WEIGHT: f64 = 1e6;
+
+/// Most in-between solves the joint-limit and floor checks of one simulation make (a
+/// step over which a drive moves more than 0.1 rad or 10 mm is looked at in pieces):
+/// about half a minute of solving; a run beyond asks for finer steps instead.
+pub const MAX_SUBSTEP_SOLVES: usize = 2_000_000;
+
 /// One row of [`TABLE`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
@@ -257,6 +271,21 @@ pub const TABLE: &[Limit] = &[
         applies_to: "[fruits.row] fruits_per_plant",
     },
     Limit {
+        what: "smallest rate of a picking scenario",
+        value: "1e-6",
+        applies_to: "[approach] speed, acceleration; [platform] speed; [limits] scales and overrides",
+    },
+    Limit {
+        what: "objective weight magnitude",
+        value: "1e6",
+        applies_to: "study objective = { term = weight }",
+    },
+    Limit {
+        what: "in-between solves of a simulation's checks",
+        value: "2000000",
+        applies_to: "simulate, crosscheck (steps x pieces of coarse steps)",
+    },
+    Limit {
         what: "redundant-joint samples",
         value: "4096",
         applies_to: "ik --redundant-samples",
@@ -311,6 +340,12 @@ mod tests {
         assert_eq!(find("plants"), MAX_PLANTS.to_string());
         assert_eq!(find("fruit per"), MAX_FRUITS_PER_PLANT.to_string());
         assert_eq!(find("redundant"), MAX_REDUNDANT_SAMPLES.to_string());
+        assert_eq!(find("smallest rate"), format!("{MIN_RATE:e}"));
+        assert_eq!(find("in-between"), MAX_SUBSTEP_SOLVES.to_string());
+        assert_eq!(
+            find("objective weight"),
+            format!("{MAX_OBJECTIVE_WEIGHT:e}")
+        );
     }
 
     #[test]

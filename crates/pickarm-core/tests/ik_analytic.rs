@@ -296,3 +296,45 @@ fn models_outside_the_family_are_refused_with_a_reason() {
         other => panic!("{other:?}"),
     }
 }
+
+/// A pitch of +-90 deg is straight up or down: defined on the waist axis too, where a
+/// horizontal direction is not (the same target solves as with approach (0, 0, +-1)).
+#[test]
+fn vertical_pitch_on_the_waist_axis_is_the_vertical_approach() {
+    let model = eggplant();
+    let request = |orientation| IkRequest {
+        position: Vector3::new(0.0, 0.0, 1.22),
+        orientation,
+        from: vec![0.0; 4],
+        method: Default::default(),
+        selection: Default::default(),
+        options: Default::default(),
+        redundancy: Default::default(),
+    };
+    let up = Vector3::new(0.0, 0.0, 1.0);
+    for method in ["analytic", "numeric"] {
+        let mut pitch = request(OrientationGoal::Pitch(std::f64::consts::FRAC_PI_2));
+        let mut approach = request(OrientationGoal::Approach(up));
+        if method == "numeric" {
+            pitch.method = pickarm_core::kinematics::ik::IkMethod::Numeric;
+            approach.method = pickarm_core::kinematics::ik::IkMethod::Numeric;
+        }
+        let by_pitch = solve_ik(&model, &pitch).expect(method);
+        let by_approach = solve_ik(&model, &approach).expect(method);
+        assert!(!by_pitch.solutions.is_empty(), "{method}");
+        if method == "analytic" {
+            assert_eq!(by_pitch.solutions.len(), by_approach.solutions.len());
+        }
+        for s in &by_pitch.solutions {
+            let pose = gripper_pose(&model, &s.joints);
+            assert!((pose.translation - request(OrientationGoal::Free).position).norm() < 1e-9);
+            assert!((pose.rotation.column(2) - up).norm() < 1e-9, "{method}");
+        }
+    }
+    // Off the vertical, the axis still has no horizontal direction.
+    let tilted = request(OrientationGoal::Pitch(1.0));
+    assert!(matches!(
+        solve_ik(&model, &tilted),
+        Err(IkError::PitchOnAxis)
+    ));
+}

@@ -469,6 +469,17 @@ fn report_json_shape_and_grid() {
     // Grid edge cases: an exact multiple is not rounded up, a zero-length move has one sample.
     let one = one_dof(3.0, 1.0, 2.0, 10.0); // 3.7 s
     assert_eq!(one.sample_steps(0.1).unwrap(), 37);
+    // A subnormal step overflows duration / dt: too many samples, not one step.
+    for dt in [1e-309, 5e-324, 1e-300] {
+        assert!(
+            matches!(
+                one.sample_steps(dt),
+                Err(pickarm_core::traj::TrajError::TooManySamples { .. })
+            ),
+            "dt {dt:e}: {:?}",
+            one.sample_steps(dt)
+        );
+    }
     let still = plan_trajectory(&limits, &[vec![0.2, 0.2], vec![0.2, 0.2]]).unwrap();
     assert_eq!(still.duration(), 0.0);
     assert_eq!(still.samples(0.01).unwrap().len(), 1);

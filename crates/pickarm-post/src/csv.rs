@@ -135,6 +135,9 @@ fn unit_factor(unit: &str) -> Option<(f64, Option<bool>)> {
 /// rows only. A column empty in every row is a series the run does not have (the writer
 /// leaves those fields empty), so what [`results_csv`] writes reads back.
 pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
+    // A leading byte-order mark is not part of the first column name (the csv reader
+    // skips one too; stripped here so the header check does not depend on it).
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -606,6 +609,29 @@ mod tests {
         let (_, line, message) = located(&format!("{HEAD}0,1,2\n0.1,1\n"));
         assert_eq!(line, 3);
         assert_eq!(message, "expected 3 values, found 2");
+    }
+
+    #[test]
+    fn a_leading_byte_order_mark_is_not_part_of_the_first_column() {
+        let res = results_from_csv(&format!("\u{feff}{HEAD}0,1,2\n0.5,3,4\n"), "r.csv").unwrap();
+        assert_eq!(res.times, vec![0.0, 0.5]);
+        assert_eq!(res.joints[0].name, "j");
+        // Columns are counted without it.
+        let (_, line, message) = located("\u{feff}time [s],m.x [furlong]\n0,1\n");
+        assert_eq!(line, 1);
+        assert_eq!(
+            message,
+            "column 10: unknown unit `furlong` in column `m.x [furlong]`"
+        );
+        let (_, line, message) = located(&format!("\u{feff}{HEAD}0,1,2\n0.1,1,x\n"));
+        assert_eq!(line, 3);
+        assert_eq!(message, "column 7: `x` is not a number");
+        let (_, line, message) = located("\u{feff}t,a\n0,1\n");
+        assert_eq!(line, 1);
+        assert_eq!(
+            message,
+            "column 1: the first column must be `time [s]`, found `t`"
+        );
     }
 
     #[test]

@@ -240,14 +240,18 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     // The paper's own arm (by structure, not by name): captions and the differences
     // from the paper only then.
     let paper = is_paper_model(&model, &loaded.mechanism);
-    // The picking task is loaded before anything is written: a bad scenario is an
-    // error with nothing left behind.
-    let pick_task = match options
+    // The picking task is loaded and planned before anything is written: a bad
+    // scenario, or one whose plan fails, is an error with nothing left behind.
+    let pick = match options
         .scenario
         .clone()
         .or_else(|| paper.then(|| "eggplant-row".to_string()))
     {
-        Some(name) => Some(pickarm_core::pick::load_pick_task_named(&name)?),
+        Some(name) => {
+            let task = pickarm_core::pick::load_pick_task_named(&name)?;
+            let plan = pickarm_core::pick::plan_picks(&task)?;
+            Some((task, plan))
+        }
         None => None,
     };
     std::fs::create_dir_all(dir).map_err(|e| PostError::io(dir, format!("cannot create: {e}")))?;
@@ -512,11 +516,10 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         .iter()
         .position(|s| s.title == "Differences from the paper")
         .unwrap_or(report.sections.len());
-    let blocks = match &pick_task {
-        Some(task) => {
-            let plan = pickarm_core::pick::plan_picks(task)?;
+    let blocks = match &pick {
+        Some((task, plan)) => {
             let pick_dir = dir.join("picking");
-            let outputs = write_pick_outputs(&pick_dir, task, &plan, 0.02)?;
+            let outputs = write_pick_outputs(&pick_dir, task, plan, 0.02)?;
             let r = &plan.report;
             summary.push(format!(
                 "picking `{}`: {} of {} fruit in {:.1} s{}",
@@ -528,7 +531,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
                     .map(|c| format!(", {c:.2} s per fruit, {:.0} fruit/h", r.fruit_per_hour))
                     .unwrap_or_default()
             ));
-            let mut blocks = picking_blocks(task, &plan, &outputs, &pick_dir, "picking")?;
+            let mut blocks = picking_blocks(task, plan, &outputs, &pick_dir, "picking")?;
             if task.model.name() != model.name() {
                 blocks.insert(
                     0,

@@ -118,6 +118,7 @@ pub fn design_error(e: &DesignError) -> PyErr {
         DesignError::UnknownStudy { .. }
         | DesignError::InvalidDesign { .. }
         | DesignError::Model(_) => model_error_message(chain(e)),
+        DesignError::Solver(_) => pickarm_error(chain(e)),
     }
 }
 
@@ -135,7 +136,7 @@ pub fn mbd_error(e: &MbdError) -> PyErr {
 pub fn pick_error(e: &PickError) -> PyErr {
     match e {
         PickError::Input(_) => model_error_message(chain(e)),
-        PickError::Trajectory(_) => pickarm_error(chain(e)),
+        PickError::Trajectory(_) | PickError::NonFinite { .. } => pickarm_error(chain(e)),
     }
 }
 

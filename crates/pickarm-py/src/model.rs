@@ -168,10 +168,10 @@ impl PyModel {
         }
         let orientation = if let Some(a) = approach {
             let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
-            if v.norm().is_nan() || v.norm() <= 0.0 {
-                return Err(value_error("approach: the vector has zero length"));
+            match pickarm_core::spatial::unit_direction(&v) {
+                Some(u) => OrientationGoal::Approach(u),
+                None => return Err(value_error("approach: the vector has zero length")),
             }
-            OrientationGoal::Approach(v)
         } else if let Some(p) = pitch {
             if !p.is_finite() {
                 return Err(value_error(format!("pitch: {p} is not a finite number")));
@@ -925,10 +925,10 @@ fn approach_arg(py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<Approach> {
         };
     }
     let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
-    if v.norm().is_nan() || v.norm() <= 0.0 {
-        return Err(value_error("approach: the vector is zero"));
+    match pickarm_core::spatial::unit_direction(&v) {
+        Some(u) => Ok(Approach::Vector(u)),
+        None => Err(value_error("approach: the vector is zero")),
     }
-    Ok(Approach::Vector(v.normalize()))
 }
 
 /// `obj` as a model source: a `Model`'s, or a name / path.

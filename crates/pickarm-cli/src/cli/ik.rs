@@ -135,13 +135,10 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         if v.norm().is_nan() || v.norm() <= 0.0 {
             bail!("--approach: the vector has zero length");
         }
-        // Scaled by its largest component first: a vector of huge (finite) components
-        // has an infinite norm but a direction.
-        let v = v / v.amax();
-        if !(v.norm().is_finite() && v.norm() > 0.0) {
-            bail!("--approach: the vector has no direction (`{a}`)");
+        match pickarm_core::spatial::unit_direction(&v) {
+            Some(u) => OrientationGoal::Approach(u),
+            None => bail!("--approach: the vector has no direction (`{a}`)"),
         }
-        OrientationGoal::Approach(v.normalize())
     } else if let Some(p) = &args.pitch {
         OrientationGoal::Pitch(parse_number(p, true, "--pitch")?)
     } else if let Some(r) = &args.rpy {

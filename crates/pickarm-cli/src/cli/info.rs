@@ -43,10 +43,13 @@ fn table(header: &[String], rows: &[Vec<String>]) -> String {
             .iter()
             .enumerate()
             .map(|(k, c)| {
+                // Padded by hand: `{:width$}` panics for widths beyond u16::MAX (a
+                // 65,536-character link name).
+                let pad = " ".repeat(w[k] - c.chars().count());
                 if k < 3 {
-                    format!("{c:<width$}", width = w[k])
+                    format!("{c}{pad}")
                 } else {
-                    format!("{c:>width$}", width = w[k])
+                    format!("{pad}{c}")
                 }
             })
             .collect();

@@ -93,9 +93,31 @@ pub fn main() -> ExitCode {
         Err(e) => {
             use std::io::Write as _;
             let _ = writeln!(std::io::stderr(), "error: {e:#}");
-            ExitCode::from(2)
+            ExitCode::from(if is_run_failure(&e) { 1 } else { 2 })
         }
     }
+}
+
+/// A valid request the solvers could not carry out (exit 1, like an unreachable IK
+/// target): a position solve that did not converge, a mechanism that locks up or whose
+/// constraints turn inconsistent during the run, a picking plan whose times are not
+/// finite. Everything else that fails is the input's fault (exit 2).
+fn is_run_failure(e: &anyhow::Error) -> bool {
+    use pickarm_core::mbd::MbdError;
+    use pickarm_core::pick::PickError;
+    e.chain().any(|c| {
+        matches!(
+            c.downcast_ref::<MbdError>(),
+            Some(
+                MbdError::NotConverged { .. }
+                    | MbdError::LockUp { .. }
+                    | MbdError::Inconsistent { .. }
+            )
+        ) || matches!(
+            c.downcast_ref::<PickError>(),
+            Some(PickError::NonFinite { .. } | PickError::Trajectory(_))
+        )
+    })
 }
 
 /// The panic of `print!` on a closed pipe ("failed printing to stdout: Broken pipe").

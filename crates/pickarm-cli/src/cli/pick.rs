@@ -3,10 +3,11 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use pickarm_core::pick::{PickReport, PickTask, load_pick_task_named, plan_picks};
 
 use super::common::positive_seconds;
+use crate::post::PostError;
 use crate::post::study_picking::write_pick_outputs;
 
 /// Arguments of `pickarm pick`.
@@ -36,7 +37,13 @@ pub fn run(args: &PickArgs) -> Result<ExitCode> {
     let written = match &args.out {
         Some(dir) => {
             write_pick_outputs(dir, &task, &plan, args.dt)
-                .with_context(|| format!("--dt {}", args.dt))?
+                .map_err(|e| match e {
+                    // The step is the flag at fault; a file error names its file.
+                    PostError::Options(_) => {
+                        anyhow::Error::new(e).context(format!("--dt {}", args.dt))
+                    }
+                    e => anyhow::Error::new(e).context(format!("--out {}", dir.display())),
+                })?
                 .files
         }
         None => Vec::new(),

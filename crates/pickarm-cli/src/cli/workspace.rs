@@ -59,11 +59,14 @@ fn parse_approach(text: &str) -> Result<Approach> {
         "horizontal" => Approach::Horizontal,
         "any" => Approach::Any,
         v => {
-            let v = super::common::parse_vector(v, "--approach")?;
-            if v.norm().is_nan() || v.norm() <= 0.0 {
-                bail!("--approach: the vector is zero");
+            let u = pickarm_core::spatial::unit_direction(&super::common::parse_vector(
+                v,
+                "--approach",
+            )?);
+            match u {
+                Some(u) => Approach::Vector(u),
+                None => bail!("--approach: the vector is zero"),
             }
-            Approach::Vector(v.normalize())
         }
     })
 }

@@ -27,8 +27,42 @@ fn frame(p: &Pose, ls: f64, asc: f64) -> String {
     )
 }
 
+/// `s` as a TOML basic string: `"`, `\` and control characters escaped (TOML allows
+/// none of them raw, tab aside, which is escaped too).
 fn quote(s: &str) -> String {
-    format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            '\r' => out.push_str("\\r"),
+            '\u{8}' => out.push_str("\\b"),
+            '\u{c}' => out.push_str("\\f"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", u32::from(c));
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// `s` for a `#` comment: control characters (which would end the comment or are not
+/// allowed in one) written as Rust escapes.
+fn comment(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// The model file text (D-H rows of `convention`) of `model`. Lengths are written in the
@@ -58,11 +92,11 @@ pub fn model_to_toml(
     let source = match model.format() {
         ModelFormat::Urdf => format!(
             "the URDF chain {} -> {} of `{}`",
-            model.base_link(),
-            model.tip_link(),
-            model.name()
+            comment(model.base_link()),
+            comment(model.tip_link()),
+            comment(model.name())
         ),
-        ModelFormat::Toml => format!("the model `{}`", model.name()),
+        ModelFormat::Toml => format!("the model `{}`", comment(model.name())),
     };
     let _ = writeln!(
         out,
@@ -103,7 +137,7 @@ pub fn model_to_toml(
             out,
             "# | {} | {} | {theta} | {:.4}{asym} | {:.6} | {d} | {range} |",
             i + 1,
-            j.name(),
+            comment(j.name()),
             r.alpha() * asc,
             r.a() * ls
         );

@@ -28,4 +28,8 @@ pub enum DesignError {
     /// The zone or a workspace computation failed.
     #[error(transparent)]
     Workspace(#[from] WorkspaceError),
+    /// The solver settings cannot be honoured (a coarse grid beyond the evaluation
+    /// budget), or an objective is not a finite number.
+    #[error("{0}")]
+    Solver(String),
 }

@@ -22,8 +22,8 @@ mod study;
 
 pub use error::DesignError;
 pub use optimize::{
-    EvaluationReport, ObjectiveMap, OptimizationReport, OptimizationSummary, evaluate_design,
-    objective_value, optimize_study, paper_objective,
+    EvaluationReport, ObjectiveMap, OptimizationReport, OptimizationSummary, coarse_grid_points,
+    evaluate_design, objective_value, optimize_study, paper_objective,
 };
 pub use search::{Evaluation, SearchOptions, SearchResult, StopReason, minimize};
 pub use study::{

@@ -64,11 +64,56 @@ pub fn objective_value(study: &Study, model: &Model, x: &[f64]) -> Result<f64, D
     Ok(total)
 }
 
+/// Points per variable of the coarse grid: `grid`, or for 0 the default for `variables`
+/// (41, 21, 9, 5, then 3), lowered (not below 2) until the grid fits the evaluation
+/// budget. A grid given explicitly that exceeds the budget is an error, as is one of 2
+/// points per variable that still does.
+pub fn coarse_grid_points(
+    grid: usize,
+    variables: usize,
+    max_evaluations: usize,
+) -> Result<usize, String> {
+    let size = |g: usize| {
+        g.checked_pow(variables as u32)
+            .filter(|n| *n <= max_evaluations)
+    };
+    let mut g = match grid {
+        0 => [41, 21, 9, 5]
+            .get(variables.max(1) - 1)
+            .copied()
+            .unwrap_or(3),
+        g => g,
+    };
+    if grid == 0 {
+        while g > 2 && size(g).is_none() {
+            g -= 1;
+        }
+    }
+    match size(g) {
+        Some(_) => Ok(g),
+        None => Err(format!(
+            "a coarse grid of {g} points per variable over {variables} variables is {} designs, more than solver max_evaluations = {max_evaluations}: lower [solver] grid or raise max_evaluations",
+            g.checked_pow(variables as u32)
+                .map_or_else(|| format!("{g}^{variables}"), |n| n.to_string())
+        )),
+    }
+}
+
 /// Objective and coverage of design `x` (model length unit).
 pub fn evaluate_design(study: &Study, x: &[f64]) -> Result<Evaluation, DesignError> {
     let model = study.model_at(x)?;
     let coverage = coverage_fraction(&model, &study.zone);
     let objective = objective_value(study, &model, x)?;
+    if !objective.is_finite() {
+        return Err(DesignError::Solver(format!(
+            "the objective is {objective} at design {}: lower the objective weights",
+            x.iter()
+                .zip(&study.variables)
+                .map(|(v, d)| format!("{} = {v}", d.name))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
     Ok(Evaluation {
         x: x.to_vec(),
         objective,
@@ -122,10 +167,8 @@ pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> 
     let k = study.variables.len();
     let bounds: Vec<[f64; 2]> = study.variables.iter().map(|v| v.bounds).collect();
     let widest = bounds.iter().map(|b| b[1] - b[0]).fold(0.0, f64::max);
-    let grid_points = match study.solver.grid {
-        0 => [41, 21, 9, 5].get(k - 1).copied().unwrap_or(3),
-        g => g,
-    };
+    let grid_points = coarse_grid_points(study.solver.grid, k, study.solver.max_evaluations)
+        .map_err(DesignError::Solver)?;
     let options = SearchOptions {
         grid_points,
         min_step: if study.solver.min_step > 0.0 {

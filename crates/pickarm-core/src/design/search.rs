@@ -110,7 +110,15 @@ pub fn minimize(
     };
 
     // Coarse grid.
-    let total = g.pow(k as u32);
+    let total = g
+        .checked_pow(k as u32)
+        .filter(|n| *n <= options.max_evaluations.max(1))
+        .ok_or_else(|| {
+            DesignError::Solver(format!(
+                "a coarse grid of {g}^{k} points exceeds the budget of {} evaluations",
+                options.max_evaluations
+            ))
+        })?;
     let grid: Vec<Evaluation> = (0..total)
         .into_par_iter()
         .map(|mut idx| {

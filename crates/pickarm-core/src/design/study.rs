@@ -339,6 +339,16 @@ pub fn parse_study_str(
                     if !v.is_finite() {
                         return Err(at(o.span(), format!("weight of `{k}` is not finite")));
                     }
+                    if v.abs() > crate::limits::MAX_OBJECTIVE_WEIGHT {
+                        return Err(at(
+                            o.span(),
+                            crate::limits::exceeded(
+                                &format!("the weight of `{k}`"),
+                                format!("{v:e}"),
+                                format!("{:e}", crate::limits::MAX_OBJECTIVE_WEIGHT),
+                            ),
+                        ));
+                    }
                     terms.push((t, *v));
                 }
                 if terms.is_empty() {
@@ -509,6 +519,19 @@ pub fn parse_study_str(
         if let Some(seed) = int(&s.seed, 0, i64::MAX, "solver seed")? {
             solver.seed = seed as u64;
         }
+    }
+    // The coarse grid must fit the evaluation budget (1001 points over 3 variables is
+    // 1e9 designs): the error points at `grid`, else `max_evaluations`, else the last
+    // variable.
+    if let Err(message) =
+        super::optimize::coarse_grid_points(solver.grid, variables.len(), solver.max_evaluations)
+    {
+        let s = spec.solver.as_ref();
+        let span = s
+            .and_then(|s| s.grid.as_ref().or(s.max_evaluations.as_ref()))
+            .map(|g| g.span())
+            .or_else(|| spec.variables.last().map(|v| v.span()));
+        return Err(at(span.unwrap_or(0..0), message));
     }
     let mut workspace = WorkspaceOptions {
         samples: 200_000,

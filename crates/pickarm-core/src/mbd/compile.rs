@@ -382,7 +382,7 @@ fn compile_motions(
             let at =
                 SourcePos::from_offset(loc.text, string_offset(loc.text, &span, src, w.span.start));
             warnings.push(format!(
-                "{}:{}:{}: warning: motion `{name}`: {}",
+                "{}:{}:{}: motion `{name}`: {}",
                 loc.file, at.line, at.column, w.message
             ));
         }

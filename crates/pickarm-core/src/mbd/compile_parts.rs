@@ -1,5 +1,5 @@
 //! Parts, markers and joints of a `[mechanism]` section: checks and conversion to SI.
-use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+use nalgebra::{Matrix3, Vector3};
 use toml::Spanned;
 
 use super::build::Draft;
@@ -158,29 +158,8 @@ pub(super) fn compile_parts(
                     let v = *i.get_ref();
                     let s = u.ls * u.ls;
                     let t = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]) * s;
-                    let eig = SymmetricEigen::new(t).eigenvalues;
-                    let tol = 1e-12 * t.trace().abs().max(1e-300);
-                    let ok = v.iter().all(|x| x.is_finite()) && eig.iter().all(|e| *e >= -tol);
-                    if !ok {
-                        return Err(loc.at(
-                            i.span(),
-                            format!(
-                                "part `{name}`: inertia must be finite and positive semi-definite"
-                            ),
-                        ));
-                    }
-                    // A rigid body's principal moments satisfy the triangle inequality
-                    // (each at most the sum of the other two). Real files round and
-                    // estimate inertias, so only a clear breach (10 %) is an error.
-                    let (a, b, c) = (eig[0], eig[1], eig[2]);
-                    let over = |x: f64, y: f64, z: f64| x > 1.1 * (y + z) + tol;
-                    if over(a, b, c) || over(b, a, c) || over(c, a, b) {
-                        return Err(loc.at(
-                            i.span(),
-                            format!(
-                                "part `{name}`: no rigid body has this inertia: its principal moments {a:.4e}, {b:.4e}, {c:.4e} kg m² break the triangle inequality (each must be at most the sum of the other two; 10 % is allowed for rounding)"
-                            ),
-                        ));
+                    if let Err(message) = crate::model::body::check_inertia(&t) {
+                        return Err(loc.at(i.span(), format!("part `{name}`: {message}")));
                     }
                     t
                 }

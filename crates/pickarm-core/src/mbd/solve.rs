@@ -418,14 +418,45 @@ pub fn assemble(
 ///
 /// When Newton does not converge over a long step, the step is retried as two halves
 /// (down to 1/1024 of it), velocities and accelerations refreshed in between.
+///
+/// A coarse step can also converge onto a spurious assembly (a revolute joint's axes
+/// anti-parallel instead of aligned: its equations hold, its Jacobian is singular): a
+/// lock-up found over a step is retried the same way, and reported only when it stays
+/// at 1/1024 of the step (a real lock-up does).
 pub fn solve_position(
     mech: &Mechanism,
     data: &mut MechanismData,
     time: f64,
     opts: &SolverOptions,
 ) -> Result<(), MbdError> {
-    position_in_steps(mech, data, time, opts, 0)?;
-    factor(mech, data, opts)
+    solve_position_in_steps(mech, data, time, opts, 0)
+}
+
+fn solve_position_in_steps(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    time: f64,
+    opts: &SolverOptions,
+    depth: u32,
+) -> Result<(), MbdError> {
+    let result =
+        position_in_steps(mech, data, time, opts, 0).and_then(|()| factor(mech, data, opts));
+    match result {
+        Err(MbdError::LockUp { .. }) if depth < 10 && data.assembled && data.dof() == 0 => {
+            // Back to the last state a sub-step started from (solved, before `time`).
+            data.restore();
+            let start = data.time;
+            if start == time {
+                return result;
+            }
+            let mid = 0.5 * (start + time);
+            solve_position_in_steps(mech, data, mid, opts, depth + 1)?;
+            solve_velocity(mech, data)?;
+            solve_acceleration(mech, data)?;
+            solve_position_in_steps(mech, data, time, opts, depth + 1)
+        }
+        other => other,
+    }
 }
 
 /// [`newton_position`] with continuation: when Newton does not converge over the step
@@ -441,7 +472,9 @@ pub(crate) fn position_in_steps(
     let t0 = data.time;
     data.save();
     match newton_position(mech, data, time, opts) {
-        Err(MbdError::NotConverged { .. })
+        // An iterate that lands on a singular configuration is a step too coarse as
+        // much as one that does not converge.
+        Err(MbdError::NotConverged { .. } | MbdError::LockUp { .. })
             if depth < 10 && time != t0 && data.assembled && data.dof() == 0 =>
         {
             data.restore();

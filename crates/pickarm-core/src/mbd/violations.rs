@@ -140,6 +140,10 @@ struct FloorTrack {
 pub(crate) struct Tracker {
     scratch: MechanismData,
     snap: MechanismData,
+    /// The sub-state being looked at within a coarse step (allocated once, reused).
+    mid: Option<MechanismData>,
+    /// In-between solves done so far, against [`crate::limits::MAX_SUBSTEP_SOLVES`].
+    substep_solves: usize,
     joints: Vec<JointTrack>,
     speeds: Vec<SpeedTrack>,
     floors: Vec<FloorTrack>,
@@ -311,6 +315,8 @@ impl Tracker {
         Self {
             scratch: data.clone(),
             snap: data.clone(),
+            mid: None,
+            substep_solves: 0,
             joints,
             speeds,
             floors,
@@ -398,19 +404,26 @@ impl Tracker {
             let m = substeps(mech, t0, t);
             self.step = (t - t0) / m as f64;
             if m > 1 {
-                let mut left = self.snap.clone();
+                self.substep_solves += m - 1;
+                let max = crate::limits::MAX_SUBSTEP_SOLVES;
+                if self.substep_solves > max {
+                    return Err(MbdError::Options(format!(
+                        "the joint-limit and floor checks of this run need more than {max} in-between solves, the limit (see the README's Limits section): at t = {t} s the drives move {m} times 0.1 rad or 10 mm within one step; use more steps or a shorter end time"
+                    )));
+                }
+                // `mid` is solved from `snap` (the sub-state before it) and looked at;
+                // then it becomes `snap` and the old one the buffer of the next.
+                let mut mid = self.mid.take().unwrap_or_else(|| self.snap.clone());
                 for j in 1..m {
                     let tj = t0 + (t - t0) * j as f64 / m as f64;
-                    copy_state(&mut self.scratch, &left);
-                    self.scratch.sync_quaternions();
-                    position_in_steps(mech, &mut self.scratch, tj, opts, 0)?;
-                    let mid = self.scratch.clone();
-                    self.snap = left;
+                    copy_state(&mut mid, &self.snap);
+                    mid.sync_quaternions();
+                    position_in_steps(mech, &mut mid, tj, opts, 0)?;
                     self.check_state(mech, &mid, false, false, opts)?;
-                    left = mid;
+                    std::mem::swap(&mut self.snap, &mut mid);
                 }
+                self.mid = Some(mid);
                 // The last piece, (t_(m-1), t], is looked at below.
-                self.snap = left;
             }
         }
         self.check_state(mech, data, k == 0, true, opts)

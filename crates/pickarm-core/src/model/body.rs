@@ -1,7 +1,7 @@
 //! The rigid bodies of a chain: mass properties and shapes, in each body's own frame.
 use std::sync::Arc;
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
 use crate::spatial::Pose;
 
@@ -116,6 +116,31 @@ pub struct Body {
     pub visuals: Vec<Visual>,
     /// Shapes for collision checks, in the body frame.
     pub collisions: Vec<Visual>,
+}
+
+/// The checks a body's inertia tensor (kg m², about its centre of mass) must pass, as
+/// the model file loader applies them to a `[[mechanism.parts]]` inertia: finite,
+/// positive semi-definite, and principal moments that a rigid body can have (each at most
+/// the sum of the other two, with 10 % allowed for rounding). Errors with the reason, to
+/// be prefixed with what the inertia belongs to.
+pub(crate) fn check_inertia(t: &Matrix3<f64>) -> Result<(), String> {
+    if !t.iter().all(|x| x.is_finite()) {
+        return Err("inertia must be finite and positive semi-definite".into());
+    }
+    let eig = SymmetricEigen::new(*t).eigenvalues;
+    let tol = 1e-12 * t.trace().abs().max(1e-300);
+    if !eig.iter().all(|e| *e >= -tol) {
+        return Err("inertia must be finite and positive semi-definite".into());
+    }
+    // Real files round and estimate inertias, so only a clear breach (10 %) is an error.
+    let (a, b, c) = (eig[0], eig[1], eig[2]);
+    let over = |x: f64, y: f64, z: f64| x > 1.1 * (y + z) + tol;
+    if over(a, b, c) || over(b, a, c) || over(c, a, b) {
+        return Err(format!(
+            "no rigid body has this inertia: its principal moments {a:.4e}, {b:.4e}, {c:.4e} kg m² break the triangle inequality (each must be at most the sum of the other two; 10 % is allowed for rounding)"
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@
 //! assert_eq!(model.dof(), 4);
 //! ```
 
-mod body;
+pub(crate) mod body;
 mod builtin;
 mod compile;
 mod dh;

@@ -67,8 +67,18 @@ pub enum PickError {
     #[error(transparent)]
     Input(#[from] ModelError),
     /// Ruckig refused a move (a defect: the moves are rest to rest within the limits).
-    #[error("trajectory planning failed: {0}")]
+    /// The message is the cause's, once: error chains (`{:#}`) print the source.
+    #[error("trajectory planning failed")]
     Trajectory(#[from] TrajError),
+    /// The plan's times are not finite numbers (a defect: the scenario loader holds
+    /// speeds, accelerations and limit scales to [`crate::limits::MIN_RATE`]).
+    #[error("the picking plan's {what} is {value}, not a finite time")]
+    NonFinite {
+        /// Which time.
+        what: String,
+        /// Its value.
+        value: f64,
+    },
 }
 
 /// Reads a scenario file and compiles it against its arm.
@@ -382,6 +392,21 @@ pub fn plan_picks(task: &PickTask) -> Result<PickPlan, PickError> {
         PickOrder::Nearest => &nearest,
         PickOrder::Optimized => optimized,
     };
+    // Never a success with NaN or infinite times.
+    let times = [("total time", run.total), ("given-order time", given.total)]
+        .into_iter()
+        .chain([("nearest-order time", nearest.total)])
+        .chain(
+            run.segments
+                .iter()
+                .map(|s| ("segment duration", s.duration)),
+        );
+    if let Some((what, value)) = times.into_iter().find(|(_, t)| !t.is_finite()) {
+        return Err(PickError::NonFinite {
+            what: what.to_string(),
+            value,
+        });
+    }
     let report = assemble_report(task, &stops, &feasible, run, order_times);
     Ok(PickPlan {
         report,

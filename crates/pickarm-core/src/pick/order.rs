@@ -126,7 +126,9 @@ pub fn nearest_order(times: &MoveTimes) -> Vec<usize> {
         for (k, free) in left.iter().enumerate() {
             if *free {
                 let c = times.get(cur, k + 1);
-                if c < best.0 {
+                // The first free fruit is taken even when every time is infinite
+                // or NaN (never an index out of range).
+                if c < best.0 || best.1 == usize::MAX {
                     best = (c, k);
                 }
             }

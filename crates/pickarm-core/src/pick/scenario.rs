@@ -534,19 +534,16 @@ pub fn parse_scenario_str(
         ls,
         true,
     )?;
-    let approach_speed = num(
-        ap.and_then(|a| a.speed.as_ref()),
-        "approach speed",
-        0.2,
-        ls,
-        false,
-    )?;
-    let approach_acceleration = num(
+    let rate = |v: Option<&Spanned<f64>>, what: &str, default: f64, scale: f64| match v {
+        None => Ok(default),
+        Some(x) => c.rate(x, what).map(|r| r * scale),
+    };
+    let approach_speed = rate(ap.and_then(|a| a.speed.as_ref()), "approach speed", 0.2, ls)?;
+    let approach_acceleration = rate(
         ap.and_then(|a| a.acceleration.as_ref()),
         "approach acceleration",
         1.0,
         ls,
-        false,
     )?;
     let approach_tolerance = num(
         ap.and_then(|a| a.tolerance.as_ref()),
@@ -659,11 +656,11 @@ pub fn parse_scenario_str(
             if stops.is_empty() {
                 return Err(loc.at(p.stops.span(), "platform stops: give at least one stop"));
             }
-            (stops, c.positive(&p.speed, "platform speed")? * ls)
+            (stops, c.rate(&p.speed, "platform speed")? * ls)
         }
     };
     let li = spec.limits.as_ref().map(|l| l.get_ref());
-    let scale = |v: Option<&Spanned<f64>>, what: &str| num(v, what, 1.0, 1.0, false);
+    let scale = |v: Option<&Spanned<f64>>, what: &str| rate(v, what, 1.0, 1.0);
     let limit_scale = [
         scale(
             li.and_then(|l| l.velocity_scale.as_ref()),
@@ -675,19 +672,29 @@ pub fn parse_scenario_str(
         )?,
         scale(li.and_then(|l| l.jerk_scale.as_ref()), "limits jerk_scale")?,
     ];
-    let list =
-        |v: Option<&Spanned<Vec<f64>>>, what: &str| -> Result<Option<Vec<f64>>, ModelError> {
-            match v {
-                None => Ok(None),
-                Some(l) => {
-                    let vals = c.finite_list(l, what)?;
-                    if vals.iter().any(|x| *x <= 0.0) {
-                        return Err(loc.at(l.span(), format!("{what} must be positive")));
-                    }
-                    Ok(Some(vals))
+    let list = |v: Option<&Spanned<Vec<f64>>>,
+                what: &str|
+     -> Result<Option<Vec<f64>>, ModelError> {
+        match v {
+            None => Ok(None),
+            Some(l) => {
+                let vals = c.finite_list(l, what)?;
+                if vals.iter().any(|x| *x <= 0.0) {
+                    return Err(loc.at(l.span(), format!("{what} must be positive")));
                 }
+                let min = crate::limits::MIN_RATE;
+                if let Some(x) = vals.iter().find(|x| **x < min) {
+                    return Err(loc.at(
+                            l.span(),
+                            format!(
+                                "{what}: {x:e} is less than the smallest accepted {min:e} (see the README's Limits section)"
+                            ),
+                        ));
+                }
+                Ok(Some(vals))
             }
-        };
+        }
+    };
     let limit_overrides_raw = [
         list(
             li.and_then(|l| l.max_velocity.as_ref()),
@@ -802,6 +809,21 @@ impl Checker<'_> {
         }
         Ok(x)
     }
+    /// A speed, acceleration, jerk or scale: positive and at least
+    /// [`MIN_RATE`](crate::limits::MIN_RATE) in the file's units.
+    pub fn rate(&self, v: &Spanned<f64>, what: &str) -> Result<f64, ModelError> {
+        let x = self.positive(v, what)?;
+        let min = crate::limits::MIN_RATE;
+        if x < min {
+            return Err(self.loc.at(
+                v.span(),
+                format!(
+                    "{what} is {x:e}, less than the smallest accepted {min:e} (see the README's Limits section)"
+                ),
+            ));
+        }
+        Ok(x)
+    }
     pub fn non_negative(&self, v: &Spanned<f64>, what: &str) -> Result<f64, ModelError> {
         let x = self.finite(v, what)?;
         if x < 0.0 {
@@ -860,8 +882,10 @@ impl Checker<'_> {
 }
 
 /// Reads a fruit CSV: header `id,x,y,z` and optionally `ax,ay,az`; lengths in the
-/// scenario's unit (`scale` to metres). Errors name the CSV's line and column.
+/// scenario's unit (`scale` to metres). Errors name the CSV's line and column. A leading
+/// byte-order mark is skipped.
 pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>, ModelError> {
+    let text = crate::csv_header::strip_bom(text);
     let err = |line: usize, column: usize, message: String| ModelError::Invalid {
         file: file.to_string(),
         pos: SourcePos { line, column },
@@ -878,9 +902,9 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
             "empty fruit file: expected a header `id,x,y,z[,ax,ay,az]`".into(),
         ));
     };
-    let cols: Vec<String> = header
-        .split(',')
-        .map(|s| s.trim().to_ascii_lowercase())
+    let cols: Vec<String> = crate::csv_header::cells(header)
+        .iter()
+        .map(|c| c.text.to_ascii_lowercase())
         .collect();
     let with_approach = match cols
         .iter()
@@ -973,4 +997,42 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_fruit_csv_may_start_with_a_byte_order_mark() {
+        let f = parse_fruit_csv("\u{feff}id,x,y,z\na,1,2,3\n", "f.csv", 1e-3).unwrap();
+        assert_eq!(f.len(), 1);
+        assert_eq!(f[0].id, "a");
+        assert_eq!(f[0].position, V3::new(1e-3, 2e-3, 3e-3));
+        // The message shows the header as written, without the mark.
+        let e = parse_fruit_csv("\u{feff}id,x,y\na,1,2\n", "f.csv", 1e-3).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "f.csv:1:1: header must be `id,x,y,z` or `id,x,y,z,ax,ay,az`, got `id,x,y`"
+        );
+        let e = parse_fruit_csv("\u{feff}id,x,y,z\na,1,zz,3\n", "f.csv", 1e-3).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2:5: `zz` is not a number");
+    }
+
+    #[test]
+    fn fruit_csv_header_errors_are_unchanged() {
+        for header in ["id,x,x,z", "id,x,y,z,ax", "id,x,y,z,foo", "x,y,z"] {
+            let e = parse_fruit_csv(&format!("{header}\na,1,2,3\n"), "f.csv", 1.0).unwrap_err();
+            assert_eq!(
+                e.to_string(),
+                format!(
+                    "f.csv:1:1: header must be `id,x,y,z` or `id,x,y,z,ax,ay,az`, got `{header}`"
+                )
+            );
+        }
+        let e = parse_fruit_csv("# fruit\n\nid,x,y,z\na,1,,3\n", "f.csv", 1.0).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:4:5: `` is not a number");
+        let e = parse_fruit_csv("ID, X,y,z\na,1,2\n", "f.csv", 1.0).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2:1: expected 4 values, got 3");
+    }
 }

@@ -215,8 +215,14 @@ impl Trajectory {
             return Err(TrajError::InvalidStep { dt });
         }
         // A ratio within 1e-9 of an integer is that integer (0.3 / 0.1 is 2.9999...).
+        // A subnormal dt overflows the ratio to infinity: too many samples, never NaN
+        // (NaN.max(0.0) is 0, which gave one step).
         let ratio = self.duration / dt;
-        let steps = (ratio - 1e-9 * ratio.max(1.0)).ceil().max(0.0);
+        let steps = if ratio.is_finite() {
+            (ratio - 1e-9 * ratio.max(1.0)).ceil().max(0.0)
+        } else {
+            f64::INFINITY
+        };
         if steps + 1.0 > MAX_SAMPLES as f64 {
             return Err(TrajError::TooManySamples {
                 dt,

@@ -351,14 +351,16 @@ pub(crate) fn compile_zone(
                 ));
             }
             ApproachSpec::Vector(v) => {
-                let v = Vector3::from(*v);
-                if !(v.iter().all(|x| x.is_finite()) && v.norm() > 0.0) {
-                    return Err(at(
-                        a.span(),
-                        "approach vector must be finite and non-zero".to_string(),
-                    ));
+                // A direction however large or small its components ([1e200, 0, 0]).
+                match crate::spatial::unit_direction(&Vector3::from(*v)) {
+                    Some(u) => Approach::Vector(u),
+                    None => {
+                        return Err(at(
+                            a.span(),
+                            "approach vector must be finite and non-zero".to_string(),
+                        ));
+                    }
                 }
-                Approach::Vector(v.normalize())
             }
         },
     };
@@ -420,59 +422,83 @@ fn grid_count(shape: &ZoneShape, spacing: f64) -> Option<f64> {
     }
 }
 
-/// Parses `x,y,z[,ax,ay,az]` lines (optional header naming the columns; `#` comments).
+/// The columns a points file's header may name.
+const POINT_COLUMNS: crate::csv_header::Columns<'static> = crate::csv_header::Columns {
+    known: &["x", "y", "z", "ax", "ay", "az"],
+    required: &["x", "y", "z"],
+    groups: &[("approach", &["ax", "ay", "az"])],
+    expected: "x, y, z and optionally ax, ay, az",
+};
+
+/// Parses `x,y,z[,ax,ay,az]` lines (optional header naming the columns, in any order;
+/// `#` comments; a leading byte-order mark is skipped).
 fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, WorkspaceError> {
+    use crate::csv_header::{cells, check_header, strip_bom};
+    let text = strip_bom(text);
     let mut columns: Option<Vec<String>> = None;
     let mut out = Vec::new();
     let mut offset = 0;
     for line in text.split_inclusive('\n') {
         let start = offset;
         offset += line.len();
-        let body = line.split('#').next().unwrap_or("").trim();
-        if body.is_empty() {
+        let body = line.split('#').next().unwrap_or("");
+        if body.trim().is_empty() {
             continue;
         }
-        let fields: Vec<&str> = body.split(',').map(str::trim).collect();
-        if out.is_empty() && columns.is_none() && fields.iter().any(|f| f.parse::<f64>().is_err()) {
-            let names: Vec<String> = fields.iter().map(|f| f.to_ascii_lowercase()).collect();
-            for need in ["x", "y", "z"] {
-                if !names.iter().any(|n| n == need) {
-                    return Err(located(
-                        file,
-                        text,
-                        start,
-                        format!("header has no `{need}` column"),
-                    ));
-                }
-            }
+        let fields = cells(body);
+        // The first line is a header when none of its cells is a number.
+        if out.is_empty()
+            && columns.is_none()
+            && !fields.iter().any(|f| f.text.parse::<f64>().is_ok())
+        {
+            let names = check_header(&fields, &POINT_COLUMNS)
+                .map_err(|(at, message)| located(file, text, start + at, message))?;
             columns = Some(names);
             continue;
         }
-        let names = columns.clone().unwrap_or_else(|| {
-            let all = ["x", "y", "z", "ax", "ay", "az"];
-            all[..fields.len().min(6)]
-                .iter()
-                .map(|s| s.to_string())
-                .collect()
-        });
-        if fields.len() != names.len()
-            || !(names.len() == 3 || names.len() >= 6 || columns.is_some())
-        {
-            return Err(located(
-                file,
-                text,
-                start,
-                format!(
-                    "expected {} comma-separated values, got {}",
-                    names.len().max(3),
-                    fields.len()
-                ),
-            ));
-        }
+        let all = ["x", "y", "z", "ax", "ay", "az"];
+        let names: Vec<&str> = match &columns {
+            Some(names) if names.len() == fields.len() => {
+                names.iter().map(String::as_str).collect()
+            }
+            Some(names) => {
+                return Err(located(
+                    file,
+                    text,
+                    start,
+                    format!(
+                        "expected {n} comma-separated values (the header has {n} columns), got {}",
+                        fields.len(),
+                        n = names.len()
+                    ),
+                ));
+            }
+            None if fields.len() == 3 || fields.len() == 6 => all[..fields.len()].to_vec(),
+            None => {
+                return Err(located(
+                    file,
+                    text,
+                    start,
+                    format!(
+                        "expected 3 (x,y,z) or 6 (x,y,z,ax,ay,az) comma-separated values, got {}",
+                        fields.len()
+                    ),
+                ));
+            }
+        };
         let mut v = std::collections::HashMap::new();
-        let mut col = 0;
         for (name, f) in names.iter().zip(&fields) {
+            let at = start + f.offset;
+            if f.text.is_empty() {
+                return Err(located(
+                    file,
+                    text,
+                    at,
+                    format!("empty value in column `{name}` (expected a finite number)"),
+                ));
+            }
             let x: f64 = f
+                .text
                 .parse()
                 .ok()
                 .filter(|x: &f64| x.is_finite())
@@ -480,12 +506,11 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
                     located(
                         file,
                         text,
-                        start + line.find(f).unwrap_or(col),
-                        format!("`{f}` is not a finite number"),
+                        at,
+                        format!("`{}` is not a finite number", f.text),
                     )
                 })?;
-            v.insert(name.as_str(), x);
-            col += f.len() + 1;
+            v.insert(*name, x);
         }
         let get = |k: &str| v.get(k).copied();
         let position = Vector3::new(
@@ -495,11 +520,12 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
         ) * ls;
         let approach = match (get("ax"), get("ay"), get("az")) {
             (Some(a), Some(b), Some(c)) => {
-                let a = Vector3::new(a, b, c);
-                if a.norm() == 0.0 {
-                    return Err(located(file, text, start, "approach (ax, ay, az) is zero"));
+                match crate::spatial::unit_direction(&Vector3::new(a, b, c)) {
+                    Some(u) => Some(u),
+                    None => {
+                        return Err(located(file, text, start, "approach (ax, ay, az) is zero"));
+                    }
                 }
-                Some(a.normalize())
             }
             _ => None,
         };
@@ -509,4 +535,177 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
         return Err(located(file, text, 0, "points file has no points"));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The error of a points CSV read as `p.csv` (file unit mm).
+    fn points_err(text: &str) -> String {
+        parse_points_csv(text, "p.csv", 1e-3)
+            .unwrap_err()
+            .to_string()
+    }
+
+    /// An approach of huge or tiny components keeps its direction (the norm of
+    /// [1e200, 0, 0] overflows: it was read as a zero vector, coverage 0).
+    #[test]
+    fn approaches_of_huge_or_tiny_components_keep_their_direction() {
+        let p = parse_points_csv(
+            "x,y,z,ax,ay,az\n1,2,3,1e200,0,0\n4,5,6,0,-1e-200,0\n",
+            "p.csv",
+            1e-3,
+        )
+        .unwrap();
+        assert_eq!(p[0].approach, Some(Vector3::new(1.0, 0.0, 0.0)));
+        assert_eq!(p[1].approach, Some(Vector3::new(0.0, -1.0, 0.0)));
+        let zone = |approach: &str| {
+            let text = format!(
+                "[zone]\nunit = \"mm\"\nrectangle = {{ r = [450, 650], z = [200, 900] }}\napproach = {approach}\nspacing = 50\n"
+            );
+            parse_zone_str(&text, "z.toml", LengthUnit::Millimetre, None).map(|z| z.approach)
+        };
+        assert_eq!(
+            zone("[1e200, 0, 0]").unwrap(),
+            Approach::Vector(Vector3::new(1.0, 0.0, 0.0))
+        );
+        assert_eq!(
+            zone("[0, 0, -1e300]").unwrap(),
+            Approach::Vector(Vector3::new(0.0, 0.0, -1.0))
+        );
+        assert!(zone("[0, 0, 0]").is_err());
+    }
+
+    #[test]
+    fn header_duplicate_partial_and_unknown_columns_are_errors_at_their_cell() {
+        assert_eq!(
+            points_err("x,x,y,z\n1,2,3,4\n"),
+            "p.csv:1:3: column `x` appears twice in the header (fields 1 and 2)"
+        );
+        assert_eq!(
+            points_err("x, y,z,Y\n1,2,3,4\n"),
+            "p.csv:1:8: column `Y` appears twice in the header (fields 2 and 4)"
+        );
+        assert_eq!(
+            points_err("x,y,z,ax\n1,2,3,1\n"),
+            "p.csv:1:7: approach columns must be all of `ax`, `ay`, `az` or none: \
+             the header has `ax` but no `ay`"
+        );
+        assert_eq!(
+            points_err("x,y,z,  ay,az\n1,2,3,1,0\n"),
+            "p.csv:1:9: approach columns must be all of `ax`, `ay`, `az` or none: \
+             the header has `ay` but no `ax`"
+        );
+        assert_eq!(
+            points_err("x,y,z,foo\n1,2,3,4\n"),
+            "p.csv:1:7: unknown column `foo` (expected x, y, z and optionally ax, ay, az)"
+        );
+        assert_eq!(
+            points_err("x,y,,z\n1,2,3,4\n"),
+            "p.csv:1:5: empty column name in the header \
+             (expected x, y, z and optionally ax, ay, az)"
+        );
+        // A missing coordinate is still reported (at the header line).
+        assert_eq!(
+            points_err("x,y\n1,2\n"),
+            "p.csv:1:1: header has no `z` column"
+        );
+        // A complete header in any order, any case, reads.
+        let p = parse_points_csv("Z, ay,y,az,x,AX\n3,0,2,1,1,0\n", "p.csv", 1e-3).unwrap();
+        assert_eq!(p[0].position, Vector3::new(1e-3, 2e-3, 3e-3));
+        assert_eq!(p[0].approach, Some(Vector3::new(0.0, 0.0, 1.0)));
+    }
+
+    #[test]
+    fn a_row_of_the_wrong_length_says_how_many_values_are_expected() {
+        for (row, n) in [
+            ("1,2,3,4", 4),
+            ("1,2,3,4,5", 5),
+            ("1,2,3,4,5,6,7", 7),
+            ("1,2", 2),
+        ] {
+            assert_eq!(
+                points_err(&format!("1,2,3\n{row}\n")),
+                format!(
+                    "p.csv:2:1: expected 3 (x,y,z) or 6 (x,y,z,ax,ay,az) comma-separated \
+                     values, got {n}"
+                ),
+                "{row}"
+            );
+        }
+        assert_eq!(
+            points_err("x,y,z\n1,2,3\n1,2,3,4\n"),
+            "p.csv:3:1: expected 3 comma-separated values (the header has 3 columns), got 4"
+        );
+        assert_eq!(
+            points_err("x,y,z,ax,ay,az\n1,2,3\n"),
+            "p.csv:2:1: expected 6 comma-separated values (the header has 6 columns), got 3"
+        );
+        // Without a header, rows of 3 and 6 values read.
+        let p = parse_points_csv("1,2,3\n4,5,6,0,0,2\n", "p.csv", 1.0).unwrap();
+        assert_eq!(p.len(), 2);
+        assert_eq!(p[1].approach, Some(Vector3::new(0.0, 0.0, 1.0)));
+    }
+
+    #[test]
+    fn a_bad_value_is_located_at_its_own_column() {
+        // An empty field.
+        assert_eq!(
+            points_err("x,y,z\n550,0,400\n\n600,,500\n"),
+            "p.csv:4:5: empty value in column `y` (expected a finite number)"
+        );
+        assert_eq!(
+            points_err("600,0,\n"),
+            "p.csv:1:7: empty value in column `z` (expected a finite number)"
+        );
+        // Text that also occurs earlier in the line.
+        assert_eq!(
+            points_err("x,y,z\n1e5,2,e5\n"),
+            "p.csv:2:7: `e5` is not a finite number"
+        );
+        // A first line with numbers is a row, not a header: its bad value is named.
+        assert_eq!(
+            points_err("550,0,4OO\n"),
+            "p.csv:1:7: `4OO` is not a finite number"
+        );
+        // After spaces: the value itself.
+        assert_eq!(
+            points_err("x,y,z\n1,  2, oops\n"),
+            "p.csv:2:8: `oops` is not a finite number"
+        );
+        assert_eq!(
+            points_err("x,y,z\n550,0,400\n1,2,oops\n"),
+            "p.csv:3:5: `oops` is not a finite number"
+        );
+    }
+
+    #[test]
+    fn a_leading_byte_order_mark_is_not_part_of_the_first_column() {
+        let p = parse_points_csv("\u{feff}x,y,z\n550,0,400\n", "p.csv", 1e-3).unwrap();
+        assert_eq!(p[0].position, Vector3::new(0.55, 0.0, 0.4));
+        // Without a header.
+        let p = parse_points_csv("\u{feff}550,0,400\n", "p.csv", 1e-3).unwrap();
+        assert_eq!(p[0].position, Vector3::new(0.55, 0.0, 0.4));
+        // Columns are counted without it.
+        assert_eq!(
+            points_err("\u{feff}x,y,foo\n"),
+            "p.csv:1:5: unknown column `foo` (expected x, y, z and optionally ax, ay, az)"
+        );
+        assert_eq!(
+            points_err("\u{feff}x,y,z\n1,2,oops\n"),
+            "p.csv:2:5: `oops` is not a finite number"
+        );
+        // Through a zone file that points at it.
+        let dir = std::env::temp_dir().join(format!("pickarm-zone-bom-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("fruit.csv"), "\u{feff}x,y,z\n550,0,400\n").unwrap();
+        std::fs::write(dir.join("zone.toml"), "[zone]\npoints = \"fruit.csv\"\n").unwrap();
+        let z = load_zone_file(&dir.join("zone.toml"), LengthUnit::Millimetre);
+        std::fs::remove_dir_all(&dir).ok();
+        match z.unwrap().shape {
+            ZoneShape::Points(p) => assert_eq!(p[0].position, Vector3::new(0.55, 0.0, 0.4)),
+            other => panic!("expected points, got {other:?}"),
+        }
+    }
 }

@@ -413,12 +413,8 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
     let p = geo.base_from_world.transform_point(&target.position);
     let approach = match target.orientation {
         TargetOrientation::Approach(a) => {
-            let a = geo.base_from_world.transform_vector(&a);
-            let n = a.norm();
-            if n.is_nan() || n <= 0.0 {
-                return Err(IkError::ZeroApproach);
-            }
-            Some(a / n)
+            let a = crate::spatial::unit_direction(&a).ok_or(IkError::ZeroApproach)?;
+            Some(geo.base_from_world.transform_vector(&a))
         }
         TargetOrientation::Pitch(_) => None,
     };
@@ -444,7 +440,12 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
                 (a.x / h, a.y / h)
             }
             Some(_) => (1.0, 0.0),
-            None => return Err(IkError::PitchOnAxis),
+            // A vertical pitch (+-90 deg) is straight up or down whatever the waist
+            // angle: any direction serves.
+            None => match target.orientation {
+                TargetOrientation::Pitch(psi) if psi.cos().abs() <= 1e-12 => (1.0, 0.0),
+                _ => return Err(IkError::PitchOnAxis),
+            },
         }
     } else {
         let rho = rho2.sqrt();

@@ -489,10 +489,14 @@ fn verified(
                 .column(2)
                 .into_owned();
             let h = Vector3::new(a.x, a.y, 0.0);
-            if h.norm() < 1e-12 {
+            let want = if psi.cos().abs() <= 1e-12 {
+                // Straight up or down: no horizontal direction to take.
+                Vector3::z() * psi.sin().signum()
+            } else if h.norm() < 1e-12 {
                 return None;
-            }
-            let want = h.normalize() * psi.cos() + Vector3::z() * psi.sin();
+            } else {
+                h.normalize() * psi.cos() + Vector3::z() * psi.sin()
+            };
             PoseTarget::position_approach(request.position, want)
         }
         _ => *target,
@@ -688,9 +692,9 @@ fn numeric_target(request: &IkRequest) -> Result<(TaskMask, PoseTarget), IkError
             PoseTarget::new(Pose::from_translation(p)),
         ),
         OrientationGoal::Approach(a) => {
-            if a.norm().is_nan() || a.norm() <= 0.0 || !a.iter().all(|v| v.is_finite()) {
+            let Some(a) = crate::spatial::unit_direction(&a) else {
                 return Err(IkError::ZeroApproach);
-            }
+            };
             (
                 TaskMask::PositionApproach,
                 PoseTarget::position_approach(p, a),
@@ -698,10 +702,14 @@ fn numeric_target(request: &IkRequest) -> Result<(TaskMask, PoseTarget), IkError
         }
         OrientationGoal::Pitch(psi) => {
             let h = Vector3::new(p.x, p.y, 0.0);
-            if h.norm() < 1e-12 {
+            let a = if psi.cos().abs() <= 1e-12 {
+                // Straight up or down: defined on the waist axis too.
+                Vector3::z() * psi.sin().signum()
+            } else if h.norm() < 1e-12 {
                 return Err(IkError::PitchOnAxis);
-            }
-            let a = h.normalize() * psi.cos() + Vector3::z() * psi.sin();
+            } else {
+                h.normalize() * psi.cos() + Vector3::z() * psi.sin()
+            };
             (
                 TaskMask::PositionApproach,
                 PoseTarget::position_approach(p, a),

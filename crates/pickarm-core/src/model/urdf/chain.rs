@@ -66,6 +66,38 @@ pub(crate) fn urdf_model(
         parent_joint[c] = Some(k);
         child_joints[link_index[j.parent.as_str()]].push(k);
     }
+    if let Some(cycle) = first_cycle(robot, &link_index, &parent_joint) {
+        let closing = &robot.joints[*cycle.last().expect("a cycle has joints")];
+        // The links around the loop from the closing joint's child, at most 20 named.
+        let mut links = vec![format!("`{}`", closing.child)];
+        links.extend(
+            cycle[..cycle.len() - 1]
+                .iter()
+                .take(20)
+                .map(|&k| format!("`{}`", robot.joints[k].child)),
+        );
+        if cycle.len() > 21 {
+            links.push(format!("... ({} links in all)", cycle.len()));
+        }
+        links.push(format!("`{}`", closing.child));
+        let mut names: Vec<String> = cycle
+            .iter()
+            .take(20)
+            .map(|&k| format!("`{}`", robot.joints[k].name))
+            .collect();
+        if cycle.len() > 20 {
+            names.push("...".into());
+        }
+        return Err(loc.at_offset(
+            closing.offset,
+            format!(
+                "joint `{}` closes a cycle: the joints {} form the loop {} (a URDF is a tree)",
+                closing.name,
+                names.join(", "),
+                links.join(" -> ")
+            ),
+        ));
+    }
     let roots: Vec<&str> = (0..robot.links.len())
         .filter(|&l| parent_joint[l].is_none())
         .map(|l| link_names[l])
@@ -305,6 +337,51 @@ pub(crate) fn urdf_model(
         },
     });
     Ok((model, warnings))
+}
+
+/// The joints of the loop of parent links (each link has at most one parent joint here)
+/// that is closed first in file order, in loop order ending with the joint that closes it
+/// (the last one of the file), or `None` for a forest. Linear in the number of links.
+fn first_cycle(
+    robot: &UrdfRobot,
+    link_index: &HashMap<&str, usize>,
+    parent_joint: &[Option<usize>],
+) -> Option<Vec<usize>> {
+    // 0: not seen, 1: on the path being walked, 2: done.
+    let mut state = vec![0u8; parent_joint.len()];
+    let mut best: Option<Vec<usize>> = None;
+    for start in 0..parent_joint.len() {
+        let mut path = Vec::new();
+        let mut l = start;
+        while state[l] == 0 {
+            state[l] = 1;
+            path.push(l);
+            match parent_joint[l] {
+                Some(j) => l = link_index[robot.joints[j].parent.as_str()],
+                None => break,
+            }
+        }
+        if state[l] == 1 && parent_joint[l].is_some() {
+            // `l` is on the current path: the loop is the links from `l` on. Walking
+            // child -> parent, the joints come in reverse loop order.
+            let at = path.iter().position(|&p| p == l).expect("on the path");
+            let mut joints: Vec<usize> = path[at..]
+                .iter()
+                .map(|&p| parent_joint[p].expect("in the loop"))
+                .collect();
+            joints.reverse();
+            let last = joints.iter().copied().max().expect("a loop has joints");
+            let split = joints.iter().position(|&k| k == last).expect("present");
+            joints.rotate_left(split + 1);
+            if best.as_ref().is_none_or(|b| b.last() > joints.last()) {
+                best = Some(joints);
+            }
+        }
+        for &p in &path {
+            state[p] = 2;
+        }
+    }
+    best
 }
 
 fn chain_joint(uj: &UrdfJoint, kind: UrdfJointType, placement: Pose) -> Joint {

@@ -113,7 +113,10 @@ pub(crate) fn parse_urdf(loc: &Locator) -> Result<UrdfRobot, ModelError> {
         ));
     }
     let r = Reader { loc };
-    let name = root.attribute("name").unwrap_or("robot").to_string();
+    let name = match root.attribute("name") {
+        None => "robot".to_string(),
+        Some(_) => r.name(root, "robot")?,
+    };
     let mut materials = HashMap::new();
     for m in root.children().filter(|n| n.has_tag_name("material")) {
         if let (Some(name), Some(c)) = (m.attribute("name"), r.color(m)?) {
@@ -136,6 +139,15 @@ pub(crate) fn parse_urdf(loc: &Locator) -> Result<UrdfRobot, ModelError> {
     let mut joint_names = HashMap::new();
     for j in root.children().filter(|n| n.has_tag_name("joint")) {
         let joint = r.joint(j)?;
+        if joint.parent == joint.child {
+            return Err(loc.at_offset(
+                j.range().start,
+                format!(
+                    "joint `{}`: parent and child are the same link `{}` (a joint connects two links)",
+                    joint.name, joint.parent
+                ),
+            ));
+        }
         if joint_names.insert(joint.name.clone(), ()).is_some() {
             return Err(loc.at_offset(
                 j.range().start,
@@ -180,6 +192,27 @@ impl Reader<'_> {
             .find(|a| a.name() == attr)
             .map_or(node.range().start, |a| a.range_value().start);
         self.loc.at_offset(offset, message)
+    }
+
+    /// The `name` of a `<link>`, `<joint>` or `<robot>`: not empty and without leading or
+    /// trailing whitespace (model files trim names, so such a name would not survive a
+    /// conversion).
+    fn name(&self, node: Node, what: &str) -> Result<String, ModelError> {
+        let name = self.required(node, "name")?;
+        if name.trim().is_empty() {
+            return Err(self.attr_err(node, "name", format!("{what} name is empty")));
+        }
+        if name.trim() != name {
+            return Err(self.attr_err(
+                node,
+                "name",
+                format!(
+                    "{what} name `{}` begins or ends with whitespace",
+                    name.escape_debug()
+                ),
+            ));
+        }
+        Ok(name.to_string())
     }
 
     fn required<'n>(&self, node: Node<'n, 'n>, attr: &str) -> Result<&'n str, ModelError> {
@@ -344,7 +377,7 @@ impl Reader<'_> {
     }
 
     fn link(&self, l: Node, materials: &HashMap<String, [f32; 4]>) -> Result<UrdfLink, ModelError> {
-        let name = self.required(l, "name")?.to_string();
+        let name = self.name(l, "link")?;
         let inertial = match child(l, "inertial") {
             None => None,
             Some(i) => {
@@ -370,7 +403,11 @@ impl Reader<'_> {
                         {
                             v[k] = self.number(t, a)?.unwrap_or(0.0);
                         }
-                        Matrix3::new(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5])
+                        let inertia =
+                            Matrix3::new(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5]);
+                        crate::model::body::check_inertia(&inertia)
+                            .map_err(|e| self.err(t, format!("link `{name}`: {e}")))?;
+                        inertia
                     }
                 };
                 Some(UrdfInertial {
@@ -412,7 +449,7 @@ impl Reader<'_> {
     }
 
     fn joint(&self, j: Node) -> Result<UrdfJoint, ModelError> {
-        let name = self.required(j, "name")?.to_string();
+        let name = self.name(j, "joint")?;
         let kind = match self.required(j, "type")? {
             "revolute" => UrdfJointType::Revolute,
             "continuous" => UrdfJointType::Continuous,
