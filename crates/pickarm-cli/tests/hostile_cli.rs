@@ -845,3 +845,140 @@ fn second_audit_cases_end_in_clear_answers() {
         "{said}"
     );
 }
+
+/// The built-in study and scenario files, as a user would copy them.
+fn shipped(name: &str) -> String {
+    let path = format!(
+        "{}/../pickarm-core/models/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The third audit (about 730 inputs over every command): one case per class found.
+#[test]
+fn third_audit_cases_end_in_clear_answers() {
+    let dir = temp_dir("hostile-audit3");
+    // Crash: a link name of 70,000 characters made `info` panic while padding its table.
+    let long = "n".repeat(70_000);
+    let (path, _) = variant(
+        &dir,
+        "long.toml",
+        "name = \"waist\"",
+        &format!("name = \"{long}\""),
+    );
+    let o = pickarm(&["info", "--model", &path]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains(&long));
+
+    // Wrong success: a subnormal limit scale or speed gave NaN times (or a panic); now a
+    // located error naming the key.
+    let row = shipped("eggplant_row.toml");
+    for (key, value, needle) in [
+        (
+            "[limits]\nvelocity_scale",
+            "1e-310",
+            "limits velocity_scale is 1e-310, less than the smallest accepted 1e-6",
+        ),
+        (
+            "[limits]\njerk_scale",
+            "1e-300",
+            "limits jerk_scale is 1e-300, less than the smallest accepted 1e-6",
+        ),
+    ] {
+        let text = format!("{row}\n{key} = {value}\n");
+        let line = text.lines().count();
+        let path = write(&dir, "slow.toml", &text);
+        let o = pickarm(&["pick", &path]);
+        fails_with(&o, 2, &format!("slow.toml:{line}:"));
+        fails_with(&o, 2, needle);
+    }
+    let text = row.replacen(
+        "speed = 200                        # along",
+        "speed = 1e-320 # along",
+        1,
+    );
+    let path = write(&dir, "approach.toml", &text);
+    fails_with(
+        &pickarm(&["pick", &path]),
+        2,
+        "approach speed is 1e-320, less than the smallest accepted 1e-6",
+    );
+
+    // Hang: a coarse grid of 1001 points over two variables with 3 evaluations ran for
+    // hours; now refused at `grid`. Wrong success: weights of 1e308 gave objective inf.
+    let study = shipped("eggplant_study.toml");
+    let text = format!("{study}\n[solver]\ngrid = 1001\nmax_evaluations = 3\n");
+    let line = text.lines().count() - 1;
+    let path = write(&dir, "grid.toml", &text);
+    let o = pickarm(&["optimize", &path]);
+    fails_with(
+        &o,
+        2,
+        &format!(
+            "grid.toml:{line}:8: a coarse grid of 1001 points per variable over 2 variables is 1002001 designs, more than solver max_evaluations = 3"
+        ),
+    );
+    let text = study.replacen(
+        "objective = \"paper\"",
+        "objective = { area = 1e308, volume = 1e308 }",
+        1,
+    );
+    let path = write(&dir, "weights.toml", &text);
+    fails_with(
+        &pickarm(&["optimize", &path]),
+        2,
+        "the weight of `area` is 1e308, more than the limit of 1e6",
+    );
+
+    // Valid request that failed: a vertical pitch on the waist axis.
+    let o = pickarm(&["ik", "--position", "0,0,1220", "--pitch", "90d", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        json(&o)["solutions"]
+            .as_array()
+            .is_some_and(|s| !s.is_empty())
+    );
+
+    // Wrong value: an approach of huge components was read as a zero vector.
+    let area = |approach: &str| {
+        let o = pickarm(&[
+            "workspace",
+            "--samples",
+            "20000",
+            "--approach",
+            approach,
+            "--json",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        json(&o)["approach_area"].as_f64().unwrap()
+    };
+    let unit = area("1,0,0");
+    assert!(unit > 0.0);
+    assert_eq!(area("1e200,0,0"), unit);
+
+    // Exit code: a position solve that does not converge is a run failure (1).
+    let (path, _) = variant(
+        &dir,
+        "exp.toml",
+        "function = \"180d*sin(75d*time - 90d) + 180d\"",
+        "function = \"exp(1000*time)\"",
+    );
+    let out = dir.join("exp-out");
+    let o = pickarm(&[
+        "simulate",
+        "--model",
+        &path,
+        "--steps",
+        "50",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    fails_with(&o, 1, "position solve did not converge");
+
+    // Poor message: a folder that cannot be created is named as --out, not --dt.
+    let file = write(&dir, "afile", "x");
+    let o = pickarm(&["pick", "eggplant-row", "--out", &file]);
+    fails_with(&o, 2, &format!("--out {file}"));
+    assert!(!stderr(&o).contains("--dt"), "{}", stderr(&o));
+}
