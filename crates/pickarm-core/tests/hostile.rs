@@ -285,3 +285,34 @@ fn simulation_end_and_steps_limits_are_located_in_the_file() {
         assert!(message.contains(needle), "{message}");
     }
 }
+
+/// Steps of 2000 s over a 1e6 s run: a step could converge onto a spurious assembly (a
+/// revolute joint's axes anti-parallel), reported as "the mechanism locks up" although
+/// every joint of the serial chain is driven. The step is retried in halves instead, and
+/// the run ends with the drives' own values at the end time.
+#[test]
+fn very_coarse_steps_never_report_a_spurious_lock_up() {
+    let text = eggplant_text().replacen("end = 5 ", "end = 1e6 ", 1);
+    let mech = load_mechanism_str(&text, "t.toml").unwrap();
+    let options = SimulationOptions {
+        end: Some(1e6),
+        steps: Some(500),
+        ..Default::default()
+    };
+    let res = simulate(&mech, &options).unwrap_or_else(|e| panic!("{e}"));
+    let last = res.steps();
+    assert_eq!(res.times[last], 1e6);
+    for m in mech.motions() {
+        let name = mech.joint(m.joint()).name();
+        let j = res.joints.iter().find(|j| j.name == name).expect(name);
+        let want = m.function().value(1e6).unwrap();
+        let got = j.displacement[last];
+        // Angles compare modulo a turn.
+        let d = (got - want).rem_euclid(std::f64::consts::TAU);
+        assert!(
+            d.min(std::f64::consts::TAU - d) < 1e-6,
+            "{}: {got} vs {want}",
+            j.name
+        );
+    }
+}

@@ -429,34 +429,7 @@ pub fn solve_position(
     time: f64,
     opts: &SolverOptions,
 ) -> Result<(), MbdError> {
-    solve_position_in_steps(mech, data, time, opts, 0)
-}
-
-fn solve_position_in_steps(
-    mech: &Mechanism,
-    data: &mut MechanismData,
-    time: f64,
-    opts: &SolverOptions,
-    depth: u32,
-) -> Result<(), MbdError> {
-    let result =
-        position_in_steps(mech, data, time, opts, 0).and_then(|()| factor(mech, data, opts));
-    match result {
-        Err(MbdError::LockUp { .. }) if depth < 10 && data.assembled && data.dof() == 0 => {
-            // Back to the last state a sub-step started from (solved, before `time`).
-            data.restore();
-            let start = data.time;
-            if start == time {
-                return result;
-            }
-            let mid = 0.5 * (start + time);
-            solve_position_in_steps(mech, data, mid, opts, depth + 1)?;
-            solve_velocity(mech, data)?;
-            solve_acceleration(mech, data)?;
-            solve_position_in_steps(mech, data, time, opts, depth + 1)
-        }
-        other => other,
-    }
+    solve_in_steps(mech, data, time, opts, 0, true)
 }
 
 /// [`newton_position`] with continuation: when Newton does not converge over the step
@@ -469,9 +442,30 @@ pub(crate) fn position_in_steps(
     opts: &SolverOptions,
     depth: u32,
 ) -> Result<(), MbdError> {
+    solve_in_steps(mech, data, time, opts, depth, false)
+}
+
+/// The continuation of [`solve_position`] and [`position_in_steps`]; `factored` asks
+/// for the Jacobian factored at the solution (a singular one is retried like a Newton
+/// failure: the step converged onto a spurious assembly).
+fn solve_in_steps(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    time: f64,
+    opts: &SolverOptions,
+    depth: u32,
+    factored: bool,
+) -> Result<(), MbdError> {
     let t0 = data.time;
     data.save();
-    match newton_position(mech, data, time, opts) {
+    let solved = newton_position(mech, data, time, opts).and_then(|()| {
+        if factored {
+            factor(mech, data, opts)
+        } else {
+            Ok(())
+        }
+    });
+    match solved {
         // An iterate that lands on a singular configuration is a step too coarse as
         // much as one that does not converge.
         Err(MbdError::NotConverged { .. } | MbdError::LockUp { .. })
@@ -479,11 +473,10 @@ pub(crate) fn position_in_steps(
         {
             data.restore();
             let mid = 0.5 * (t0 + time);
-            position_in_steps(mech, data, mid, opts, depth + 1)?;
-            factor(mech, data, opts)?;
+            solve_in_steps(mech, data, mid, opts, depth + 1, true)?;
             solve_velocity(mech, data)?;
             solve_acceleration(mech, data)?;
-            position_in_steps(mech, data, time, opts, depth + 1)
+            solve_in_steps(mech, data, time, opts, depth + 1, factored)
         }
         other => other,
     }
