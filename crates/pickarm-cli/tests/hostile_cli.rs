@@ -982,3 +982,84 @@ fn third_audit_cases_end_in_clear_answers() {
     fails_with(&o, 2, &format!("--out {file}"));
     assert!(!stderr(&o).contains("--dt"), "{}", stderr(&o));
 }
+
+/// The re-audit after the fixes: hangs and wrong successes it found, one case each.
+#[test]
+fn fourth_audit_cases_end_in_clear_answers() {
+    let dir = temp_dir("hostile-audit4");
+    // Hang: a long [simulation] end made `animate` render end x fps frames.
+    let (path, _) = variant(&dir, "long.toml", "end = 5 ", "end = 1000 ");
+    let out = dir.join("anim");
+    let o = pickarm(&[
+        "animate",
+        "--model",
+        &path,
+        "--width",
+        "16",
+        "--height",
+        "16",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    fails_with(&o, 2, "the number of animation frames");
+    fails_with(&o, 2, "more than the limit of 10000");
+
+    // Hang: 20,000 obstacle boxes; a blank box name gave blank messages.
+    let row = shipped("eggplant_row.toml");
+    let boxes: Vec<String> = (0..1001)
+        .map(|k| {
+            format!(
+                "{{ center = [{}, -900, 100], size = [10, 10, 10] }}",
+                k * 20
+            )
+        })
+        .collect();
+    let text = row.replacen(
+        "[obstacles]\n",
+        &format!("[obstacles]\nboxes = [{}]\n", boxes.join(", ")),
+        1,
+    );
+    let path = write(&dir, "boxes.toml", &text);
+    fails_with(
+        &pickarm(&["pick", &path]),
+        2,
+        "the number of obstacle boxes is 1001, more than the limit of 1000",
+    );
+    let text = row.replacen(
+        "[obstacles]\n",
+        "[obstacles]\nboxes = [{ name = \" \", center = [0, -900, 100], size = [10, 10, 10] }]\n",
+        1,
+    );
+    let path = write(&dir, "blank.toml", &text);
+    fails_with(&pickarm(&["pick", &path]), 2, "box name is empty");
+
+    // Wrong success: an infeasible design study is "no solution" (exit 1).
+    let study = shipped("eggplant_study.toml").replace("bounds = [200, 500]", "bounds = [10, 20]");
+    let path = write(&dir, "infeasible.toml", &study);
+    let o = pickarm(&["optimize", &path]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stdout(&o).contains("INFEASIBLE"), "{}", stdout(&o));
+
+    // Caught late: a URDF speed limit of 1e-320 loaded and failed in traj, unlocated.
+    let urdf = dir.join("egg.urdf");
+    let o = pickarm(&[
+        "convert",
+        "eggplant",
+        "--to",
+        "urdf",
+        "--out",
+        urdf.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&urdf).unwrap().replacen(
+        "velocity=\"0\"",
+        "velocity=\"1e-320\"",
+        1,
+    );
+    let path = write(&dir, "slow.urdf", &text);
+    fails_with(
+        &pickarm(&["info", "--model", &path]),
+        2,
+        "limit velocity 1e-320 is below the smallest accepted 1e-9",
+    );
+}

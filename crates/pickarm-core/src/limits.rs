@@ -117,6 +117,17 @@ pub const MAX_OBJECTIVE_WEIGHT: f64 = 1e6;
 /// about half a minute of solving; a run beyond asks for finer steps instead.
 pub const MAX_SUBSTEP_SOLVES: usize = 2_000_000;
 
+/// Most frames of an animated GIF (simulation time x frames per second): 400 s at
+/// 25 fps.
+pub const MAX_ANIMATION_FRAMES: usize = 10_000;
+
+/// Most boxes among a picking scenario's obstacles (every move is checked against each).
+pub const MAX_OBSTACLE_BOXES: usize = 1000;
+
+/// Smallest joint speed limit a URDF `<limit velocity>` may give (rad/s or m/s), the
+/// trajectory planner's own bound; 0 or absent means "no limit given".
+pub const MIN_URDF_VELOCITY: f64 = 1e-9;
+
 /// One row of [`TABLE`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
@@ -286,6 +297,21 @@ pub const TABLE: &[Limit] = &[
         applies_to: "simulate, crosscheck (steps x pieces of coarse steps)",
     },
     Limit {
+        what: "animation frames",
+        value: "10000",
+        applies_to: "animate, report and demo GIFs (end time x fps)",
+    },
+    Limit {
+        what: "obstacle boxes",
+        value: "1000",
+        applies_to: "scenario [obstacles] boxes",
+    },
+    Limit {
+        what: "smallest URDF velocity limit",
+        value: "1e-9",
+        applies_to: "URDF <limit velocity> (0 or absent: none given)",
+    },
+    Limit {
         what: "redundant-joint samples",
         value: "4096",
         applies_to: "ik --redundant-samples",
@@ -342,6 +368,9 @@ mod tests {
         assert_eq!(find("redundant"), MAX_REDUNDANT_SAMPLES.to_string());
         assert_eq!(find("smallest rate"), format!("{MIN_RATE:e}"));
         assert_eq!(find("in-between"), MAX_SUBSTEP_SOLVES.to_string());
+        assert_eq!(find("animation frames"), MAX_ANIMATION_FRAMES.to_string());
+        assert_eq!(find("obstacle boxes"), MAX_OBSTACLE_BOXES.to_string());
+        assert_eq!(find("smallest URDF"), format!("{MIN_URDF_VELOCITY:e}"));
         assert_eq!(
             find("objective weight"),
             format!("{MAX_OBJECTIVE_WEIGHT:e}")

@@ -270,7 +270,8 @@ fn text(canvas: &mut Canvas, s: &str, x0: i64, y0: i64, scale: i64) {
 /// Number of frames [`render_gif`] writes for `scene` at `fps`.
 pub fn frame_count(scene: &Scene, fps: f64) -> usize {
     match (scene.times.first(), scene.times.last()) {
-        (Some(a), Some(b)) => ((b - a) * fps).floor() as usize + 1,
+        // Saturates for absurd spans (then refused by the frame limit).
+        (Some(a), Some(b)) => (((b - a) * fps).floor() as usize).saturating_add(1),
         _ => 0,
     }
 }
@@ -294,6 +295,21 @@ pub fn render_gif(
     if scene.times.is_empty() || scene.poses.len() != scene.times.len() {
         return Err(crate::error::PostError::Options(
             "scene has no frames".into(),
+        ));
+    }
+    let frames = frame_count(scene, options.fps);
+    let max = pickarm_core::limits::MAX_ANIMATION_FRAMES;
+    if frames > max {
+        return Err(crate::error::PostError::Options(
+            pickarm_core::limits::exceeded(
+                &format!(
+                    "the number of animation frames ({:e} s at {} fps)",
+                    scene.times.last().unwrap_or(&0.0) - scene.times[0],
+                    options.fps
+                ),
+                frames,
+                max,
+            ),
         ));
     }
     let meshes: Vec<Mesh> = scene.bodies.iter().map(|b| body_mesh(b, 20)).collect();

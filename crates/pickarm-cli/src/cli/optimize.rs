@@ -56,9 +56,15 @@ pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
         }
     }
 
+    // No design found that meets the coverage is "no solution" (exit 1), as for IK.
+    let code = if report.optimum.feasible {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
-        return Ok(ExitCode::SUCCESS);
+        return Ok(code);
     }
     let show = |x: &[f64]| {
         names
@@ -99,7 +105,7 @@ pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
         if report.optimum.feasible {
             ""
         } else {
-            " (INFEASIBLE: no design in the bounds meets the coverage)"
+            " (INFEASIBLE: no design the search evaluated meets the coverage; a finer [solver] grid or narrower bounds may find one)"
         }
     );
     println!(
@@ -157,5 +163,5 @@ pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
             );
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(code)
 }

@@ -613,8 +613,23 @@ pub fn parse_scenario_str(
         .is_none_or(|s| *s.get_ref());
     let mut boxes = Vec::new();
     if let Some(o) = ob {
+        let max = crate::limits::MAX_OBSTACLE_BOXES;
+        if o.boxes.len() > max {
+            return Err(loc.at(
+                o.boxes[max].span(),
+                crate::limits::exceeded("the number of obstacle boxes", o.boxes.len(), max),
+            ));
+        }
         for (k, b) in o.boxes.iter().enumerate() {
             let bs = b.get_ref();
+            if let Some(n) = &bs.name {
+                if n.get_ref().trim().is_empty() {
+                    return Err(loc.at(
+                        n.span(),
+                        "box name is empty (leave `name` out for \"box N\")",
+                    ));
+                }
+            }
             let center = c.vec3(Some(&bs.center), "box center")?.map(|v| v * ls);
             let size = c.vec3(Some(&bs.size), "box size")?.map(|v| v * ls);
             if size.iter().any(|v| *v <= 0.0) {

@@ -536,6 +536,15 @@ impl Reader<'_> {
                         );
                     }
                 }
+                let min = crate::limits::MIN_URDF_VELOCITY;
+                if velocity > 0.0 && velocity < min {
+                    return Err(self.err(
+                        l,
+                        format!(
+                            "joint `{name}`: limit velocity {velocity:e} is below the smallest accepted {min:e} (0 means none given)"
+                        ),
+                    ));
+                }
                 Some(UrdfLimit {
                     lower,
                     upper,
