@@ -512,19 +512,15 @@ pub fn parse_scenario_str(
             }
         },
     };
+    // A length or time that may be 0 (speeds and scales are `rate`s, below).
     let num = |v: Option<&Spanned<f64>>,
                what: &str,
                default: f64,
-               scale: f64,
-               allow_zero: bool|
+               scale: f64|
      -> Result<f64, ModelError> {
         match v {
             None => Ok(default),
-            Some(x) => Ok(if allow_zero {
-                c.non_negative(x, what)?
-            } else {
-                c.positive(x, what)?
-            } * scale),
+            Some(x) => Ok(c.non_negative(x, what)? * scale),
         }
     };
     let pre_grasp = num(
@@ -532,7 +528,6 @@ pub fn parse_scenario_str(
         "approach pre_grasp",
         0.08,
         ls,
-        true,
     )?;
     let rate = |v: Option<&Spanned<f64>>, what: &str, default: f64, scale: f64| match v {
         None => Ok(default),
@@ -550,7 +545,6 @@ pub fn parse_scenario_str(
         "approach tolerance",
         0.0,
         asc,
-        true,
     )?;
     if approach_tolerance > std::f64::consts::FRAC_PI_2 {
         return Err(loc.at(
@@ -560,33 +554,24 @@ pub fn parse_scenario_str(
     }
 
     let ts = spec.times.as_ref().map(|t| t.get_ref());
-    let detect = num(
-        ts.and_then(|t| t.detect.as_ref()),
-        "times detect",
-        0.0,
-        1.0,
-        true,
-    )?;
+    let detect = num(ts.and_then(|t| t.detect.as_ref()), "times detect", 0.0, 1.0)?;
     let grip = num(
         ts.and_then(|t| t.grip.as_ref()),
         "times grip",
         DEFAULT_GRIP,
         1.0,
-        true,
     )?;
     let detach = num(
         ts.and_then(|t| t.detach.as_ref()),
         "times detach",
         DEFAULT_DETACH,
         1.0,
-        true,
     )?;
     let release = num(
         ts.and_then(|t| t.release.as_ref()),
         "times release",
         DEFAULT_RELEASE,
         1.0,
-        true,
     )?;
 
     let home_raw = c.finite_list(&spec.home.get_ref().joints, "home joints")?;
@@ -656,7 +641,6 @@ pub fn parse_scenario_str(
         "obstacles gripper_clearance",
         0.06,
         ls,
-        true,
     )?;
 
     let (platform_stops, platform_speed) = match &spec.platform {
