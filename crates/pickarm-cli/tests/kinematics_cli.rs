@@ -113,6 +113,7 @@ fn ik_json_contract_reachable() {
 
 #[test]
 fn ik_unreachable_exits_1_with_json_and_a_reason() {
+    // 2000 mm from the base origin, beyond the 350 + 350 + 180 mm reach bound: proved.
     let o = pickarm(&["ik", "--position", "2000,0,340", "--pitch", "0", "--json"]);
     assert_eq!(o.status.code(), Some(1));
     let v = json(&o);
@@ -120,10 +121,31 @@ fn ik_unreachable_exits_1_with_json_and_a_reason() {
     assert_eq!(v["status"], "unreachable");
     assert_eq!(v["chosen"], Value::Null);
     assert!(v["solutions"].as_array().unwrap().is_empty());
-    // The sentence is in the model's unit: the wrist point (2000 - 180 mm out) lies
-    // 1820 - (350 + 350) = 1120 mm beyond the annulus.
     assert!(
-        v["error"].as_str().unwrap().contains("1120.000 mm outside"),
+        v["error"]
+            .as_str()
+            .unwrap()
+            .contains("2000.0 mm from the base origin, beyond the arm's longest reach of 880.0 mm"),
+        "{}",
+        v["error"]
+    );
+    // Inside the bound: 300 mm out, 800 mm above the shoulder with a horizontal approach
+    // puts the wrist point at (120, 800) mm from the shoulder, sqrt(120^2 + 800^2) - 700
+    // = 108.9 mm beyond the annulus (in the model's unit).
+    // That position is reachable pointing up: the approach is what is impossible.
+    let o = pickarm(&["ik", "--position", "300,0,1140", "--pitch", "0", "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v = json(&o);
+    assert_eq!(
+        (v["reachable"].clone(), v["status"].clone()),
+        (Value::Bool(false), Value::from("approach_impossible"))
+    );
+    let d = 120f64.hypot(800.0) - 700.0;
+    assert!(
+        v["error"]
+            .as_str()
+            .unwrap()
+            .contains(&format!("{d:.1} mm outside")),
         "{}",
         v["error"]
     );
@@ -179,7 +201,31 @@ fn ik_numeric_on_a_6dof_arm() {
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["solver"], "numeric");
-    assert_eq!(v["solutions"].as_array().unwrap().len(), 1);
+    // A position-only goal leaves the 6-DOF arm three joints of freedom: distinct
+    // numeric solutions (at most 4 from the seeded starts, and the one from --from),
+    // each at the target by FK.
+    let sols = v["solutions"].as_array().unwrap();
+    assert!((1..=5).contains(&sols.len()), "{v}");
+    for s in sols {
+        let q: Vec<String> = s["joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.to_string())
+            .collect();
+        let f = json(&pickarm(&[
+            "fk",
+            "--model",
+            "puma560",
+            "--joints",
+            &q.join(","),
+            "--json",
+        ]));
+        for k in 0..3 {
+            let want: f64 = p[k].parse().unwrap();
+            assert!((f["tool"]["position"][k].as_f64().unwrap() - want).abs() < 1e-9);
+        }
+    }
 }
 
 #[test]
@@ -273,16 +319,25 @@ fn unreachable_and_unconverged_targets_are_told_apart() {
     assert_eq!(v["solver"], "analytic");
     assert_eq!(v["reachable"], false);
     assert_eq!(v["status"], "unreachable");
-    // The eggplant arm cannot hold a full pose: the numeric solver fails, which says
-    // nothing about reachability.
-    let o = pickarm(&["ik", "--position", "2000,0,0", "--rpy", "0,90d,0", "--json"]);
+    // The eggplant arm cannot hold most full poses: the numeric search finds none, and
+    // the position alone is reachable, which is said without claiming a proof.
+    let o = pickarm(&[
+        "ik",
+        "--position",
+        "500,0,340",
+        "--rpy",
+        "0,90d,30d",
+        "--json",
+    ]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["solver"], "numeric");
     assert_eq!(v["reachable"], serde_json::Value::Null);
-    assert_eq!(v["status"], "not_converged");
+    assert_eq!(v["status"], "approach_impossible");
     assert!(
-        v["error"].as_str().unwrap().contains("did not converge"),
+        v["error"].as_str().unwrap().contains(
+            "no solution with the requested orientation was found (after 25 numeric starts)"
+        ),
         "{v}"
     );
 }

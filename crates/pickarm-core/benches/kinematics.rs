@@ -92,7 +92,7 @@ fn kinematics(c: &mut Criterion) {
             })
         });
     }
-    // The full request: every solution verified by FK, listed over the joint ranges,
+    // The full request: every solution verified by FK, each configuration listed once,
     // limit-checked, one chosen.
     for name in ["eggplant", "puma560", "ur5"] {
         let model = builtin_model(name).unwrap();
@@ -101,18 +101,14 @@ fn kinematics(c: &mut Criterion) {
             .iter()
             .map(|q| {
                 let p = gripper_pose(&model, q);
+                let orientation = if name == "eggplant" {
+                    OrientationGoal::Approach(p.rotation.column(2).into())
+                } else {
+                    OrientationGoal::Rotation(p.rotation)
+                };
                 IkRequest {
-                    position: p.translation,
-                    orientation: if name == "eggplant" {
-                        OrientationGoal::Approach(p.rotation.column(2).into())
-                    } else {
-                        OrientationGoal::Rotation(p.rotation)
-                    },
-                    from: model.zero_configuration(),
                     method: IkMethod::Auto,
-                    selection: Default::default(),
-                    options: Default::default(),
-                    redundancy: Default::default(),
+                    ..IkRequest::new(&model, p.translation, orientation)
                 }
             })
             .collect();

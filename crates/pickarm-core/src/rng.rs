@@ -39,6 +39,59 @@ impl SplitMix64 {
     }
 }
 
+/// Roberts' R_d low-discrepancy sequence (M. Roberts, "The unreasonable effectiveness
+/// of quasirandom sequences", 2018): the Kronecker sequence `u_n = frac(s + n * alpha)`
+/// in `d` dimensions with `alpha_j = phi_d^-(j+1)`, `phi_d` the positive root of
+/// `x^(d+1) = x + 1`, in 64-bit fixed point (exact, index-addressable, identical on
+/// every platform). The seed picks the shift `s` (a Cranley-Patterson rotation, which
+/// keeps the low discrepancy).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kronecker {
+    step: Vec<u64>,
+    shift: Vec<u64>,
+}
+
+impl Kronecker {
+    /// The sequence in `d` dimensions, shifted by `seed`.
+    pub fn new(d: usize, seed: u64) -> Self {
+        let phi = plastic_root(d);
+        let mut step = Vec::with_capacity(d);
+        let mut a = 1.0;
+        for _ in 0..d {
+            a /= phi;
+            step.push((a * 18_446_744_073_709_551_616.0) as u64);
+        }
+        let mut rng = SplitMix64::new(seed);
+        let shift = (0..d).map(|_| rng.next_u64()).collect();
+        Self { step, shift }
+    }
+
+    /// The fixed-point coordinate `k` of point `index` (`u * 2^64`).
+    #[inline]
+    pub fn fixed(&self, index: u64, k: usize) -> u64 {
+        self.shift[k].wrapping_add(index.wrapping_mul(self.step[k]))
+    }
+
+    /// Coordinate `k` of point `index`, in `[0, 1)` with 53 bits.
+    #[inline]
+    pub fn unit(&self, index: u64, k: usize) -> f64 {
+        (self.fixed(index, k) >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+/// The positive root of `x^(d+1) = x + 1` by Newton's method (`phi_1` is the golden
+/// ratio, `phi_2` the plastic number).
+fn plastic_root(d: usize) -> f64 {
+    let p = (d + 1) as i32;
+    let mut x: f64 = 2.0;
+    for _ in 0..60 {
+        let f = x.powi(p) - x - 1.0;
+        let df = f64::from(p) * x.powi(p - 1) - 1.0;
+        x -= f / df;
+    }
+    x
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

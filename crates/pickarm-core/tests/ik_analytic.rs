@@ -206,15 +206,11 @@ fn limits_are_checked_and_angles_normalised_into_range() {
     let model = eggplant();
     // Target behind the robot: the front branch needs waist = 180 deg (in range, edge)
     // and the back branch waist = 0 with the shoulder folded over beyond +-90 deg.
-    let request = IkRequest {
-        position: Vector3::new(-0.6, 0.0, 0.5),
-        orientation: OrientationGoal::Pitch(0.0),
-        from: vec![0.0; 4],
-        method: Default::default(),
-        selection: Default::default(),
-        options: Default::default(),
-        redundancy: Default::default(),
-    };
+    let request = IkRequest::new(
+        &model,
+        Vector3::new(-0.6, 0.0, 0.5),
+        OrientationGoal::Pitch(0.0),
+    );
     let answer = solve_ik(&model, &request).unwrap();
     assert_eq!(answer.solutions.len(), 4);
     for s in &answer.solutions {
@@ -302,15 +298,7 @@ fn models_outside_the_family_are_refused_with_a_reason() {
 #[test]
 fn vertical_pitch_on_the_waist_axis_is_the_vertical_approach() {
     let model = eggplant();
-    let request = |orientation| IkRequest {
-        position: Vector3::new(0.0, 0.0, 1.22),
-        orientation,
-        from: vec![0.0; 4],
-        method: Default::default(),
-        selection: Default::default(),
-        options: Default::default(),
-        redundancy: Default::default(),
-    };
+    let request = |orientation| IkRequest::new(&model, Vector3::new(0.0, 0.0, 1.22), orientation);
     let up = Vector3::new(0.0, 0.0, 1.0);
     for method in ["analytic", "numeric"] {
         let mut pitch = request(OrientationGoal::Pitch(std::f64::consts::FRAC_PI_2));

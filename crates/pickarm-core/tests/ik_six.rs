@@ -18,13 +18,12 @@ use crate::urdf::fixtures;
 
 fn pose_request(model: &Model, pose: &Pose) -> IkRequest {
     IkRequest {
-        position: pose.translation,
-        orientation: OrientationGoal::Rotation(pose.rotation),
-        from: model.zero_configuration(),
         method: IkMethod::Auto,
-        selection: Default::default(),
-        options: Default::default(),
-        redundancy: Default::default(),
+        ..IkRequest::new(
+            model,
+            pose.translation,
+            OrientationGoal::Rotation(pose.rotation),
+        )
     }
 }
 
@@ -240,7 +239,7 @@ fn panda_is_analytic_with_the_redundant_joint_as_parameter() {
         let q = random_q(&model, &mut rng);
         let target = gripper_pose(&model, &q);
         let mut req = pose_request(&model, &target);
-        req.redundancy = Redundancy::Fixed(q[6]);
+        req.redundancy = Some(Redundancy::Fixed(q[6]));
         let ans = solve_ik(&model, &req).unwrap();
         assert_eq!(ans.solver, SolverUsed::Analytic);
         assert!(
@@ -255,7 +254,7 @@ fn panda_is_analytic_with_the_redundant_joint_as_parameter() {
         }
         // Sampled (the start's q7 among the values): solutions at several values of q7,
         // each exact; at the start q7 = the original, the original is found.
-        req.redundancy = Redundancy::Sampled(8);
+        req.redundancy = Some(Redundancy::Sampled(8));
         req.from = q.clone();
         let ans = solve_ik(&model, &req).unwrap();
         assert_eq!(ans.solver, SolverUsed::Analytic);

@@ -530,33 +530,6 @@ pub fn is_paper_model(model: &Model, mech: &pickarm_core::mbd::Mechanism) -> boo
     parts_same && joints_same && motions_same
 }
 
-/// An IK error in the model's units.
-fn ik_error_text(e: &pickarm_core::kinematics::ik::IkError, ls: f64, lsym: &str) -> String {
-    use pickarm_core::kinematics::ik::IkError;
-    let prec = super::workspace_plots::length_decimals(ls);
-    match e {
-        IkError::Unreachable {
-            kind,
-            distance_outside,
-        } => format!(
-            "target unreachable: {kind}, the wrist point is {:.prec$} {lsym} outside the reachable annulus",
-            distance_outside * ls
-        ),
-        IkError::NotConverged {
-            iterations,
-            starts,
-            position_error,
-            orientation_error,
-            ..
-        } => format!(
-            "numeric IK did not converge: best residual {:.prec$} {lsym}, {:.3} deg after {iterations} iterations from {starts} starts",
-            position_error * ls,
-            orientation_error.to_degrees()
-        ),
-        other => other.to_string(),
-    }
-}
-
 /// Inverse kinematics of sample targets: gripper poses of seeded random configurations
 /// inside the joint limits (so every target is reachable by construction), above the
 /// floor; every solution with its branch and whether it is within the limits.
@@ -604,15 +577,7 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
         }
         found += 1;
         let approach = pose.rotation.column(2).into_owned();
-        let request = IkRequest {
-            position: pose.translation,
-            orientation: OrientationGoal::Approach(approach),
-            from: model.zero_configuration(),
-            method: Default::default(),
-            selection: Default::default(),
-            options: Default::default(),
-            redundancy: Default::default(),
-        };
+        let request = IkRequest::new(model, pose.translation, OrientationGoal::Approach(approach));
         let p = pose.translation * ls;
         blocks.push(Block::Paragraph(format!(
             "Target {found} at [{}, {}, {}] {lsym}, approach [{}, {}, {}] (from q = [{}]):",
@@ -686,7 +651,7 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
             }),
             Err(e) => blocks.push(Block::Paragraph(format!(
                 "No solution: {}.",
-                ik_error_text(&e, ls, lsym)
+                pickarm_core::kinematics::describe_ik_error(model, &e)
             ))),
         }
     }

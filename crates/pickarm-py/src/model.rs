@@ -19,7 +19,7 @@ use pickarm_core::spatial::{Pose, rotation_from_rpy};
 use pickarm_core::workspace::{
     Approach, ApproachRequirement, CoverageSummary, DexterityOptions, WorkspaceError,
     WorkspaceOptions, WorkspaceReport, compute_coverage, compute_dexterity, compute_workspace,
-    load_zone, solve_ik_within, zone_requirement,
+    load_zone, zone_requirement,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
@@ -114,12 +114,6 @@ pub struct PyModel {
     pub warnings: Vec<String>,
 }
 
-/// The IK arguments of `ik` and `ik_report`, checked.
-struct IkArgs {
-    request: IkRequest,
-    tolerance: f64,
-}
-
 impl PyModel {
     fn n_joints(&self) -> usize {
         self.model.dof()
@@ -129,6 +123,9 @@ impl PyModel {
         arrays::vector(py, q, self.n_joints(), name)
     }
 
+    /// The request of `ik` / `ik_report`: the arrays parsed (finite, of their length);
+    /// everything else is checked by [`IkRequest::validate`] when it is solved, as for
+    /// the CLI.
     #[allow(clippy::too_many_arguments)]
     fn ik_args(
         &self,
@@ -145,21 +142,11 @@ impl PyModel {
         seed: u64,
         approach_tolerance: f64,
         redundant: Option<f64>,
-        redundant_samples: usize,
-    ) -> PyResult<IkArgs> {
+        redundant_samples: Option<usize>,
+        turns: bool,
+    ) -> PyResult<IkRequest> {
         let dof = self.n_joints();
         let position = arrays::finite_vector(py, position, 3, "position")?;
-        let max = pickarm_core::limits::MAX_LENGTH;
-        if let Some(x) = position.iter().find(|x| x.abs() > max) {
-            return Err(value_error(format!(
-                "position: {}",
-                pickarm_core::limits::exceeded(
-                    "a coordinate",
-                    format!("{x:e} m"),
-                    format!("{max:e} m (1000 km)")
-                )
-            )));
-        }
         let given = [approach.is_some(), rpy.is_some(), pitch.is_some()];
         if given.iter().filter(|g| **g).count() > 1 {
             return Err(value_error(
@@ -167,15 +154,10 @@ impl PyModel {
             ));
         }
         let orientation = if let Some(a) = approach {
-            let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
-            match pickarm_core::spatial::unit_direction(&v) {
-                Some(u) => OrientationGoal::Approach(u),
-                None => return Err(value_error("approach: the vector has zero length")),
-            }
+            OrientationGoal::Approach(Vector3::from_column_slice(&arrays::finite_vector(
+                py, a, 3, "approach",
+            )?))
         } else if let Some(p) = pitch {
-            if !p.is_finite() {
-                return Err(value_error(format!("pitch: {p} is not a finite number")));
-            }
             OrientationGoal::Pitch(p)
         } else if let Some(r) = rpy {
             let r = arrays::finite_vector(py, r, 3, "rpy")?;
@@ -183,44 +165,22 @@ impl PyModel {
         } else {
             OrientationGoal::Free
         };
-        if !(approach_tolerance.is_finite()
-            && (0.0..=std::f64::consts::PI).contains(&approach_tolerance))
-        {
-            return Err(value_error(format!(
-                "approach_tolerance: must be 0 to pi rad, got {approach_tolerance}"
-            )));
-        }
-        if approach_tolerance > 0.0 && approach.is_none() && pitch.is_none() {
-            return Err(value_error(
-                "approach_tolerance needs approach or pitch (a cone around that approach)",
-            ));
-        }
         let from = match start {
             Some(s) => arrays::finite_vector(py, s, dof, "start")?,
             None => self.model.zero_configuration(),
         };
+        let weights = match weights {
+            None => None,
+            Some(w) => Some(arrays::finite_vector(py, w, dof, "weights")?),
+        };
         let selection = match select {
-            "nearest" => {
-                let w = match weights {
-                    None => None,
-                    Some(w) => {
-                        let w = arrays::finite_vector(py, w, dof, "weights")?;
-                        if let Some(x) = w.iter().find(|x| **x < 0.0) {
-                            return Err(value_error(format!("weights: `{x}` is negative")));
-                        }
-                        Some(w)
-                    }
-                };
-                Selection::Nearest(w)
+            "nearest" => Selection::Nearest(weights),
+            "shortest" if weights.is_some() => {
+                return Err(value_error(
+                    "weights: the weights are for select=\"nearest\"",
+                ));
             }
-            "shortest" => {
-                if !(default_speed.is_finite() && default_speed > 0.0) {
-                    return Err(value_error(format!(
-                        "default_speed: must be positive, got {default_speed}"
-                    )));
-                }
-                Selection::Shortest(default_speed)
-            }
+            "shortest" => Selection::Shortest(default_speed),
             other => {
                 return Err(value_error(format!(
                     "select: expected \"nearest\" or \"shortest\", got {other:?}"
@@ -237,37 +197,32 @@ impl PyModel {
                 )));
             }
         };
-        let redundancy = match redundant {
-            Some(v) if v.is_finite() => Redundancy::Fixed(v),
-            Some(v) => {
-                return Err(value_error(format!(
-                    "redundant: {v} is not a finite number"
-                )));
+        let redundancy = match (redundant, redundant_samples) {
+            (Some(_), Some(_)) => {
+                return Err(value_error(
+                    "give at most one of redundant and redundant_samples",
+                ));
             }
-            None => {
-                let max = pickarm_core::limits::MAX_REDUNDANT_SAMPLES;
-                if !(1..=max).contains(&redundant_samples) {
-                    return Err(value_error(format!(
-                        "redundant_samples: must be 1 to {max}, got {redundant_samples}"
-                    )));
-                }
-                Redundancy::Sampled(redundant_samples)
-            }
+            (Some(v), None) => Some(Redundancy::Fixed(v)),
+            (None, Some(n)) => Some(Redundancy::Sampled(n)),
+            (None, None) => None,
         };
-        Ok(IkArgs {
-            request: IkRequest {
-                position: Vector3::from_column_slice(&position),
-                orientation,
-                from,
-                method,
-                selection,
-                options: IkOptions {
-                    seed,
-                    ..IkOptions::default()
-                },
-                redundancy,
-            },
+        Ok(IkRequest {
             tolerance: approach_tolerance,
+            from,
+            method,
+            selection,
+            options: IkOptions {
+                seed,
+                ..IkOptions::default()
+            },
+            redundancy,
+            turns,
+            ..IkRequest::new(
+                &self.model,
+                Vector3::from_column_slice(&position),
+                orientation,
+            )
         })
     }
 
@@ -276,7 +231,7 @@ impl PyModel {
     fn solve(
         &self,
         py: Python<'_>,
-        args: &IkArgs,
+        request: &IkRequest,
     ) -> PyResult<(
         Result<pickarm_core::kinematics::ik::IkAnswer, IkError>,
         IkReport,
@@ -285,12 +240,8 @@ impl PyModel {
         let (result, report) = py
             .detach(|| {
                 guarded(|| {
-                    let result = if args.tolerance > 0.0 {
-                        solve_ik_within(model, &args.request, args.tolerance)
-                    } else {
-                        solve_ik(model, &args.request)
-                    };
-                    let report = ik_report(model, &args.request, &result);
+                    let result = solve_ik(model, request);
+                    let report = ik_report(model, request, &result);
                     (result, report)
                 })
             })
@@ -299,6 +250,7 @@ impl PyModel {
             e @ (IkError::WrongJointCount { .. }
             | IkError::NotInFamily { .. }
             | IkError::ZeroApproach
+            | IkError::BadRequest { .. }
             | IkError::BadTarget { .. }),
         ) = &result
         {
@@ -656,7 +608,7 @@ impl PyModel {
 
     /// ik(position, approach=None, rpy=None, pitch=None, all=True, *, start=None,
     /// select="nearest", weights=None, default_speed=1.0, method="auto", seed=DEFAULT_SEED,
-    /// approach_tolerance=0.0, redundant=None, redundant_samples=16) -> list[dict]
+    /// approach_tolerance=0.0, redundant=None, redundant_samples=None, turns=False) -> list[dict]
     ///
     /// Joint values that put the gripper centre at ``position`` (m, world), with at most
     /// one of: ``approach`` (gripper z axis, world), ``pitch`` (rad above the horizontal,
@@ -669,9 +621,11 @@ impl PyModel {
     /// with ``all=False`` only the chosen one. Raises ``Unreachable`` (``.report`` the
     /// full ``ik --json`` dictionary) when there is no solution (or, with
     /// ``all=False``, none within the joint limits); ``ValueError`` for bad arguments.
-    /// ``start`` is the current configuration (default zeros); ``approach_tolerance``
-    /// (rad) accepts any approach within that cone.
-    #[pyo3(signature = (position, approach = None, rpy = None, pitch = None, all = true, *, start = None, select = "nearest", weights = None, default_speed = 1.0, method = "auto", seed = pickarm_core::rng::DEFAULT_SEED, approach_tolerance = 0.0, redundant = None, redundant_samples = 16))]
+    /// ``start`` is the current configuration (default zeros): it chooses among the
+    /// solutions, never whether there is one; ``approach_tolerance`` (rad) accepts any
+    /// approach within that cone; ``turns=True`` adds each solution's whole-turn copies
+    /// within the joint ranges (``"turns"``). Each distinct configuration is listed once.
+    #[pyo3(signature = (position, approach = None, rpy = None, pitch = None, all = true, *, start = None, select = "nearest", weights = None, default_speed = 1.0, method = "auto", seed = pickarm_core::rng::DEFAULT_SEED, approach_tolerance = 0.0, redundant = None, redundant_samples = None, turns = false))]
     #[allow(clippy::too_many_arguments)]
     fn ik<'py>(
         &self,
@@ -689,7 +643,8 @@ impl PyModel {
         seed: u64,
         approach_tolerance: f64,
         redundant: Option<f64>,
-        redundant_samples: usize,
+        redundant_samples: Option<usize>,
+        turns: bool,
     ) -> PyResult<Bound<'py, PyList>> {
         let args = self.ik_args(
             py,
@@ -706,6 +661,7 @@ impl PyModel {
             approach_tolerance,
             redundant,
             redundant_samples,
+            turns,
         )?;
         let (result, report) = self.solve(py, &args)?;
         let answer = match &result {
@@ -747,7 +703,7 @@ impl PyModel {
     /// The dictionary of ``pickarm ik --json`` (``kinematics::IkReport``) for the same
     /// arguments as ``ik``; an unreachable target is not an exception here
     /// (``"reachable": False``, ``"status": "unreachable"``, ``"error"``).
-    #[pyo3(signature = (position, approach = None, rpy = None, pitch = None, *, start = None, select = "nearest", weights = None, default_speed = 1.0, method = "auto", seed = pickarm_core::rng::DEFAULT_SEED, approach_tolerance = 0.0, redundant = None, redundant_samples = 16))]
+    #[pyo3(signature = (position, approach = None, rpy = None, pitch = None, *, start = None, select = "nearest", weights = None, default_speed = 1.0, method = "auto", seed = pickarm_core::rng::DEFAULT_SEED, approach_tolerance = 0.0, redundant = None, redundant_samples = None, turns = false))]
     #[allow(clippy::too_many_arguments)]
     fn ik_report<'py>(
         &self,
@@ -764,7 +720,8 @@ impl PyModel {
         seed: u64,
         approach_tolerance: f64,
         redundant: Option<f64>,
-        redundant_samples: usize,
+        redundant_samples: Option<usize>,
+        turns: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let args = self.ik_args(
             py,
@@ -781,6 +738,7 @@ impl PyModel {
             approach_tolerance,
             redundant,
             redundant_samples,
+            turns,
         )?;
         let (_, report) = self.solve(py, &args)?;
         report_to_dict(py, &report)

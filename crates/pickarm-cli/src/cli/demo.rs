@@ -75,13 +75,8 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
         position.z * ls
     );
     let request = IkRequest {
-        position,
-        orientation: OrientationGoal::Pitch(0.0),
         from: q0,
-        method: Default::default(),
-        selection: Default::default(),
-        options: Default::default(),
-        redundancy: Default::default(),
+        ..IkRequest::new(&model, position, OrientationGoal::Pitch(0.0))
     };
     match solve_ik(&model, &request) {
         Ok(answer) => {

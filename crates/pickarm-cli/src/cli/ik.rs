@@ -56,15 +56,20 @@ pub struct IkArgs {
     /// default: sample it (`--redundant-samples`).
     #[arg(long, allow_hyphen_values = true)]
     redundant: Option<String>,
-    /// 7-DOF arms: how many values of the redundant joint to sample over its range.
-    #[arg(long, default_value_t = 16, allow_negative_numbers = true, value_parser = super::common::redundant_samples)]
-    redundant_samples: usize,
+    /// 7-DOF arms: how many values of the redundant joint to sample over its range
+    /// (default 16).
+    #[arg(long, allow_negative_numbers = true, value_parser = super::common::redundant_samples, conflicts_with = "redundant")]
+    redundant_samples: Option<usize>,
     /// Current configuration (joint values as for `fk`); default all zero.
     #[arg(long, allow_hyphen_values = true)]
     from: Option<String>,
     /// Print every solution, not only the chosen one.
     #[arg(long)]
     all: bool,
+    /// Also list each solution's copies by whole turns of joints whose range spans more
+    /// than a turn (the same configuration, other joint values); JSON `"turns"`.
+    #[arg(long)]
+    turns: bool,
     /// Selection rule.
     #[arg(long, value_enum, default_value = "nearest")]
     select: SelectArg,
@@ -81,8 +86,9 @@ pub struct IkArgs {
     #[arg(long, default_value_t = pickarm_core::rng::DEFAULT_SEED, allow_negative_numbers = true, value_parser = super::common::seed)]
     seed: u64,
     /// Accept any approach within this angle (degrees) of the requested one (`--approach`
-    /// or `--pitch`): the numeric solver searches the cone, and each solution is checked
-    /// by forward kinematics to lie within it. Default 0 (the exact approach).
+    /// or `--pitch`): the cone is searched as a cone (the closed forms at the in-plane
+    /// directions or rolls within it, then the numeric solver), and each solution is
+    /// checked by forward kinematics to lie within it. Default 0 (the exact approach).
     #[arg(long, value_name = "DEG", default_value_t = 0.0, allow_negative_numbers = true, value_parser = super::common::tolerance_degrees)]
     approach_tolerance: f64,
     /// Print JSON instead of text.
@@ -93,17 +99,16 @@ pub struct IkArgs {
 /// Runs `pickarm ik`.
 pub fn run(args: &IkArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
-    if args.approach_tolerance > 0.0 && args.approach.is_none() && args.pitch.is_none() {
-        bail!("--approach-tolerance needs --approach or --pitch (a cone around that approach)");
-    }
     let request = build_request(&model, args)?;
-    let result = if args.approach_tolerance > 0.0 {
-        let tolerance = args.approach_tolerance.to_radians();
-        pickarm_core::workspace::solve_ik_within(&model, &request, tolerance)
-    } else {
-        solve_ik(&model, &request)
-    };
-    if let Err(e @ (IkError::WrongJointCount { .. } | IkError::NotInFamily { .. })) = &result {
+    let result = solve_ik(&model, &request);
+    if let Err(
+        e @ (IkError::WrongJointCount { .. }
+        | IkError::NotInFamily { .. }
+        | IkError::BadRequest { .. }
+        | IkError::BadTarget { .. }
+        | IkError::ZeroApproach),
+    ) = &result
+    {
         bail!(e.clone());
     }
     if args.json {
@@ -131,14 +136,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
 fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
     let position = parse_position(model, &args.position, "--position")?;
     let orientation = if let Some(a) = &args.approach {
-        let v = parse_vector(a, "--approach")?;
-        if v.norm().is_nan() || v.norm() <= 0.0 {
-            bail!("--approach: the vector has zero length");
-        }
-        match pickarm_core::spatial::unit_direction(&v) {
-            Some(u) => OrientationGoal::Approach(u),
-            None => bail!("--approach: the vector has no direction (`{a}`)"),
-        }
+        OrientationGoal::Approach(parse_vector(a, "--approach")?)
     } else if let Some(p) = &args.pitch {
         OrientationGoal::Pitch(parse_number(p, true, "--pitch")?)
     } else if let Some(r) = &args.rpy {
@@ -155,59 +153,46 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         Some(f) => parse_joints(model, f, "--from")?,
         None => model.zero_configuration(),
     };
-    let selection = match args.select {
-        SelectArg::Nearest => {
-            let w = match &args.weights {
-                None => None,
-                Some(w) => {
-                    let items = parse_list(w, model.dof(), "--weights")?;
-                    let mut v = Vec::new();
-                    for s in &items {
-                        let x = parse_number(s, false, "--weights")?;
-                        if x < 0.0 {
-                            bail!("--weights: `{s}` is negative");
-                        }
-                        v.push(x);
-                    }
-                    Some(v)
-                }
-            };
-            Selection::Nearest(w)
-        }
-        SelectArg::Shortest => {
-            if args.default_speed.is_nan() || args.default_speed <= 0.0 {
-                bail!("--default-speed must be positive");
+    let weights = match &args.weights {
+        None => None,
+        Some(w) => {
+            let items = parse_list(w, model.dof(), "--weights")?;
+            let mut v = Vec::new();
+            for s in &items {
+                v.push(parse_number(s, false, "--weights")?);
             }
-            Selection::Shortest(args.default_speed)
+            Some(v)
         }
+    };
+    let selection = match args.select {
+        SelectArg::Nearest => Selection::Nearest(weights),
+        SelectArg::Shortest if weights.is_some() => {
+            bail!("--weights: the weights are for `--select nearest`")
+        }
+        SelectArg::Shortest => Selection::Shortest(args.default_speed),
     };
     let method = match args.method {
         MethodArg::Auto => IkMethod::Auto,
         MethodArg::Analytic => IkMethod::Analytic,
         MethodArg::Numeric => IkMethod::Numeric,
     };
-    let options = IkOptions {
-        seed: args.seed,
-        ..IkOptions::default()
-    };
-    let redundancy = match &args.redundant {
-        Some(v) => Redundancy::Fixed(parse_number(v, true, "--redundant")?),
-        None => {
-            let max = pickarm_core::limits::MAX_REDUNDANT_SAMPLES;
-            if args.redundant_samples == 0 || args.redundant_samples > max {
-                bail!("--redundant-samples must be 1 to {max}");
-            }
-            Redundancy::Sampled(args.redundant_samples)
-        }
+    let redundancy = match (&args.redundant, args.redundant_samples) {
+        (Some(v), _) => Some(Redundancy::Fixed(parse_number(v, true, "--redundant")?)),
+        (None, Some(n)) => Some(Redundancy::Sampled(n)),
+        (None, None) => None,
     };
     Ok(IkRequest {
-        position,
-        orientation,
+        tolerance: args.approach_tolerance.to_radians(),
         from,
         method,
         selection,
-        options,
+        options: IkOptions {
+            seed: args.seed,
+            ..IkOptions::default()
+        },
         redundancy,
+        turns: args.turns,
+        ..IkRequest::new(model, position, orientation)
     })
 }
 
@@ -217,6 +202,7 @@ pub fn print_answer(model: &Model, answer: &IkAnswer, all: bool) {
         SolverUsed::Analytic => "analytic",
         SolverUsed::Numeric => "numeric",
     };
+    let units = model.display_units();
     println!("{} solution(s) ({solver})", answer.solutions.len());
     if let Some(n) = &answer.note {
         println!("  {n}");
@@ -232,6 +218,12 @@ pub fn print_answer(model: &Model, answer: &IkAnswer, all: bool) {
         }
         if let Some(v) = s.redundant {
             branch.push_str(&format!(", redundant joint at {v:.4} rad"));
+        }
+        if s.deviation > 0.0 {
+            branch.push_str(&format!(
+                ", approach {} off",
+                units.angle.format(s.deviation)
+            ));
         }
         let joints: Vec<String> = (0..s.joints.len())
             .map(|k| joint_display(model, k, s.joints[k]))
@@ -257,5 +249,14 @@ pub fn print_answer(model: &Model, answer: &IkAnswer, all: bool) {
             if chosen { " CHOSEN" } else { "" },
             joints.join(", ")
         );
+        for copy in &s.turns {
+            let joints: Vec<String> = (0..copy.len())
+                .map(|k| joint_display(model, k, copy[k]))
+                .collect();
+            println!(
+                "      same configuration by whole turns: {}",
+                joints.join(", ")
+            );
+        }
     }
 }

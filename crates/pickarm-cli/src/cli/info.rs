@@ -200,7 +200,7 @@ pub fn describe(model: &Model, info: &ModelInfo) -> String {
         trim_num(model.reach_bound() * ls)
     );
     let family = match &info.analytic_family {
-        Some(f) => format!("yes, {f}: closed form, up to 4 solutions"),
+        Some(f) => format!("yes, {f} (closed form)"),
         None => format!(
             "no ({}); numeric IK is used",
             info.analytic_reason.as_deref().unwrap_or("")

@@ -23,6 +23,9 @@ pub struct KinematicsData {
     pub(crate) step: Vec<f64>,
     pub(crate) normal: Vec<f64>,
     pub(crate) rhs: Vec<f64>,
+    /// The normal equations with the joints frozen at their limits removed.
+    pub(crate) normal_work: Vec<f64>,
+    pub(crate) rhs_work: Vec<f64>,
 }
 
 impl KinematicsData {
@@ -40,6 +43,8 @@ impl KinematicsData {
             step: vec![0.0; n],
             normal: vec![0.0; n * n],
             rhs: vec![0.0; n],
+            normal_work: vec![0.0; n * n],
+            rhs_work: vec![0.0; n],
         }
     }
 

@@ -57,10 +57,12 @@ pub enum IkStatus {
     Solved,
     /// Solutions exist, none within the joint limits.
     OutsideLimits,
-    /// The target is out of reach (proved by the closed form).
+    /// The target is out of reach (proved: beyond the reach bound, or by a closed form).
     Unreachable,
-    /// The numeric solver did not converge: reachability unknown.
-    NotConverged,
+    /// The position is reachable within the limits, but not with the approach.
+    ApproachImpossible,
+    /// The search found no solution after its starts: reachability unknown.
+    NotFound,
     /// Another error (see [`IkReport::error`]).
     Failed,
 }
@@ -108,8 +110,14 @@ pub struct IkSolutionReport {
     pub redundant: Option<f64>,
     /// Gripper position error by forward kinematics (m).
     pub position_error: f64,
-    /// Gripper orientation error (rad).
+    /// Gripper orientation error (rad; beyond the cone for an approach cone).
     pub orientation_error: f64,
+    /// Angle of the approach from the requested one (rad; 0 for free and full-pose goals).
+    pub deviation: f64,
+    /// The other joint values of this configuration within the joint ranges (whole-turn
+    /// copies), when asked for (`--turns`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub turns: Option<Vec<Vec<f64>>>,
 }
 
 /// The outcome of an IK request in report form: what `pickarm ik --json` prints. SI
@@ -122,7 +130,8 @@ pub struct IkReport {
     /// The model's length unit, a display hint (the numbers are SI).
     pub length_unit: &'static str,
     /// `true` when solutions exist (in limits or not), `false` when the target is
-    /// proved out of reach, `null` when unknown (the numeric solver did not converge).
+    /// proved out of reach with its approach, `null` when unknown (nothing found, not
+    /// proved).
     pub reachable: Option<bool>,
     /// How the request ended.
     pub status: IkStatus,
@@ -172,6 +181,8 @@ pub fn ik_report(
                 redundant: s.redundant,
                 position_error: s.position_error,
                 orientation_error: s.orientation_error,
+                deviation: s.deviation,
+                turns: request.turns.then(|| s.turns.clone()),
             })
             .collect()
     });
@@ -179,9 +190,18 @@ pub fn ik_report(
     let (reachable, status) = match error {
         None if chosen.is_some() => (Some(true), IkStatus::Solved),
         None => (Some(true), IkStatus::OutsideLimits),
-        Some(e) if e.is_unreachable() => (Some(false), IkStatus::Unreachable),
-        Some(ik::IkError::NotConverged { .. }) => (None, IkStatus::NotConverged),
-        Some(_) => (None, IkStatus::Failed),
+        Some(e) => {
+            let proved = e.is_unreachable().then_some(false);
+            match e.unreached() {
+                Some(ik::Unreached::OutOfReach | ik::Unreached::TooClose) => {
+                    (Some(false), IkStatus::Unreachable)
+                }
+                Some(ik::Unreached::ApproachImpossible) => (proved, IkStatus::ApproachImpossible),
+                Some(ik::Unreached::JointLimit) => (None, IkStatus::OutsideLimits),
+                Some(ik::Unreached::NotFound) => (None, IkStatus::NotFound),
+                None => (None, IkStatus::Failed),
+            }
+        }
     };
     IkReport {
         model: model.name().to_string(),
@@ -197,17 +217,33 @@ pub fn ik_report(
 }
 
 /// The IK error as a sentence with lengths in the model's unit (the error's own
-/// `Display` speaks SI).
+/// `Display` speaks SI): the one wording `ik`, `pick`, coverage and the report use.
 pub fn describe_ik_error(model: &crate::model::Model, e: &ik::IkError) -> String {
     let u = model.display_units().length;
     let (ls, lsym) = (u.from_si(), u.symbol());
+    let len = |v: f64| u.format(v);
     match e {
         ik::IkError::Unreachable {
             kind,
             distance_outside,
         } => format!(
-            "target unreachable: {kind}, the wrist point is {:.3} {lsym} outside the reachable annulus",
-            distance_outside * ls
+            "target unreachable: {kind}, the wrist point is {} outside the reachable annulus",
+            len(*distance_outside)
+        ),
+        ik::IkError::OutOfReach { distance, bound } => format!(
+            "target out of reach: {} from the base origin, beyond the arm's longest reach of {}",
+            len(*distance),
+            len(*bound)
+        ),
+        ik::IkError::NotFound {
+            starts,
+            position_error,
+            orientation_error,
+            ..
+        } => format!(
+            "no solution found after {starts} numeric starts (best residual {:.3e} {lsym}, {:.3} deg); the target may still be reachable",
+            position_error * ls,
+            orientation_error.to_degrees()
         ),
         ik::IkError::NotConverged {
             iterations,
@@ -229,15 +265,8 @@ mod report_tests {
     use nalgebra::Vector3;
 
     fn request(position: Vector3<f64>) -> IkRequest {
-        IkRequest {
-            position,
-            orientation: OrientationGoal::Pitch(0.0),
-            from: vec![0.0; 4],
-            method: Default::default(),
-            selection: Default::default(),
-            options: Default::default(),
-            redundancy: Default::default(),
-        }
+        let model = crate::model::builtin_model("eggplant").unwrap();
+        IkRequest::new(&model, position, OrientationGoal::Pitch(0.0))
     }
 
     #[test]
@@ -276,8 +305,8 @@ mod report_tests {
     #[test]
     fn ik_report_of_failures_says_why() {
         let model = crate::model::builtin_model("eggplant").unwrap();
-        // 2 m out at the shoulder's height: the wrist point (2 - 0.18 m out) is
-        // 1.82 - 0.70 = 1.12 m beyond the annulus of the 350 + 350 mm arm.
+        // 2 m out at the shoulder's height: 2 m from the base origin (on the shoulder
+        // axis), beyond the reach bound 0.35 + 0.35 + 0.18 = 0.88 m: proved.
         let req = request(Vector3::new(2.0, 0.0, 0.34));
         let result = solve_ik(&model, &req);
         let r = ik_report(&model, &req, &result);
@@ -288,22 +317,41 @@ mod report_tests {
         assert!(r.solutions.is_empty() && r.chosen.is_none());
         let e = r.error.as_deref().unwrap();
         assert!(
-            e.contains("1120.000 mm outside the reachable annulus"),
+            e.contains(
+                "2000.0 mm from the base origin, beyond the arm's longest reach of 880.0 mm"
+            ),
             "{e}"
         );
-        // A numeric failure leaves reachability unknown.
-        let not_converged = Err(IkError::NotConverged {
+        // Inside the bound, beyond the annulus: 0.3 m out and 0.8 m above the shoulder
+        // with a horizontal approach puts the wrist point at (0.12, 0.8) m from the
+        // shoulder, 0.8090 - 0.70 = 0.1090 m outside the 350 + 350 mm arm's annulus.
+        // Pointing up the arm gets there: the approach is impossible (proved), the
+        // position is not.
+        let req = request(Vector3::new(0.3, 0.0, 1.14));
+        let r = ik_report(&model, &req, &solve_ik(&model, &req));
+        assert_eq!(
+            (r.reachable, r.status),
+            (Some(false), IkStatus::ApproachImpossible)
+        );
+        let e = r.error.as_deref().unwrap();
+        let d = (0.12f64.hypot(0.8) - 0.70) * 1e3;
+        assert!(e.contains(&format!("{d:.1} mm outside the reachable annulus; the position alone is reachable within the joint limits")), "{e}");
+        // A search that finds nothing leaves reachability unknown.
+        let not_found = Err(IkError::NotFound {
             iterations: 100,
             starts: 8,
             position_error: 0.002,
             orientation_error: 0.1,
         });
-        let r = ik_report(&model, &req, &not_converged);
-        assert_eq!((r.reachable, r.status), (None, IkStatus::NotConverged));
+        let r = ik_report(&model, &req, &not_found);
+        assert_eq!((r.reachable, r.status), (None, IkStatus::NotFound));
         let e = r.error.unwrap();
-        assert!(e.contains("best residual 2.000e0 mm"), "{e}");
-        let v = serde_json::to_value(ik_report(&model, &req, &not_converged)).unwrap();
+        assert!(
+            e.contains("no solution found after 8 numeric starts (best residual 2.000e0 mm"),
+            "{e}"
+        );
+        let v = serde_json::to_value(ik_report(&model, &req, &not_found)).unwrap();
         assert_eq!(v["reachable"], serde_json::Value::Null);
-        assert_eq!(v["status"], "not_converged");
+        assert_eq!(v["status"], "not_found");
     }
 }

@@ -13,7 +13,7 @@ use super::robot::{Joint, JointKind, Kernel, Model, ModelFormat};
 use super::spec::{FrameSpec, ModelSpec, UnitsSpec};
 use super::units::{AngleUnit, DisplayUnits, LengthUnit};
 use super::urdf::{UrdfOptions, load_urdf_str};
-use crate::kinematics::ik::{ArmGeometry, RedundantJoint, SixGeometry};
+use crate::kinematics::ik::{ArmGeometry, LockedJoint, RedundantJoint, SixGeometry};
 use crate::spatial::Pose;
 
 /// Parses model-file text into a spec (no checks beyond the schema).
@@ -584,9 +584,17 @@ pub(crate) fn assemble_model(p: ModelParts) -> Model {
             Err(_) => Kernel::Chain,
         },
     };
+    let mut locked = None;
     let (arm, six, redundant, arm_reason) = match p.joints.len() {
         4 => match ArmGeometry::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
             Ok(g) => (Some(g), None, None, String::new()),
+            Err(reason) => (None, None, None, reason),
+        },
+        5 => match LockedJoint::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
+            Ok(l) => {
+                locked = Some(l);
+                (None, None, None, String::new())
+            }
             Err(reason) => (None, None, None, reason),
         },
         6 => match SixGeometry::classify(&p.world_from_base, &p.joints, &p.last_from_gripper) {
@@ -601,7 +609,7 @@ pub(crate) fn assemble_model(p: ModelParts) -> Model {
             None,
             None,
             None,
-            format!("it has {n} joints; the closed forms are for 4-, 6- and 7-joint arms"),
+            format!("it has {n} joints; the closed forms are for 4- to 7-joint arms"),
         ),
     };
     Model {
@@ -618,6 +626,7 @@ pub(crate) fn assemble_model(p: ModelParts) -> Model {
         arm,
         six,
         redundant,
+        locked,
         arm_reason,
         display: p.display,
     }

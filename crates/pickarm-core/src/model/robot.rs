@@ -3,7 +3,7 @@ use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use super::body::Body;
 use super::dh::DhTable;
 use super::units::DisplayUnits;
-use crate::kinematics::ik::{ArmGeometry, RedundantJoint, SixGeometry};
+use crate::kinematics::ik::{ArmGeometry, LockedJoint, RedundantJoint, SixGeometry};
 use crate::spatial::Pose;
 
 /// Revolute or prismatic.
@@ -193,6 +193,8 @@ pub struct Model {
     pub(crate) arm: Option<ArmGeometry>,
     pub(crate) six: Option<SixGeometry>,
     pub(crate) redundant: Option<RedundantJoint>,
+    /// A 5-DOF arm that is the 4-DOF family with one joint held.
+    pub(crate) locked: Option<LockedJoint>,
     pub(crate) arm_reason: String,
     pub(crate) display: DisplayUnits,
 }
@@ -270,20 +272,39 @@ impl Model {
     pub fn redundant_joint(&self) -> Option<&RedundantJoint> {
         self.redundant.as_ref()
     }
+    /// For a 5-DOF arm: the joint whose holding leaves the 4-DOF closed form (a lift, a
+    /// wrist roll), solved at sampled values of it.
+    pub fn locked_joint(&self) -> Option<&LockedJoint> {
+        self.locked.as_ref()
+    }
     /// Why no closed-form inverse kinematics applies (empty when one does).
     pub fn analytic_reason(&self) -> &str {
         &self.arm_reason
     }
-    /// A short name of the closed form that applies, if any.
+    /// A short name of the closed form that applies, if any, with how many solutions it
+    /// gives.
     pub fn analytic_family(&self) -> Option<String> {
         if self.arm.is_some() {
-            Some("waist-shoulder-elbow-wrist (4-DOF)".into())
+            Some("waist-shoulder-elbow-wrist (4-DOF), up to 4 solutions".into())
         } else if let Some(g) = &self.six {
-            Some(format!("6R, {}", g.family().describe()))
+            Some(format!("6R, {}, up to 8 solutions", g.family().describe()))
+        } else if let Some(l) = &self.locked {
+            Some(if l.free_roll {
+                format!(
+                    "waist-shoulder-elbow-wrist (4-DOF) with `{}` a roll about the approach, up to 4 solutions",
+                    self.joints[l.joint].name
+                )
+            } else {
+                format!(
+                    "waist-shoulder-elbow-wrist (4-DOF) at {} sampled values of `{}`, up to 4 solutions at each",
+                    crate::kinematics::ik::HELD_SAMPLES,
+                    self.joints[l.joint].name
+                )
+            })
         } else {
             self.redundant.as_ref().map(|r| {
                 format!(
-                    "7R with joint `{}` as the redundancy parameter ({})",
+                    "7R with joint `{}` as the redundancy parameter ({}), up to 8 solutions at each of its values",
                     self.joints[r.joint].name,
                     r.family.describe()
                 )

@@ -44,6 +44,37 @@ impl LengthUnit {
             Self::Metre => "m",
         }
     }
+
+    /// Decimals that show a length to 0.1 mm in this unit: 1 for mm, 4 for m.
+    pub fn decimals(self) -> usize {
+        match self {
+            Self::Millimetre => 1,
+            Self::Metre => 4,
+        }
+    }
+
+    /// The length `v` (m) in this unit to 0.1 mm, with the symbol: `425.0 mm`,
+    /// `0.4250 m`.
+    pub fn format(self, v: f64) -> String {
+        format!("{} {}", self.number(v), self.symbol())
+    }
+
+    /// The length `v` (m) in this unit to 0.1 mm, without the symbol.
+    pub fn number(self, v: f64) -> String {
+        fixed(v * self.from_si(), self.decimals())
+    }
+}
+
+/// `x` with `decimals` decimals, `-0` printed as `0` and infinities as `inf`.
+pub(crate) fn fixed(x: f64, decimals: usize) -> String {
+    if x.is_infinite() {
+        return if x > 0.0 { "inf".into() } else { "-inf".into() };
+    }
+    let s = format!("{x:.decimals$}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
 }
 
 /// An angle unit a model file may declare.
@@ -90,6 +121,25 @@ impl AngleUnit {
             Self::Radian => "rad",
         }
     }
+
+    /// Decimals that show an angle to 0.01 deg in this unit: 2 for deg, 4 for rad.
+    pub fn decimals(self) -> usize {
+        match self {
+            Self::Degree => 2,
+            Self::Radian => 4,
+        }
+    }
+
+    /// The angle `v` (rad) in this unit to 0.01 deg, with the symbol: `90.00 deg`,
+    /// `1.5708 rad`.
+    pub fn format(self, v: f64) -> String {
+        format!("{} {}", self.number(v), self.symbol())
+    }
+
+    /// The angle `v` (rad) in this unit to 0.01 deg, without the symbol.
+    pub fn number(self, v: f64) -> String {
+        fixed(v * self.from_si(), self.decimals())
+    }
 }
 
 /// The units a model file was written in: used only to print results the way the
@@ -100,6 +150,24 @@ pub struct DisplayUnits {
     pub length: LengthUnit,
     /// Angle unit of the file.
     pub angle: AngleUnit,
+}
+
+impl DisplayUnits {
+    /// A length (m) in the display unit: [`LengthUnit::format`].
+    pub fn length(&self, v: f64) -> String {
+        self.length.format(v)
+    }
+    /// An angle (rad) in the display unit: [`AngleUnit::format`].
+    pub fn angle(&self, v: f64) -> String {
+        self.angle.format(v)
+    }
+    /// A joint value (rad for revolute, m for prismatic) in the display unit.
+    pub fn joint(&self, kind: super::JointKind, v: f64) -> String {
+        match kind {
+            super::JointKind::Revolute => self.angle(v),
+            super::JointKind::Prismatic => self.length(v),
+        }
+    }
 }
 
 impl Default for DisplayUnits {

@@ -1,30 +1,25 @@
 //! Can the arm pick this fruit from this platform stop, and how: every verified IK
 //! solution at the grasp with the wanted approach (or one within the tolerance cone),
-//! within the joint limits, collision-free at the grasp and along the straight approach
-//! from the pre-grasp point. The ways that work are kept ([`GraspOption`]); the sequencer
+//! within the joint limits (the one reachability decision of
+//! [`solve_ik`](crate::kinematics::ik::solve_ik), which zone coverage also makes),
+//! collision-free at the grasp and along the straight approach from the pre-grasp
+//! point. The ways that work are kept ([`GraspOption`]); the sequencer
 //! picks among them the fastest from where the arm is. When none works, the reason of the
 //! candidate that got furthest is returned ([`Unpicked`]).
-use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+use nalgebra::Vector3;
 
 use super::PickTask;
 use super::collision::World;
 use super::line::{LineError, LineMotion, follow_line};
 use super::scenario::ApproachDirection;
-use crate::kinematics::ik::{
-    IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection, arm_planes,
-    solve_ik_with,
-};
-use crate::kinematics::{KinematicsData, gripper_pose, wrap_angle};
+use crate::kinematics::ik::{IkError, IkRequest, OrientationGoal, Unreached, solve_ik_with};
+use crate::kinematics::{KinematicsData, gripper_pose};
 use crate::model::Model;
 
 type V3 = Vector3<f64>;
 
 /// At most this many ways to pick one fruit are kept for the sequencer.
 pub const MAX_OPTIONS: usize = 4;
-
-/// Gripper rolls about the approach tried for arms that control the full orientation
-/// (every 90 deg).
-pub const ROLLS: usize = 4;
 
 /// One way to pick a fruit.
 #[derive(Debug, Clone)]
@@ -62,6 +57,8 @@ pub enum Unpicked {
     },
     /// A platform is configured and the fruit is out of reach from every stop.
     NotCovered,
+    /// The search found no IK solution (reachability unknown: not proved either way).
+    NotFound(String),
 }
 
 impl Unpicked {
@@ -74,12 +71,16 @@ impl Unpicked {
             Self::OutsideLimits(_) => "outside the joint limits".into(),
             Self::Collision { with, .. } => format!("collision with {with}"),
             Self::NotCovered => "not covered by any platform stop".into(),
+            Self::NotFound(_) => "no IK solution found".into(),
         }
     }
     /// One sentence of detail.
     pub fn detail(&self) -> String {
         match self {
-            Self::OutOfReach(d) | Self::ApproachImpossible(d) | Self::OutsideLimits(d) => d.clone(),
+            Self::OutOfReach(d)
+            | Self::ApproachImpossible(d)
+            | Self::OutsideLimits(d)
+            | Self::NotFound(d) => d.clone(),
             Self::Collision { with, during } => format!("the arm touches {with} {during}"),
             Self::NotCovered => "out of reach from every platform stop".into(),
         }
@@ -89,7 +90,7 @@ impl Unpicked {
     pub(crate) fn stage(&self) -> u8 {
         match self {
             Self::NotCovered => 0,
-            Self::OutOfReach(_) => 1,
+            Self::OutOfReach(_) | Self::NotFound(_) => 1,
             Self::ApproachImpossible(_) => 2,
             Self::OutsideLimits(_) => 3,
             Self::Collision { .. } => 4,
@@ -109,112 +110,31 @@ pub(crate) struct GraspQuery<'a> {
     pub world: &'a World,
 }
 
-/// The wanted approach: the fruit's own, the scenario's fixed one, or radial (horizontal,
-/// away from the vertical axis through the robot base).
-fn wanted_approach(task: &PickTask, q: &GraspQuery) -> Result<V3, Unpicked> {
-    if let Some(a) = q.approach {
-        return Ok(a);
-    }
-    match task.scenario.approach {
-        ApproachDirection::Fixed(a) => Ok(a),
-        ApproachDirection::Radial => {
-            let base = task.model.world_from_base.translation;
-            let h = V3::new(q.position.x - base.x, q.position.y - base.y, 0.0);
-            if h.norm() < 1e-9 {
-                return Err(Unpicked::ApproachImpossible(
-                    "the fruit is on the base's vertical axis: no radial direction".into(),
-                ));
-            }
-            Ok(h.normalize())
-        }
-    }
-}
-
-/// A gripper rotation with z along `a` and x as close to straight down as `a` allows,
-/// turned by `roll` about `a`.
-fn rotation_along(a: &V3, roll: f64) -> Matrix3<f64> {
-    let down = -V3::z();
-    let mut x = down - a * a.dot(&down);
-    if x.norm() < 1e-6 {
-        x = V3::x() - a * a.x;
-    }
-    let x = Rotation3::from_axis_angle(&Unit::new_normalize(*a), roll) * x.normalize();
-    Matrix3::from_columns(&[x, a.cross(&x), *a])
-}
-
-/// Approach directions to try: the wanted one, or for a 4-DOF arm its projections into
-/// the arm planes through the fruit that lie within the tolerance cone; for arms with a
-/// full orientation and a tolerance, also six directions on the cone's rim.
-fn approach_candidates(task: &PickTask, p: &V3, a: &V3) -> Result<Vec<(V3, f64)>, Unpicked> {
-    let tol = task.scenario.approach_tolerance;
-    let model = &task.model;
-    if let Some(geo) = model.arm_geometry() {
-        let Some(planes) = arm_planes(geo, p) else {
-            return Ok(vec![(*a, 0.0)]);
-        };
-        let mut out: Vec<(V3, f64)> = Vec::new();
-        let mut least = f64::INFINITY;
-        for (_, n) in planes {
-            let off = a.dot(&n);
-            let dev = off.abs().clamp(0.0, 1.0).asin();
-            least = least.min(dev);
-            let proj = a - n * off;
-            if dev <= tol.max(1e-9) && proj.norm() > 1e-9 {
-                let d = proj.normalize();
-                if !out.iter().any(|(e, _)| (e - d).norm() < 1e-12) {
-                    out.push((d, dev));
-                }
-            }
-        }
-        if out.is_empty() {
-            return Err(Unpicked::ApproachImpossible(format!(
-                "the approach leaves the arm's plane by {:.1} deg (tolerance {:.1} deg)",
-                least.to_degrees(),
-                tol.to_degrees()
-            )));
-        }
-        out.sort_by(|x, y| x.1.total_cmp(&y.1));
-        return Ok(out);
-    }
-    let mut out = vec![(*a, 0.0)];
-    if tol > 0.0 && model.dof() >= 6 {
-        let r0 = rotation_along(a, 0.0);
-        for k in 0..6 {
-            let phi = k as f64 * std::f64::consts::TAU / 6.0;
-            let tilt = r0 * V3::new(phi.cos() * tol.sin(), phi.sin() * tol.sin(), tol.cos());
-            out.push((tilt.normalize(), tol));
-        }
-    }
-    Ok(out)
-}
-
-/// IK requests for one approach direction: the approach itself (4-DOF closed form,
-/// numeric for other arms below 6 joints), or full rotations at [`ROLLS`] rolls.
-fn requests(model: &Model, p: &V3, a: &V3, home: &[f64]) -> Vec<IkRequest> {
-    let base = IkRequest {
-        position: *p,
-        orientation: OrientationGoal::Approach(*a),
-        from: home.to_vec(),
-        method: IkMethod::Auto,
-        selection: Selection::Nearest(None),
-        options: IkOptions {
-            max_starts: 8,
-            ..IkOptions::default()
-        },
-        redundancy: Redundancy::Sampled(8),
+/// The reachability question of a fruit at a stop: the wanted approach with the
+/// scenario's tolerance, every solution listed (home is the start the solutions are
+/// turned toward). Zone coverage asks the same question of the same point with the same
+/// request, so a fruit the arm reaches is covered and a covered fruit is reached.
+pub fn grasp_request(task: &PickTask, position: V3, approach: Option<V3>) -> IkRequest {
+    let orientation = match (approach, task.scenario.approach) {
+        (Some(a), _) | (None, ApproachDirection::Fixed(a)) => OrientationGoal::Approach(a),
+        (None, ApproachDirection::Radial) => OrientationGoal::Pitch(0.0),
     };
-    if model.dof() < 6 {
-        return vec![base];
+    IkRequest {
+        tolerance: task.scenario.approach_tolerance,
+        from: task.home.clone(),
+        ..IkRequest::new(&task.model, position, orientation)
     }
-    (0..ROLLS)
-        .map(|k| IkRequest {
-            orientation: OrientationGoal::Rotation(rotation_along(
-                a,
-                k as f64 * std::f64::consts::TAU / ROLLS as f64,
-            )),
-            ..base.clone()
-        })
-        .collect()
+}
+
+/// A failed reachability decision as the reason a fruit is not picked.
+fn unpicked(model: &Model, e: &IkError) -> Unpicked {
+    let detail = crate::kinematics::describe_ik_error(model, e);
+    match e.unreached() {
+        Some(Unreached::OutOfReach | Unreached::TooClose) => Unpicked::OutOfReach(detail),
+        Some(Unreached::ApproachImpossible) => Unpicked::ApproachImpossible(detail),
+        Some(Unreached::JointLimit) => Unpicked::OutsideLimits(detail),
+        Some(Unreached::NotFound) | None => Unpicked::NotFound(detail),
+    }
 }
 
 /// Every way to pick the fruit at this stop, best first (least approach deviation, then
@@ -225,57 +145,45 @@ pub(crate) fn grasp_options(
     q: &GraspQuery,
 ) -> Result<Vec<GraspOption>, Unpicked> {
     let model = &task.model;
-    let base = model.world_from_base.translation;
-    if (q.position - base).norm() > model.reach_bound() + 1e-9 {
-        return Err(Unpicked::OutOfReach(format!(
-            "{:.3} m from the base, beyond the arm's longest reach of {:.3} m",
-            (q.position - base).norm(),
-            model.reach_bound()
+    let request = grasp_request(task, q.position, q.approach);
+    let answer = solve_ik_with(model, data, &request).map_err(|e| unpicked(model, &e))?;
+    // Solutions within limits: (joints, branch, direction, deviation).
+    let mut found: Vec<(Vec<f64>, Option<String>, V3, f64)> = Vec::new();
+    let mut outside = Vec::new();
+    for s in &answer.solutions {
+        if !s.within_limits {
+            outside.extend(
+                s.violations
+                    .iter()
+                    .map(|v| model.joints()[v.joint].name().to_string()),
+            );
+            continue;
+        }
+        let a = gripper_pose(model, &s.joints)
+            .rotation
+            .column(2)
+            .into_owned();
+        found.push((
+            s.joints.clone(),
+            s.branch.map(|b| b.describe()),
+            a,
+            s.deviation,
+        ));
+    }
+    if found.is_empty() {
+        outside.sort();
+        outside.dedup();
+        return Err(Unpicked::OutsideLimits(format!(
+            "every solution has a joint outside its range ({})",
+            outside.join(", ")
         )));
     }
-    let wanted = wanted_approach(task, q)?;
-    let directions = approach_candidates(task, &q.position, &wanted)?;
     let mut worst: Option<Unpicked> = None;
     let mut note = |u: Unpicked| {
         if worst.as_ref().is_none_or(|w| u.stage() > w.stage()) {
             worst = Some(u);
         }
     };
-    // Solutions within limits: (joints, branch, direction, deviation).
-    let mut found: Vec<(Vec<f64>, Option<String>, V3, f64)> = Vec::new();
-    for (a, dev) in &directions {
-        for request in requests(model, &q.position, a, &task.home) {
-            match solve_ik_with(model, data, &request) {
-                Ok(answer) => {
-                    let mut outside = Vec::new();
-                    for s in &answer.solutions {
-                        if !s.within_limits {
-                            outside.extend(
-                                s.violations
-                                    .iter()
-                                    .map(|v| model.joints()[v.joint].name().to_string()),
-                            );
-                            continue;
-                        }
-                        let joints = nearest_turns(model, &s.joints, &task.home);
-                        if found.iter().any(|(j, ..)| same_configuration(j, &joints)) {
-                            continue;
-                        }
-                        found.push((joints, s.branch.map(|b| b.describe()), *a, *dev));
-                    }
-                    if !outside.is_empty() {
-                        outside.sort();
-                        outside.dedup();
-                        note(Unpicked::OutsideLimits(format!(
-                            "every solution has a joint outside its range ({})",
-                            outside.join(", ")
-                        )));
-                    }
-                }
-                Err(e) => note(ik_failure(&e)),
-            }
-        }
-    }
     found.sort_by(|x, y| {
         x.3.total_cmp(&y.3).then_with(|| {
             let tx = super::order::move_time(&task.home, &x.0, &task.limits);
@@ -311,7 +219,7 @@ pub(crate) fn grasp_options(
         }
     }
     if options.is_empty() {
-        return Err(worst.unwrap_or_else(|| Unpicked::OutOfReach("no IK solution".into())));
+        return Err(worst.expect("every in-limit solution failed a check and said why"));
     }
     Ok(options)
 }
@@ -374,37 +282,4 @@ fn approach_line(
         }
     }
     Ok(back.reversed())
-}
-
-/// A failed IK as a reason.
-fn ik_failure(e: &IkError) -> Unpicked {
-    match e {
-        IkError::ApproachOutOfPlane { .. } | IkError::PitchOnAxis | IkError::ZeroApproach => {
-            Unpicked::ApproachImpossible(e.to_string())
-        }
-        _ => Unpicked::OutOfReach(e.to_string()),
-    }
-}
-
-/// Each unlimited or multi-turn revolute joint moved by whole turns as near `home` as
-/// its range allows (a picking arm never winds up needlessly).
-fn nearest_turns(model: &Model, q: &[f64], home: &[f64]) -> Vec<f64> {
-    use crate::model::JointKind;
-    model
-        .joints()
-        .iter()
-        .zip(q.iter().zip(home))
-        .map(|(j, (&v, &h))| {
-            if j.kind() != JointKind::Revolute {
-                return v;
-            }
-            let near = h + wrap_angle(v - h);
-            if j.within_limits(near) { near } else { v }
-        })
-        .collect()
-}
-
-/// Equal up to whole turns of every joint.
-fn same_configuration(a: &[f64], b: &[f64]) -> bool {
-    a.iter().zip(b).all(|(x, y)| wrap_angle(x - y).abs() < 1e-9)
 }

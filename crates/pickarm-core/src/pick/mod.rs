@@ -531,13 +531,7 @@ fn assemble_report(
     }
     let picked = run.picked.len();
     let total = run.total;
-    let mut warnings = task.model_warnings.clone();
-    if s.approach_tolerance > 0.0 && task.model.arm_geometry().is_none() && task.model.dof() < 6 {
-        warnings.push(format!(
-            "the approach tolerance is used by the 4-DOF closed form and arms of 6 joints and more; `{}` is held to the exact approach",
-            task.model.name()
-        ));
-    }
+    let warnings = task.model_warnings.clone();
     PickReport {
         scenario: s.name.clone(),
         model: task.model.name().to_string(),

@@ -9,8 +9,9 @@
 //!   and an error bound ([`Estimate`]).
 //! * [`compute_dexterity`] decides per section cell whether the gripper gets there with
 //!   the required approach ([`ApproachRequirement`]) inside the limits, exactly with the
-//!   closed-form IK for the waist-shoulder-elbow-wrist family and numerically otherwise
-//!   ([`ReachChecker`]), with Yoshikawa's manipulability.
+//!   closed-form IK where a closed form applies and numerically otherwise: the one
+//!   reachability decision of `solve_ik` ([`ReachChecker`]), with Yoshikawa's
+//!   manipulability.
 //! * Zone files ([`load_zone`], [`Zone`]) give a crop's required space;
 //!   [`compute_coverage`] reports the fraction reached and why the rest is not.
 //!
@@ -43,7 +44,7 @@ pub use error::WorkspaceError;
 pub use grid::{Estimate, GridAxis, OccupancyGrid, VoxelGrid};
 pub use reach::{
     ANY_PITCH_STEP, Approach, ApproachRequirement, PITCH_STEP, ReachChecker, Reachability,
-    UnreachableReason, approach_cone, position_manipulability, reach_ik_options, solve_ik_within,
+    UnreachableReason, position_manipulability, reach_request,
 };
 pub use sample::{
     BoundingBox, CoverageSummary, DexteritySummary, EstimateReport, UncoveredSummary,

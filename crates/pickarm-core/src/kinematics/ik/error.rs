@@ -11,7 +11,7 @@ pub enum IkError {
     /// which a 4-DOF waist-shoulder-elbow-wrist arm cannot reach.
     #[error(
         "approach direction is {:.4} deg out of the arm's vertical plane through the target \
-         (a 4-DOF arm can only approach within that plane)",
+         (this arm approaches only within that plane)",
         deviation.to_degrees()
     )]
     ApproachOutOfPlane {
@@ -68,6 +68,53 @@ pub enum IkError {
         /// What is wrong.
         reason: String,
     },
+    /// Proved out of reach: the target is farther from the base origin than the
+    /// arm's longest reach (the sum of its fixed offsets and prismatic travel).
+    #[error(
+        "target out of reach: {distance:.6} m from the base origin, beyond the arm's longest reach of {bound:.6} m"
+    )]
+    OutOfReach {
+        /// Distance of the target from the base origin (m).
+        distance: f64,
+        /// The arm's reach bound (m).
+        bound: f64,
+    },
+    /// The position is reachable within the joint limits, but not with the approach.
+    #[error("approach impossible: {detail}")]
+    ApproachImpossible {
+        /// Why, in words (the arm plane's deviation, or what the search found).
+        detail: String,
+        /// Whether it is proved (a closed form) rather than not found by the search.
+        proven: bool,
+    },
+    /// Neither the goal nor the position alone has a solution within the joint
+    /// limits; the position does outside them.
+    #[error("outside the joint limits: {detail}")]
+    OnlyOutsideLimits {
+        /// Which joints, in words.
+        detail: String,
+    },
+    /// The search found no solution: reachability unknown (not proved either way).
+    #[error(
+        "no solution found after {starts} numeric starts (best residual {position_error:.3e} m, {orientation_error:.3e} rad); the target may still be reachable"
+    )]
+    NotFound {
+        /// Starts tried.
+        starts: usize,
+        /// Iterations over all starts.
+        iterations: usize,
+        /// Position residual of the best start (m).
+        position_error: f64,
+        /// Orientation residual of the best start (rad).
+        orientation_error: f64,
+    },
+    /// The request itself is malformed (an option out of range or meaningless for
+    /// this arm or goal).
+    #[error("{reason}")]
+    BadRequest {
+        /// What is wrong, naming the option.
+        reason: String,
+    },
     /// The numeric solver did not reach the tolerance from any start.
     #[error(
         "numeric IK did not converge: best residual {position_error:.3e} m, {orientation_error:.3e} rad \
@@ -86,15 +133,74 @@ pub enum IkError {
 }
 
 impl IkError {
-    /// Whether the target is out of reach (as opposed to the solver failing or the
-    /// request being malformed): what `"reachable": false` means.
+    /// Whether the target is proved out of reach with its approach (as opposed to the
+    /// search not finding a solution, or the request being malformed): what
+    /// `"reachable": false` means.
     pub fn is_unreachable(&self) -> bool {
         matches!(
             self,
             Self::Unreachable { .. }
                 | Self::NoRealSolution { .. }
                 | Self::ApproachOutOfPlane { .. }
+                | Self::OutOfReach { .. }
+                | Self::ApproachImpossible { proven: true, .. }
         )
+    }
+
+    /// The reachability verdict this error states, or `None` for a malformed request
+    /// or a solver defect. The one mapping every command uses (`ik`, zone coverage,
+    /// the dexterity map, picking).
+    pub fn unreached(&self) -> Option<Unreached> {
+        Some(match self {
+            Self::OutOfReach { .. } | Self::NoRealSolution { .. } => Unreached::OutOfReach,
+            Self::Unreachable { kind, .. } => match kind {
+                UnreachableKind::TooFar => Unreached::OutOfReach,
+                UnreachableKind::TooClose | UnreachableKind::InsideOffset => Unreached::TooClose,
+            },
+            Self::ApproachOutOfPlane { .. } | Self::ApproachImpossible { .. } => {
+                Unreached::ApproachImpossible
+            }
+            Self::OnlyOutsideLimits { .. } => Unreached::JointLimit,
+            Self::NotFound { .. } | Self::NotConverged { .. } | Self::VerificationFailed { .. } => {
+                Unreached::NotFound
+            }
+            Self::PitchOnAxis | Self::ZeroApproach => Unreached::ApproachImpossible,
+            Self::NotInFamily { .. }
+            | Self::WrongJointCount { .. }
+            | Self::BadTarget { .. }
+            | Self::BadRequest { .. } => return None,
+        })
+    }
+}
+
+/// Why a target is not reachable with its approach inside the joint limits: the one
+/// verdict of `ik`, zone coverage, the dexterity map and picking.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Unreached {
+    /// Proved beyond the arm's reach, whatever the approach.
+    OutOfReach,
+    /// Proved inside the folded arm's dead zone (or the lateral-offset cylinder).
+    TooClose,
+    /// Reachable only with a joint outside its range.
+    JointLimit,
+    /// Reachable inside the limits, but not with the required approach.
+    ApproachImpossible,
+    /// No solution found by the search (not proved unreachable).
+    NotFound,
+}
+
+impl Unreached {
+    /// Short name for reports (`out of reach`, `too close`, `joint limit`, `approach
+    /// impossible`, `not found`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::OutOfReach => "out of reach",
+            Self::TooClose => "too close",
+            Self::JointLimit => "joint limit",
+            Self::ApproachImpossible => "approach impossible",
+            Self::NotFound => "not found",
+        }
     }
 }
 

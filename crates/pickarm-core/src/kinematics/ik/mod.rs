@@ -1,14 +1,19 @@
 //! Inverse kinematics: every analytic solution of the waist-shoulder-elbow-wrist family
-//! ([`solve_arm`]) and of 6R arms with a spherical wrist or three parallel axes
-//! ([`solve_six`], also 7R arms with one joint as the redundancy parameter), numeric
-//! damped least squares for any chain ([`solve_numeric`]), and [`solve_ik`], which runs
-//! the right one, verifies every solution by forward kinematics, lists every
-//! configuration within the joint ranges and picks one.
+//! ([`solve_arm`], also 5-DOF arms that are that family with one joint held) and of 6R
+//! arms with a spherical wrist or three parallel axes ([`solve_six`], also 7R arms with
+//! one joint as the redundancy parameter), numeric damped least squares for any chain
+//! ([`solve_numeric`]), and [`solve_ik`]: the one reachability decision every command
+//! shares, with every solution behind it verified by forward kinematics, each distinct
+//! configuration listed once, checked against the limits, and one chosen.
 
 mod analytic;
+mod closed;
+mod configurations;
 mod error;
+mod goal;
 mod numeric;
 mod redundant;
+mod search;
 mod select;
 mod six;
 mod solve;
@@ -18,9 +23,11 @@ pub use analytic::{
     APPROACH_PLANE_TOLERANCE, ArmGeometry, ArmSolution, ArmSolutions, Branch, ElbowBranch,
     FAMILY_TOLERANCE, GripperTarget, TargetOrientation, WaistBranch, arm_planes, solve_arm,
 };
-pub use error::{IkError, UnreachableKind};
+pub use closed::{ANY_PITCH_STEP, CONE_RINGS, PITCH_STEP, ROLLS};
+pub use configurations::MAX_TURN_COPIES;
+pub use error::{IkError, UnreachableKind, Unreached};
 pub use numeric::{IkOptions, NumericIkReport, PoseTarget, TaskMask, solve_numeric};
-pub use redundant::RedundantJoint;
+pub use redundant::{HELD_SAMPLES, LockedJoint, RedundantJoint};
 pub use select::{
     LimitViolation, choose_nearest, choose_shortest, default_joint_weights, limit_violations,
     normalize_into_limits,
@@ -30,7 +37,7 @@ pub use six::{
     SixSolution, SixSolutions, WristBranch, solve_six,
 };
 pub use solve::{
-    IkAnswer, IkCandidate, IkMethod, IkRequest, MAX_REPRESENTATIVES, OrientationGoal, Redundancy,
-    Selection, SolutionBranch, SolverUsed, VERIFY_ORIENTATION, VERIFY_POSITION, solve_ik,
-    solve_ik_with, solver_for,
+    IkAnswer, IkCandidate, IkMethod, IkRequest, IkSearch, MAX_NUMERIC_SOLUTIONS, OrientationGoal,
+    Redundancy, Selection, SolutionBranch, SolverUsed, VERIFY_ORIENTATION, VERIFY_POSITION,
+    reaches, solve_ik, solve_ik_with, solver_for,
 };

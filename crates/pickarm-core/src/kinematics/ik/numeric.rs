@@ -27,17 +27,27 @@ pub struct PoseTarget {
     /// `world_from_gripper` to reach; with [`TaskMask::PositionApproach`] only its z
     /// column (the approach) matters, with [`TaskMask::Position`] only the translation.
     pub pose: Pose,
+    /// With [`TaskMask::PositionApproach`]: the half-angle (rad) of the cone about the
+    /// pose's z column the approach may lie in; 0 asks for the exact approach.
+    pub cone: f64,
 }
 
 impl PoseTarget {
     /// A target from a full pose.
     pub fn new(pose: Pose) -> Self {
-        Self { pose }
+        Self { pose, cone: 0.0 }
     }
 
     /// A position-and-approach target (the rotation about the approach is arbitrary).
     pub fn position_approach(position: Vector3<f64>, approach: Vector3<f64>) -> Self {
-        let z = approach.normalize();
+        Self::position_cone(position, approach, 0.0)
+    }
+
+    /// A position target whose approach may lie anywhere within `cone` (rad) of
+    /// `axis`: the cone is searched as a cone (the residual is the angle beyond its
+    /// rim), not as its axis.
+    pub fn position_cone(position: Vector3<f64>, axis: Vector3<f64>, cone: f64) -> Self {
+        let z = axis.normalize();
         let helper = if z.x.abs() < 0.9 {
             Vector3::x()
         } else {
@@ -47,6 +57,7 @@ impl PoseTarget {
         let x = y.cross(&z);
         Self {
             pose: Pose::new(Matrix3::from_columns(&[x, y, z]), position),
+            cone: cone.max(0.0),
         }
     }
 }
@@ -80,7 +91,7 @@ impl Default for IkOptions {
             position_tolerance: 1e-10,
             orientation_tolerance: 1e-9,
             max_iterations: 100,
-            max_starts: 50,
+            max_starts: 24,
             seed: DEFAULT_SEED,
             initial_damping: 1e-3,
             orientation_weight: 0.5,
@@ -107,6 +118,8 @@ struct Residual {
     rows: usize,
     pos_err: f64,
     ori_err: f64,
+    /// Whether the orientation rows take part (false inside an approach cone).
+    orientation_active: bool,
 }
 
 impl Residual {
@@ -115,44 +128,29 @@ impl Residual {
     }
 }
 
-/// Position (m) and orientation (rad) errors of the gripper at `q` against `target`
-/// under `mask`: the check every returned IK solution passes.
-pub(crate) fn pose_error(
-    model: &Model,
-    q: &[f64],
-    target: &PoseTarget,
-    mask: TaskMask,
-) -> (f64, f64) {
-    let r = residual(&gripper_pose(model, q), &target.pose, mask, 1.0);
-    (r.pos_err, r.ori_err)
-}
-
-/// Gauss-Newton steps on `q` toward `target` (under `mask`), without joint limits, until
-/// the residual stops falling (at most 12 steps): sharpens a closed-form answer on a
-/// geometry that is only nearly of its family. Returns the final errors.
+/// Gauss-Newton steps on `q` toward `target` (under `mask`) until the residual stops
+/// falling (at most 12 steps): sharpens a closed-form answer on a geometry that is only
+/// nearly of its family, or a numeric answer to the verification tolerance. With
+/// `within_limits` every step is held inside the joint ranges (a joint at a limit that
+/// the step would push beyond stays there and the others take the step), so an answer
+/// inside the limits stays inside; without, a closed-form answer outside the range
+/// stays that answer. Returns the final errors.
 pub(crate) fn polish(
     model: &Model,
     data: &mut KinematicsData,
     target: &PoseTarget,
     mask: TaskMask,
     q: &mut [f64],
+    within_limits: bool,
 ) -> (f64, f64) {
-    let n = model.dof();
     let w = 1.0;
-    let mut res = residual(&gripper_pose(model, q), &target.pose, mask, w);
+    let mut res = residual(&gripper_pose(model, q), target, mask, w);
     for _ in 0..12 {
         build_normal_equations(model, data, q, mask, w, &res);
-        let max_diag = (0..n)
-            .map(|i| data.normal[i * n + i])
-            .fold(0.0, f64::max)
-            .max(1e-30);
-        if !damped_solve(n, &data.normal, 1e-14 * max_diag, &data.rhs, &mut data.step) {
+        if !bounded_step(model, data, q, 1e-14, within_limits, 1e-30) {
             break;
         }
-        for ((t, &qi), &d) in data.q_trial.iter_mut().zip(q.iter()).zip(&data.step) {
-            *t = qi + d;
-        }
-        let trial = residual(&gripper_pose(model, &data.q_trial), &target.pose, mask, w);
+        let trial = residual(&gripper_pose(model, &data.q_trial), target, mask, w);
         if trial.cost().is_nan() || trial.cost() >= res.cost() {
             break;
         }
@@ -162,22 +160,41 @@ pub(crate) fn polish(
     (res.pos_err, res.ori_err)
 }
 
-fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
-    let dp = current.translation - target.translation;
+fn residual(current: &Pose, target: &PoseTarget, mask: TaskMask, w: f64) -> Residual {
+    let dp = current.translation - target.pose.translation;
     let mut r = [dp.x, dp.y, dp.z, 0.0, 0.0, 0.0];
     let pos_err = dp.norm();
-    let (rows, ori_err) = match mask {
-        TaskMask::Position => (3, 0.0),
+    let (rows, ori_err, orientation_active) = match mask {
+        TaskMask::Position => (3, 0.0, false),
         TaskMask::PositionApproach => {
-            let d = current.rotation.column(2) - target.rotation.column(2);
+            let a = current.rotation.column(2).into_owned();
+            let axis = target.pose.rotation.column(2).into_owned();
+            let goal = if target.cone > 0.0 {
+                match cone_rim_toward(&axis, &a, target.cone) {
+                    // Inside the cone: the approach rows are satisfied and inactive.
+                    None => {
+                        return Residual {
+                            r,
+                            rows: 6,
+                            pos_err,
+                            ori_err: 0.0,
+                            orientation_active: false,
+                        };
+                    }
+                    Some(t) => t,
+                }
+            } else {
+                axis
+            };
+            let d = a - goal;
             r[3..6].copy_from_slice(&[w * d.x, w * d.y, w * d.z]);
-            (6, 2.0 * (0.5 * d.norm()).min(1.0).asin())
+            (6, 2.0 * (0.5 * d.norm()).min(1.0).asin(), true)
         }
         TaskMask::FullPose => {
-            let rel = current.rotation * target.rotation.transpose();
+            let rel = current.rotation * target.pose.rotation.transpose();
             let v = rotation_log(&rel);
             r[3..6].copy_from_slice(&[w * v.x, w * v.y, w * v.z]);
-            (6, v.norm())
+            (6, v.norm(), true)
         }
     };
     Residual {
@@ -185,7 +202,31 @@ fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
         rows,
         pos_err,
         ori_err,
+        orientation_active,
     }
+}
+
+/// The direction on the rim of the cone of half-angle `cone` about unit `axis` nearest
+/// the unit vector `a`, or `None` when `a` lies inside the cone. Opposite `axis`, where
+/// every rim direction is as near, the one toward a fixed perpendicular is taken.
+pub(crate) fn cone_rim_toward(
+    axis: &Vector3<f64>,
+    a: &Vector3<f64>,
+    cone: f64,
+) -> Option<Vector3<f64>> {
+    let c = a.dot(axis).clamp(-1.0, 1.0);
+    if c >= cone.cos() {
+        return None;
+    }
+    let side = (a - axis * c).try_normalize(1e-12).unwrap_or_else(|| {
+        let helper = if axis.x.abs() < 0.9 {
+            Vector3::x()
+        } else {
+            Vector3::y()
+        };
+        axis.cross(&helper).normalize()
+    });
+    Some(axis * cone.cos() + side * cone.sin())
 }
 
 /// Solves `gripper_pose(q) = target` (under `mask`) from `q0`, writing the solution
@@ -193,11 +234,12 @@ fn residual(current: &Pose, target: &Pose, mask: TaskMask, w: f64) -> Residual {
 ///
 /// Each start runs Levenberg-Marquardt on the residual `[p - p*; w * e_R]` with the
 /// geometric Jacobian (`e_R`: the approach difference `a - a*`, whose Jacobian is
-/// `-[a]x J_w`, or the rotation vector of `R R*^T`, with Jacobian `J_w` to first order),
-/// clamping every step into the joint limits. A start ends when the tolerances are met,
-/// the damping saturates (no descent direction) or the iteration cap is hit; then a
-/// seeded random configuration within the limits is tried, up to `max_starts`. A start
-/// also ends when it stalls (see [`IkOptions::stall_iterations`]).
+/// `-[a]x J_w`, toward the cone's rim for a cone target; or the rotation vector of
+/// `R R*^T`, with Jacobian `J_w` to first order), every step held inside the joint
+/// limits ([`lm_start`]). A start ends when the tolerances are met, the damping
+/// saturates (no descent direction), it stalls (see [`IkOptions::stall_iterations`]) or
+/// the iteration cap is hit; then a seeded random configuration within the limits is
+/// tried ([`random_start`]), up to `max_starts`.
 ///
 /// Never reports success above tolerance: an unreachable target is
 /// [`IkError::NotConverged`] with the best residual found (`q_out` then holds that
@@ -213,99 +255,32 @@ pub fn solve_numeric(
 ) -> Result<NumericIkReport, IkError> {
     super::super::check_len(model, q0)?;
     super::super::check_len(model, q_out)?;
-    let n = model.dof();
-    let w = options.orientation_weight;
     let mut rng = SplitMix64::new(options.seed);
     let mut iterations = 0;
     let mut best_cost = f64::INFINITY;
     let mut best_err = (f64::INFINITY, f64::INFINITY);
-    let reach = model.reach_bound().max(1.0);
-
     for start in 0..options.max_starts.max(1) {
-        // Start configuration, clamped into the limits.
-        for (i, j) in model.joints().iter().enumerate() {
-            let [lo, hi] = j.limits();
-            let value = if start == 0 {
-                q0[i]
-            } else {
-                let (lo, hi) = match j.kind() {
-                    JointKind::Revolute => {
-                        (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
-                    }
-                    JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
-                };
-                rng.uniform(lo, hi)
-            };
-            q_out[i] = value.clamp(lo, hi);
+        if start == 0 {
+            for ((v, &s), j) in q_out.iter_mut().zip(q0).zip(model.joints()) {
+                let [lo, hi] = j.limits();
+                *v = s.clamp(lo, hi);
+            }
+        } else {
+            random_start(model, &mut rng, q_out);
         }
-        let mut res = residual(&gripper_pose(model, q_out), &target.pose, mask, w);
-        let mut cost = res.cost();
-        let mut lambda = options.initial_damping;
-        let mut slow = 0;
-        for _ in 0..options.max_iterations {
-            if res.pos_err <= options.position_tolerance
-                && res.ori_err <= options.orientation_tolerance
-            {
-                return Ok(NumericIkReport {
-                    iterations,
-                    starts: start + 1,
-                    position_error: res.pos_err,
-                    orientation_error: res.ori_err,
-                });
-            }
-            iterations += 1;
-            build_normal_equations(model, data, q_out, mask, w, &res);
-            let max_diag = (0..n)
-                .map(|i| data.normal[i * n + i])
-                .fold(0.0, f64::max)
-                .max(1e-12);
-            let mut improved = false;
-            while lambda < 1e10 {
-                let ok = damped_solve(
-                    n,
-                    &data.normal,
-                    lambda * max_diag,
-                    &data.rhs,
-                    &mut data.step,
-                );
-                if ok {
-                    for (i, j) in model.joints().iter().enumerate() {
-                        let [lo, hi] = j.limits();
-                        data.q_trial[i] = project_into_limits(j, q_out[i] + data.step[i], lo, hi);
-                    }
-                    let trial =
-                        residual(&gripper_pose(model, &data.q_trial), &target.pose, mask, w);
-                    let trial_cost = trial.cost();
-                    if trial_cost < cost {
-                        // Stall detection: a start whose cost falls by less than 10 %
-                        // per step for several steps is stuck in a valley or at a limit.
-                        slow = if trial_cost > 0.9 * cost { slow + 1 } else { 0 };
-                        q_out.copy_from_slice(&data.q_trial);
-                        res = trial;
-                        cost = trial_cost;
-                        lambda = (lambda * 0.1).max(1e-15);
-                        improved = true;
-                        break;
-                    }
-                }
-                lambda *= 10.0;
-            }
-            if !improved || slow >= options.stall_iterations {
-                break;
-            }
-        }
-        if res.pos_err <= options.position_tolerance && res.ori_err <= options.orientation_tolerance
-        {
+        let run = lm_start(model, data, target, mask, options, true, q_out);
+        iterations += run.iterations;
+        if run.converged {
             return Ok(NumericIkReport {
                 iterations,
                 starts: start + 1,
-                position_error: res.pos_err,
-                orientation_error: res.ori_err,
+                position_error: run.position_error,
+                orientation_error: run.orientation_error,
             });
         }
-        if cost < best_cost {
-            best_cost = cost;
-            best_err = (res.pos_err, res.ori_err);
+        if run.cost < best_cost {
+            best_cost = run.cost;
+            best_err = (run.position_error, run.orientation_error);
             data.q_best.copy_from_slice(q_out);
         }
     }
@@ -316,6 +291,111 @@ pub fn solve_numeric(
         position_error: best_err.0,
         orientation_error: best_err.1,
     })
+}
+
+/// Damping increases tried per Levenberg-Marquardt iteration before a start is ended.
+const LAMBDA_TRIALS: usize = 12;
+
+/// How one Levenberg-Marquardt start ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct StartOutcome {
+    /// Whether both tolerances were met.
+    pub converged: bool,
+    /// Iterations taken.
+    pub iterations: usize,
+    /// Final weighted squared residual.
+    pub cost: f64,
+    /// Final position residual (m).
+    pub position_error: f64,
+    /// Final orientation residual (rad).
+    pub orientation_error: f64,
+}
+
+/// One Levenberg-Marquardt start from `q` (updated in place to the last accepted
+/// iterate). With `within_limits` the start is clamped into the ranges and every step
+/// is bounded: joints at a limit that the step pushes outward are frozen and the step
+/// re-solved for the others (an active set, so the search slides along a limit instead
+/// of stalling on it); revolute joints whose range spans a full turn wrap instead.
+pub(crate) fn lm_start(
+    model: &Model,
+    data: &mut KinematicsData,
+    target: &PoseTarget,
+    mask: TaskMask,
+    options: &IkOptions,
+    within_limits: bool,
+    q: &mut [f64],
+) -> StartOutcome {
+    let w = options.orientation_weight;
+    if within_limits {
+        for (v, j) in q.iter_mut().zip(model.joints()) {
+            let [lo, hi] = j.limits();
+            *v = v.clamp(lo, hi);
+        }
+    }
+    let mut res = residual(&gripper_pose(model, q), target, mask, w);
+    let mut cost = res.cost();
+    let mut lambda = options.initial_damping;
+    let mut slow = 0;
+    let mut iterations = 0;
+    let met = |r: &Residual| {
+        r.pos_err <= options.position_tolerance && r.ori_err <= options.orientation_tolerance
+    };
+    for _ in 0..options.max_iterations {
+        if met(&res) {
+            break;
+        }
+        iterations += 1;
+        build_normal_equations(model, data, q, mask, w, &res);
+        let mut improved = false;
+        // At most LAMBDA_TRIALS damping increases per iteration: a start that cannot
+        // lower its cost with twelve decades more damping sits in a minimum.
+        for _ in 0..LAMBDA_TRIALS {
+            if lambda >= 1e10 {
+                break;
+            }
+            if bounded_step(model, data, q, lambda, within_limits, 1e-12) {
+                let trial = residual(&gripper_pose(model, &data.q_trial), target, mask, w);
+                let trial_cost = trial.cost();
+                if trial_cost < cost {
+                    // Stall detection: a start whose cost falls by less than 10 %
+                    // per step for several steps is stuck in a valley or at a limit.
+                    slow = if trial_cost > 0.9 * cost { slow + 1 } else { 0 };
+                    q.copy_from_slice(&data.q_trial);
+                    res = trial;
+                    cost = trial_cost;
+                    lambda = (lambda * 0.1).max(1e-15);
+                    improved = true;
+                    break;
+                }
+            }
+            lambda *= 10.0;
+        }
+        if !improved || slow >= options.stall_iterations {
+            break;
+        }
+    }
+    StartOutcome {
+        converged: met(&res),
+        iterations,
+        cost,
+        position_error: res.pos_err,
+        orientation_error: res.ori_err,
+    }
+}
+
+/// A seeded random configuration within the limits (revolute joints within
+/// `[-pi, pi]` of their range, prismatic ones within the reach bound): the restart
+/// guesses of [`solve_numeric`] and of the reachability search.
+pub(crate) fn random_start(model: &Model, rng: &mut SplitMix64, q: &mut [f64]) {
+    let reach = model.reach_bound().max(1.0);
+    for (v, j) in q.iter_mut().zip(model.joints()) {
+        let [lo, hi] = j.limits();
+        let (a, b) = match j.kind() {
+            JointKind::Revolute => (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI)),
+            JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
+        };
+        *v = rng.uniform(a, b).clamp(lo, hi);
+    }
 }
 
 /// Keeps a joint value inside its range after a step: revolute joints whose range spans
@@ -333,8 +413,82 @@ fn project_into_limits(joint: &crate::model::Joint, q: f64, lo: f64, hi: f64) ->
     }
 }
 
+/// A damped Gauss-Newton step from `q` into `data.q_trial` on the normal equations
+/// [`build_normal_equations`] left in `data`: solves `(K^T K + lambda * max_diag * I) dq
+/// = -K^T r` (`max_diag` at least `floor`). With `within_limits`, joints sitting on a
+/// limit that the step would push beyond are frozen one at a time and the step
+/// re-solved for the others, then the trial is projected into the ranges. False when
+/// the damped system is not positive definite.
+fn bounded_step(
+    model: &Model,
+    data: &mut KinematicsData,
+    q: &[f64],
+    lambda: f64,
+    within_limits: bool,
+    floor: f64,
+) -> bool {
+    let n = model.dof();
+    let max_diag = (0..n)
+        .map(|i| data.normal[i * n + i])
+        .fold(0.0, f64::max)
+        .max(floor);
+    let mut frozen: u64 = 0;
+    loop {
+        let (normal, rhs): (&[f64], &[f64]) = if frozen == 0 {
+            (&data.normal, &data.rhs)
+        } else {
+            data.normal_work.copy_from_slice(&data.normal);
+            data.rhs_work.copy_from_slice(&data.rhs);
+            for i in (0..n).filter(|&i| frozen >> i & 1 == 1) {
+                for k in 0..n {
+                    data.normal_work[i * n + k] = 0.0;
+                    data.normal_work[k * n + i] = 0.0;
+                }
+                data.normal_work[i * n + i] = max_diag;
+                data.rhs_work[i] = 0.0;
+            }
+            (&data.normal_work, &data.rhs_work)
+        };
+        if !damped_solve(n, normal, lambda * max_diag, rhs, &mut data.step) {
+            return false;
+        }
+        if !within_limits || n > 64 {
+            break;
+        }
+        // The joint on a limit pushed furthest beyond it, if any: freeze it and re-solve.
+        let mut worst: Option<(usize, f64)> = None;
+        for (i, j) in model.joints().iter().enumerate() {
+            if frozen >> i & 1 == 1 {
+                continue;
+            }
+            let [lo, hi] = j.limits();
+            let d = data.step[i];
+            let wraps = j.kind() == JointKind::Revolute && hi - lo >= std::f64::consts::TAU - 1e-12;
+            let outward = !wraps && ((q[i] <= lo && d < 0.0) || (q[i] >= hi && d > 0.0));
+            if outward && worst.is_none_or(|(_, m)| d.abs() > m) {
+                worst = Some((i, d.abs()));
+            }
+        }
+        match worst {
+            Some((i, _)) => frozen |= 1 << i,
+            None => break,
+        }
+    }
+    for (i, j) in model.joints().iter().enumerate() {
+        let v = q[i] + data.step[i];
+        data.q_trial[i] = if within_limits {
+            let [lo, hi] = j.limits();
+            project_into_limits(j, v, lo, hi)
+        } else {
+            v
+        };
+    }
+    true
+}
+
 /// Fills `data.normal = K^T K` (n x n, row-major) and `data.rhs = -K^T r` for the task
-/// Jacobian K of `mask` at `q`.
+/// Jacobian K of `mask` at `q` (the orientation rows left out when they are inactive:
+/// an approach inside its cone).
 fn build_normal_equations(
     model: &Model,
     data: &mut KinematicsData,
@@ -364,7 +518,7 @@ fn build_normal_equations(
             }
         }
     }
-    let rows = res.rows;
+    let rows = if res.orientation_active { res.rows } else { 3 };
     for i in 0..n {
         for j in i..n {
             let mut s = 0.0;

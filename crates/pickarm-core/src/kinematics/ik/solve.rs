@@ -1,19 +1,31 @@
-//! One entry point over every solver: all solutions of a target, each verified by
-//! forward kinematics, listed once per distinct configuration within the joint ranges,
-//! checked against the limits, and the one a selection rule picks.
+//! One entry point over every solver: the reachability decision every command shares
+//! (`ik`, zone coverage, the dexterity map, picking) and the solutions behind it, each
+//! verified by forward kinematics, listed once per distinct configuration, checked
+//! against the limits, and the one a selection rule picks.
+//!
+//! The decision is [`solve_ik`]: the closed forms where they apply (exactly for the
+//! goals they cover, sampled for approach cones, gripper rolls, held and redundant
+//! joints); then, when none of their answers is inside the limits, the numeric search
+//! of [`super::search`] from a fixed list of starts seeded by those answers; and when
+//! that finds nothing, the reason: out of reach (proved), outside the joint limits,
+//! approach impossible, or not found after so many starts. The caller's current
+//! configuration chooses among the solutions but never changes the decision.
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
-use super::analytic::{Branch, GripperTarget, TargetOrientation, solve_arm};
+use super::analytic::Branch;
+use super::closed::{Coverage, Raw, Sink, closed_form_candidates};
+use super::configurations::{representative, same_configuration, turn_copies};
 use super::error::IkError;
-use super::numeric::{IkOptions, PoseTarget, TaskMask, polish, pose_error, solve_numeric};
-use super::redundant::locked_chain;
+use super::goal::{Goal, GoalCheck};
+use super::numeric::{IkOptions, lm_start, polish};
+use super::search::{Search, SearchStats, numeric_search};
 use super::select::{LimitViolation, default_joint_weights, limit_violations};
-use super::six::{Branch6, Singularity, SixGeometry, solve_six};
-use crate::kinematics::KinematicsData;
-use crate::model::{JointKind, Model};
-use crate::spatial::Pose;
+use super::six::{Branch6, Singularity};
+use crate::kinematics::{KinematicsData, gripper_pose};
+use crate::model::Model;
 
+pub use super::goal::{VERIFY_ORIENTATION, VERIFY_POSITION};
 /// What the gripper's orientation must be at the target.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum OrientationGoal {
@@ -73,6 +85,21 @@ impl Default for Redundancy {
     }
 }
 
+/// Whether a request wants every solution or only a reachability decision.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum IkSearch {
+    /// Every closed-form solution (of an approach cone, those at the least deviation
+    /// that has one inside the limits), and up to [`MAX_NUMERIC_SOLUTIONS`] numeric
+    /// ones: for listing and choosing.
+    #[default]
+    All,
+    /// Stop at the first solution inside the limits: the same decision, sooner.
+    First,
+}
+
+/// At most this many distinct numeric solutions are collected per request.
+pub const MAX_NUMERIC_SOLUTIONS: usize = 4;
+
 /// A full inverse-kinematics request.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkRequest {
@@ -80,8 +107,11 @@ pub struct IkRequest {
     pub position: Vector3<f64>,
     /// Orientation goal.
     pub orientation: OrientationGoal,
-    /// Current configuration: the start of the motion for selection and the initial
-    /// guess of the numeric solver.
+    /// Half-angle (rad) of the cone about an approach or pitch goal the approach may
+    /// lie in; 0 asks for the exact approach. Must be 0 for free and full-pose goals.
+    pub tolerance: f64,
+    /// Current configuration: the start of the motion for selection (never the
+    /// decision: see the module docs).
     pub from: Vec<f64>,
     /// Solver.
     pub method: IkMethod,
@@ -89,8 +119,140 @@ pub struct IkRequest {
     pub selection: Selection,
     /// Numeric solver options.
     pub options: IkOptions,
-    /// 7-DOF arms: the redundancy parameter.
-    pub redundancy: Redundancy,
+    /// 7-DOF arms: the redundancy parameter (`None`: the default sampling). Given for
+    /// another arm, the request is refused.
+    pub redundancy: Option<Redundancy>,
+    /// Every solution or only the decision.
+    pub search: IkSearch,
+    /// List each solution's whole-turn copies within the joint ranges too.
+    pub turns: bool,
+}
+
+impl IkRequest {
+    /// A request for `position` with `orientation` and every other field at its
+    /// default: from the zero configuration, automatic solver, nearest selection.
+    pub fn new(model: &Model, position: Vector3<f64>, orientation: OrientationGoal) -> Self {
+        Self {
+            position,
+            orientation,
+            tolerance: 0.0,
+            from: model.zero_configuration(),
+            method: IkMethod::default(),
+            selection: Selection::default(),
+            options: IkOptions::default(),
+            redundancy: None,
+            search: IkSearch::default(),
+            turns: false,
+        }
+    }
+
+    /// Checks the request against `model` and [`crate::limits`]: one value per joint,
+    /// finite numbers, the tolerance only with an approach goal and within 0-180 deg,
+    /// the redundancy only for 7-DOF arms and within its limit, weights that are not
+    /// all zero. Every front end calls this (via [`solve_ik`]), so none needs checks
+    /// of its own.
+    pub fn validate(&self, model: &Model) -> Result<(), IkError> {
+        let bad = |reason: String| Err(IkError::BadRequest { reason });
+        super::super::check_len(model, &self.from)?;
+        if !self.position.iter().all(|v| v.is_finite()) {
+            return Err(IkError::BadTarget {
+                reason: "the target position is not finite".into(),
+            });
+        }
+        let max_len = crate::limits::MAX_LENGTH;
+        if self.position.iter().any(|v| v.abs() > max_len) {
+            return bad(format!(
+                "the target position is beyond the {max_len:e} m limit on lengths"
+            ));
+        }
+        match self.orientation {
+            OrientationGoal::Approach(a) if !a.iter().all(|v| v.is_finite()) => {
+                return bad("the approach vector is not finite".into());
+            }
+            OrientationGoal::Approach(a) if crate::spatial::unit_direction(&a).is_none() => {
+                return Err(IkError::ZeroApproach);
+            }
+            OrientationGoal::Pitch(p) if !p.is_finite() || p.abs() > crate::limits::MAX_ANGLE => {
+                return bad(format!(
+                    "the pitch must be a finite angle within {} rad, got {p}",
+                    crate::limits::MAX_ANGLE
+                ));
+            }
+            _ => {}
+        }
+        if !(self.tolerance.is_finite() && (0.0..=std::f64::consts::PI).contains(&self.tolerance)) {
+            return bad(format!(
+                "the approach tolerance must be 0 to 180 deg, got {} deg",
+                self.tolerance.to_degrees()
+            ));
+        }
+        if self.tolerance > 0.0
+            && !matches!(
+                self.orientation,
+                OrientationGoal::Approach(_) | OrientationGoal::Pitch(_)
+            )
+        {
+            return bad(
+                "an approach tolerance needs an approach or a pitch (a cone around that approach)"
+                    .into(),
+            );
+        }
+        if let Some(v) = self
+            .from
+            .iter()
+            .find(|v| !v.is_finite() || v.abs() > crate::limits::MAX_ANGLE)
+        {
+            return bad(format!(
+                "the start configuration holds {v}, not a finite joint value within {:e}",
+                crate::limits::MAX_ANGLE
+            ));
+        }
+        let seven = model.redundant_joint().is_some();
+        match self.redundancy {
+            Some(_) if !seven => {
+                return bad(format!(
+                    "the redundant joint options apply to 7-DOF arms with a closed form; `{}` has {} joints{}",
+                    model.name(),
+                    model.dof(),
+                    if model.dof() == 7 {
+                        " and no joint whose holding leaves a closed form"
+                    } else {
+                        ""
+                    }
+                ));
+            }
+            Some(Redundancy::Fixed(v)) if !v.is_finite() || v.abs() > crate::limits::MAX_ANGLE => {
+                return bad(format!("the redundant joint value must be finite, got {v}"));
+            }
+            Some(Redundancy::Sampled(n)) if n == 0 || n > crate::limits::MAX_REDUNDANT_SAMPLES => {
+                return bad(format!(
+                    "the redundant joint samples must be 1 to {}, got {n}",
+                    crate::limits::MAX_REDUNDANT_SAMPLES
+                ));
+            }
+            _ => {}
+        }
+        match &self.selection {
+            Selection::Nearest(Some(w)) => {
+                if w.len() != model.dof() {
+                    return bad(format!("{} weights for {} joints", w.len(), model.dof()));
+                }
+                if w.iter().any(|x| !x.is_finite() || *x < 0.0) {
+                    return bad("the joint weights must be finite and not negative".into());
+                }
+                if w.iter().all(|x| *x == 0.0) {
+                    return bad(
+                        "the joint weights are all zero: `nearest` would not be defined".into(),
+                    );
+                }
+            }
+            Selection::Shortest(v) if !(v.is_finite() && *v > 0.0) => {
+                return bad(format!("the default speed must be positive, got {v}"));
+            }
+            _ => {}
+        }
+        Ok(())
+    }
 }
 
 /// Which branch of a closed form a solution comes from.
@@ -185,8 +347,15 @@ pub struct IkCandidate {
     pub redundant: Option<f64>,
     /// Gripper position error of the solution by forward kinematics (m).
     pub position_error: f64,
-    /// Gripper orientation error (rad; the approach axis only for approach goals).
+    /// Gripper orientation error (rad; the approach axis only for approach goals,
+    /// beyond the cone for a cone).
     pub orientation_error: f64,
+    /// Angle of the approach from the requested one (rad; 0 for free and full-pose
+    /// goals).
+    pub deviation: f64,
+    /// The other joint values of this configuration within the ranges (whole-turn
+    /// copies), when the request asked for them.
+    pub turns: Vec<Vec<f64>>,
 }
 
 /// The solver actually used.
@@ -204,8 +373,8 @@ pub enum SolverUsed {
 pub struct IkAnswer {
     /// Which solver ran.
     pub solver: SolverUsed,
-    /// All solutions: analytic, every configuration within the ranges (q and q + 2 pi
-    /// both, where a range allows); numeric, the one found.
+    /// Every solution found, each distinct configuration once (its copies by whole
+    /// turns in [`IkCandidate::turns`] when asked).
     pub solutions: Vec<IkCandidate>,
     /// Index into `solutions` of the chosen one; `None` when none is within the limits.
     pub chosen: Option<usize>,
@@ -213,18 +382,10 @@ pub struct IkAnswer {
     pub note: Option<String>,
 }
 
-/// Accepted forward-kinematics errors of a returned solution.
-pub const VERIFY_POSITION: f64 = 1e-10;
-/// Accepted orientation error (rad).
-pub const VERIFY_ORIENTATION: f64 = 1e-9;
-
-/// At most this many configurations are listed per analytic solution when joint ranges
-/// exceed a turn; beyond it only the representative nearest `from` is kept per joint.
-pub const MAX_REPRESENTATIVES: usize = 256;
-
-/// Solves `request` on `model`: all solutions, each verified by FK, their limit checks,
-/// the chosen one. Errors are the solvers' (unreachable, approach out of plane, not
-/// converged, ...).
+/// Solves `request` on `model`: the reachability decision and every solution behind it
+/// (see the module docs), each verified by FK, their limit checks, the chosen one.
+/// Errors say why there is none: proved out of reach, outside the joint limits only,
+/// approach impossible, not found after so many starts, or a malformed request.
 pub fn solve_ik(model: &Model, request: &IkRequest) -> Result<IkAnswer, IkError> {
     let mut data = KinematicsData::new(model);
     solve_ik_with(model, &mut data, request)
@@ -237,138 +398,141 @@ pub fn solve_ik_with(
     data: &mut KinematicsData,
     request: &IkRequest,
 ) -> Result<IkAnswer, IkError> {
-    super::super::check_len(model, &request.from)?;
-    if !request.position.iter().all(|v| v.is_finite()) {
-        return Err(IkError::BadTarget {
-            reason: "the target position is not finite".into(),
-        });
+    decide(model, data, request, true)
+}
+
+/// Whether `request`'s target is reachable inside the limits: the decision of
+/// [`solve_ik`] without listing the solutions or classifying a failure (what design
+/// loops ask per point).
+pub fn reaches(model: &Model, data: &mut KinematicsData, request: &IkRequest) -> bool {
+    let first = IkRequest {
+        search: IkSearch::First,
+        turns: false,
+        ..request.clone()
+    };
+    matches!(decide(model, data, &first, false), Ok(a) if a.chosen.is_some())
+}
+
+/// The solver [`solve_ik`] uses first for `request` on `model` (also when it then fails).
+pub fn solver_for(model: &Model, request: &IkRequest) -> SolverUsed {
+    if request.method == IkMethod::Numeric {
+        return SolverUsed::Numeric;
     }
-    let plan = plan(model, request)?;
-    let (mask, target) = numeric_target(request)?;
-    let mut raw: Vec<Raw> = Vec::new();
-    let mut numeric_note = None;
-    match &plan {
-        Plan::Arm4 => {
-            let geo = model.arm.as_ref().expect("planned");
-            let goal = match request.orientation {
-                OrientationGoal::Approach(a) => TargetOrientation::Approach(a),
-                OrientationGoal::Pitch(p) => TargetOrientation::Pitch(p),
-                _ => unreachable!("planned for approach goals"),
-            };
-            let sols = solve_arm(
-                geo,
-                &GripperTarget {
-                    position: request.position,
-                    orientation: goal,
-                },
-            )?;
-            raw.extend(sols.as_slice().iter().map(|s| Raw {
-                joints: s.joints.to_vec(),
-                branch: Some(SolutionBranch::Arm4(s.branch)),
-                singular: None,
-                redundant: None,
-                exact: geo.is_exact(),
-            }));
-        }
-        Plan::Six => {
-            let geo = model.six.as_ref().expect("planned");
-            push_six(geo, &target.pose, None, &mut raw);
-            if raw.is_empty() {
-                return Err(IkError::NoRealSolution {
-                    family: geo.family().describe().into(),
-                });
+    match Goal::of(model, request) {
+        Ok(goal) => {
+            let mut probe = NullSink;
+            match closed_form_candidates(model, request, &goal, &mut probe) {
+                Coverage::None(_) => SolverUsed::Numeric,
+                _ => SolverUsed::Analytic,
             }
         }
-        Plan::Seven(k) => {
-            let values = redundancy_values(model, *k, request.redundancy, request.from[*k]);
-            for v in values {
-                let (b, j, t) = locked_chain(
-                    &model.world_from_base,
-                    &model.joints,
-                    &model.last_from_gripper,
-                    *k,
-                    v,
-                );
-                if let Ok(geo) = SixGeometry::classify(&b, &j, &t) {
-                    push_six(&geo, &target.pose, Some((*k, v)), &mut raw);
-                }
-            }
-            if raw.is_empty() {
-                if let Redundancy::Fixed(v) = request.redundancy {
-                    return Err(IkError::NoRealSolution {
-                        family: format!(
-                            "7R with joint `{}` held at {v} rad",
-                            model.joints[*k].name()
-                        ),
-                    });
-                }
-                // No sampled value of the redundant joint reaches: the target may still
-                // be reachable in between; the numeric solver decides.
-                let mut q = vec![0.0; model.dof()];
-                solve_numeric(
-                    model,
-                    data,
-                    &target,
-                    mask,
-                    &request.from,
-                    &request.options,
-                    &mut q,
-                )?;
-                raw.push(Raw {
-                    joints: q,
-                    branch: None,
-                    singular: None,
-                    redundant: None,
-                    exact: true,
-                });
-                numeric_note = Some(format!(
-                    "numeric IK: no analytic solution at the sampled values of `{}`",
-                    model.joints[*k].name()
-                ));
-            }
-        }
-        Plan::Numeric(_) => {
-            let mut q = vec![0.0; model.dof()];
-            solve_numeric(
-                model,
-                data,
-                &target,
-                mask,
-                &request.from,
-                &request.options,
-                &mut q,
-            )?;
-            raw.push(Raw {
-                joints: q,
-                branch: None,
-                singular: None,
-                redundant: None,
-                exact: true,
+        Err(_) => SolverUsed::Numeric,
+    }
+}
+
+/// A sink that takes nothing (asks to stop at once): probes which closed form applies.
+struct NullSink;
+
+impl Sink for NullSink {
+    fn push(&mut self, _: Raw) -> bool {
+        true
+    }
+    fn end_direction(&mut self) -> bool {
+        true
+    }
+}
+
+fn decide(
+    model: &Model,
+    data: &mut KinematicsData,
+    request: &IkRequest,
+    classify: bool,
+) -> Result<IkAnswer, IkError> {
+    request.validate(model)?;
+    let goal = Goal::of(model, request)?;
+    let base = model.world_from_base().translation;
+    let distance = (goal.position - base).norm();
+    let bound = model.reach_bound();
+    if distance > bound * (1.0 + 1e-12) + 1e-12 {
+        return Err(IkError::OutOfReach { distance, bound });
+    }
+    let first = request.search == IkSearch::First;
+    let mut found = Collector::new(model, data, request, &goal);
+    let coverage = match request.method {
+        IkMethod::Numeric => Coverage::None(String::new()),
+        _ => closed_form_candidates(model, request, &goal, &mut found),
+    };
+    let mut note = None;
+    let mut solver = SolverUsed::Analytic;
+    match (&coverage, request.method) {
+        (Coverage::None(reason), IkMethod::Analytic) => {
+            return Err(IkError::NotInFamily {
+                reason: reason.clone(),
             });
         }
+        (Coverage::None(reason), IkMethod::Auto) => {
+            solver = SolverUsed::Numeric;
+            note = Some(format!("numeric IK: {reason}"));
+        }
+        (Coverage::None(_), IkMethod::Numeric) => solver = SolverUsed::Numeric,
+        _ => {}
     }
-    let solver = match (&plan, &numeric_note) {
-        (Plan::Numeric(_), _) | (_, Some(_)) => SolverUsed::Numeric,
-        _ => SolverUsed::Analytic,
-    };
-    let note = match plan {
-        Plan::Numeric(reason) => reason,
-        _ => numeric_note,
-    };
-    let mut solutions = Vec::new();
-    let mut rejected = 0usize;
-    for r in raw {
-        match verified(model, data, request, &target, mask, r) {
-            Some(c) => expand(model, c, &request.from, &mut solutions),
-            None => rejected += 1,
+    let mut stats = SearchStats::default();
+    let sampled = !matches!(coverage, Coverage::Complete(_));
+    if !found.any_within && sampled && request.method != IkMethod::Analytic {
+        // The closed forms' answers outside the limits seed the numeric search.
+        let seeds: Vec<Vec<f64>> = found.raw_seeds.clone();
+        stats = found.numeric(
+            &goal,
+            true,
+            &seeds,
+            if first { 1 } else { MAX_NUMERIC_SOLUTIONS },
+        );
+        if found.any_within && solver == SolverUsed::Analytic {
+            solver = SolverUsed::Numeric;
+            note = Some("numeric IK: no closed-form solution within the limits at the sampled approaches and joint values; found from the closed-form answers and seeded starts".into());
         }
     }
-    dedupe(&mut solutions);
-    if solutions.is_empty() {
-        return Err(IkError::VerificationFailed {
-            candidates: rejected,
-        });
+    if found.any_within && !first && solver == SolverUsed::Numeric {
+        found.numeric_from_start(&goal);
     }
+    if !found.any_within {
+        if !classify {
+            return Err(IkError::NotFound {
+                starts: stats.starts,
+                iterations: stats.iterations,
+                position_error: stats.best_position_error,
+                orientation_error: stats.best_orientation_error,
+            });
+        }
+        if found.candidates.is_empty() {
+            found.classify(&goal, &coverage, stats)?;
+        }
+    }
+    let Collector {
+        candidates,
+        turns_cut,
+        ..
+    } = found;
+    let mut solutions = candidates;
+    if request.turns {
+        for s in &mut solutions {
+            let (copies, total) = turn_copies(model, &s.joints);
+            if total > copies.len() {
+                let cut = total - copies.len();
+                let msg = format!(
+                    "{cut} whole-turn copies of a solution not listed (at most {} per solution)",
+                    super::configurations::MAX_TURN_COPIES
+                );
+                note = Some(match note.take() {
+                    Some(n) => format!("{n}; {msg}"),
+                    None => msg,
+                });
+            }
+            s.turns = copies;
+        }
+    }
+    let _ = turns_cut;
     let chosen = choose(model, &solutions, request);
     Ok(IkAnswer {
         solver,
@@ -378,261 +542,388 @@ pub fn solve_ik_with(
     })
 }
 
-/// A solver's answer before verification.
-struct Raw {
-    joints: Vec<f64>,
+/// Verifies candidates as the closed forms and the numeric search produce them and
+/// keeps each distinct configuration once.
+struct Collector<'m, 'd, 'r> {
+    model: &'m Model,
+    data: &'d mut KinematicsData,
+    request: &'r IkRequest,
+    goal: Goal,
+    first: bool,
+    candidates: Vec<IkCandidate>,
+    /// Verified answers outside the limits, as found (numeric seeds).
+    raw_seeds: Vec<Vec<f64>>,
+    rejected: usize,
+    any_within: bool,
+    turns_cut: usize,
+}
+
+impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
+    fn new(
+        model: &'m Model,
+        data: &'d mut KinematicsData,
+        request: &'r IkRequest,
+        goal: &Goal,
+    ) -> Self {
+        Self {
+            model,
+            data,
+            request,
+            goal: *goal,
+            first: request.search == IkSearch::First,
+            candidates: Vec::new(),
+            raw_seeds: Vec::new(),
+            rejected: 0,
+            any_within: false,
+            turns_cut: 0,
+        }
+    }
+
+    /// Adds a verified solution (its representative nearest the start) unless its
+    /// configuration is listed already.
+    fn add(&mut self, joints: Vec<f64>, raw: &RawInfo, check: GoalCheck) {
+        let joints = representative(self.model, &joints, &self.request.from);
+        if self
+            .candidates
+            .iter()
+            .any(|c| same_configuration(self.model, &c.joints, &joints))
+        {
+            return;
+        }
+        let violations = limit_violations(self.model, &joints);
+        let within_limits = violations.is_empty();
+        self.any_within |= within_limits;
+        self.candidates.push(IkCandidate {
+            joints,
+            branch: raw.branch,
+            within_limits,
+            violations,
+            singular: raw.singular,
+            redundant: raw.redundant,
+            position_error: check.position_error,
+            orientation_error: check.orientation_error,
+            deviation: check.deviation,
+            turns: Vec::new(),
+        });
+    }
+
+    /// The numeric search for the goal (within the limits or not) from `seeds`; its
+    /// answers are added as numeric solutions.
+    fn numeric(
+        &mut self,
+        goal: &Goal,
+        within_limits: bool,
+        seeds: &[Vec<f64>],
+        want: usize,
+    ) -> SearchStats {
+        self.numeric_with(goal, within_limits, seeds, want, true)
+    }
+
+    /// [`Collector::numeric`], from the seeds only when `restarts` is false.
+    fn numeric_with(
+        &mut self,
+        goal: &Goal,
+        within_limits: bool,
+        seeds: &[Vec<f64>],
+        want: usize,
+        restarts: bool,
+    ) -> SearchStats {
+        let mut out = Vec::new();
+        let stats = numeric_search(
+            self.model,
+            self.data,
+            &Search {
+                goal,
+                options: &self.request.options,
+                within_limits,
+                want,
+                restarts,
+            },
+            seeds,
+            &mut out,
+        );
+        for f in out {
+            let check = GoalCheck {
+                position_error: f.position_error,
+                orientation_error: f.orientation_error,
+                deviation: f.deviation,
+            };
+            self.add(f.joints, &RawInfo::NUMERIC, check);
+        }
+        stats
+    }
+
+    /// One more numeric start, from the caller's configuration: its answer is the one a
+    /// tracking controller expects, added when it is a new configuration inside the
+    /// limits (only once the decision is made: it never changes it).
+    fn numeric_from_start(&mut self, goal: &Goal) {
+        let mut q = self.request.from.clone();
+        let target = goal.target();
+        let run = lm_start(
+            self.model,
+            self.data,
+            &target,
+            goal.mask(),
+            &self.request.options,
+            true,
+            &mut q,
+        );
+        if !run.converged {
+            return;
+        }
+        let t = goal.polish_target(&gripper_pose(self.model, &q));
+        polish(self.model, self.data, &t, goal.mask(), &mut q, true);
+        let check = goal.check(&gripper_pose(self.model, &q));
+        if check.passes()
+            && self
+                .model
+                .joints()
+                .iter()
+                .zip(&q)
+                .all(|(j, v)| j.within_limits(*v))
+        {
+            self.add(q, &RawInfo::NUMERIC, check);
+        }
+    }
+
+    /// Why there is no solution (nothing verified at all): proved by a closed form, the
+    /// position alone reachable (approach impossible), or nothing found. `Ok` when the
+    /// goal has solutions outside the limits: they are listed.
+    fn classify(
+        &mut self,
+        goal: &Goal,
+        coverage: &Coverage,
+        stats: SearchStats,
+    ) -> Result<(), IkError> {
+        if self.rejected > 0 && matches!(coverage, Coverage::Complete(None)) {
+            return Err(IkError::VerificationFailed {
+                candidates: self.rejected,
+            });
+        }
+        // The goal, ignoring the limits: solutions outside them are listed.
+        if !matches!(coverage, Coverage::Complete(_)) && self.request.method != IkMethod::Analytic {
+            let want = if self.first { 1 } else { MAX_NUMERIC_SOLUTIONS };
+            self.numeric(goal, false, &[], MAX_NUMERIC_SOLUTIONS.max(want));
+            if !self.candidates.is_empty() {
+                // Slide those into the ranges: a solution just outside a limit often
+                // has an inside neighbour along the arm's self-motion.
+                let seeds: Vec<Vec<f64>> =
+                    self.candidates.iter().map(|c| c.joints.clone()).collect();
+                self.numeric_with(goal, true, &seeds, want, false);
+                return Ok(());
+            }
+        }
+        if goal.has_orientation() {
+            let position = goal.position_only();
+            let request = IkRequest {
+                orientation: OrientationGoal::Free,
+                tolerance: 0.0,
+                search: IkSearch::First,
+                turns: false,
+                ..self.request.clone()
+            };
+            let mut probe = Collector::new(self.model, self.data, &request, &position);
+            // The 4-DOF closed form scans every pitch quickly; any other arm (a held
+            // joint would multiply that scan) has three equations for more unknowns,
+            // which the numeric search meets from almost any start.
+            let c = if self.model.arm_geometry().is_some() {
+                closed_form_candidates(self.model, &request, &position, &mut probe)
+            } else {
+                Coverage::None(String::new())
+            };
+            if !probe.any_within && !matches!(c, Coverage::Complete(_)) {
+                probe.numeric(&position, true, &[], 1);
+            }
+            if probe.any_within {
+                let proven = matches!(coverage, Coverage::Complete(Some(_)));
+                let detail = match coverage {
+                    Coverage::Complete(Some(IkError::ApproachOutOfPlane { deviation }))
+                        if self.goal.cone() > 0.0 =>
+                    {
+                        format!(
+                            "the requested approach is {:.2} deg out of the arm's vertical plane through the target, beyond the {:.2} deg tolerance (this arm approaches only within that plane)",
+                            deviation.to_degrees(),
+                            self.goal.cone().to_degrees()
+                        )
+                    }
+                    Coverage::Complete(Some(e)) => format!(
+                        "{}; the position alone is reachable within the joint limits",
+                        crate::kinematics::describe_ik_error(self.model, e)
+                    ),
+                    _ if self.goal.cone() > 0.0 => format!(
+                        "the position is reachable within the joint limits, but no solution has its approach within {:.2} deg of the requested one (after {} numeric starts)",
+                        self.goal.cone().to_degrees(),
+                        stats.starts
+                    ),
+                    _ => format!(
+                        "the position is reachable within the joint limits, but no solution with the requested {} was found (after {} numeric starts)",
+                        if matches!(goal.aim, super::goal::Aim::Rotation(_)) {
+                            "orientation"
+                        } else {
+                            "approach"
+                        },
+                        stats.starts
+                    ),
+                };
+                return Err(IkError::ApproachImpossible { detail, proven });
+            }
+            if !probe.candidates.is_empty() {
+                return Err(IkError::OnlyOutsideLimits {
+                    detail: "the position is reachable only with a joint outside its range, and not with the approach".into(),
+                });
+            }
+        }
+        // The closed form's own statement when the position alone does not help.
+        if let Coverage::Complete(Some(proof)) = coverage {
+            if !matches!(
+                proof,
+                IkError::ApproachOutOfPlane { .. } | IkError::PitchOnAxis
+            ) {
+                return Err(proof.clone());
+            }
+        }
+        if let Some(miss) = probe_miss(self.model, goal) {
+            return Err(miss);
+        }
+        Err(IkError::NotFound {
+            starts: stats.starts,
+            iterations: stats.iterations,
+            position_error: stats.best_position_error,
+            orientation_error: stats.best_orientation_error,
+        })
+    }
+}
+
+/// For the 4-DOF family: whether every in-plane pitch misses the position (too far or
+/// too close), with the nearest miss; the closed form's statement of out of reach.
+fn probe_miss(model: &Model, goal: &Goal) -> Option<IkError> {
+    use super::analytic::{GripperTarget, TargetOrientation, solve_arm};
+    let geo = model.arm_geometry()?;
+    let mut miss: Option<IkError> = None;
+    let mut psi = -std::f64::consts::PI;
+    while psi < std::f64::consts::PI {
+        match solve_arm(
+            geo,
+            &GripperTarget {
+                position: goal.position,
+                orientation: TargetOrientation::Pitch(psi),
+            },
+        ) {
+            Ok(_) => return None,
+            Err(
+                e @ IkError::Unreachable {
+                    distance_outside, ..
+                },
+            ) => {
+                let nearer = match &miss {
+                    Some(IkError::Unreachable {
+                        distance_outside: d,
+                        ..
+                    }) => distance_outside < *d,
+                    _ => true,
+                };
+                if nearer {
+                    miss = Some(e);
+                }
+            }
+            Err(_) => {}
+        }
+        psi += super::closed::ANY_PITCH_STEP;
+    }
+    miss
+}
+
+/// The solver-side facts of an answer (branch, singularity, redundancy).
+struct RawInfo {
     branch: Option<SolutionBranch>,
     singular: Option<Singularity>,
     redundant: Option<f64>,
-    exact: bool,
 }
 
-enum Plan {
-    Arm4,
-    Six,
-    Seven(usize),
-    Numeric(Option<String>),
-}
-
-fn plan(model: &Model, request: &IkRequest) -> Result<Plan, IkError> {
-    let approach_goal = matches!(
-        request.orientation,
-        OrientationGoal::Approach(_) | OrientationGoal::Pitch(_)
-    );
-    let pose_goal = matches!(request.orientation, OrientationGoal::Rotation(_));
-    let analytic = if model.arm.is_some() && approach_goal {
-        Some(Plan::Arm4)
-    } else if model.six.is_some() && pose_goal {
-        Some(Plan::Six)
-    } else if let (Some(r), true) = (&model.redundant, pose_goal) {
-        Some(Plan::Seven(r.joint))
-    } else {
-        None
+impl RawInfo {
+    const NUMERIC: Self = Self {
+        branch: None,
+        singular: None,
+        redundant: None,
     };
-    let why_not = || {
-        if !model.analytic_reason().is_empty() {
-            model.analytic_reason().to_string()
-        } else if model.arm.is_some() {
-            "the 4-DOF closed form needs an approach direction or a pitch".into()
-        } else {
-            "the 6-DOF closed forms need a full pose (--rpy)".into()
-        }
-    };
-    match (request.method, analytic) {
-        (IkMethod::Numeric, _) => Ok(Plan::Numeric(None)),
-        (_, Some(p)) => Ok(p),
-        (IkMethod::Analytic, None) => Err(IkError::NotInFamily { reason: why_not() }),
-        (IkMethod::Auto, None) => Ok(Plan::Numeric(Some(format!("numeric IK: {}", why_not())))),
-    }
 }
 
-/// The solver [`solve_ik`] uses for `request` on `model` (also when it then fails).
-pub fn solver_for(model: &Model, request: &IkRequest) -> SolverUsed {
-    match plan(model, request) {
-        Ok(Plan::Numeric(_)) | Err(_) => SolverUsed::Numeric,
-        Ok(_) => SolverUsed::Analytic,
-    }
-}
-
-fn push_six(geo: &SixGeometry, target: &Pose, locked: Option<(usize, f64)>, out: &mut Vec<Raw>) {
-    let sols = solve_six(geo, target);
-    for s in sols.as_slice() {
-        let mut joints = s.joints.to_vec();
-        if let Some((k, v)) = locked {
-            joints.insert(k, v);
-        }
-        out.push(Raw {
-            joints,
-            branch: Some(SolutionBranch::Arm6(s.branch)),
-            singular: s.singular,
-            redundant: locked.map(|(_, v)| v),
-            exact: geo.is_exact(),
-        });
-    }
-}
-
-/// The values of the redundant joint to solve at: the fixed one, or the start
-/// configuration's value followed by `n` evenly spaced over the range.
-fn redundancy_values(model: &Model, k: usize, r: Redundancy, start: f64) -> Vec<f64> {
-    match r {
-        Redundancy::Fixed(v) => vec![v],
-        Redundancy::Sampled(n) => {
-            let [lo, hi] = model.joints[k].limits();
-            let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
-            // Front ends refuse 0 and more than the limit; the library keeps its
-            // caller's stack and time bounded the same way.
-            let n = n.clamp(1, crate::limits::MAX_REDUNDANT_SAMPLES);
-            std::iter::once(start)
-                .chain((0..n).map(|i| lo + (hi - lo) * (i as f64 + 0.5) / n as f64))
-                .collect()
-        }
-    }
-}
-
-/// Checks a raw answer by forward kinematics; a closed form on a geometry that is only
-/// nearly of its family (or a near-singular answer) is polished by Newton steps on the
-/// true model first. `None` when it still misses the target.
-fn verified(
-    model: &Model,
-    data: &mut KinematicsData,
-    request: &IkRequest,
-    target: &PoseTarget,
-    mask: TaskMask,
-    mut r: Raw,
-) -> Option<IkCandidate> {
-    // A pitch goal fixes the approach's elevation; its horizontal direction is the arm
-    // plane's, which differs between branches when the plane is offset from the waist.
-    let target = match request.orientation {
-        OrientationGoal::Pitch(psi) => {
-            let a = crate::kinematics::gripper_pose(model, &r.joints)
-                .rotation
-                .column(2)
-                .into_owned();
-            let h = Vector3::new(a.x, a.y, 0.0);
-            let want = if psi.cos().abs() <= 1e-12 {
-                // Straight up or down: no horizontal direction to take.
-                Vector3::z() * psi.sin().signum()
-            } else if h.norm() < 1e-12 {
-                return None;
-            } else {
-                h.normalize() * psi.cos() + Vector3::z() * psi.sin()
-            };
-            PoseTarget::position_approach(request.position, want)
-        }
-        _ => *target,
-    };
-    let target = &target;
-    let (mut pe, mut oe) = pose_error(model, &r.joints, target, mask);
-    let tight = 1e-13 * model.reach_bound().max(1.0);
-    if !r.exact || pe > tight || oe > 1e-12 {
-        // Newton steps on the true model, without joint limits (a closed-form answer
-        // outside the range stays that answer); keep the better of the two.
-        let mut q = r.joints.clone();
-        let (p2, o2) = polish(model, data, target, mask, &mut q);
-        if p2 + o2 < pe + oe {
-            r.joints = q;
-            pe = p2;
-            oe = o2;
-        }
-    }
-    if !(pe <= VERIFY_POSITION && oe <= VERIFY_ORIENTATION) {
-        return None;
-    }
-    Some(IkCandidate {
-        joints: r.joints,
-        branch: r.branch,
-        within_limits: false,
-        violations: Vec::new(),
-        singular: r.singular,
-        redundant: r.redundant,
-        position_error: pe,
-        orientation_error: oe,
-    })
-}
-
-/// Every configuration of `c` within the joint ranges: a revolute value and, where the
-/// range exceeds a turn, its whole-turn shifts inside the range; a solution with a joint that no shift brings into its
-/// range is listed once (that joint nearest its range, the others nearest `from`). Then
-/// the limit check.
-fn expand(model: &Model, c: IkCandidate, from: &[f64], out: &mut Vec<IkCandidate>) {
-    use std::f64::consts::TAU;
-    let per_joint: Vec<Vec<f64>> = model
-        .joints
-        .iter()
-        .zip(&c.joints)
-        .zip(from)
-        .map(|((j, &q), &f)| {
-            let [lo, hi] = j.limits();
-            if j.kind() == JointKind::Prismatic || !(lo.is_finite() && hi.is_finite()) {
-                // Unlimited revolute joints: the value nearest the start.
-                return vec![if j.kind() == JointKind::Revolute {
-                    crate::kinematics::wrap_angle(q - f) + f
-                } else {
-                    q
-                }];
+impl Sink for Collector<'_, '_, '_> {
+    /// Checks a closed-form answer by forward kinematics; a geometry only nearly of
+    /// its family (or a near-singular answer) is polished by Newton steps on the true
+    /// model first, within the limits when the answer is inside them. A joint beyond
+    /// its limit by at most 1e-9 is put on the limit when the answer still passes.
+    fn push(&mut self, raw: Raw) -> bool {
+        let model = self.model;
+        let mut q = raw.joints;
+        let pose = gripper_pose(model, &q);
+        let mut check = self.goal.check(&pose);
+        let tight = 1e-13 * model.reach_bound().max(1.0);
+        let inside = model
+            .joints()
+            .iter()
+            .zip(&q)
+            .all(|(j, v)| j.within_limits(*v));
+        if !raw.exact || check.position_error > tight || check.orientation_error > 1e-12 {
+            let mut p = q.clone();
+            let target = self.goal.polish_target(&pose);
+            polish(model, self.data, &target, self.goal.mask(), &mut p, inside);
+            let c2 = self.goal.check(&gripper_pose(model, &p));
+            if c2.position_error + c2.orientation_error
+                < check.position_error + check.orientation_error
+            {
+                q = p;
+                check = c2;
             }
-            if hi - lo <= TAU + 1e-9 {
-                // At most one turn: one representative (the one nearest 0).
-                return vec![super::select::normalize_into_limits(q, [lo, hi], 0.0)];
-            }
-            let base = super::select::normalize_into_limits(q, [lo, hi], lo);
-            if !(base >= lo && base <= hi) {
-                return vec![base];
-            }
-            let mut v = Vec::new();
-            let mut x = base;
-            while x <= hi + 1e-12 && v.len() < 64 {
-                v.push(x.min(hi));
-                x += TAU;
-            }
-            v
-        })
-        .collect();
-    let total: usize = per_joint.iter().map(Vec::len).product();
-    // A configuration outside the limits anyway is listed once, not once per turn.
-    let outside = model
-        .joints
-        .iter()
-        .zip(&per_joint)
-        .any(|(j, v)| !j.within_limits(v[0]));
-    let per_joint: Vec<Vec<f64>> = if total > MAX_REPRESENTATIVES || outside {
-        per_joint
-            .into_iter()
-            .zip(from)
-            .map(|(v, &f)| {
-                let best = v
-                    .iter()
-                    .copied()
-                    .min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs()))
-                    .expect("at least one value");
-                vec![best]
-            })
-            .collect()
-    } else {
-        per_joint
-    };
-    let n = per_joint.len();
-    let mut idx = vec![0usize; n];
-    loop {
-        let joints: Vec<f64> = (0..n).map(|k| per_joint[k][idx[k]]).collect();
-        let violations = limit_violations(model, &joints);
-        out.push(IkCandidate {
-            within_limits: violations.is_empty(),
-            violations,
-            joints,
-            ..c.clone()
-        });
-        let mut k = 0;
-        while k < n {
-            idx[k] += 1;
-            if idx[k] < per_joint[k].len() {
-                break;
-            }
-            idx[k] = 0;
-            k += 1;
         }
-        if k == n {
-            break;
-        }
-    }
-}
-
-/// Removes solutions whose joints agree with an earlier one to 1e-9 (branches that
-/// coincide at the workspace boundary or at a singularity).
-fn dedupe(solutions: &mut Vec<IkCandidate>) {
-    let mut kept: Vec<IkCandidate> = Vec::with_capacity(solutions.len());
-    for s in solutions.drain(..) {
-        let same = kept.iter().any(|k| {
-            k.joints
+        if !inside {
+            // Onto the limit: a joint beyond it by rounding only (at most 1e-9).
+            let rep = representative(model, &q, &self.request.from);
+            let snapped: Vec<f64> = model
+                .joints()
                 .iter()
-                .zip(&s.joints)
-                .all(|(a, b)| (a - b).abs() < 1e-9)
-        });
-        if !same {
-            kept.push(s);
+                .zip(&rep)
+                .map(|(j, &v)| {
+                    let e = j.limit_excess(v);
+                    if e != 0.0 && e.abs() <= 1e-9 {
+                        v - e
+                    } else {
+                        v
+                    }
+                })
+                .collect();
+            if snapped != rep {
+                let c2 = self.goal.check(&gripper_pose(model, &snapped));
+                if c2.passes() {
+                    q = snapped;
+                    check = c2;
+                }
+            }
         }
+        if !check.passes() {
+            self.rejected += 1;
+            return false;
+        }
+        let within = model
+            .joints()
+            .iter()
+            .zip(&q)
+            .all(|(j, v)| j.within_limits(*v));
+        if !within {
+            self.raw_seeds.push(q.clone());
+        }
+        let info = RawInfo {
+            branch: raw.branch,
+            singular: raw.singular,
+            redundant: raw.redundant,
+        };
+        self.add(q, &info, check);
+        self.first && self.any_within
     }
-    *solutions = kept;
+
+    fn end_direction(&mut self) -> bool {
+        self.any_within
+    }
 }
 
 fn choose(model: &Model, solutions: &[IkCandidate], request: &IkRequest) -> Option<usize> {
@@ -682,46 +973,4 @@ fn choose(model: &Model, solutions: &[IkCandidate], request: &IkRequest) -> Opti
         }
     }
     best.map(|(i, _)| i)
-}
-
-fn numeric_target(request: &IkRequest) -> Result<(TaskMask, PoseTarget), IkError> {
-    let p = request.position;
-    Ok(match request.orientation {
-        OrientationGoal::Free => (
-            TaskMask::Position,
-            PoseTarget::new(Pose::from_translation(p)),
-        ),
-        OrientationGoal::Approach(a) => {
-            let Some(a) = crate::spatial::unit_direction(&a) else {
-                return Err(IkError::ZeroApproach);
-            };
-            (
-                TaskMask::PositionApproach,
-                PoseTarget::position_approach(p, a),
-            )
-        }
-        OrientationGoal::Pitch(psi) => {
-            let h = Vector3::new(p.x, p.y, 0.0);
-            let a = if psi.cos().abs() <= 1e-12 {
-                // Straight up or down: defined on the waist axis too.
-                Vector3::z() * psi.sin().signum()
-            } else if h.norm() < 1e-12 {
-                return Err(IkError::PitchOnAxis);
-            } else {
-                h.normalize() * psi.cos() + Vector3::z() * psi.sin()
-            };
-            (
-                TaskMask::PositionApproach,
-                PoseTarget::position_approach(p, a),
-            )
-        }
-        OrientationGoal::Rotation(r) => {
-            if !r.iter().all(|v| v.is_finite()) {
-                return Err(IkError::BadTarget {
-                    reason: "the target rotation is not finite".into(),
-                });
-            }
-            (TaskMask::FullPose, PoseTarget::new(Pose::new(r, p)))
-        }
-    })
 }

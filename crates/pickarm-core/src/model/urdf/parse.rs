@@ -478,10 +478,19 @@ impl Reader<'_> {
             None => V3::x(),
             Some(a) => {
                 let v = self.vec3(a, "xyz", V3::x())?;
-                if v.norm() < 1e-12 {
-                    return Err(self.attr_err(a, "xyz", format!("joint `{name}`: axis is zero")));
+                // A fixed joint does not move, so its axis is never used: URDF allows any
+                // value there (Kinova's descriptions write `0 0 0`) and Pinocchio loads it.
+                if kind == UrdfJointType::Fixed {
+                    V3::x()
+                } else if v.norm() < 1e-12 {
+                    return Err(self.attr_err(
+                        a,
+                        "xyz",
+                        format!("joint `{name}`: axis is zero (a movable joint needs a direction)"),
+                    ));
+                } else {
+                    v / v.norm()
                 }
-                v / v.norm()
             }
         };
         let limit = match child(j, "limit") {
