@@ -22,6 +22,7 @@ fn options(tip: &str) -> UrdfOptions {
         tip: Some(tip.to_string()),
         base: None,
         package_paths: vec![fixtures().join("urdf/packages")],
+        tool: None,
     }
 }
 
@@ -357,12 +358,22 @@ fn exported_urdf_has_the_source_fk_in_pinocchio() {
             fk.max_position_error < 1e-12 && fk.max_rotation_error < 1e-12,
             "{name}: {fk:?}"
         );
-        // Joint names, limits and velocities are kept.
+        // Joint names, limits and velocities are kept (written to 12 significant
+        // digits: `3.14159265359` for pi, as URDF files write it).
+        let close = |x: f64, y: f64| x == y || (x - y).abs() <= 1e-12 * x.abs();
         for (a, b) in model.joints().iter().zip(back.joints()) {
-            assert_eq!(
-                (a.name(), a.limits(), a.max_velocity()),
-                (b.name(), b.limits(), b.max_velocity())
+            assert_eq!(a.name(), b.name());
+            assert!(
+                close(a.limits()[0], b.limits()[0]) && close(a.limits()[1], b.limits()[1]),
+                "{name} {}: {:?} vs {:?}",
+                a.name(),
+                a.limits(),
+                b.limits()
             );
+            match (a.max_velocity(), b.max_velocity()) {
+                (Some(x), Some(y)) => assert!(close(x, y), "{x} vs {y}"),
+                (x, y) => assert_eq!(x, y),
+            }
         }
     }
 }
@@ -414,6 +425,80 @@ fn urdf_arms_convert_to_dh_files_with_the_same_fk() {
             assert!(fk.max_position_error < 1e-9, "{}: {fk:?}", arm["name"]);
         }
     }
+}
+
+/// Issue 19: URDF -> model file -> URDF keeps every limit (range, velocity, effort),
+/// the joint names and the base and tip link names, and the model file writes numbers
+/// to the precision the URDF gave them (UR5's `1.570796327` rotations give exactly 180
+/// and 90 deg, not `179.99999999971945`).
+#[test]
+fn urdf_to_model_file_to_urdf_is_lossless() {
+    use pickarm_core::convert::{model_to_toml, model_to_urdf};
+    use pickarm_core::mbd::load_mechanism_str;
+    use pickarm_core::model::{Convention, load_model_str};
+    let fx = fk_fixture();
+    for arm in fx["arms"].as_array().unwrap() {
+        let path = fixtures().join(arm["urdf"].as_str().unwrap());
+        let opts = options(arm["tip"].as_str().unwrap());
+        let (model, _) = load_urdf_file(&path, &opts).unwrap();
+        let mech = pickarm_core::mbd::load_mechanism_with(path.to_str().unwrap(), &opts).unwrap();
+        let (text, _) = model_to_toml(&model, Some(&mech), Convention::Standard).unwrap();
+        // No value written beyond 12 significant digits by the conversion's arithmetic.
+        for line in text
+            .lines()
+            .filter(|l| l.starts_with("theta = ") || l.starts_with("alpha = "))
+        {
+            let v = line.split(" = ").nth(1).unwrap();
+            let digits = v
+                .trim_start_matches('-')
+                .replace('.', "")
+                .trim_start_matches('0')
+                .len();
+            assert!(digits <= 12, "{}: {line}", arm["name"]);
+        }
+        let dh = load_model_str(&text, "x.toml").unwrap();
+        let back_mech = load_mechanism_str(&text, "x.toml").unwrap();
+        let e = model_to_urdf(&dh, Some(&back_mech));
+        let again = load_urdf_str(&e.text, "y.urdf", None, &options(&e.tip_link))
+            .unwrap()
+            .0;
+        assert_eq!(
+            (again.base_link(), again.tip_link()),
+            (model.base_link(), model.tip_link()),
+            "{}",
+            arm["name"]
+        );
+        let close = |x: f64, y: f64| x == y || (x - y).abs() <= 1e-12 * x.abs().max(1.0);
+        for (a, b) in model.joints().iter().zip(again.joints()) {
+            assert_eq!(a.name(), b.name());
+            for k in 0..2 {
+                assert!(
+                    close(a.limits()[k], b.limits()[k]),
+                    "{}: {:?} {:?}",
+                    a.name(),
+                    a.limits(),
+                    b.limits()
+                );
+            }
+            for (x, y) in [
+                (a.max_velocity(), b.max_velocity()),
+                (a.max_effort(), b.max_effort()),
+            ] {
+                match (x, y) {
+                    (Some(x), Some(y)) => assert!(close(x, y), "{}: {x} vs {y}", a.name()),
+                    (x, y) => assert_eq!(x, y, "{}", a.name()),
+                }
+            }
+        }
+    }
+    // UR5's shoulder lift: the URDF's rotations 1.570796327 (9 decimals) make the D-H
+    // theta 180 deg to within 3e-10 deg: written as 180.
+    let path = fixtures().join("urdf/ur5/ur5_robot.urdf");
+    let (ur5, _) = load_urdf_file(&path, &options("tool0")).unwrap();
+    let (text, _) = model_to_toml(&ur5, None, Convention::Standard).unwrap();
+    assert!(text.contains("theta = 180\n"), "{text}");
+    assert!(!text.contains("179.9999"), "{text}");
+    assert!(text.contains("max_effort = 150\n") && text.contains("tip_link = \"tool0\""));
 }
 
 /// Three links on two continuous joints and a fixed tool joint; line 4 holds the only

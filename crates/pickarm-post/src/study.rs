@@ -23,8 +23,7 @@ pub use super::study_mass::AddedMass;
 use super::study_mass::{AddedMasses, mass_blocks, with_added_masses};
 use super::study_picking::{picking_blocks, write_pick_outputs};
 use super::study_sections::{
-    design_section, ik_section, is_paper_model, paper_differences, verify_text, violation_row,
-    workspace_section,
+    design_section, ik_section, is_paper_model, paper_differences, violation_row, workspace_section,
 };
 use super::viewer::{
     FruitOutcome, FruitView, PickingView, ViewerInputs, WorkspaceView, base64, scene_script_text,
@@ -441,7 +440,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     let added = if added.is_empty() {
         None
     } else {
-        Some(with_added_masses(&options.model, &model, &loaded, &added)?)
+        Some(with_added_masses(&model, &loaded, &added)?)
     };
     let default_masses = mbd::has_default_masses(&loaded.mechanism);
     let s = report.section("Mass properties");
@@ -451,9 +450,9 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             "mass properties: some parts made up from defaults (torques are estimates)".into(),
         );
     }
-    let (loaded, drive_note) = match added.as_ref().and_then(|a| a.loaded.clone()) {
-        Some(with_masses) => (with_masses, drive_note),
-        None => (loaded, drive_note),
+    let loaded = match added.as_ref() {
+        Some(a) => a.loaded.clone(),
+        None => loaded,
     };
 
     // 5. Verify.
@@ -461,7 +460,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     let verify = loaded.verify(&VerifyOptions::default());
     let mech = &loaded.mechanism;
     let s = report.section("Model verify");
-    s.push(Block::Pre(verify_text(&verify)));
+    s.push(Block::Pre(verify.to_text()));
     summary.push(format!(
         "verify: {} DOF, Gruebler {}, {}",
         verify.dof,
@@ -594,17 +593,15 @@ fn torque_note(default_masses: bool, added: Option<&AddedMasses>) -> Option<Stri
         );
     }
     if let Some(a) = added {
-        if a.loaded.is_some() {
-            notes.push(format!(
-                "with {} on {}",
-                a.rows
-                    .iter()
-                    .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
-                    .collect::<Vec<_>>()
-                    .join(" and "),
-                a.part
-            ));
-        }
+        notes.push(format!(
+            "with {} on {}",
+            a.rows
+                .iter()
+                .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
+                .collect::<Vec<_>>()
+                .join(" and "),
+            a.part
+        ));
     }
     (!notes.is_empty()).then(|| notes.join("; "))
 }

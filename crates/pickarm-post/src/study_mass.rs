@@ -3,23 +3,12 @@
 //!
 //! The added masses are given in the gripper frame (the model's tool frame at the
 //! declared configuration, every joint at 0) and combined with the part's own mass
-//! properties by the parallel-axis theorem ([`Inertial::combine`]). The mechanism is
-//! immutable, so the combined part is written into the model file's spec and the
-//! mechanism compiled again: a file with `[[mechanism.parts]]` gets that part's `mass`,
-//! `cm` and `inertia` replaced; a file whose mechanism is generated from the robot
-//! chain gets its generated parts, markers and joints written out first (same names,
-//! same geometry). URDF models are not supported yet (the report says so).
+//! properties by the parallel-axis theorem ([`Inertial::combine`]) in a new mechanism
+//! ([`Mechanism::with_added_mass`]), for TOML and URDF models alike.
 use nalgebra::{Matrix3, Vector3};
 use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::mbd::{
-    Geometry, JointType, LoadedMechanism, MassOrigin, Mechanism, PartId, mass_properties_table,
-};
-use pickarm_core::model::{
-    CylinderSpec, GeometrySpec, Inertial, MarkerSpec, MechanismJointSpec, MechanismSpec, Model,
-    PartSpec, compile, parse_spec, resolve_model_source,
-};
-use pickarm_core::spatial::rpy_from_rotation;
-use toml::Spanned;
+use pickarm_core::mbd::{LoadedMechanism, MassOrigin, Mechanism, PartId, mass_properties_table};
+use pickarm_core::model::{Inertial, Model};
 
 use crate::error::{PostError, Result};
 use crate::report::Block;
@@ -86,8 +75,8 @@ pub fn gripper_part(mech: &Mechanism) -> PartId {
 /// What [`with_added_masses`] did.
 #[derive(Debug, Clone)]
 pub struct AddedMasses {
-    /// The mechanism with the masses added (`None`: not applied, see `note`).
-    pub loaded: Option<LoadedMechanism>,
+    /// The mechanism with the masses added.
+    pub loaded: LoadedMechanism,
     /// The part they were added to.
     pub part: String,
     /// Rows for the mass table: `(what, mass, world cm)`.
@@ -96,10 +85,11 @@ pub struct AddedMasses {
     pub note: String,
 }
 
-/// The model's mechanism with `added` (name, mass) combined into the gripper's part.
-/// `model` is the model the study runs; `loaded` its mechanism as loaded.
+/// The model's mechanism with `added` (name, mass) combined into the gripper's part,
+/// for any model format: [`Mechanism::with_added_mass`] (the masses are a parameter of
+/// the run; the model file is not touched). `model` is the model the study runs;
+/// `loaded` its mechanism as loaded.
 pub fn with_added_masses(
-    model_source: &str,
     model: &Model,
     loaded: &LoadedMechanism,
     added: &[(&str, &AddedMass)],
@@ -109,14 +99,15 @@ pub fn with_added_masses(
     }
     let mech = &loaded.mechanism;
     let part_id = gripper_part(mech);
-    let part = mech.part(part_id);
+    if part_id == PartId::GROUND {
+        return Err(PostError::Options(
+            "the gripper and payload go on the arm's last moving part, and this mechanism has none"
+                .into(),
+        ));
+    }
     let world_from_gripper = gripper_pose(model, &model.zero_configuration());
-    let mut total = Inertial {
-        mass: part.mass().unwrap_or(0.0),
-        cm: part.cm(),
-        inertia: *part.inertia(),
-    };
     let mut rows = Vec::new();
+    let mut with_masses = mech.clone();
     for (what, m) in added {
         let r = world_from_gripper.rotation;
         let world = Inertial {
@@ -125,193 +116,37 @@ pub fn with_added_masses(
             inertia: r * m.inertia * r.transpose(),
         };
         rows.push((what.to_string(), m.mass, world.cm));
-        total = total.combine(&world);
+        with_masses = with_masses.with_added_mass(part_id, &world);
     }
+    let part = with_masses.part(part_id);
     let names = added.iter().map(|a| a.0).collect::<Vec<_>>().join(" and ");
-    let source = resolve_model_source(model_source)?;
-    if source.urdf {
-        return Ok(AddedMasses {
-            loaded: None,
-            part: part.name().to_string(),
-            rows,
-            note: format!(
-                "The {names} could not be added: adding masses to a URDF model is not supported yet \
-                 (add them to the tip link's <inertial> in the URDF)."
-            ),
-        });
-    }
-    let mut spec = parse_spec(&source.text, &source.file)?;
-    let ls = model.display_units().length.from_si();
-    let asc = model.display_units().angle.from_si();
-    let generated = spec
-        .mechanism
-        .as_ref()
-        .is_none_or(|m| m.get_ref().parts.is_empty());
-    let mut mspec = spec.mechanism.take().map_or_else(
-        || MechanismSpec {
-            gravity: None,
-            floor: None,
-            parts: Vec::new(),
-            markers: Vec::new(),
-            joints: Vec::new(),
-            motions: Vec::new(),
-        },
-        |m| m.into_inner(),
+    let units = model.display_units();
+    let cm = part.cm();
+    let note = format!(
+        "The {names} ({}) are added to part `{}`: its mass is {} kg with them, centre of mass \
+         [{}, {}, {}] {} at the reference configuration (parallel-axis theorem); torques \
+         and reactions include them.",
+        rows.iter()
+            .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
+            .collect::<Vec<_>>()
+            .join(", "),
+        part.name(),
+        fmt(part.mass().unwrap_or(0.0), 3),
+        units.length.number(cm.x),
+        units.length.number(cm.y),
+        units.length.number(cm.z),
+        units.length.symbol(),
     );
-    if generated {
-        write_generated(mech, &mut mspec, ls, asc)?;
-    }
-    let target = mspec
-        .parts
-        .iter_mut()
-        .find(|p| p.get_ref().name.get_ref() == part.name())
-        .ok_or_else(|| {
-            PostError::Other(format!(
-                "part `{}` not found in the model file's mechanism",
-                part.name()
-            ))
-        })?;
-    let p = target.get_mut();
-    let t = total.inertia * (ls * ls);
-    p.mass = Some(sp(total.mass));
-    p.cm = Some(sp([total.cm.x * ls, total.cm.y * ls, total.cm.z * ls]));
-    p.inertia = Some(sp([
-        t[(0, 0)],
-        t[(1, 1)],
-        t[(2, 2)],
-        t[(0, 1)],
-        t[(0, 2)],
-        t[(1, 2)],
-    ]));
-    p.density = None;
-    spec.mechanism = Some(sp(mspec));
-    let robot = match spec.robot {
-        Some(_) => Some(compile(&spec, &source.text, &source.file)?),
-        None => None,
-    };
-    let mut recompiled =
-        pickarm_core::mbd::compile_mechanism(&spec, robot, &source.text, &source.file)?;
-    // The same run as before: grid and output markers (a written-out generated
-    // mechanism would otherwise report every marker).
-    let outputs: Option<Vec<_>> = loaded
-        .settings
-        .outputs
-        .iter()
-        .map(|&id| recompiled.mechanism.marker_id(mech.marker(id).name()))
-        .collect();
-    recompiled.settings.end = loaded.settings.end;
-    recompiled.settings.steps = loaded.settings.steps;
-    if let Some(outputs) = outputs {
-        recompiled.settings.outputs = outputs;
-    }
-    if recompiled.mechanism.parts().len() != mech.parts().len()
-        || recompiled.mechanism.joints().len() != mech.joints().len()
-    {
-        return Err(PostError::Other(
-            "adding the masses changed the mechanism's structure".into(),
-        ));
-    }
-    let (recompiled, _) = recompiled.with_default_drive();
-    let lsym = model.display_units().length.symbol();
+    let part = part.name().to_string();
     Ok(AddedMasses {
-        loaded: Some(recompiled),
-        part: part.name().to_string(),
-        note: format!(
-            "The {names} ({}) are added to part `{}`: its mass is {} kg with them, centre of mass \
-             [{}, {}, {}] {lsym} at the reference configuration (parallel-axis theorem); torques \
-             and reactions include them.",
-            rows.iter()
-                .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
-                .collect::<Vec<_>>()
-                .join(", "),
-            part.name(),
-            fmt(total.mass, 3),
-            fmt(total.cm.x * ls, 1),
-            fmt(total.cm.y * ls, 1),
-            fmt(total.cm.z * ls, 1),
-        ),
+        loaded: LoadedMechanism {
+            mechanism: with_masses,
+            ..loaded.clone()
+        },
+        part,
         rows,
+        note,
     })
-}
-
-fn sp<T>(v: T) -> Spanned<T> {
-    Spanned::new(0..0, v)
-}
-
-/// Writes a generated mechanism's parts (mass properties and cylinder), markers and
-/// joints into `m` in file units, so that one part can be edited.
-fn write_generated(mech: &Mechanism, m: &mut MechanismSpec, ls: f64, asc: f64) -> Result<()> {
-    let v3 = |v: &Vector3<f64>| [v.x * ls, v.y * ls, v.z * ls];
-    for p in &mech.parts()[1..] {
-        let geometry = match p.geometry() {
-            Some(Geometry::Cylinder {
-                from,
-                to,
-                radius,
-                inner_radius,
-            }) => Some(sp(GeometrySpec {
-                cylinder: Some(sp(CylinderSpec {
-                    from: sp(v3(from)),
-                    to: sp(v3(to)),
-                    radius: sp(radius * ls),
-                    inner_radius: (*inner_radius > 0.0).then(|| sp(inner_radius * ls)),
-                })),
-                cuboid: None,
-            })),
-            _ => None,
-        };
-        let t = p.inertia() * (ls * ls);
-        m.parts.push(sp(PartSpec {
-            name: sp(p.name().to_string()),
-            mass: p.mass().map(sp),
-            cm: Some(sp(v3(&p.cm()))),
-            inertia: Some(sp([
-                t[(0, 0)],
-                t[(1, 1)],
-                t[(2, 2)],
-                t[(0, 1)],
-                t[(0, 2)],
-                t[(1, 2)],
-            ])),
-            geometry,
-            density: None,
-        }));
-    }
-    for (k, mk) in mech.markers().iter().enumerate() {
-        let id = mech
-            .marker_id(mk.name())
-            .filter(|id| id.index() == k)
-            .ok_or_else(|| PostError::Other(format!("marker `{}` is ambiguous", mk.name())))?;
-        let pose = mech.declared_marker_pose(id);
-        m.markers.push(sp(MarkerSpec {
-            name: sp(mk.name().to_string()),
-            part: sp(mech.part(mk.part()).name().to_string()),
-            position: Some(sp(v3(&pose.translation))),
-            rpy: Some(sp(rpy_from_rotation(&pose.rotation).map(|a| a * asc))),
-        }));
-    }
-    for j in mech.joints() {
-        let kind = match j.kind() {
-            JointType::Revolute => "revolute",
-            JointType::Translational => "translational",
-            JointType::Fixed => "fixed",
-            other => {
-                return Err(PostError::Other(format!(
-                    "generated joint `{}` of type {} cannot be written",
-                    j.name(),
-                    other.name()
-                )));
-            }
-        };
-        m.joints.push(sp(MechanismJointSpec {
-            name: sp(j.name().to_string()),
-            kind: sp(kind.to_string()),
-            i: sp(mech.marker(j.i()).name().to_string()),
-            j: sp(mech.marker(j.j()).name().to_string()),
-            limits: None,
-        }));
-    }
-    Ok(())
 }
 
 /// The mass-properties table of a mechanism in the model's units (kg, length unit,
@@ -423,15 +258,74 @@ mod tests {
         )
     }
 
-    fn added(source: &str, masses: &[(&str, &AddedMass)]) -> (Model, LoadedMechanism, AddedMasses) {
-        let model = pickarm_core::model::load_model_with(source, &Default::default())
+    fn added_with(
+        source: &str,
+        options: &pickarm_core::model::UrdfOptions,
+        masses: &[(&str, &AddedMass)],
+    ) -> (Model, LoadedMechanism, AddedMasses) {
+        let model = pickarm_core::model::load_model_with(source, options)
             .unwrap()
             .0;
-        let (loaded, _) = LoadedMechanism::load(source, &Default::default())
+        let (loaded, _) = LoadedMechanism::load(source, options)
             .unwrap()
             .with_default_drive();
-        let a = with_added_masses(source, &model, &loaded, masses).unwrap();
+        let a = with_added_masses(&model, &loaded, masses).unwrap();
         (model, loaded, a)
+    }
+
+    fn added(source: &str, masses: &[(&str, &AddedMass)]) -> (Model, LoadedMechanism, AddedMasses) {
+        added_with(source, &Default::default(), masses)
+    }
+
+    /// The shoulder torque at t = 0 of the default drive, before and after.
+    fn shoulder_torques(
+        before: &LoadedMechanism,
+        after: &LoadedMechanism,
+        joint: &str,
+    ) -> (f64, f64) {
+        let run = |l: &LoadedMechanism| {
+            let mut o = l.simulation_options();
+            o.steps = Some(4);
+            pickarm_core::mbd::simulate(&l.mechanism, &o).unwrap()
+        };
+        let (r0, r1) = (run(before), run(after));
+        let t = |r: &pickarm_core::mbd::SimulationResults| r.joint(joint).unwrap().torque[0];
+        (t(&r0), t(&r1))
+    }
+
+    /// A URDF arm (UR5 with its tool0 tip) takes a payload as a TOML arm does: its
+    /// shoulder-lift torque at rest-like t = 0 grows by about m g r (the tool 0.8173 m
+    /// out from the shoulder-lift axis at zero, UR5's a2 + a3; the drives' starting
+    /// accelerations add a few per cent), and every other part stays as it was.
+    #[test]
+    fn a_payload_is_added_to_a_urdf_arm() {
+        let file = format!(
+            "{}/../pickarm-core/tests/fixtures/urdf/ur5/ur5_robot.urdf",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let options = pickarm_core::model::UrdfOptions {
+            tip: Some("tool0".into()),
+            ..Default::default()
+        };
+        let payload = AddedMass::point(1.0, Vector3::zeros());
+        let (model, before, a) = added_with(&file, &options, &[("payload", &payload)]);
+        let after = &a.loaded;
+        let p = gripper_part(&before.mechanism);
+        let (m0, m1) = (before.mechanism.part(p), after.mechanism.part(p));
+        assert!((m1.mass().unwrap() - m0.mass().unwrap() - 1.0).abs() < 1e-12);
+        for (x, y) in before.mechanism.parts().iter().zip(after.mechanism.parts()) {
+            if x.name() != m0.name() {
+                assert!((x.cm() - y.cm()).norm() < 1e-12 && x.mass() == y.mass());
+            }
+        }
+        let tip = gripper_pose(&model, &model.zero_configuration()).translation;
+        let (t0, t1) = shoulder_torques(&before, after, "shoulder_lift_joint");
+        let want = 9.80665 * tip.x.hypot(tip.y);
+        assert!(
+            ((t1 - t0).abs() - want).abs() < 0.05 * want,
+            "{} vs {want}",
+            t1 - t0
+        );
     }
 
     /// A generated mechanism (apple5: no parts in the file) is written out and the
@@ -441,7 +335,7 @@ mod tests {
     fn a_payload_is_added_to_a_generated_mechanism() {
         let payload = AddedMass::sphere(0.3, 0.04, Vector3::new(0.0, 0.0, 0.05));
         let (model, before, a) = added(&apple5(), &[("payload", &payload)]);
-        let after = a.loaded.expect("applied");
+        let after = a.loaded.clone();
         let (p0, p1) = (
             gripper_part(&before.mechanism),
             gripper_part(&after.mechanism),
@@ -465,15 +359,8 @@ mod tests {
                 assert!((a.cm() - b.cm()).norm() < 1e-9 && a.mass() == b.mass());
             }
         }
-        let run = |l: &LoadedMechanism| {
-            let mut o = l.simulation_options();
-            o.steps = Some(4);
-            pickarm_core::mbd::simulate(&l.mechanism, &o).unwrap()
-        };
-        let (r0, r1) = (run(&before), run(&after));
-        let shoulder =
-            |r: &pickarm_core::mbd::SimulationResults| r.joint("shoulder").unwrap().torque[0];
-        let extra = shoulder(&r1) - shoulder(&r0);
+        let (t0, t1) = shoulder_torques(&before, &after, "shoulder");
+        let extra = t1 - t0;
         let arm = tip.x;
         assert!(
             (extra.abs() - 0.3 * 9.80665 * arm).abs() < 0.05 * 0.3 * 9.80665 * arm,
@@ -489,7 +376,7 @@ mod tests {
         let gripper = AddedMass::point(0.5, Vector3::new(0.0, 0.0, -0.02));
         let payload = AddedMass::point(0.2, Vector3::zeros());
         let (_, before, a) = added("eggplant", &[("gripper", &gripper), ("payload", &payload)]);
-        let after = a.loaded.clone().expect("applied");
+        let after = a.loaded.clone();
         let p = gripper_part(&before.mechanism);
         assert_eq!(before.mechanism.part(p).name(), "end_effector");
         let m0 = before.mechanism.part(p).mass().unwrap();

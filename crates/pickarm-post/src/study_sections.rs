@@ -15,39 +15,6 @@ use pickarm_core::rng::SplitMix64;
 use super::report::{Block, Section};
 use super::study::{PRINTED_DRIVES, StudyOptions, figure_block, fmt};
 
-/// The verify report as ADAMS-like text.
-pub fn verify_text(v: &VerifyReport) -> String {
-    use std::fmt::Write;
-    let mut s = String::new();
-    let _ = writeln!(s, "moving parts:        {}", v.moving_parts);
-    for (t, n) in &v.joints {
-        let _ = writeln!(s, "{:<20} {n}", format!("{} joints:", t.name()));
-    }
-    let _ = writeln!(s, "motions:             {}", v.motions);
-    let _ = writeln!(s, "Gruebler count:      {}", v.gruebler);
-    let _ = writeln!(
-        s,
-        "degrees of freedom:  {} (rank of the constraint Jacobian)",
-        v.dof
-    );
-    for r in &v.redundant {
-        let _ = writeln!(s, "redundant:           {} {}", r.joint, r.equation);
-    }
-    for f in &v.failures {
-        let _ = writeln!(s, "FAILED:              {f}");
-    }
-    let _ = writeln!(
-        s,
-        "{}",
-        if v.verified {
-            "Model verified successfully"
-        } else {
-            "Model verification failed"
-        }
-    );
-    s
-}
-
 pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<String> {
     let (ls, lsym) = (
         results.display.length.from_si(),

@@ -263,20 +263,29 @@ impl PyModel {
 #[pymethods]
 impl PyModel {
     #[new]
-    #[pyo3(signature = (model = PathBuf::from("eggplant"), tip = None, base = None, package_path = Vec::new()),
-           text_signature = "(model='eggplant', tip=None, base=None, package_path=())")]
+    #[pyo3(signature = (model = PathBuf::from("eggplant"), tip = None, base = None, package_path = Vec::new(), tool = None),
+           text_signature = "(model='eggplant', tip=None, base=None, package_path=(), tool=None)")]
     fn new(
         py: Python<'_>,
         model: PathBuf,
         tip: Option<String>,
         base: Option<String>,
         package_path: Vec<PathBuf>,
+        tool: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let name = path_text(&model, "model")?;
+        let tool = match tool {
+            None => None,
+            Some(t) => {
+                let v = arrays::finite_vector(py, t, 6, "tool")?;
+                Some(Pose::from_xyz_rpy([v[0], v[1], v[2]], [v[3], v[4], v[5]]))
+            }
+        };
         let options = UrdfOptions {
             tip,
             base,
             package_paths: package_path,
+            tool,
         };
         let loaded = py
             .detach(|| guarded(|| load_model_with(&name, &options)))

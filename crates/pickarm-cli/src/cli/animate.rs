@@ -35,7 +35,7 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
     if !(args.fps > 0.0 && args.fps <= 100.0) {
         bail!("--fps must be in (0, 100]");
     }
-    let (mech, results) = simulate_model(&args.model.model, &args.model.urdf_options())?;
+    let (mech, results) = simulate_model(&args.model.model, &args.model.urdf_options()?)?;
     let options = AnimationOptions {
         width: args.width,
         height: args.height,

@@ -20,21 +20,41 @@ pub struct ModelArg {
     /// may be repeated.
     #[arg(long = "package-path", value_name = "DIR")]
     pub package_path: Vec<std::path::PathBuf>,
+    /// URDF: a tool frame beyond the tip link, `x,y,z,roll,pitch,yaw` (m; rad or
+    /// degrees with `d`): the gripper frame everything uses (its z axis the approach),
+    /// for arms whose tip frame does not approach along z.
+    #[arg(long, value_name = "X,Y,Z,R,P,Y", allow_hyphen_values = true)]
+    pub tool: Option<String>,
 }
 
 impl ModelArg {
     /// The URDF chain options of these arguments.
-    pub fn urdf_options(&self) -> UrdfOptions {
-        UrdfOptions {
+    pub fn urdf_options(&self) -> Result<UrdfOptions> {
+        let tool = match &self.tool {
+            None => None,
+            Some(t) => {
+                let items = parse_list(t, 6, "--tool")?;
+                let mut v = [0.0; 6];
+                for (k, item) in items.iter().enumerate() {
+                    v[k] = parse_number(item, k >= 3, "--tool")?;
+                }
+                Some(pickarm_core::spatial::Pose::from_xyz_rpy(
+                    [v[0], v[1], v[2]],
+                    [v[3], v[4], v[5]],
+                ))
+            }
+        };
+        Ok(UrdfOptions {
             tip: self.tip.clone(),
             base: self.base.clone(),
             package_paths: self.package_path.clone(),
-        }
+            tool,
+        })
     }
 
     /// Loads and compiles the model; load warnings go to stderr.
     pub fn load(&self) -> Result<Model> {
-        let (model, warnings) = load_model_with(&self.model, &self.urdf_options())?;
+        let (model, warnings) = load_model_with(&self.model, &self.urdf_options()?)?;
         for w in warnings {
             eprintln!("warning: {w}");
         }
@@ -45,7 +65,7 @@ impl ModelArg {
     pub fn load_mechanism(&self) -> Result<pickarm_core::mbd::Mechanism> {
         Ok(pickarm_core::mbd::load_mechanism_with(
             &self.model,
-            &self.urdf_options(),
+            &self.urdf_options()?,
         )?)
     }
 

@@ -43,6 +43,10 @@ pub struct ConvertArgs {
     /// URDF: a directory `package://` mesh names are found in; may be repeated.
     #[arg(long = "package-path", value_name = "DIR")]
     package_path: Vec<PathBuf>,
+    /// URDF: a tool frame beyond the tip link, `x,y,z,roll,pitch,yaw` (m; rad or `d`),
+    /// written as the gripper frame.
+    #[arg(long, value_name = "X,Y,Z,R,P,Y", allow_hyphen_values = true)]
+    tool: Option<String>,
     /// The format to write.
     #[arg(long)]
     to: Format,
@@ -67,6 +71,7 @@ pub fn run(args: &ConvertArgs) -> Result<ExitCode> {
         tip: args.tip.clone(),
         base: args.base.clone(),
         package_path: args.package_path.clone(),
+        tool: args.tool.clone(),
     };
     let model = arg.load()?;
     let mech = arg.load_mechanism().ok();

@@ -96,6 +96,7 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
         tip: None,
         base: None,
         package_path: Vec::new(),
+        tool: None,
     };
     let options = args.study.options(&eggplant, args.out.clone())?;
     let bar = progress_bar();

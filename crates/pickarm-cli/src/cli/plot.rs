@@ -30,7 +30,7 @@ pub fn run(args: &PlotArgs) -> Result<ExitCode> {
             let text = pickarm_core::model::read_model_text(path)?;
             results_from_csv(&text, &path.display().to_string())?
         }
-        None => simulate_model(&args.model.model, &args.model.urdf_options())?.1,
+        None => simulate_model(&args.model.model, &args.model.urdf_options()?)?.1,
     };
     let (_, files) = write_simulation_figures(&args.out, &results)?;
     for f in files {

@@ -43,7 +43,7 @@ impl StudyArgs {
     pub fn options(&self, model: &ModelArg, out: PathBuf) -> Result<StudyOptions> {
         let mut options = StudyOptions {
             model: model.model.clone(),
-            urdf: model.urdf_options(),
+            urdf: model.urdf_options()?,
             out,
             zone: self.zone.clone(),
             study: self.study.clone(),

@@ -39,7 +39,7 @@ struct SimulateOutput {
 
 /// Runs `pickarm simulate`.
 pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
-    let loaded = LoadedMechanism::load(&args.model.model, &args.model.urdf_options())?;
+    let loaded = LoadedMechanism::load(&args.model.model, &args.model.urdf_options()?)?;
     let options = args.grid.options().or_settings(&loaded.settings);
     // A mechanism without motions is swept over the whole run.
     let end = options.end.unwrap_or(loaded.settings.end);

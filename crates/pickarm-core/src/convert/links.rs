@@ -55,7 +55,9 @@ pub(crate) fn export_links(
     let zero = model.zero_configuration();
     let frames = model.joint_frames(&zero);
     let mut warnings = Vec::new();
-    let mut used = std::collections::HashSet::new();
+    // The tip link keeps its name (it is what `--tip` names); a body of the same name
+    // (a URDF tip link with its own inertial, merged into the last body) is suffixed.
+    let mut used = std::collections::HashSet::from([model.tip_link().to_string()]);
     let mut unique = |name: &str| {
         let mut n = name.to_string();
         let mut k = 2;
@@ -145,7 +147,7 @@ pub(crate) fn export_links(
     let gripper = crate::kinematics::gripper_pose(model, &zero);
     let last = *chain_index.last().expect("a model has a joint");
     links.push(ExportLink {
-        name: unique(model.tip_link()),
+        name: model.tip_link().to_string(),
         parent: Some(last),
         attachment: Attachment::Fixed,
         frame: gripper,

@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use super::links::{Attachment, axis_frame, export_links};
-use super::urdf::num;
+use super::urdf::shortest_within;
 use crate::mbd::{MassOrigin, Mechanism};
 use crate::model::{
     AngleUnit, Convention, DhConversionError, JointKind, LengthUnit, Model, ModelFormat,
@@ -13,17 +13,45 @@ use crate::model::{
 };
 use crate::spatial::{Pose, rpy_from_rotation};
 
+/// A length or angle converted into the file's unit (`scale` units per SI unit), as
+/// the shortest decimal within 1e-9 m or 1e-9 deg of the exact conversion: the source's
+/// precision (URDF files give 6 to 12 decimals), not the arithmetic's
+/// (`theta = 179.99999999971945` from a URDF's `1.57079632679` is written `180`).
+fn num_in(x: f64, scale: f64) -> String {
+    // 1e-9 of the SI unit expressed in the file's unit: 1e-6 mm, 1e-9 m, 5.7e-8 deg.
+    let eps = if (scale - 180.0 / std::f64::consts::PI).abs() < 1e-9 {
+        1e-9
+    } else {
+        1e-9 * scale
+    };
+    shortest_within(x * scale, eps)
+}
+
+/// A value copied rather than computed (a limit, a rate, an effort, a mass, an inertia
+/// entry), converted by `scale`: the shortest decimal within 1e-12 of it relative to
+/// its size, so that converting back recovers the source's text (`3.15` rad/s written
+/// `180.4817054662` deg/s reads back as 3.15).
+fn num_copied(x: f64, scale: f64) -> String {
+    let v = x * scale;
+    shortest_within(v, 1e-12 * v.abs().max(1e-300))
+}
+
+/// [`num_copied`] of an SI value written as it is.
+fn num(x: f64) -> String {
+    num_copied(x, 1.0)
+}
+
 fn frame(p: &Pose, ls: f64, asc: f64) -> String {
-    let t = p.translation * ls;
-    let r = rpy_from_rotation(&p.rotation).map(|a| a * asc);
+    let t = p.translation;
+    let r = rpy_from_rotation(&p.rotation);
     format!(
         "{{ translation = [{}, {}, {}], rpy = [{}, {}, {}] }}",
-        num(t.x),
-        num(t.y),
-        num(t.z),
-        num(r[0]),
-        num(r[1]),
-        num(r[2])
+        num_in(t.x, ls),
+        num_in(t.y, ls),
+        num_in(t.z, ls),
+        num_in(r[0], asc),
+        num_in(r[1], asc),
+        num_in(r[2], asc)
     )
 }
 
@@ -164,6 +192,12 @@ pub fn model_to_toml(
         "tool = {}",
         frame(c.table.last_from_gripper(), ls, asc)
     );
+    if model.base_link() != "base" {
+        let _ = writeln!(out, "base_link = {}", quote(model.base_link()));
+    }
+    if model.tip_link() != "gripper" {
+        let _ = writeln!(out, "tip_link = {}", quote(model.tip_link()));
+    }
     for (j, r) in model.joints().iter().zip(c.table.rows()) {
         let vs = match j.kind() {
             JointKind::Revolute => asc,
@@ -173,15 +207,15 @@ pub fn model_to_toml(
         let _ = writeln!(out, "[[robot.links]]");
         let _ = writeln!(out, "name = {}", quote(j.name()));
         let _ = writeln!(out, "type = {}", quote(j.kind().name()));
-        let _ = writeln!(out, "a = {}", num(r.a() * ls));
-        let _ = writeln!(out, "alpha = {}", num(r.alpha() * asc));
-        let _ = writeln!(out, "d = {}", num(r.d() * ls));
-        let _ = writeln!(out, "theta = {}", num(r.theta() * asc));
+        let _ = writeln!(out, "a = {}", num_in(r.a(), ls));
+        let _ = writeln!(out, "alpha = {}", num_in(r.alpha(), asc));
+        let _ = writeln!(out, "d = {}", num_in(r.d(), ls));
+        let _ = writeln!(out, "theta = {}", num_in(r.theta(), asc));
         let [lo, hi] = j.limits();
         if lo.is_finite() || hi.is_finite() {
             let f = |x: f64| {
                 if x.is_finite() {
-                    num(x * vs)
+                    num_copied(x, vs)
                 } else if x > 0.0 {
                     "inf".into()
                 } else {
@@ -196,8 +230,11 @@ pub fn model_to_toml(
             ("max_jerk", j.max_jerk()),
         ] {
             if let Some(v) = v {
-                let _ = writeln!(out, "{key} = {}", num(v * vs));
+                let _ = writeln!(out, "{key} = {}", num_copied(v, vs));
             }
+        }
+        if let Some(e) = j.max_effort() {
+            let _ = writeln!(out, "max_effort = {}", num(e));
         }
     }
     let warnings = write_mechanism(&mut out, model, mech, ls, asc);
@@ -230,7 +267,12 @@ fn write_mechanism(
     );
     let _ = writeln!(out, "[mechanism]");
     let point = |v: nalgebra::Vector3<f64>| {
-        format!("[{}, {}, {}]", num(v.x * ls), num(v.y * ls), num(v.z * ls))
+        format!(
+            "[{}, {}, {}]",
+            num_in(v.x, ls),
+            num_in(v.y, ls),
+            num_in(v.z, ls)
+        )
     };
     for l in links.iter().skip(1).filter(|l| l.part.is_some()) {
         let _ = writeln!(out);
@@ -266,15 +308,15 @@ fn write_mechanism(
         }
     };
     let marker = |name: &str, part: &str, pose: &Pose| {
-        let r = rpy_from_rotation(&pose.rotation).map(|a| a * asc);
+        let r = rpy_from_rotation(&pose.rotation);
         format!(
             "\n[[mechanism.markers]]\nname = {}\npart = {}\nposition = {}\nrpy = [{}, {}, {}]\n",
             quote(name),
             quote(part),
             point(pose.translation),
-            num(r[0]),
-            num(r[1]),
-            num(r[2])
+            num_in(r[0], asc),
+            num_in(r[1], asc),
+            num_in(r[2], asc)
         )
     };
     let mut joints = String::new();

@@ -12,8 +12,39 @@ use crate::spatial::{Pose, rpy_from_rotation};
 pub const UNLIMITED_PRISMATIC: f64 = 1e9;
 
 /// Shortest round-trip decimal form of a number (`0.1`, `1e-17`), `0` for -0.
+/// A length or angle (m, rad) as written into a file: the shortest decimal within
+/// 1e-13 of it, so that values carried through a conversion's arithmetic print as the
+/// source wrote them (`0.30000000000000004` as `0.3`) and FK agreement stays far below
+/// the 1e-9 m the conversion checks.
 pub(crate) fn num(x: f64) -> String {
-    if x == 0.0 { "0".into() } else { format!("{x}") }
+    shortest_within(x, 1e-13)
+}
+
+/// A value copied rather than computed (a mass, an inertia entry, a limit, a rate): the
+/// shortest decimal within 1e-12 of it relative to its size (small inertias keep their
+/// digits).
+pub(crate) fn num_copied(x: f64) -> String {
+    shortest_within(x, 1e-12 * x.abs().max(1e-300))
+}
+
+/// The shortest decimal (fewest fractional digits) within `eps` of `x`; `0` for zero
+/// (no `-0`).
+pub(crate) fn shortest_within(x: f64, eps: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    for digits in 0..=17usize {
+        let s = format!("{x:.digits$}");
+        if let Ok(y) = s.parse::<f64>() {
+            if (y - x).abs() <= eps {
+                return if y == 0.0 { "0".into() } else { s };
+            }
+        }
+    }
+    format!("{x}")
 }
 
 fn v3(v: [f64; 3]) -> String {
@@ -81,16 +112,16 @@ fn link(out: &mut String, l: &ExportLink) {
             r#"      <origin xyz="{}" rpy="0 0 0"/>"#,
             v3([i.cm.x, i.cm.y, i.cm.z])
         );
-        let _ = writeln!(out, r#"      <mass value="{}"/>"#, num(i.mass));
+        let _ = writeln!(out, r#"      <mass value="{}"/>"#, num_copied(i.mass));
         let _ = writeln!(
             out,
             r#"      <inertia ixx="{}" ixy="{}" ixz="{}" iyy="{}" iyz="{}" izz="{}"/>"#,
-            num(t[(0, 0)]),
-            num(t[(0, 1)]),
-            num(t[(0, 2)]),
-            num(t[(1, 1)]),
-            num(t[(1, 2)]),
-            num(t[(2, 2)])
+            num_copied(t[(0, 0)]),
+            num_copied(t[(0, 1)]),
+            num_copied(t[(0, 2)]),
+            num_copied(t[(1, 1)]),
+            num_copied(t[(1, 2)]),
+            num_copied(t[(2, 2)])
         );
         let _ = writeln!(out, "    </inertial>");
     }
@@ -159,8 +190,8 @@ pub fn model_to_urdf(model: &Model, mech: Option<&Mechanism>) -> UrdfExport {
                 } else {
                     (lo, hi)
                 };
-                let effort = num(j.max_effort().unwrap_or(0.0));
-                let velocity = num(j.max_velocity().unwrap_or(0.0));
+                let effort = num_copied(j.max_effort().unwrap_or(0.0));
+                let velocity = num_copied(j.max_velocity().unwrap_or(0.0));
                 if kind == "continuous" {
                     let _ = writeln!(
                         out,
@@ -170,8 +201,8 @@ pub fn model_to_urdf(model: &Model, mech: Option<&Mechanism>) -> UrdfExport {
                     let _ = writeln!(
                         out,
                         r#"    <limit lower="{}" upper="{}" effort="{effort}" velocity="{velocity}"/>"#,
-                        num(lo),
-                        num(hi)
+                        num_copied(lo),
+                        num_copied(hi)
                     );
                 }
                 let _ = writeln!(out, "  </joint>");

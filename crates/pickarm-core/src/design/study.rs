@@ -292,6 +292,7 @@ pub fn parse_study_str(
         tip: spec.tip.as_ref().map(|t| t.get_ref().clone()),
         base: spec.base.as_ref().map(|b| b.get_ref().clone()),
         package_paths: Vec::new(),
+        tool: None,
     };
     let (model_text, model_file) = if resolved.urdf {
         // Design varies D-H rows: a URDF arm is converted to its D-H model file first

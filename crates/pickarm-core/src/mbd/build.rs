@@ -126,6 +126,53 @@ impl Draft {
     }
 }
 
+impl Mechanism {
+    /// This mechanism with `added` (world axes and position at the declared
+    /// configuration) combined into part `id` by the parallel-axis theorem: a gripper or
+    /// a payload carried by the arm, as a parameter of the run rather than an edit of the
+    /// model file. Markers stay where they are in the world (the part's frame follows its
+    /// new centre of mass); the equations and the recursive tree are compiled again.
+    /// Works alike for every model format. `id` must not be ground.
+    pub fn with_added_mass(&self, id: PartId, added: &crate::model::Inertial) -> Mechanism {
+        assert!(id != PartId::GROUND, "ground carries no mass");
+        let mut parts = self.parts.clone();
+        let markers: Vec<(String, PartId, Pose)> = self
+            .markers
+            .iter()
+            .map(|m| {
+                let world = self.parts[m.part.0]
+                    .declared_pose()
+                    .compose(&m.part_from_marker);
+                (m.name.clone(), m.part, world)
+            })
+            .collect();
+        let p = &mut parts[id.0];
+        let own = crate::model::Inertial {
+            mass: p.mass.unwrap_or(0.0),
+            cm: p.cm,
+            inertia: p.inertia,
+        };
+        let total = own.combine(added);
+        p.mass = Some(total.mass);
+        p.cm = total.cm;
+        p.inertia = total.inertia;
+        Draft {
+            parts,
+            markers,
+            joints: self.joints.clone(),
+            motions: self.motions.clone(),
+        }
+        .finish(Settings {
+            name: self.name.clone(),
+            gravity: self.gravity,
+            floor: self.floor,
+            display: self.display,
+            robot: self.robot.clone(),
+            generated: self.generated,
+        })
+    }
+}
+
 /// The parts, markers and joints of a robot chain at its zero configuration: one part
 /// per moving body, markers `<joint>_i` / `<joint>_j` at each joint (z along the joint
 /// axis, x fixed so the joint displacement equals the joint value), revolute or

@@ -67,6 +67,9 @@ pub struct VerifyReport {
     /// Whether any part's mass properties were made up from defaults (torques and
     /// reactions are then estimates).
     pub default_masses: bool,
+    /// Gravity acceleration (m/s^2, world): the model's `[mechanism] gravity`, else
+    /// standard gravity 9.80665 m/s^2 down (-z).
+    pub gravity: [f64; 3],
 }
 
 fn joints_by_name<S: serde::Serializer>(
@@ -159,6 +162,7 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         .iter()
         .any(|p| p.origin == super::MassOrigin::Default);
     VerifyReport {
+        gravity: [mech.gravity.x, mech.gravity.y, mech.gravity.z],
         mass_properties,
         default_masses,
         model: mech.name.clone(),
@@ -199,6 +203,102 @@ fn unconnected(mech: &Mechanism) -> Vec<String> {
         .filter(|&k| !reached[k])
         .map(|k| mech.parts[k].name.clone())
         .collect()
+}
+
+impl VerifyReport {
+    /// The report as text, ending with the verdict: what `pickarm verify` prints and the
+    /// study report shows.
+    pub fn to_text(&self) -> String {
+        let r = self;
+        use std::fmt::Write;
+        let mut s = String::new();
+        let none = |v: &[String]| {
+            if v.is_empty() {
+                "none".to_string()
+            } else {
+                v.join(", ")
+            }
+        };
+        let joints: Vec<String> = r
+            .joints
+            .iter()
+            .map(|(t, n)| format!("{n} {}", t.name()))
+            .collect();
+        let equations: usize = r.joints.iter().map(|(t, n)| t.constraint_count() * n).sum();
+        let _ = writeln!(
+            s,
+            "moving parts:        {} (ground not counted)",
+            r.moving_parts
+        );
+        let _ = writeln!(
+            s,
+            "joints:              {}",
+            if joints.is_empty() {
+                "none".into()
+            } else {
+                joints.join(", ")
+            }
+        );
+        let _ = writeln!(s, "motions:             {}", r.motions);
+        let _ = writeln!(
+            s,
+            "Gruebler count:      {} (6 x {} moving parts - {equations} joint equations - {} motions)",
+            r.gruebler, r.moving_parts, r.motions
+        );
+        let _ = writeln!(
+            s,
+            "degrees of freedom:  {} (from the rank of the constraint Jacobian)",
+            r.dof
+        );
+        if r.redundant.is_empty() {
+            let _ = writeln!(s, "redundant equations: none");
+        } else {
+            let _ = writeln!(
+                s,
+                "redundant equations: {} (dropped, as ADAMS does):",
+                r.redundant.len()
+            );
+            for e in &r.redundant {
+                let _ = writeln!(s, "  joint {}: {}", e.joint, e.equation);
+            }
+        }
+        let _ = writeln!(s, "parts without mass:  {}", none(&r.massless_parts));
+        let _ = writeln!(
+            s,
+            "parts not connected to ground: {}",
+            none(&r.unconnected_parts)
+        );
+        let _ = writeln!(
+            s,
+            "assembly at t = 0:   {}",
+            if r.assembled { "ok" } else { "failed" }
+        );
+        let g = r.gravity;
+        let _ = writeln!(
+            s,
+            "gravity:             [{}, {}, {}] m/s^2{}",
+            g[0],
+            g[1],
+            g[2],
+            if g == super::STANDARD_GRAVITY {
+                " (standard gravity, 9.80665 m/s^2 down)"
+            } else {
+                ""
+            }
+        );
+        for w in &r.warnings {
+            let _ = writeln!(s, "{w}");
+        }
+        if r.verified {
+            let _ = writeln!(s, "Model verified successfully");
+        } else {
+            let _ = writeln!(s, "Model verification failed:");
+            for f in &r.failures {
+                let _ = writeln!(s, "  - {f}");
+            }
+        }
+        s
+    }
 }
 
 #[cfg(test)]

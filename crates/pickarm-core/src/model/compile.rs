@@ -321,6 +321,14 @@ pub(crate) fn check_toml_options(
             ),
         });
     }
+    if !source.urdf && options.tool.is_some() {
+        return Err(ModelError::Options {
+            message: format!(
+                "--tool adds a tool frame to a URDF arm; the model file `{}` sets its own in [robot] tool",
+                source.file
+            ),
+        });
+    }
     Ok(())
 }
 
@@ -518,10 +526,26 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
             rate(&l.max_acceleration, "max_acceleration")?,
             rate(&l.max_jerk, "max_jerk")?,
         );
+        let max_effort = match &l.max_effort {
+            None => None,
+            Some(v) if v.get_ref().is_finite() && *v.get_ref() >= 0.0 => {
+                (*v.get_ref() > 0.0).then_some(*v.get_ref())
+            }
+            Some(v) => {
+                return Err(loc.at(
+                    v.span(),
+                    format!(
+                        "link `{name}`: max_effort must be a finite number, 0 or more (N m or N), got {}",
+                        v.get_ref()
+                    ),
+                ));
+            }
+        };
         let mut joint = Joint::new(name, kind, Pose::IDENTITY, Vector3::z(), limits);
         joint.max_velocity = max_velocity;
         joint.max_acceleration = max_acceleration;
         joint.max_jerk = max_jerk;
+        joint.max_effort = max_effort;
         joints.push(joint);
     }
 
@@ -530,10 +554,22 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
     for (j, p) in joints.iter_mut().zip(placements) {
         j.parent_from_joint = p;
     }
+    let frame_name =
+        |v: &Option<Spanned<String>>, default: &str, what: &str| -> Result<String, ModelError> {
+            match v {
+                None => Ok(default.to_string()),
+                Some(n) if n.get_ref().trim().is_empty() => {
+                    Err(loc.at(n.span(), format!("{what} is empty")))
+                }
+                Some(n) => Ok(n.get_ref().trim().to_string()),
+            }
+        };
+    let base_link = frame_name(&robot.base_link, "base", "base_link")?;
+    let tip_link = frame_name(&robot.tip_link, "gripper", "tip_link")?;
     let bodies = (0..=joints.len())
         .map(|k| Body {
             name: if k == 0 {
-                "base".to_string()
+                base_link.clone()
             } else {
                 format!("{}_link", joints[k - 1].name)
             },
@@ -547,8 +583,8 @@ pub fn compile(spec: &ModelSpec, text: &str, file: &str) -> Result<Model, ModelE
         joints,
         last_from_gripper: chain_tool,
         bodies,
-        base_link: "base".into(),
-        tip_link: "gripper".into(),
+        base_link,
+        tip_link,
         dh_given: Some(table),
         display: DisplayUnits { length, angle },
     }))

@@ -63,6 +63,14 @@ pub struct RobotSpec {
     /// D-H rows, base first.
     #[serde(default)]
     pub links: Vec<Spanned<LinkSpec>>,
+    /// The name of the base frame (default `base`; a URDF converted to a model file
+    /// keeps its base link's name here).
+    #[serde(default)]
+    pub base_link: Option<Spanned<String>>,
+    /// The name of the gripper frame (default `gripper`; a URDF converted to a model
+    /// file keeps its tip link's name here).
+    #[serde(default)]
+    pub tip_link: Option<Spanned<String>>,
 }
 
 /// A fixed frame: translation (length unit) and URDF roll-pitch-yaw (angle unit).
@@ -111,4 +119,8 @@ pub struct LinkSpec {
     /// Jerk limit (angle or length unit per second cubed), used to time motions.
     #[serde(default, deserialize_with = "super::numbers::opt_number")]
     pub max_jerk: Option<Spanned<f64>>,
+    /// Effort limit: N m for a revolute joint, N for a prismatic one, whatever the
+    /// file's units (URDF `effort`).
+    #[serde(default, deserialize_with = "super::numbers::opt_number")]
+    pub max_effort: Option<Spanned<f64>>,
 }

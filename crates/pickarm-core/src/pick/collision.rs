@@ -16,7 +16,7 @@ type V3 = Vector3<f64>;
 
 /// What an arm hit.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Hit {
+pub enum Struck {
     /// The floor.
     Floor,
     /// Stem of plant k (0-based).
@@ -25,13 +25,45 @@ pub enum Hit {
     Box(String),
 }
 
-impl std::fmt::Display for Hit {
+impl std::fmt::Display for Struck {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Hit::Floor => f.write_str("the floor"),
-            Hit::Stem(k) => write!(f, "the stem of plant {}", k + 1),
-            Hit::Box(n) => write!(f, "{n}"),
+            Struck::Floor => f.write_str("the floor"),
+            Struck::Stem(k) => write!(f, "the stem of plant {}", k + 1),
+            Struck::Box(n) => write!(f, "{n}"),
         }
+    }
+}
+
+/// A collision: the obstacle, the arm's link whose capsule touches it, and how deep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hit {
+    /// What was hit.
+    pub obstacle: Struck,
+    /// The body whose capsule touches it (the model's body name).
+    pub link: String,
+    /// Penetration of the capsule into the obstacle (m): the capsule radius plus the
+    /// obstacle's minus their distance (for the floor, how far below it the capsule
+    /// reaches).
+    pub depth: f64,
+}
+
+impl Hit {
+    /// `the stem of plant 3 (link `forearm_link`, 12.3 mm deep)`, the depth in `unit`.
+    pub fn describe(&self, unit: crate::model::LengthUnit) -> String {
+        format!(
+            "{} (link `{}`, {} deep)",
+            self.obstacle,
+            self.link,
+            unit.format(self.depth)
+        )
+    }
+}
+
+impl std::fmt::Display for Hit {
+    /// The obstacle, link and depth in metres.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.describe(crate::model::LengthUnit::Metre))
     }
 }
 
@@ -172,32 +204,54 @@ impl World {
         compute_forward_kinematics(model, data, q);
         let n = model.dof();
         let mut pts = [V3::zeros(); 16];
+        // The body each capsule (from point k to k + 1) belongs to: frame i's origin
+        // rides on body i (body 0 the base).
+        let mut body = [0usize; 16];
         let mut count = 0;
         for i in 0..=n.min(14) {
             let p = get_frame(data, i).translation;
             if count == 0 || (p - pts[count - 1]).norm() > 1e-9 {
                 pts[count] = p;
+                body[count] = i;
                 count += 1;
+            } else {
+                body[count - 1] = i;
             }
         }
         let g = get_gripper_pose(data).translation;
         if (g - pts[count - 1]).norm() > 1e-9 {
             pts[count] = g;
+            body[count] = n;
             count += 1;
         }
+        let link = |seg: usize| {
+            model
+                .bodies()
+                .get(body[seg])
+                .map_or_else(|| format!("link {}", body[seg]), |b| b.name.clone())
+        };
         let r = self.radius;
         if let Some(floor) = self.floor {
             // The first frame is the base: the pedestal stands on the floor.
-            if pts[1..count].iter().any(|p| p.z - r < floor) {
-                return Some(Hit::Floor);
+            if let Some(k) = (1..count).find(|&k| pts[k].z - r < floor) {
+                return Some(Hit {
+                    obstacle: Struck::Floor,
+                    link: link(k - 1),
+                    depth: floor - (pts[k].z - r),
+                });
             }
         }
         for seg in 0..count.saturating_sub(1) {
             let (a, b) = (pts[seg], pts[seg + 1]);
             let last = seg + 2 == count;
             for bx in &self.boxes {
-                if segment_box(&a, &b, &bx.center, &(bx.size / 2.0)) < r {
-                    return Some(Hit::Box(bx.name.clone()));
+                let d = segment_box(&a, &b, &bx.center, &(bx.size / 2.0));
+                if d < r {
+                    return Some(Hit {
+                        obstacle: Struck::Box(bx.name.clone()),
+                        link: link(seg),
+                        depth: r - d,
+                    });
                 }
             }
             // The gripper end may touch its own plant: that stem sees the last capsule
@@ -236,8 +290,13 @@ impl World {
                     continue;
                 }
                 let top = s.base + V3::new(0.0, 0.0, s.height);
-                if segment_distance(&a, &b, &s.base, &top) < r + s.radius {
-                    return Some(Hit::Stem(k));
+                let d = segment_distance(&a, &b, &s.base, &top);
+                if d < r + s.radius {
+                    return Some(Hit {
+                        obstacle: Struck::Stem(k),
+                        link: link(seg),
+                        depth: r + s.radius - d,
+                    });
                 }
             }
         }

@@ -194,10 +194,7 @@ pub(crate) fn grasp_options(
     let mut options = Vec::new();
     for (grasp, branch, a, dev) in found {
         if let Some(hit) = q.world.check(model, data, &grasp, q.plant.as_slice()) {
-            note(Unpicked::Collision {
-                with: hit.to_string(),
-                during: "at the grasp".into(),
-            });
+            note(collision(task, &hit, "at the grasp"));
             continue;
         }
         match approach_line(task, data, q, &grasp, &a) {
@@ -222,6 +219,19 @@ pub(crate) fn grasp_options(
         return Err(worst.expect("every in-limit solution failed a check and said why"));
     }
     Ok(options)
+}
+
+/// A collision as the reason a fruit is not picked: the obstacle, and the link and
+/// depth in the scenario's length unit.
+fn collision(task: &PickTask, hit: &super::collision::Hit, during: &str) -> Unpicked {
+    Unpicked::Collision {
+        with: hit.obstacle.to_string(),
+        during: format!(
+            "with link `{}` ({} deep) {during}",
+            hit.link,
+            task.scenario.length_unit.format(hit.depth)
+        ),
+    }
 }
 
 /// The straight approach to `grasp` along `a`, followed backwards from the grasp (so it
@@ -250,15 +260,16 @@ fn approach_line(
         s.approach_acceleration,
     )
     .map_err(|e| {
-        let mm = |at: f64| at * s.pre_grasp * 1e3;
+        let before = |at: f64| s.length_unit.format(at * s.pre_grasp);
         Unpicked::ApproachImpossible(match e {
-            LineError::Unreachable { at } => {
-                format!("the straight approach leaves the workspace {:.0} mm before the fruit", mm(at))
-            }
+            LineError::Unreachable { at } => format!(
+                "the straight approach leaves the workspace {} before the fruit",
+                before(at)
+            ),
             LineError::Jump { at, step } => format!(
-                "the straight approach needs a joint jump of {:.1} deg {:.0} mm before the fruit (a singularity or a joint limit)",
+                "the straight approach needs a joint jump of {:.1} deg {} before the fruit (a singularity or a joint limit)",
                 step.to_degrees(),
-                mm(at)
+                before(at)
             ),
         })
     })?;
@@ -270,15 +281,13 @@ fn approach_line(
             .all(|(j, &v)| j.within_limits(v))
         {
             return Err(Unpicked::ApproachImpossible(format!(
-                "the straight approach leaves the joint ranges {:.0} mm before the fruit",
-                k as f64 * s.pre_grasp * 1e3 / (back.joints.len() - 1).max(1) as f64
+                "the straight approach leaves the joint ranges {} before the fruit",
+                s.length_unit
+                    .format(k as f64 * s.pre_grasp / (back.joints.len() - 1).max(1) as f64)
             )));
         }
         if let Some(hit) = q.world.check(model, data, joints, q.plant.as_slice()) {
-            return Err(Unpicked::Collision {
-                with: hit.to_string(),
-                during: "on the approach".into(),
-            });
+            return Err(collision(task, &hit, "on the approach"));
         }
     }
     Ok(back.reversed())

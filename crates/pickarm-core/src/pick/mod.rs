@@ -25,7 +25,7 @@ pub mod scenario;
 
 use nalgebra::Vector3;
 
-pub use collision::{Hit, World};
+pub use collision::{Hit, Struck, World};
 pub use grasp::{GraspOption, Unpicked};
 pub use line::{LineMotion, follow_line};
 pub use order::{MoveTimes, improve_order, joint_min_time, move_time, nearest_order};
@@ -131,8 +131,12 @@ pub fn compile_pick_task(scenario: Scenario) -> Result<PickTask, PickError> {
         tip: s.tip.clone(),
         base: s.base_link.clone(),
         package_paths: Vec::new(),
+        tool: s.tool,
     };
     let (model, model_warnings) = load_model_with(&s.model, &options).map_err(|e| match e {
+        ModelError::Options { .. } if s.tool.is_some() && s.positions.tool.is_some() => {
+            located(s.positions.tool.expect("checked"), format!("[tool]: {e}"))
+        }
         ModelError::UnknownModel { .. } | ModelError::Io { .. } | ModelError::Options { .. } => {
             located(s.positions.model, format!("model: {e}"))
         }
@@ -531,7 +535,9 @@ fn assemble_report(
     }
     let picked = run.picked.len();
     let total = run.total;
-    let warnings = task.model_warnings.clone();
+    let mut warnings = task.model_warnings.clone();
+    let overridden = [0, 1, 2].map(|k| s.limit_overrides_raw[k].is_some());
+    warnings.extend(crate::traj::defaulted_limits_note(&task.model, overridden));
     PickReport {
         scenario: s.name.clone(),
         model: task.model.name().to_string(),

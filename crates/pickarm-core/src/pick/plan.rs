@@ -550,7 +550,7 @@ impl MoveCache {
 type StopBuild = (f64, Vec<TimedSegment>, Vec<f64>, Vec<(usize, usize)>);
 
 /// A planned move: the trajectory (`None`: already there), or the obstacle it touches.
-type PlannedMove = Result<Option<Trajectory>, String>;
+type PlannedMove = Result<Option<Trajectory>, super::collision::Hit>;
 
 /// A move that touches an obstacle: what, and the fruit it serves.
 type Blocked = (usize, Unpicked);
@@ -633,7 +633,7 @@ impl Builder<'_> {
                 &mut qdd,
             )?;
             if let Some(hit) = world.check(&self.task.model, self.data, &q, own) {
-                return Ok(Err(hit.to_string()));
+                return Ok(Err(hit));
             }
         }
         Ok(Ok(Some(traj)))
@@ -662,7 +662,15 @@ impl Builder<'_> {
             vec![self.task.drop.clone(), to.to_vec()],
         ];
         let start = self.current.clone();
-        let mut last_hit = String::new();
+        // Where the move starts, for the message when it is blocked.
+        let from = if start == self.task.home {
+            "from home"
+        } else if start == self.task.drop {
+            "from the bin"
+        } else {
+            "from the last fruit"
+        };
+        let mut last_hit: Option<super::collision::Hit> = None;
         let mut best: Option<(f64, Vec<Trajectory>)> = None;
         'route: for (r, route) in routes.iter().enumerate() {
             if r == 1 && best.is_some() {
@@ -678,7 +686,7 @@ impl Builder<'_> {
                         self.current = via.clone();
                     }
                     Err(hit) => {
-                        last_hit = hit;
+                        last_hit = Some(hit);
                         continue 'route;
                     }
                 }
@@ -706,15 +714,21 @@ impl Builder<'_> {
                 }
                 Ok(Ok(()))
             }
-            None => Ok(Err((
-                fruit,
-                Unpicked::Collision {
-                    with: last_hit,
-                    during: format!(
-                        "on every move {what} tried (direct, folded, through home, through the bin)"
-                    ),
-                },
-            ))),
+            None => {
+                let hit = last_hit.expect("a route failed on a collision");
+                let unit = self.task.scenario.length_unit;
+                Ok(Err((
+                    fruit,
+                    Unpicked::Collision {
+                        with: hit.obstacle.to_string(),
+                        during: format!(
+                            "with link `{}` ({} deep) on every move {from} {what} tried (direct, folded, through home, through the bin)",
+                            hit.link,
+                            unit.format(hit.depth)
+                        ),
+                    },
+                )))
+            }
         }
     }
 
@@ -755,7 +769,7 @@ impl Builder<'_> {
         for (k, &(f, o)) in sequence.iter().enumerate() {
             let own: Vec<usize> = prev_plant.into_iter().chain(plant(f)).collect();
             self.hold(SegmentKind::Detect, s.detect, f);
-            if let Err(b) = self.move_to(world, &o.pre_grasp, &own, f, "to it")? {
+            if let Err(b) = self.move_to(world, &o.pre_grasp, &own, f, "to the fruit")? {
                 return Ok(Err(b));
             }
             self.line(SegmentKind::Approach, &o.approach, f);

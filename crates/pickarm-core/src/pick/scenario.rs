@@ -35,6 +35,9 @@ struct ScenarioSpec {
     /// Robot base pose in the scenario's world (translation, rpy).
     #[serde(default)]
     base: Option<Spanned<FrameSpec>>,
+    /// A tool frame beyond a URDF arm's tip link (translation, rpy).
+    #[serde(default)]
+    tool: Option<Spanned<FrameSpec>>,
     fruits: Spanned<FruitsSpec>,
     #[serde(default)]
     approach: Option<Spanned<ApproachSpec>>,
@@ -272,6 +275,8 @@ pub struct Scenario {
     pub tip: Option<String>,
     /// URDF base link.
     pub base_link: Option<String>,
+    /// A tool frame beyond a URDF arm's tip link (`tip_from_tool`, SI), from `[tool]`.
+    pub tool: Option<Pose>,
     /// World -> the model's world (the robot base pose on the platform at stop 0).
     pub world_from_robot: Pose,
     /// Display units of the file.
@@ -351,6 +356,8 @@ pub struct ScenarioPositions {
     pub drop: SourcePos,
     /// `[limits] max_velocity`, `max_acceleration`, `max_jerk`.
     pub limit_overrides: [Option<SourcePos>; 3],
+    /// `[tool]`, when given.
+    pub tool: Option<SourcePos>,
 }
 
 pub use crate::limits::MAX_FRUITS;
@@ -413,17 +420,19 @@ pub fn parse_scenario_str(
         Some(s) if *s.get_ref() >= 0 => *s.get_ref() as u64,
         Some(s) => return Err(loc.at(s.span(), "seed must not be negative")),
     };
-    let world_from_robot = match &spec.base {
-        None => Pose::IDENTITY,
-        Some(b) => {
-            let b = b.get_ref();
-            let t = c
-                .vec3(b.translation.as_ref(), "base translation")?
-                .map(|v| v * ls);
-            let r = c.vec3(b.rpy.as_ref(), "base rpy")?.map(|v| v * asc);
-            Pose::from_xyz_rpy(t, r)
-        }
+    let frame = |f: &Option<Spanned<FrameSpec>>, what: &str| -> Result<Option<Pose>, ModelError> {
+        let Some(b) = f else { return Ok(None) };
+        let b = b.get_ref();
+        let t = c
+            .vec3(b.translation.as_ref(), &format!("{what} translation"))?
+            .map(|v| v * ls);
+        let r = c
+            .vec3(b.rpy.as_ref(), &format!("{what} rpy"))?
+            .map(|v| v * asc);
+        Ok(Some(Pose::from_xyz_rpy(t, r)))
     };
+    let world_from_robot = frame(&spec.base, "base")?.unwrap_or(Pose::IDENTITY);
+    let tool = frame(&spec.tool, "tool")?;
 
     // Fruit.
     let fs = spec.fruits.get_ref();
@@ -718,6 +727,7 @@ pub fn parse_scenario_str(
                 .map(|v| at(v.span())),
             li.and_then(|l| l.max_jerk.as_ref()).map(|v| at(v.span())),
         ],
+        tool: spec.tool.as_ref().map(|t| at(t.span())),
     };
     let model = spec.model.get_ref().clone();
     let model = if crate::model::builtin_source(&model).is_some() {
@@ -734,6 +744,7 @@ pub fn parse_scenario_str(
         model,
         tip: spec.tip.as_ref().map(|t| t.get_ref().clone()),
         base_link: spec.base_link.as_ref().map(|t| t.get_ref().clone()),
+        tool,
         world_from_robot,
         length_unit: length,
         angle_unit: angle,

@@ -139,6 +139,46 @@ impl MotionLimits {
     }
 }
 
+/// The limits each joint of `model` takes from the documented defaults because the
+/// model gives none: `(joint name, ["acceleration", "jerk", ...])`, joints that give
+/// every limit left out. `given` marks limits supplied elsewhere (a scenario's
+/// `[limits]` overrides: velocity, acceleration, jerk).
+pub fn defaulted_limits(model: &Model, given: [bool; 3]) -> Vec<(String, Vec<&'static str>)> {
+    model
+        .joints()
+        .iter()
+        .filter_map(|j| {
+            let missing: Vec<&'static str> = [
+                ("velocity", j.max_velocity(), given[0]),
+                ("acceleration", j.max_acceleration(), given[1]),
+                ("jerk", j.max_jerk(), given[2]),
+            ]
+            .iter()
+            .filter(|(_, v, g)| v.is_none() && !g)
+            .map(|(n, _, _)| *n)
+            .collect();
+            (!missing.is_empty()).then(|| (j.name().to_string(), missing))
+        })
+        .collect()
+}
+
+/// One sentence naming the joints whose limits are defaults and the rule that made
+/// them (`None` when every limit is given): what `traj` and `pick` both say.
+pub fn defaulted_limits_note(model: &Model, given: [bool; 3]) -> Option<String> {
+    let d = defaulted_limits(model, given);
+    if d.is_empty() {
+        return None;
+    }
+    let list: Vec<String> = d
+        .iter()
+        .map(|(n, what)| format!("`{n}` ({})", what.join(", ")))
+        .collect();
+    Some(format!(
+        "motion limits the model does not give are defaults: {}; a missing velocity is 90 deg/s (revolute) or 0.5 m/s (prismatic), acceleration 4/s times the velocity, jerk 4/s times the acceleration",
+        list.join(", ")
+    ))
+}
+
 /// The motion limits of every joint of a model, base first ([`MotionLimits::of_joint`]:
 /// the model's `max_velocity`, `max_acceleration`, `max_jerk`, with the documented
 /// defaults for those it does not give).

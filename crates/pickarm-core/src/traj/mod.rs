@@ -36,7 +36,8 @@ mod trajectory;
 pub use error::TrajError;
 pub use limits::{
     DEFAULT_ACCELERATION_PER_VELOCITY, DEFAULT_JERK_PER_ACCELERATION, DEFAULT_PRISMATIC_VELOCITY,
-    DEFAULT_REVOLUTE_VELOCITY, MotionLimits, motion_limits,
+    DEFAULT_REVOLUTE_VELOCITY, MotionLimits, defaulted_limits, defaulted_limits_note,
+    motion_limits,
 };
 pub use plan::plan_trajectory;
 pub use trajectory::{MAX_SAMPLES, Segment, TrajSample, Trajectory, TrajectoryReport};

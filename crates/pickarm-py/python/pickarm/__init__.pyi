@@ -60,7 +60,9 @@ class Model:
     """A compiled serial arm, SI units (m, rad).
 
     ``model`` is a built-in name, a TOML model file or a URDF file; ``tip`` / ``base``
-    choose a URDF chain, ``package_path`` lists folders for ``package://`` meshes.
+    choose a URDF chain, ``package_path`` lists folders for ``package://`` meshes,
+    ``tool`` (``x, y, z, roll, pitch, yaw`` in m and rad) adds a tool frame beyond a
+    URDF arm's tip link (the gripper frame everything uses, its z axis the approach).
     Raises ``ModelError`` for a file that cannot be loaded.
     """
 
@@ -70,6 +72,7 @@ class Model:
         tip: Optional[str] = None,
         base: Optional[str] = None,
         package_path: Sequence[_Path] = (),
+        tool: Optional[_Floats] = None,
     ) -> Model: ...
     @staticmethod
     def from_toml(text: str, file: str = "<string>") -> Model:
@@ -130,10 +133,12 @@ class Model:
         seed: int = ...,
         approach_tolerance: float = 0.0,
         redundant: Optional[float] = None,
-        redundant_samples: int = 16,
+        redundant_samples: Optional[int] = None,
+        turns: bool = False,
     ) -> list[_Json]:
-        """Every IK solution (``IkSolutionReport`` dicts with ``joints`` an array and
-        ``chosen``); only the chosen one with ``all=False``. Raises ``Unreachable``."""
+        """Every IK solution, each distinct configuration once (``IkSolutionReport``
+        dicts with ``joints`` an array and ``chosen``; ``turns`` the whole-turn copies
+        when asked); only the chosen one with ``all=False``. Raises ``Unreachable``."""
     def ik_report(
         self,
         position: _Floats,
@@ -149,7 +154,8 @@ class Model:
         seed: int = ...,
         approach_tolerance: float = 0.0,
         redundant: Optional[float] = None,
-        redundant_samples: int = 16,
+        redundant_samples: Optional[int] = None,
+        turns: bool = False,
     ) -> _Json:
         """``pickarm ik --json`` (``kinematics::IkReport``); never raises Unreachable."""
     def workspace(

@@ -14,7 +14,7 @@ use crate::model::{
 use crate::spatial::Pose;
 
 /// How to cut a chain out of a URDF tree, and where its meshes are.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct UrdfOptions {
     /// The end link (default: the only end link of the longest chain of movable joints).
     pub tip: Option<String>,
@@ -23,6 +23,11 @@ pub struct UrdfOptions {
     /// Directories `package://PKG/...` mesh names are looked up in (as `DIR/PKG/...`,
     /// then `DIR/...`).
     pub package_paths: Vec<PathBuf>,
+    /// A tool frame beyond the tip link (`tip_from_tool`, SI): the gripper frame the
+    /// kinematics and every verdict use, for arms whose approach is not the tip's z axis
+    /// (Kinova's end effector approaches along its x). The frame is named
+    /// `<tip>_tool`.
+    pub tool: Option<Pose>,
 }
 
 fn is_movable(kind: UrdfJointType) -> bool {
@@ -321,6 +326,13 @@ pub(crate) fn urdf_model(
             }
         ));
     }
+    let (last_from_gripper, tip_link) = match &options.tool {
+        Some(t) => (
+            last_from_gripper.compose(t),
+            format!("{}_tool", link_names[tip]),
+        ),
+        None => (last_from_gripper, link_names[tip].to_string()),
+    };
     let model = assemble_model(ModelParts {
         name: robot.name.clone(),
         format: ModelFormat::Urdf,
@@ -329,7 +341,7 @@ pub(crate) fn urdf_model(
         last_from_gripper,
         bodies,
         base_link: link_names[base].to_string(),
-        tip_link: link_names[tip].to_string(),
+        tip_link,
         dh_given: None,
         display: DisplayUnits {
             length: LengthUnit::Metre,
