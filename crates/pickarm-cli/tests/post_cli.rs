@@ -60,7 +60,7 @@ fn demo_runs_the_whole_study_into_the_default_folder() {
     for needle in [
         "degrees of freedom:  0",
         "Model verified successfully",
-        "| start | 0.000 | 790.00 | 0.00 | 340.00 |",
+        "| start | 0.000 | 790.0 | 0.0 | 340.0 |",
         "| end | 5.000 |",
         "## Differences from the paper",
         "a_y = +0.4330 = +S1*C234",

@@ -8,6 +8,7 @@ mod ik_six;
 mod mbd;
 mod model_files;
 mod pick;
+mod reach;
 mod traj;
 mod urdf;
 mod workspace;

@@ -102,6 +102,34 @@ impl Default for StudyOptions {
     }
 }
 
+/// A length (m) in the display unit to 0.1 mm (mm: 1 decimal, m: 4), number only.
+pub(super) fn len(u: pickarm_core::model::DisplayUnits, v: f64) -> String {
+    u.length.number(v)
+}
+
+/// An angle (rad) in the display unit to 0.01 deg (deg: 2 decimals, rad: 4), number only.
+pub(super) fn ang(u: pickarm_core::model::DisplayUnits, v: f64) -> String {
+    u.angle.number(v)
+}
+
+/// A joint value (rad or m) in the display unit, number only.
+pub(super) fn joint_number(
+    u: pickarm_core::model::DisplayUnits,
+    kind: pickarm_core::model::JointKind,
+    v: f64,
+) -> String {
+    match kind {
+        pickarm_core::model::JointKind::Revolute => ang(u, v),
+        pickarm_core::model::JointKind::Prismatic => len(u, v),
+    }
+}
+
+/// `[x, y, z]` of a point (m) in the display unit.
+pub(super) fn point(u: pickarm_core::model::DisplayUnits, p: &nalgebra::Vector3<f64>) -> String {
+    format!("[{}, {}, {}]", len(u, p.x), len(u, p.y), len(u, p.z))
+}
+
+/// `x` with `digits` decimals (no `-0`), for quantities without a display unit.
 pub(super) fn fmt(x: f64, digits: usize) -> String {
     let s = format!("{x:.digits$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
@@ -300,33 +328,29 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             model.name()
         )));
     };
-    let base = table.world_from_base().translation * ls;
+    let units = model.display_units();
+    let base = table.world_from_base().translation;
     let s = report.section("Structure parameters");
     s.push(Block::Table {
         header: vec!["quantity".into(), "value".into()],
         rows: std::iter::once(vec![
             "base height (world z of frame 0)".to_string(),
-            format!("{} {lsym}", fmt(base.z, 1)),
+            units.length(base.z),
         ])
         .chain(joints.iter().enumerate().map(|(i, j)| {
-            let (sc, u) = joint_unit(&model, i);
-            vec![format!("{} range", j.name()), range_text(j, sc, u)]
+            let (_, u) = joint_unit(&model, i);
+            vec![format!("{} range", j.name()), range_text(j, units, u)]
         }))
         .chain(
             joints
                 .iter()
                 .zip(table.rows())
                 .filter(|(_, r)| r.a() != 0.0)
-                .map(|(j, r)| {
-                    vec![
-                        format!("{} link length a", j.name()),
-                        format!("{} {lsym}", fmt(r.a() * ls, 1)),
-                    ]
-                }),
+                .map(|(j, r)| vec![format!("{} link length a", j.name()), units.length(r.a())]),
         )
         .chain(std::iter::once(vec![
             "reach bound (sum of the link offsets)".to_string(),
-            format!("{} {lsym}", fmt(model.reach_bound() * ls, 1)),
+            units.length(model.reach_bound()),
         ]))
         .collect(),
     });
@@ -335,47 +359,44 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     } else {
         "Denavit-Hartenberg parameters"
     });
-    let asc = model.display_units().angle.from_si();
+    let (asym, lsym) = (units.angle.symbol(), units.length.symbol());
     s.push(Block::Table {
         header: [
-            "i",
-            "joint",
-            "type",
-            "theta offset",
-            "alpha",
-            "a",
-            "d",
-            "range",
+            "i".to_string(),
+            "joint".into(),
+            "type".into(),
+            format!("theta offset [{asym}]"),
+            format!("alpha [{asym}]"),
+            format!("a [{lsym}]"),
+            format!("d [{lsym}]"),
+            "range".into(),
         ]
-        .map(String::from)
         .to_vec(),
         rows: joints
             .iter()
             .zip(table.rows())
             .enumerate()
             .map(|(i, (j, r))| {
-                let (sc, u) = joint_unit(&model, i);
+                let (_, u) = joint_unit(&model, i);
                 vec![
                     (i + 1).to_string(),
                     j.name().into(),
                     j.kind().name().into(),
-                    fmt(r.theta() * asc, 1),
-                    fmt(r.alpha() * asc, 1),
-                    fmt(r.a() * ls, 1),
-                    fmt(r.d() * ls, 1),
-                    range_text(j, sc, u),
+                    ang(units, r.theta()),
+                    ang(units, r.alpha()),
+                    len(units, r.a()),
+                    len(units, r.d()),
+                    range_text(j, units, u),
                 ]
             })
             .collect(),
     });
     s.push(Block::Paragraph(format!(
-        "{} convention{}; angles in {}, lengths in {lsym}. Base (world -> frame 0) translation [{}, {}, {}] {lsym}.{}",
+        "{} convention{}; angles in {}, lengths in {lsym}. Base (world -> frame 0) translation {} {lsym}.{}",
         table.convention().name(),
         if model.dh_given().is_some() { " (as given in the model file)" } else { " (converted from the joint axes)" },
-        model.display_units().angle.symbol(),
-        fmt(base.x, 1),
-        fmt(base.y, 1),
-        fmt(base.z, 1),
+        units.angle.symbol(),
+        point(units, &base),
         match model.analytic_family() {
             Some(f) => format!(" Closed-form inverse kinematics: {f}."),
             None => format!(" Inverse kinematics is numeric ({}).", model.analytic_reason()),
@@ -407,10 +428,8 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             .collect(),
     });
     summary.push(format!(
-        "gripper at zero: [{}, {}, {}] {lsym}",
-        fmt(zero.translation.x * ls, 1),
-        fmt(zero.translation.y * ls, 1),
-        fmt(zero.translation.z * ls, 1)
+        "gripper at zero: {} {lsym}",
+        point(units, &zero.translation)
     ));
 
     // 3. Inverse kinematics of sample targets from the arm's own workspace.
@@ -574,12 +593,20 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     })
 }
 
-fn range_text(j: &pickarm_core::model::Joint, sc: f64, u: &str) -> String {
+fn range_text(
+    j: &pickarm_core::model::Joint,
+    units: pickarm_core::model::DisplayUnits,
+    u: &str,
+) -> String {
     if j.is_unlimited() {
         "unlimited".into()
     } else {
         let [lo, hi] = j.limits();
-        format!("{} .. {} {u}", fmt(lo * sc, 1), fmt(hi * sc, 1))
+        format!(
+            "{} .. {} {u}",
+            joint_number(units, j.kind(), lo),
+            joint_number(units, j.kind(), hi)
+        )
     }
 }
 
@@ -630,10 +657,7 @@ fn simulation_sections(
 ) -> Result<()> {
     const STAGES: u64 = 9;
     let dir = &options.out;
-    let (ls, lsym) = (
-        results.display.length.from_si(),
-        results.display.length.symbol(),
-    );
+    let lsym = results.display.length.symbol();
     let csv_path = dir.join("results.csv");
     write_atomic(&csv_path, mbd_csv(results).as_bytes())?;
     files.push(csv_path);
@@ -658,18 +682,18 @@ fn simulation_sections(
     }
     for m in &results.markers {
         let k_end = results.times.len() - 1;
+        let u = results.display;
         let row = |k: usize, label: &str| {
-            let p = m.position[k] * ls;
-            let v = m.velocity[k] * ls;
+            let (p, v) = (m.position[k], m.velocity[k]);
             vec![
                 label.to_string(),
                 fmt(results.times[k], 3),
-                fmt(p.x, 2),
-                fmt(p.y, 2),
-                fmt(p.z, 2),
-                fmt(v.x, 2),
-                fmt(v.y, 2),
-                fmt(v.z, 2),
+                len(u, p.x),
+                len(u, p.y),
+                len(u, p.z),
+                len(u, v.x),
+                len(u, v.y),
+                len(u, v.z),
             ]
         };
         s.push(Block::Paragraph(format!(
@@ -697,17 +721,11 @@ fn simulation_sections(
             .to_vec(),
             rows: vec![row(0, "start"), row(k_end, "end")],
         });
-        let p0 = m.position[0] * ls;
-        let p1 = m.position[k_end] * ls;
         summary.push(format!(
-            "{}: start [{}, {}, {}] {lsym}, end [{}, {}, {}] {lsym}",
+            "{}: start {} {lsym}, end {} {lsym}",
             m.name,
-            fmt(p0.x, 1),
-            fmt(p0.y, 1),
-            fmt(p0.z, 1),
-            fmt(p1.x, 1),
-            fmt(p1.y, 1),
-            fmt(p1.z, 1)
+            point(u, &m.position[0]),
+            point(u, &m.position[k_end])
         ));
     }
     s.extend(figure_blocks);

@@ -164,22 +164,28 @@ pub fn mass_blocks(
         MassOrigin::Default => "default (made up)",
     };
     let i2 = ls * ls;
+    // Lengths to 0.1 mm: 1 decimal in mm, 4 in m.
+    let ld = if ls >= 1000.0 { 1 } else { 4 };
     let mut rows: Vec<Vec<String>> = table
         .iter()
         .map(|p| {
             let i = p.inertia;
+            // Entries below 1e-9 of the tensor's largest are rounding from the rotation
+            // into world axes: 0.
+            let big = i.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            let entry = |x: f64| sci(if x.abs() <= 1e-9 * big { 0.0 } else { x * i2 });
             vec![
                 p.name.clone(),
                 p.mass.map_or("-".into(), |m| fmt(m, 3)),
-                fmt(p.cm[0] * ls, 1),
-                fmt(p.cm[1] * ls, 1),
-                fmt(p.cm[2] * ls, 1),
-                sci(i[0][0] * i2),
-                sci(i[1][1] * i2),
-                sci(i[2][2] * i2),
-                sci(i[0][1] * i2),
-                sci(i[0][2] * i2),
-                sci(i[1][2] * i2),
+                fmt(p.cm[0] * ls, ld),
+                fmt(p.cm[1] * ls, ld),
+                fmt(p.cm[2] * ls, ld),
+                entry(i[0][0]),
+                entry(i[1][1]),
+                entry(i[2][2]),
+                entry(i[0][1]),
+                entry(i[0][2]),
+                entry(i[1][2]),
                 origin(p.origin).into(),
             ]
         })
@@ -189,9 +195,9 @@ pub fn mass_blocks(
             let mut row = vec![
                 format!("+ {what} (on {})", a.part),
                 fmt(*m, 3),
-                fmt(cm.x * ls, 1),
-                fmt(cm.y * ls, 1),
-                fmt(cm.z * ls, 1),
+                fmt(cm.x * ls, ld),
+                fmt(cm.y * ls, ld),
+                fmt(cm.z * ls, ld),
             ];
             row.extend(std::iter::repeat_n(String::new(), 6));
             row.push("study option".into());

@@ -104,7 +104,6 @@ pub fn picking_blocks(
     let r = &plan.report;
     let s = &task.scenario;
     let unit = s.length_unit.symbol();
-    let k = s.length_unit.from_si();
     let mut blocks = Vec::new();
     let stops = s.platform_stops.len().max(1);
     blocks.push(Block::Paragraph(format!(
@@ -179,7 +178,7 @@ pub fn picking_blocks(
                 p.id.clone(),
                 p.position
                     .iter()
-                    .map(|v| format!("{:.0}", v * k))
+                    .map(|v| s.length_unit.number(*v))
                     .collect::<Vec<_>>()
                     .join(", "),
                 p.reason.clone().unwrap_or_default(),

@@ -15,6 +15,16 @@ use pickarm_core::rng::SplitMix64;
 use super::report::{Block, Section};
 use super::study::{PRINTED_DRIVES, StudyOptions, figure_block, fmt};
 
+/// A position error (m) in the model's unit, for a table whose header carries the unit:
+/// `< 1e-9` (mm) below the 1e-12 m that counts as exact, else in scientific notation.
+fn error_cell(e: f64, unit: pickarm_core::model::LengthUnit) -> String {
+    if e < 1e-12 {
+        format!("< {:.0e}", 1e-12 * unit.from_si())
+    } else {
+        format!("{:.1e}", e * unit.from_si())
+    }
+}
+
 pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<String> {
     let (ls, lsym) = (
         results.display.length.from_si(),
@@ -25,6 +35,16 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
             .joint(name)
             .and_then(|j| j.freedom)
             .map_or((ls, lsym), |f| super::csv::units(results.display, f))
+    };
+    let value = |v: f64, sc: f64| {
+        let decimals = if sc > 100.0 && sc < 1000.0 {
+            2 // deg
+        } else if sc >= 1000.0 {
+            1 // mm
+        } else {
+            4 // m, rad
+        };
+        fmt(v * sc, decimals)
     };
     match v {
         Violation::JointLimit {
@@ -41,8 +61,8 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
                 fmt(*time, 4),
                 format!(
                     "limit {} {u} crossed; extreme {} {u} at t = {} s",
-                    fmt(limit * sc, 1),
-                    fmt(extreme * sc, 2),
+                    value(*limit, sc),
+                    value(*extreme, sc),
                     fmt(*extreme_time, 3)
                 ),
             ]
@@ -61,8 +81,8 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
                 fmt(*time, 4),
                 format!(
                     "max_velocity {} {u}/s exceeded; peak {} {u}/s at t = {} s",
-                    fmt(limit * sc, 1),
-                    fmt(peak * sc, 1),
+                    value(*limit, sc),
+                    value(*peak, sc),
                     fmt(*peak_time, 3)
                 ),
             ]
@@ -75,12 +95,12 @@ pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<S
             deepest_time,
             ..
         } => vec![
-            format!("floor ({})", format!("{subject:?}").to_lowercase()),
+            format!("floor ({})", subject.name()),
             name.clone(),
             fmt(*time, 4),
             format!(
                 "{} {lsym} below the floor at t = {} s",
-                fmt(depth * ls, 1),
+                results.display.length.number(*depth),
                 fmt(*deepest_time, 3)
             ),
         ],
@@ -151,11 +171,7 @@ pub(super) fn workspace_section(
         None if !paper => dex_options.requirement.approach = Approach::Any,
         None => {}
     }
-    let approach_name = match dex_options.requirement.approach {
-        Approach::Horizontal => "horizontal".to_string(),
-        Approach::Any => "any".to_string(),
-        other => format!("{other:?}").to_lowercase(),
-    };
+    let approach_name = dex_options.requirement.to_string();
     let dex = compute_dexterity(model, &map, &dex_options);
     let section = map.section_area();
     let approach = dex.approach_area();
@@ -171,7 +187,7 @@ pub(super) fn workspace_section(
                 ],
                 vec![
                     format!("reach from the base origin [{lsym}]"),
-                    fmt(map.reach * ls, 1),
+                    model.display_units().length.number(map.reach),
                     String::new(),
                 ],
                 vec![
@@ -307,13 +323,14 @@ pub(super) fn design_section(
     };
     let study = load_study(&name)?;
     let report = optimize_study(&study)?;
-    let lsym = study.base.display_units().length.symbol();
+    let lunit = study.base.display_units().length;
+    let (lsym, ld) = (lunit.symbol(), lunit.decimals());
     let show = |x: &[f64]| {
         report
             .variables
             .iter()
             .zip(x)
-            .map(|(n, v)| format!("{n} = {} {lsym}", fmt(*v, 1)))
+            .map(|(n, v)| format!("{n} = {} {lsym}", fmt(*v, ld)))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -329,7 +346,7 @@ pub(super) fn design_section(
         if v.abs() >= 1e7 || (v != 0.0 && v.abs() < 1e-2) {
             format!("{v:.4e}{unit}")
         } else {
-            format!("{}{unit}", fmt(v, 1))
+            format!("{}{unit}", fmt(v, ld))
         }
     };
     let mut rows = vec![
@@ -350,7 +367,7 @@ pub(super) fn design_section(
         rows.push(vec![
             format!(
                 "rounded to {} {lsym}",
-                fmt(study.rounding_step.unwrap_or(0.0), 0)
+                pickarm_core::model::fixed_trimmed(study.rounding_step.unwrap_or(0.0), ld)
             ),
             show(&r.x),
             objective_text(r.objective),
@@ -502,23 +519,29 @@ pub fn is_paper_model(model: &Model, mech: &pickarm_core::mbd::Mechanism) -> boo
 /// floor; every solution with its branch and whether it is within the limits.
 pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f64>) -> Section {
     use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
-    let (ls, lsym) = (
-        model.display_units().length.from_si(),
-        model.display_units().length.symbol(),
-    );
+    let units = model.display_units();
+    let lsym = units.length.symbol();
     let joints = model.joints();
-    let joint_unit = |i: usize| {
-        let u = model.display_units();
-        match joints[i].kind() {
-            pickarm_core::model::JointKind::Revolute => (u.angle.from_si(), u.angle.symbol()),
-            pickarm_core::model::JointKind::Prismatic => (u.length.from_si(), u.length.symbol()),
-        }
+    let joint_unit = |i: usize| match joints[i].kind() {
+        pickarm_core::model::JointKind::Revolute => units.angle.symbol(),
+        pickarm_core::model::JointKind::Prismatic => lsym,
     };
+    let joint_value = |i: usize, v: f64| super::study::joint_number(units, joints[i].kind(), v);
+    // Arms of six joints and more control the gripper's full orientation: the targets
+    // are full poses (each configuration of the closed form once); others hold the
+    // approach only.
+    let full_pose = model.dof() >= 6;
     let mut blocks = vec![Block::Paragraph(format!(
-        "{} sample targets from the arm's own workspace: the gripper pose (position and approach direction) of \
-         random configurations inside the joint limits (seed {}), above the floor. Each is solved back by \
-         inverse kinematics; every solution is listed with whether it respects the joint ranges.",
-        options.ik_samples, options.seed
+        "{} sample targets from the arm's own workspace: the gripper {} of random configurations inside \
+         the joint limits (seed {}), above the floor. Each is solved back by inverse kinematics; every \
+         distinct configuration is listed once, with whether it respects the joint ranges.",
+        options.ik_samples,
+        if full_pose {
+            "pose (position and orientation)"
+        } else {
+            "position and approach direction"
+        },
+        options.seed
     ))];
     let mut rng = SplitMix64::new(options.seed ^ 0x1c5a_3b1e);
     // Without a declared floor, the world's z = 0 plane is the ground (pickarm's world
@@ -544,19 +567,35 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
         }
         found += 1;
         let approach = pose.rotation.column(2).into_owned();
-        let request = IkRequest::new(model, pose.translation, OrientationGoal::Approach(approach));
-        let p = pose.translation * ls;
+        let orientation = if full_pose {
+            OrientationGoal::Rotation(pose.rotation)
+        } else {
+            OrientationGoal::Approach(approach)
+        };
+        let request = IkRequest::new(model, pose.translation, orientation);
+        let rpy = pickarm_core::spatial::rpy_from_rotation(&pose.rotation);
         blocks.push(Block::Paragraph(format!(
-            "Target {found} at [{}, {}, {}] {lsym}, approach [{}, {}, {}] (from q = [{}]):",
-            fmt(p.x, 1),
-            fmt(p.y, 1),
-            fmt(p.z, 1),
-            fmt(approach.x, 3),
-            fmt(approach.y, 3),
-            fmt(approach.z, 3),
+            "Target {found} at {} {lsym}, {} (from q = [{}]):",
+            super::study::point(units, &pose.translation),
+            if full_pose {
+                format!(
+                    "roll-pitch-yaw [{}, {}, {}] {}",
+                    super::study::ang(units, rpy[0]),
+                    super::study::ang(units, rpy[1]),
+                    super::study::ang(units, rpy[2]),
+                    units.angle.symbol()
+                )
+            } else {
+                format!(
+                    "approach [{}, {}, {}]",
+                    fmt(approach.x, 4),
+                    fmt(approach.y, 4),
+                    fmt(approach.z, 4)
+                )
+            },
             q.iter()
                 .enumerate()
-                .map(|(i, v)| format!("{} {}", fmt(v * joint_unit(i).0, 1), joint_unit(i).1))
+                .map(|(i, v)| format!("{} {}", joint_value(i, *v), joint_unit(i)))
                 .collect::<Vec<_>>()
                 .join(", ")
         )));
@@ -567,10 +606,10 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
                         joints
                             .iter()
                             .enumerate()
-                            .map(|(i, j)| format!("{} [{}]", j.name(), joint_unit(i).1)),
+                            .map(|(i, j)| format!("{} [{}]", j.name(), joint_unit(i))),
                     )
                     .chain([
-                        format!("error [{lsym}]"),
+                        format!("position error [{lsym}]"),
                         "within limits".to_string(),
                         "chosen".to_string(),
                     ])
@@ -582,18 +621,9 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
                     .map(|(k, c)| {
                         let branch = c.branch.map_or("numeric".to_string(), |b| b.describe());
                         std::iter::once(branch)
-                            .chain(
-                                c.joints
-                                    .iter()
-                                    .enumerate()
-                                    .map(|(i, v)| fmt(v * joint_unit(i).0, 2)),
-                            )
+                            .chain(c.joints.iter().enumerate().map(|(i, v)| joint_value(i, *v)))
                             .chain([
-                                if c.position_error < 1e-12 {
-                                    "< 1e-12 m".to_string()
-                                } else {
-                                    format!("{:.1e}", c.position_error * ls)
-                                },
+                                error_cell(c.position_error, units.length),
                                 if c.within_limits {
                                     "yes".to_string()
                                 } else {

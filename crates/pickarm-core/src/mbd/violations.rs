@@ -27,6 +27,16 @@ pub enum FloorSubject {
     Marker,
 }
 
+impl FloorSubject {
+    /// `part` or `marker`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Part => "part",
+            Self::Marker => "marker",
+        }
+    }
+}
+
 /// A violation found by [`simulate`](super::simulate). Times in s, values SI.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Violation {

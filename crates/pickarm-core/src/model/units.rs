@@ -65,6 +65,16 @@ impl LengthUnit {
     }
 }
 
+/// `x` with at most `decimals` decimals, trailing zeros dropped (`0.7071`, `1`, `-0.5`).
+pub fn fixed_trimmed(x: f64, decimals: usize) -> String {
+    let s = fixed(x, decimals);
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// `x` with `decimals` decimals, `-0` printed as `0` and infinities as `inf`.
 pub(crate) fn fixed(x: f64, decimals: usize) -> String {
     if x.is_infinite() {

@@ -52,6 +52,20 @@ impl std::str::FromStr for Approach {
     }
 }
 
+impl std::fmt::Display for Approach {
+    /// `horizontal`, `any`, or the direction as `[0, 1, 0]` (up to 4 decimals).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Horizontal => f.write_str("horizontal"),
+            Self::Any => f.write_str("any"),
+            Self::Vector(v) => {
+                let c = |x: f64| crate::model::fixed_trimmed(x, 4);
+                write!(f, "[{}, {}, {}]", c(v.x), c(v.y), c(v.z))
+            }
+        }
+    }
+}
+
 /// A required approach with its tolerance.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ApproachRequirement {
@@ -59,6 +73,17 @@ pub struct ApproachRequirement {
     pub approach: Approach,
     /// Largest angle allowed off the nominal approach (rad); 0 for [`Approach::Any`].
     pub tolerance: f64,
+}
+
+impl std::fmt::Display for ApproachRequirement {
+    /// `horizontal`, `[0, 1, 0] within 10.00 deg`, `any`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.approach)?;
+        if self.tolerance > 0.0 && self.approach != Approach::Any {
+            write!(f, " within {:.2} deg", self.tolerance.to_degrees())?;
+        }
+        Ok(())
+    }
 }
 
 impl Default for ApproachRequirement {
