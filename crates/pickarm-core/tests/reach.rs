@@ -117,14 +117,14 @@ fn verdicts_equal_an_independent_decision_on_eight_arms() {
                 );
             }
             // "Out of reach" only when proved: the fixture's bound check agrees.
-            if let Err(e) = solve_ik(&model, &request) {
-                if let pickarm_core::kinematics::ik::IkError::OutOfReach { .. } = e {
-                    assert!(
-                        t["proved_out_of_reach"].as_bool().unwrap(),
-                        "{} target {k}: pickarm proves out of reach, the fixture's bound does not",
-                        arm["name"]
-                    );
-                }
+            if let Err(pickarm_core::kinematics::ik::IkError::OutOfReach { .. }) =
+                solve_ik(&model, &request)
+            {
+                assert!(
+                    t["proved_out_of_reach"].as_bool().unwrap(),
+                    "{} target {k}: pickarm proves out of reach, the fixture's bound does not",
+                    arm["name"]
+                );
             }
         }
     }
