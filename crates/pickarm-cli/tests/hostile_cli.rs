@@ -699,27 +699,31 @@ fn fifos_and_devices_are_refused_in_and_out() {
             .file_type()
             .is_fifo_like()
     );
-    // Through a symbolic link, the file it points to is written and the link kept.
+    // A symbolic link where the output goes is refused (never written through); the
+    // file it points to is untouched and the link stays.
     let real = dir.join("real.urdf");
     std::fs::write(&real, "").unwrap();
     let link = dir.join("link.urdf");
     std::os::unix::fs::symlink(&real, &link).unwrap();
-    let o = pickarm(&[
-        "convert",
-        "eggplant",
-        "--to",
-        "urdf",
-        "--out",
-        link.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    fails_with(
+        &pickarm(&[
+            "convert",
+            "eggplant",
+            "--to",
+            "urdf",
+            "--out",
+            link.to_str().unwrap(),
+        ]),
+        2,
+        "it is a symbolic link (pickarm never writes through a link in an output folder",
+    );
     assert!(
         std::fs::symlink_metadata(&link)
             .unwrap()
             .file_type()
             .is_symlink()
     );
-    assert!(std::fs::read_to_string(&real).unwrap().contains("<robot"));
+    assert_eq!(std::fs::read_to_string(&real).unwrap(), "");
 }
 
 trait FifoLike {
@@ -1061,5 +1065,180 @@ fn fourth_audit_cases_end_in_clear_answers() {
         &pickarm(&["info", "--model", &path]),
         2,
         "limit velocity 1e-320 is below the smallest accepted 1e-9",
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Issue 19's battery, by class: each ends in a clear error or a correct answer.
+
+/// Output files cannot be planted: a symbolic link where an output goes is refused and
+/// its target untouched; a user's file that looks like an old temporary survives.
+#[cfg(unix)]
+#[test]
+fn issue_19_outputs_cannot_be_planted() {
+    let dir = temp_dir("i19-planted");
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let precious = dir.join("precious.txt");
+    std::fs::write(&precious, "keep").unwrap();
+    std::os::unix::fs::symlink(&precious, out.join("results.csv")).unwrap();
+    let notes = out.join(".notes.tmp-4194000");
+    std::fs::write(&notes, "mine").unwrap();
+    fails_with(
+        &pickarm(&["simulate", "--out", out.to_str().unwrap(), "--steps", "10"]),
+        2,
+        "is a symbolic link",
+    );
+    assert_eq!(std::fs::read_to_string(&precious).unwrap(), "keep");
+    assert_eq!(std::fs::read_to_string(&notes).unwrap(), "mine");
+}
+
+/// Names with control characters are refused where they stand (no terminal escape,
+/// line break or C1 reaches a terminal, CSV or report); loaders quote file contents only
+/// as a short escaped excerpt.
+#[test]
+fn issue_19_names_and_echoed_contents_are_safe() {
+    let dir = temp_dir("i19-names");
+    let (m, line) = variant(
+        &dir,
+        "esc.toml",
+        "name = \"waist\"",
+        "name = \"wa\\u001b]0;owned\\u0007ist\"",
+    );
+    fails_with(
+        &pickarm(&["info", "--model", &m]),
+        2,
+        &format!(":{line}:8: a link name contains the control character U+001B"),
+    );
+    let o = pickarm(&["info", "--model", &m]);
+    assert!(!stderr(&o).contains('\u{1b}'), "{:?}", stderr(&o));
+    // A fruit file whose first line is an environment dump: 40 characters, escaped.
+    let env: String = (0..200).map(|k| format!("VAR{k}=secret\0")).collect();
+    let fruit = write(&dir, "environ", &env);
+    let scenario = write(
+        &dir,
+        "s.toml",
+        &format!(
+            "name = \"s\"\nmodel = \"eggplant\"\n[units]\nlength = \"mm\"\nangle = \"deg\"\n[fruits]\nfile = \"{}\"\n\
+             [home]\njoints = [0, 90, -150, 60]\n[drop]\njoints = [0, 90, -150, 60]\n",
+            fruit.replace('\\', "\\\\")
+        ),
+    );
+    let o = pickarm(&["pick", &scenario]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(!e.contains("VAR10=") && !e.contains('\0'), "{e}");
+    assert!(e.contains("characters)"), "{e}");
+    // A header-only fruit CSV is located in the CSV, not the scenario.
+    let empty = write(&dir, "empty.csv", "id,x,y,z\n");
+    let scenario = write(
+        &dir,
+        "s2.toml",
+        &format!(
+            "name = \"s\"\nmodel = \"eggplant\"\n[units]\nlength = \"mm\"\nangle = \"deg\"\n[fruits]\nfile = \"{}\"\n\
+             [home]\njoints = [0, 90, -150, 60]\n[drop]\njoints = [0, 90, -150, 60]\n",
+            empty.replace('\\', "\\\\")
+        ),
+    );
+    fails_with(
+        &pickarm(&["pick", &scenario]),
+        2,
+        "empty.csv:1:1: the fruit file has a header but no fruit rows",
+    );
+}
+
+/// A standard output that cannot be written is an error that says so (exit 2), never a
+/// panic or a silent success.
+#[cfg(target_os = "linux")]
+#[test]
+fn issue_19_an_unwritable_stdout_is_an_error() {
+    for args in [
+        &["info"][..],
+        &["fk", "--joints", "0,0,0,0"],
+        &["ik", "--position", "600,0,500", "--pitch", "0", "--json"],
+        &["model", "eggplant"],
+        &["expr", "sin(time)", "--at", "1"],
+        &["convert", "eggplant", "--to", "urdf"],
+    ] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_pickarm"))
+            .args(args)
+            .stdout(Stdio::from(full))
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("cannot write to standard output: No space left on device"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+        assert!(!stderr(&o).contains("panicked"));
+    }
+}
+
+/// Options are acted on or refused: a zone gives its own approach, a redundant joint is
+/// for 7-DOF arms, a pitch must be an angle, weights must not all be zero.
+#[test]
+fn issue_19_options_act_or_refuse() {
+    fails_with(
+        &pickarm(&[
+            "workspace",
+            "--zone",
+            "eggplant",
+            "--tolerance",
+            "30",
+            "--samples",
+            "1000",
+        ]),
+        2,
+        "cannot be used with",
+    );
+    fails_with(
+        &pickarm(&[
+            "workspace",
+            "--approach",
+            "any",
+            "--tolerance",
+            "10",
+            "--samples",
+            "1000",
+        ]),
+        2,
+        "has no direction for a tolerance to widen",
+    );
+    fails_with(
+        &pickarm(&[
+            "ik",
+            "--position",
+            "600,0,500",
+            "--pitch",
+            "0",
+            "--redundant",
+            "0.3",
+        ]),
+        2,
+        "the redundant joint options apply to 7-DOF arms",
+    );
+    fails_with(
+        &pickarm(&["ik", "--position", "600,0,500", "--pitch", "1e308"]),
+        2,
+        "the pitch must be a finite angle",
+    );
+    fails_with(
+        &pickarm(&[
+            "ik",
+            "--position",
+            "600,0,500",
+            "--pitch",
+            "0",
+            "--weights",
+            "0,0,0,0",
+        ]),
+        2,
+        "the joint weights are all zero",
     );
 }

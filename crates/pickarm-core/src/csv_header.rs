@@ -75,7 +75,8 @@ pub(crate) fn check_header(
                 cell.offset,
                 format!(
                     "unknown column `{}` (expected {})",
-                    cell.text, columns.expected
+                    crate::text::excerpt(cell.text),
+                    columns.expected
                 ),
             ));
         }
@@ -84,7 +85,7 @@ pub(crate) fn check_header(
                 cell.offset,
                 format!(
                     "column `{}` appears twice in the header (fields {} and {})",
-                    cell.text,
+                    crate::text::excerpt(cell.text),
                     first + 1,
                     k + 1
                 ),

@@ -33,5 +33,6 @@ pub mod model;
 pub mod pick;
 pub mod rng;
 pub mod spatial;
+pub mod text;
 pub mod traj;
 pub mod workspace;

@@ -86,6 +86,10 @@ pub const MAX_COEFFICIENTS: usize = 31;
 /// Most samples of an expression table (`expr --time T0:T1:STEP`).
 pub const MAX_EXPRESSION_SAMPLES: usize = 1_000_000;
 
+/// Most configurations one batch call (`fk_batch`, `gripper_positions_batch`, Python's
+/// `Model.fk_batch`) takes: 10 million (1.28 GB of poses).
+pub const MAX_BATCH: usize = 10_000_000;
+
 /// Most samples of a sampled trajectory (`traj --dt`, `Trajectory::samples`).
 pub const MAX_TRAJECTORY_SAMPLES: usize = 1_000_000;
 
@@ -220,6 +224,11 @@ pub const TABLE: &[Limit] = &[
         what: "dexterity cells along the height",
         value: "2048",
         applies_to: "workspace --dexterity-cells",
+    },
+    Limit {
+        what: "configurations of one batch call",
+        value: "10000000",
+        applies_to: "Python Model.fk_batch, kinematics::fk_batch",
     },
     Limit {
         what: "point-cloud points",

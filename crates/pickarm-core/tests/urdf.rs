@@ -637,7 +637,7 @@ fn urdf_names_that_cannot_be_converted_are_located_errors() {
     );
     assert_eq!(
         three_error(&[("joint name=\"j2\"", "joint name=\"j2&#10;\"")]),
-        "bad.urdf:8:16: joint name `j2\\n` begins or ends with whitespace"
+        "bad.urdf:8:16: joint name `j2\\u{a}` begins or ends with whitespace"
     );
     assert_eq!(
         three_error(&[("robot name=\"three\"", "robot name=\"\"")]),
@@ -645,15 +645,29 @@ fn urdf_names_that_cannot_be_converted_are_located_errors() {
     );
 }
 
-/// Names with quotes, backslashes and control characters survive URDF -> D-H file ->
-/// load, in the robot links and in the `[mechanism]` parts.
+/// Names with quotes, backslashes and other printable characters survive URDF -> D-H
+/// file -> load, in the robot links and in the `[mechanism]` parts; a name with a
+/// control character (a terminal escape, a line break, C1) is refused where it stands
+/// (issue 19: names are printed in terminals, CSV headers and reports).
 #[test]
-fn urdf_names_with_quotes_and_control_characters_convert_to_toml() {
+fn urdf_names_with_quotes_convert_to_toml_and_control_characters_are_refused() {
     use pickarm_core::convert::model_to_toml;
     use pickarm_core::mbd::{load_mechanism_str, mass_properties_table, mechanism_from_model};
     use pickarm_core::model::{Convention, load_model_str};
-    let link = "a\"b\n c\\d\te\r\u{85}é";
-    let joint = "j\"2\\\n\tx";
+    for (bad, code) in [
+        ("a&#10;b", "000A"),
+        ("del&#127;", "007F"),
+        ("c1&#155;x", "009B"),
+    ] {
+        assert_eq!(
+            three_error(&[("<link name=\"l2\"/>", &format!("<link name=\"{bad}\"/>"))]),
+            format!(
+                "bad.urdf:5:15: link name contains the control character U+{code} (names may not: they are printed in terminals, CSV and reports)"
+            )
+        );
+    }
+    let link = "a\"b c\\d e é";
+    let joint = "j\"2\\ x";
     let xml = |s: &str| {
         s.replace('&', "&amp;")
             .replace('"', "&quot;")

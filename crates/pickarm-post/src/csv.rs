@@ -71,7 +71,12 @@ pub fn results_csv(res: &SimulationResults) -> String {
     let mut out = csv::WriterBuilder::new()
         .terminator(csv::Terminator::Any(b'\n'))
         .from_writer(Vec::with_capacity(res.times.len() * header.len() * 20));
-    // Writing into memory cannot fail.
+    // Writing into memory cannot fail. Names that read as spreadsheet formulas are
+    // prefixed (the reader takes the prefix off).
+    let header: Vec<String> = header
+        .iter()
+        .map(|h| pickarm_core::text::formula_safe(h))
+        .collect();
     let _ = out.write_record(&header);
     let mut field = String::new();
     // A series shorter than the run (results read from a partial CSV) leaves its
@@ -157,7 +162,10 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         Some(Ok(h)) => h,
     };
     let header_line = header.position().map_or(1, |p| p.line() as usize);
-    let names: Vec<String> = header.iter().map(|s| s.trim().to_string()).collect();
+    let names: Vec<String> = header
+        .iter()
+        .map(|s| pickarm_core::text::formula_unsafe(s.trim()).to_string())
+        .collect();
     if names.first().map(String::as_str) != Some("time [s]") {
         return Err(csv_error(
             file,
@@ -165,7 +173,7 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
             1,
             format!(
                 "the first column must be `time [s]`, found `{}`",
-                names.first().map_or("", |s| s.as_str())
+                pickarm_core::text::excerpt(names.first().map_or("", |s| s.as_str()))
             ),
         ));
     }
@@ -185,15 +193,20 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
     }
     for (k, name) in names.iter().enumerate().skip(1) {
         let at = |message: String| csv_error(file, header_line, starts[k], message);
+        let shown = pickarm_core::text::excerpt(name);
         let (head, unit) = name
             .rsplit_once(" [")
             .and_then(|(h, u)| u.strip_suffix(']').map(|u| (h, u)))
-            .ok_or_else(|| at(format!("column `{name}` has no [unit]")))?;
+            .ok_or_else(|| at(format!("column `{shown}` has no [unit]")))?;
         let (object, quantity) = head
             .rsplit_once('.')
-            .ok_or_else(|| at(format!("column `{name}` is not OBJECT.QUANTITY [unit]")))?;
-        let (factor, angle) = unit_factor(unit)
-            .ok_or_else(|| at(format!("unknown unit `{unit}` in column `{name}`")))?;
+            .ok_or_else(|| at(format!("column `{shown}` is not OBJECT.QUANTITY [unit]")))?;
+        let (factor, angle) = unit_factor(unit).ok_or_else(|| {
+            at(format!(
+                "unknown unit `{}` in column `{shown}`",
+                pickarm_core::text::excerpt(unit)
+            ))
+        })?;
         match (angle, unit.split('/').next()) {
             (Some(false), Some("mm")) => display.length = LengthUnit::Millimetre,
             (Some(true), Some("deg")) => display.angle = AngleUnit::Degree,
@@ -205,7 +218,9 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
         let key = (object.to_string(), quantity.to_string());
         if let Some(&(first, _, _)) = fields.get(&key) {
             return Err(at(format!(
-                "`{object}.{quantity}` appears twice (columns {} and {})",
+                "`{}.{}` appears twice (columns {} and {})",
+                pickarm_core::text::excerpt(object),
+                pickarm_core::text::excerpt(quantity),
                 first + 1,
                 k + 1
             )));
@@ -239,7 +254,15 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
                 continue;
             }
             let v: f64 = c.trim().parse().map_err(|_| {
-                csv_error(file, line, col, format!("`{}` is not a number", c.trim()))
+                csv_error(
+                    file,
+                    line,
+                    col,
+                    format!(
+                        "`{}` is not a number",
+                        pickarm_core::text::excerpt(c.trim())
+                    ),
+                )
             })?;
             if !v.is_finite() {
                 return Err(csv_error(
@@ -248,8 +271,8 @@ pub fn results_from_csv(text: &str, file: &str) -> Result<SimulationResults> {
                     col,
                     format!(
                         "`{}` in column `{}` is not a finite number",
-                        c.trim(),
-                        names[k]
+                        pickarm_core::text::excerpt(c.trim()),
+                        pickarm_core::text::excerpt(&names[k])
                     ),
                 ));
             }

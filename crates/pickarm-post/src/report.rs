@@ -84,25 +84,31 @@ impl Report {
         &mut self.sections.last_mut().expect("just pushed").blocks
     }
 
-    /// Markdown text.
+    /// Markdown text. Every text goes through [`md_inline`] (code spans kept, HTML and
+    /// link syntax of names escaped), so a name from a file cannot inject markup.
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
-        let _ = writeln!(s, "# {}\n\n{}\n", self.title, self.summary);
+        let _ = writeln!(
+            s,
+            "# {}\n\n{}\n",
+            md_inline(&self.title),
+            md_inline(&self.summary)
+        );
         for sec in &self.sections {
-            let _ = writeln!(s, "## {}\n", sec.title);
+            let _ = writeln!(s, "## {}\n", md_inline(&sec.title));
             for b in &sec.blocks {
                 match b {
                     Block::Paragraph(p) => {
-                        let _ = writeln!(s, "{p}\n");
+                        let _ = writeln!(s, "{}\n", md_inline(p));
                     }
                     Block::List(items) => {
                         for i in items {
-                            let _ = writeln!(s, "- {i}");
+                            let _ = writeln!(s, "- {}", md_inline(i));
                         }
                         s.push('\n');
                     }
                     Block::Table { header, rows } => {
-                        let esc = |c: &String| c.replace('|', "\\|");
+                        let esc = |c: &String| md_inline(c).replace('|', "\\|");
                         let _ = writeln!(
                             s,
                             "| {} |",
@@ -120,13 +126,16 @@ impl Report {
                         s.push('\n');
                     }
                     Block::Pre(t) => {
-                        let _ = writeln!(s, "```\n{}\n```\n", t.trim_end());
+                        // A fence longer than any run of backticks inside keeps it closed.
+                        let fence = "`".repeat(longest_run(t, '`').max(2) + 1);
+                        let _ = writeln!(s, "{fence}\n{}\n{fence}\n", t.trim_end());
                     }
                     Block::Figure { caption, file, .. } | Block::Image { caption, file, .. } => {
-                        let _ = writeln!(s, "![{caption}]({file})\n\n*{caption}*\n");
+                        let c = md_inline(caption);
+                        let _ = writeln!(s, "![{c}]({file})\n\n*{c}*\n");
                     }
                     Block::Viewer { note, .. } => {
-                        let _ = writeln!(s, "{note}\n");
+                        let _ = writeln!(s, "{}\n", md_inline(note));
                     }
                 }
             }
@@ -300,6 +309,45 @@ pub fn inline(s: &str) -> String {
         .collect()
 }
 
+/// Text for Markdown: code spans (`` `x` ``) kept as they are (Markdown shows their
+/// content literally); elsewhere `&`, `<`, `>` become entities and `[`, `]`, `\` are
+/// escaped, so a name cannot open an HTML tag, a comment or a link.
+pub fn md_inline(s: &str) -> String {
+    let text = |p: &str| {
+        p.replace('\\', "\\\\")
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('[', "\\[")
+            .replace(']', "\\]")
+    };
+    let parts: Vec<&str> = s.split('`').collect();
+    if parts.len() % 2 == 0 {
+        return text(s); // an unpaired backtick: no code spans
+    }
+    parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            if i % 2 == 1 {
+                format!("`{p}`")
+            } else {
+                text(p)
+            }
+        })
+        .collect()
+}
+
+/// The longest run of `c` in `s`.
+fn longest_run(s: &str, c: char) -> usize {
+    let (mut best, mut run) = (0, 0);
+    for ch in s.chars() {
+        run = if ch == c { run + 1 } else { 0 };
+        best = best.max(run);
+    }
+    best
+}
+
 /// Escapes text for HTML.
 pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -341,7 +389,9 @@ mod tests {
         });
         let md = r.to_markdown();
         assert!(
-            md.contains("| h\\|1 | h2 |") && md.contains("![c](f.svg)") && md.contains("## A & B")
+            md.contains("| h\\|1 | h2 |")
+                && md.contains("![c](f.svg)")
+                && md.contains("## A &amp; B")
         );
         let html = r.to_html();
         assert!(
@@ -352,5 +402,12 @@ mod tests {
         assert!(html.contains("<title>T &lt;1&gt;</title>"));
         assert_eq!(inline("run `a < b` now"), "run <code>a &lt; b</code> now");
         assert_eq!(inline("odd ` tick"), "odd ` tick");
+        // Names cannot inject markup into report.md: tags, comments and links are
+        // escaped outside code spans (issue 19).
+        assert_eq!(
+            md_inline("arm <script>alert(1)</script> [x](javascript:y) `a<b>`"),
+            "arm &lt;script&gt;alert(1)&lt;/script&gt; \\[x\\](javascript:y) `a<b>`"
+        );
+        assert_eq!(md_inline("<!--"), "&lt;!--");
     }
 }

@@ -389,12 +389,16 @@ fn picking_json(p: &PickingView) -> Value {
     })
 }
 
-/// The scene JSON as text safe inside `<script type="application/json">`: every `</`
-/// written `<\/` (the same JSON string).
+/// The scene JSON as text safe inside `<script type="application/json">`: every `<` and
+/// `>` written as a JSON escape (the same string to a JSON parser, no tag or comment to
+/// an HTML one).
 pub fn scene_script_text(scene: &Value) -> String {
+    // `<` appears in JSON only inside strings, where `\u003c` means the same: no `</script>`,
+    // `<!--` or `<script` from a name can then end or hide the page's scripts.
     serde_json::to_string(scene)
         .expect("JSON of plain values")
-        .replace("</", "<\\/")
+        .replace('<', "\\u003c")
+        .replace('>', "\\u003e")
 }
 
 #[cfg(test)]
@@ -484,9 +488,11 @@ mod tests {
 
     #[test]
     fn script_text_cannot_close_its_element() {
-        let v = json!({"title": "a</script><b>"});
+        // Neither a closing tag nor a comment opener (which would hide the page's later
+        // scripts from an HTML parser) survives; the JSON reads back the same.
+        let v = json!({"title": "a</script><b>", "name": "<!--<script>"});
         let s = scene_script_text(&v);
-        assert!(!s.contains("</"));
+        assert!(!s.contains('<') && !s.contains('>'), "{s}");
         let back: Value = serde_json::from_str(&s).unwrap();
         assert_eq!(back, v);
     }

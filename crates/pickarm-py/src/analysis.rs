@@ -244,6 +244,13 @@ pub fn expr_eval<'py>(
 
     let t = arrays::float_array(py, times, "times")?;
     let shape = t.shape().to_vec();
+    let max = pickarm_core::limits::MAX_EXPRESSION_SAMPLES;
+    if t.len() > max {
+        return Err(value_error(format!(
+            "times: {}",
+            pickarm_core::limits::exceeded("the number of samples", t.len(), max)
+        )));
+    }
     let ts = t
         .as_slice()
         .map_err(|e| value_error(format!("times: {e}")))?;

@@ -35,12 +35,37 @@ pub fn float_array<'py>(
         )));
     }
     // numpy.asarray(obj, dtype=float64, order="C"): keeps the number of dimensions
-    // (unlike ascontiguousarray, which makes a scalar 1-D).
+    // (unlike ascontiguousarray, which makes a scalar 1-D). Read first as it is, so that
+    // complex values (whose imaginary part the conversion would drop with a mere
+    // warning) and objects are refused, not silently changed.
     let asarray = ASCONTIGUOUS.import(py, "numpy", "asarray")?;
+    let plain = asarray.call1((obj,)).map_err(|e| {
+        value_error(format!(
+            "{name}: cannot be read as an array of numbers ({e})"
+        ))
+    })?;
+    let kind: String = plain
+        .getattr("dtype")
+        .and_then(|d| d.getattr("kind"))
+        .and_then(|k| k.extract())
+        .unwrap_or_default();
+    match kind.as_str() {
+        "b" | "i" | "u" | "f" => {}
+        "c" => {
+            return Err(value_error(format!(
+                "{name}: complex values are not joint values or lengths (give real numbers)"
+            )));
+        }
+        other => {
+            return Err(value_error(format!(
+                "{name}: expected an array of numbers, got dtype kind `{other}`"
+            )));
+        }
+    }
     let kwargs = pyo3::types::PyDict::new(py);
     kwargs.set_item("dtype", "float64")?;
     kwargs.set_item("order", "C")?;
-    let converted = asarray.call((obj,), Some(&kwargs)).map_err(|e| {
+    let converted = asarray.call((plain,), Some(&kwargs)).map_err(|e| {
         value_error(format!(
             "{name}: cannot be read as an array of numbers ({e})"
         ))

@@ -107,6 +107,7 @@ pub fn workspace_error(e: &WorkspaceError) -> PyErr {
             model_error_message(chain(e))
         }
         WorkspaceError::InvalidOption(_) => value_error(chain(e)),
+        WorkspaceError::Interrupted => pickarm_error(chain(e)),
         WorkspaceError::UnboundedJoint { .. } => pickarm_error(chain(e)),
     }
 }
@@ -153,6 +154,42 @@ pub fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
             .or_else(|| payload.downcast_ref::<&str>().copied())
             .unwrap_or("unknown panic");
         format!("internal error in pickarm (please report it): {what}")
+    })
+}
+
+/// Runs `f` ([`guarded`], without the GIL) on a worker thread while this thread looks
+/// for Python signals every 50 ms: Ctrl-C during a long call raises `KeyboardInterrupt`
+/// at once. `f` gets a flag that turns true then, for computations that can stop early
+/// (their progress callbacks read it); others finish in the background of the join.
+pub fn interruptible<T: Send>(
+    py: Python<'_>,
+    f: impl FnOnce(&std::sync::atomic::AtomicBool) -> T + Send,
+) -> PyResult<Result<T, String>> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let stop = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        let worker = scope.spawn(|| guarded(|| f(&stop)));
+        loop {
+            let finished = py.detach(|| {
+                let until = std::time::Instant::now() + std::time::Duration::from_millis(50);
+                while !worker.is_finished() && std::time::Instant::now() < until {
+                    std::thread::sleep(std::time::Duration::from_millis(2));
+                }
+                worker.is_finished()
+            });
+            if finished {
+                return Ok(worker
+                    .join()
+                    .unwrap_or_else(|_| Err("internal error in pickarm (worker thread)".into())));
+            }
+            if let Err(e) = py.check_signals() {
+                stop.store(true, Ordering::Relaxed);
+                py.detach(|| {
+                    let _ = worker.join();
+                });
+                return Err(e);
+            }
+        }
     })
 }
 

@@ -18,8 +18,8 @@ use pickarm_core::model::{
 use pickarm_core::spatial::{Pose, rotation_from_rpy};
 use pickarm_core::workspace::{
     Approach, ApproachRequirement, CoverageSummary, DexterityOptions, WorkspaceError,
-    WorkspaceOptions, WorkspaceReport, compute_coverage, compute_dexterity, compute_workspace,
-    load_zone, zone_requirement,
+    WorkspaceOptions, WorkspaceReport, compute_coverage, compute_dexterity,
+    compute_workspace_with_progress, load_zone, zone_requirement,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
@@ -27,7 +27,8 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 use crate::arrays::{self, shape_text};
 use crate::convert::{report_to_dict, report_to_py};
 use crate::errors::{
-    guard, guarded, model_error, pickarm_error, unreachable, value_error, workspace_error,
+    guard, guarded, interruptible, model_error, pickarm_error, unreachable, value_error,
+    workspace_error,
 };
 
 /// Where a model came from: what `simulate` and `info` reload its mechanism from.
@@ -119,8 +120,17 @@ impl PyModel {
         self.model.dof()
     }
 
+    /// A joint vector, each value checked as the CLI checks `--joints` (finite, within
+    /// the limits of [`pickarm_core::kinematics::joint_value_problem`]).
     fn joints_arg(&self, py: Python<'_>, q: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
-        arrays::vector(py, q, self.n_joints(), name)
+        let q = arrays::vector(py, q, self.n_joints(), name)?;
+        if let Err((k, reason)) = pickarm_core::kinematics::joint_value_problem(&self.model, &q) {
+            return Err(value_error(format!(
+                "{name}: value {k} ({}) {reason}",
+                self.model.joints()[k].name()
+            )));
+        }
+        Ok(q)
     }
 
     /// The request of `ik` / `ik_report`: the arrays parsed (finite, of their length);
@@ -246,10 +256,12 @@ impl PyModel {
                 })
             })
             .map_err(pickarm_error)?;
+        if let Err(IkError::ZeroApproach) = &result {
+            return Err(value_error("approach: the vector has zero length"));
+        }
         if let Err(
             e @ (IkError::WrongJointCount { .. }
             | IkError::NotInFamily { .. }
-            | IkError::ZeroApproach
             | IkError::BadRequest { .. }
             | IkError::BadTarget { .. }),
         ) = &result
@@ -497,6 +509,20 @@ impl PyModel {
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let dof = self.n_joints();
+        // Refused before a copy is made: more rows than one batch takes.
+        if let Ok(rows) = qs
+            .getattr("shape")
+            .and_then(|s| s.get_item(0))
+            .and_then(|n| n.extract::<usize>())
+        {
+            let max = pickarm_core::limits::MAX_BATCH;
+            if rows > max {
+                return Err(value_error(format!(
+                    "qs: {}",
+                    pickarm_core::limits::exceeded("the number of configurations", rows, max)
+                )));
+            }
+        }
         let qa = arrays::float_array(py, qs, "qs")?;
         let shape = qa.shape().to_vec();
         if shape.len() != 2 || shape[1] != dof {
@@ -520,6 +546,13 @@ impl PyModel {
                         "out: expected shape ({n}, 4, 4), got {}",
                         shape_text(a.shape())
                     )));
+                }
+                // A Fortran-ordered (or strided) array would be written in the wrong
+                // order: the poses go in row-major memory.
+                if !a.is_c_contiguous() {
+                    return Err(value_error(
+                        "out: expected a C-contiguous array (numpy.empty((n, 4, 4)), not order=\"F\" or a slice)",
+                    ));
                 }
                 a.clone()
             }
@@ -818,41 +851,40 @@ impl PyModel {
             section_cells,
             voxel_cells,
         };
-        let report = py
-            .detach(|| {
-                guarded(|| -> Result<WorkspaceReport, WorkspaceError> {
-                    let zone = match &zone {
-                        Some(z) => Some(load_zone(z, model.display_units().length)?),
-                        None => None,
-                    };
-                    let requirement = match &zone {
-                        Some(z) => zone_requirement(model, z),
-                        None => ApproachRequirement {
-                            approach,
-                            tolerance,
-                        },
-                    };
-                    let map = compute_workspace(model, &options)?;
-                    let dex = compute_dexterity(
-                        model,
-                        &map,
-                        &DexterityOptions {
-                            cells: dexterity_cells,
-                            requirement,
-                        },
-                    );
-                    let coverage = zone.as_ref().map(|z| compute_coverage(model, z));
-                    Ok(WorkspaceReport::new(
-                        model,
-                        &options,
-                        &map,
-                        &dex,
-                        coverage.as_ref(),
-                    ))
-                })
-            })
-            .map_err(pickarm_error)?
-            .map_err(|e| workspace_error(&e))?;
+        let report = interruptible(py, |stop| -> Result<WorkspaceReport, WorkspaceError> {
+            let zone = match &zone {
+                Some(z) => Some(load_zone(z, model.display_units().length)?),
+                None => None,
+            };
+            let requirement = match &zone {
+                Some(z) => zone_requirement(model, z),
+                None => ApproachRequirement {
+                    approach,
+                    tolerance,
+                },
+            };
+            let map = compute_workspace_with_progress(model, &options, &|_| {
+                !stop.load(std::sync::atomic::Ordering::Relaxed)
+            })?;
+            let dex = compute_dexterity(
+                model,
+                &map,
+                &DexterityOptions {
+                    cells: dexterity_cells,
+                    requirement,
+                },
+            );
+            let coverage = zone.as_ref().map(|z| compute_coverage(model, z));
+            Ok(WorkspaceReport::new(
+                model,
+                &options,
+                &map,
+                &dex,
+                coverage.as_ref(),
+            ))
+        })?
+        .map_err(pickarm_error)?
+        .map_err(|e| workspace_error(&e))?;
         report_to_dict(py, &report)
     }
 

@@ -56,7 +56,7 @@ impl ModelArg {
     pub fn load(&self) -> Result<Model> {
         let (model, warnings) = load_model_with(&self.model, &self.urdf_options()?)?;
         for w in warnings {
-            eprintln!("warning: {w}");
+            eprintln!("warning: {}", pickarm_core::text::terminal(&w));
         }
         Ok(model)
     }
@@ -275,38 +275,27 @@ pub fn parse_list(text: &str, n: usize, what: &str) -> Result<Vec<String>> {
 pub fn parse_joints(model: &Model, text: &str, flag: &str) -> Result<Vec<f64>> {
     let items = parse_list(text, model.dof(), flag)?;
     let ls = model.display_units().length.to_si();
-    model
+    let q = model
         .joints()
         .iter()
         .zip(&items)
         .enumerate()
         .map(|(i, (j, s))| {
             let what = format!("{flag} value {} ({})", i + 1, j.name());
-            let (v, max, unit) = match j.kind() {
-                JointKind::Revolute => (
-                    parse_number(s, true, &what)?,
-                    pickarm_core::limits::MAX_ANGLE,
-                    "rad",
-                ),
-                JointKind::Prismatic => (
-                    parse_number(s, false, &what)? * ls,
-                    pickarm_core::limits::MAX_LENGTH,
-                    "m",
-                ),
-            };
-            if v.abs() > max {
-                bail!(
-                    "{}",
-                    pickarm_core::limits::exceeded(
-                        &what,
-                        format!("{v:e} {unit}"),
-                        format!("{max:e} {unit}")
-                    )
-                );
-            }
-            Ok(v)
+            Ok(match j.kind() {
+                JointKind::Revolute => parse_number(s, true, &what)?,
+                JointKind::Prismatic => parse_number(s, false, &what)? * ls,
+            })
         })
-        .collect()
+        .collect::<Result<Vec<f64>>>()?;
+    if let Err((k, reason)) = pickarm_core::kinematics::joint_value_problem(model, &q) {
+        bail!(
+            "{flag} value {} ({}) {reason}",
+            k + 1,
+            model.joints()[k].name()
+        );
+    }
+    Ok(q)
 }
 
 /// Warnings for joint values about to be used as given: a revolute value without `d`

@@ -96,7 +96,7 @@ pub fn run(args: &ConvertArgs) -> Result<ExitCode> {
         }
     };
     for w in &warnings {
-        eprintln!("warning: {w}");
+        eprintln!("warning: {}", pickarm_core::text::terminal(w));
     }
     let fk = fk_agreement(
         &model,

@@ -31,7 +31,7 @@ pub fn run(args: &FkArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let q = parse_joints(&model, &args.joints, "--joints")?;
     for w in joint_warnings(&model, &args.joints, &q, "--joints") {
-        eprintln!("warning: {w}");
+        eprintln!("warning: {}", pickarm_core::text::terminal(&w));
     }
     if args.json {
         let report = fk_report(&model, &q, args.frames)?;

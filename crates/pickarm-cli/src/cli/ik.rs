@@ -101,12 +101,14 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let request = build_request(&model, args)?;
     let result = solve_ik(&model, &request);
+    if let Err(IkError::ZeroApproach) = &result {
+        bail!("--approach: the vector has zero length");
+    }
     if let Err(
         e @ (IkError::WrongJointCount { .. }
         | IkError::NotInFamily { .. }
         | IkError::BadRequest { .. }
-        | IkError::BadTarget { .. }
-        | IkError::ZeroApproach),
+        | IkError::BadTarget { .. }),
     ) = &result
     {
         bail!(e.clone());

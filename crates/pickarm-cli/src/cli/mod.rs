@@ -72,29 +72,94 @@ enum Command {
 ///
 /// A closed standard output (`pickarm info --json | head -1`) ends the run quietly with
 /// exit 0, as the reader asked for no more: `println!` panics on EPIPE, so that panic is
-/// caught (and not printed), and so is an I/O error of that kind.
+/// caught (and not printed), and so is an I/O error of that kind. Any other failure to
+/// write standard output (a full disk, `> /dev/full`; standard output closed, `>&-`) is
+/// an error that says so, exit 2, never a panic or a silent success. Error messages
+/// pass through [`pickarm_core::text::terminal`]: nothing quoted from a file can drive
+/// the terminal.
 pub fn main() -> ExitCode {
     let default_hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        if !is_broken_pipe_panic(info.payload()) {
+        if print_failure(info.payload()).is_none() {
             default_hook(info);
         }
     }));
     let cli = Cli::parse();
+    if stdout_is_closed() {
+        report_error("cannot write to standard output: it is closed");
+        return ExitCode::from(2);
+    }
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(&cli.command)));
     let result = match outcome {
         Ok(result) => result,
-        Err(payload) if is_broken_pipe_panic(payload.as_ref()) => return ExitCode::SUCCESS,
-        Err(payload) => std::panic::resume_unwind(payload),
+        Err(payload) => match print_failure(payload.as_ref()) {
+            Some(PrintFailure::BrokenPipe) => return ExitCode::SUCCESS,
+            Some(PrintFailure::Other(why)) => {
+                report_error(&format!("cannot write to standard output: {why}"));
+                return ExitCode::from(2);
+            }
+            None => std::panic::resume_unwind(payload),
+        },
     };
     match result {
         Ok(code) => code,
         Err(e) if is_broken_pipe_error(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            use std::io::Write as _;
-            let _ = writeln!(std::io::stderr(), "error: {e:#}");
+            report_error(&format!("{e:#}"));
             ExitCode::from(if is_run_failure(&e) { 1 } else { 2 })
         }
+    }
+}
+
+/// Prints `error: MESSAGE` on standard error, terminal-safe.
+fn report_error(message: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(
+        std::io::stderr(),
+        "error: {}",
+        pickarm_core::text::terminal(message)
+    );
+}
+
+/// Whether standard output was closed (`>&-`). Rust's runtime reopens a closed
+/// descriptor 1 on `/dev/null` for reading and writing before `main`, so every write
+/// would vanish; a shell's `> /dev/null` opens it write-only. Known where
+/// `/proc/self/fdinfo` tells (Linux); elsewhere assumed open.
+fn stdout_is_closed() -> bool {
+    let null =
+        std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p == std::path::Path::new("/dev/null"));
+    if !null {
+        return false;
+    }
+    let Ok(info) = std::fs::read_to_string("/proc/self/fdinfo/1") else {
+        return false;
+    };
+    info.lines()
+        .find_map(|l| l.strip_prefix("flags:"))
+        .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+        .is_some_and(|flags| flags & 0o3 == 0o2)
+}
+
+/// Why `print!` panicked, when it did: the reader closed the pipe, or the OS refused
+/// the write ("No space left on device").
+enum PrintFailure {
+    BrokenPipe,
+    Other(String),
+}
+
+fn print_failure(payload: &(dyn std::any::Any + Send)) -> Option<PrintFailure> {
+    let text = payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
+        .unwrap_or("");
+    let why = text
+        .strip_prefix("failed printing to stdout: ")
+        .or_else(|| text.strip_prefix("failed printing to stderr: "))?;
+    if why.contains("Broken pipe") || why.contains("os error 32") {
+        Some(PrintFailure::BrokenPipe)
+    } else {
+        Some(PrintFailure::Other(why.to_string()))
     }
 }
 
@@ -118,17 +183,6 @@ fn is_run_failure(e: &anyhow::Error) -> bool {
             Some(PickError::NonFinite { .. } | PickError::Trajectory(_))
         )
     })
-}
-
-/// The panic of `print!` on a closed pipe ("failed printing to stdout: Broken pipe").
-fn is_broken_pipe_panic(payload: &(dyn std::any::Any + Send)) -> bool {
-    let text = payload
-        .downcast_ref::<String>()
-        .map(String::as_str)
-        .or_else(|| payload.downcast_ref::<&str>().copied())
-        .unwrap_or("");
-    text.starts_with("failed printing to std")
-        && (text.contains("Broken pipe") || text.contains("os error 32"))
 }
 
 /// An error whose cause is writing to a closed pipe.

@@ -30,9 +30,7 @@ pub struct PickArgs {
 /// Runs `pickarm pick`.
 pub fn run(args: &PickArgs) -> Result<ExitCode> {
     let task = load_pick_task_named(&args.scenario)?;
-    for w in &task.model_warnings {
-        eprintln!("warning: {w}");
-    }
+    // The arm's load warnings are the report's first warnings (printed with it).
     let plan = plan_picks(&task)?;
     let written = match &args.out {
         Some(dir) => {

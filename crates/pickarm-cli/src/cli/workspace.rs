@@ -27,12 +27,14 @@ pub struct WorkspaceArgs {
     /// Required zone: a built-in name (`eggplant`) or a zone file; adds coverage.
     #[arg(long)]
     zone: Option<String>,
-    /// Required approach without a zone: `horizontal`, `any` or `ax,ay,az`.
-    #[arg(long, default_value = "horizontal", allow_hyphen_values = true)]
-    approach: String,
-    /// Tolerance on the approach without a zone (degrees).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = super::common::tolerance_degrees)]
-    tolerance: f64,
+    /// Required approach without a zone: `horizontal`, `any` or `ax,ay,az` (default
+    /// horizontal). A zone file gives its own.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "zone")]
+    approach: Option<String>,
+    /// Tolerance on the approach without a zone (degrees, default 0). A zone file gives
+    /// its own.
+    #[arg(long, allow_negative_numbers = true, value_parser = super::common::tolerance_degrees, conflicts_with = "zone")]
+    tolerance: Option<f64>,
     /// Section cells along the height.
     #[arg(long, default_value_t = 256, allow_negative_numbers = true, value_parser = super::common::section_cells)]
     section_cells: usize,
@@ -54,42 +56,34 @@ pub struct WorkspaceArgs {
     json: bool,
 }
 
-fn parse_approach(text: &str) -> Result<Approach> {
-    Ok(match text {
-        "horizontal" => Approach::Horizontal,
-        "any" => Approach::Any,
-        v => {
-            let u = pickarm_core::spatial::unit_direction(&super::common::parse_vector(
-                v,
-                "--approach",
-            )?);
-            match u {
-                Some(u) => Approach::Vector(u),
-                None => bail!("--approach: the vector is zero"),
-            }
-        }
-    })
-}
-
 /// Runs `pickarm workspace`.
 pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let (ls, lsym) = length_scale(&model);
     // Decimals for lengths: tenths of a millimetre, or tenths of a millimetre in metres.
     let prec = crate::post::workspace_plots::length_decimals(ls);
-    if !(args.tolerance.is_finite() && (0.0..=180.0).contains(&args.tolerance)) {
-        bail!("--tolerance must be in [0, 180] degrees");
-    }
     let zone: Option<Zone> = match &args.zone {
         Some(z) => Some(load_zone(z, model.display_units().length)?),
         None => None,
     };
     let requirement = match &zone {
         Some(z) => pickarm_core::workspace::zone_requirement(&model, z),
-        None => ApproachRequirement {
-            approach: parse_approach(&args.approach)?,
-            tolerance: args.tolerance.to_radians(),
-        },
+        None => {
+            let approach: Approach = match &args.approach {
+                Some(a) => a
+                    .parse()
+                    .map_err(|e: String| anyhow::anyhow!("--approach: {e}"))?,
+                None => Approach::Horizontal,
+            };
+            let tolerance = args.tolerance.unwrap_or(0.0);
+            if approach == Approach::Any && tolerance > 0.0 {
+                bail!("--tolerance: `--approach any` has no direction for a tolerance to widen");
+            }
+            ApproachRequirement {
+                approach,
+                tolerance: tolerance.to_radians(),
+            }
+        }
     };
     let options = WorkspaceOptions {
         samples: args.samples,
@@ -111,6 +105,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         if let Some(b) = &bar {
             b.set_position(done);
         }
+        true
     })?;
     if let Some(b) = &bar {
         b.finish_and_clear();

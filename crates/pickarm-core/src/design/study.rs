@@ -373,8 +373,14 @@ pub fn parse_study_str(
         if name.is_empty() || variables.iter().any(|d: &DesignVariable| d.name == name) {
             return Err(at(
                 vs.name.span(),
-                format!("variable name `{name}` is empty or repeated"),
+                format!(
+                    "variable name `{}` is empty or repeated",
+                    crate::text::excerpt(&name)
+                ),
             ));
+        }
+        if let Some(p) = crate::text::name_problem(&name) {
+            return Err(at(vs.name.span(), format!("the variable name {p}")));
         }
         let field = match vs.field.get_ref().as_str() {
             "a" => VariableField::A,

@@ -20,6 +20,26 @@ pub enum BatchError {
         /// Joints of the model.
         dof: usize,
     },
+    /// A joint value is not finite or beyond [`crate::limits::MAX_ANGLE`] rad /
+    /// [`crate::limits::MAX_LENGTH`] m.
+    #[error("configuration {row}, joint `{joint}`: the value {reason}")]
+    BadJointValue {
+        /// Configuration (0-based row).
+        row: usize,
+        /// The joint's name.
+        joint: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// More configurations than [`crate::limits::MAX_BATCH`].
+    #[error(
+        "{n} configurations: {}",
+        crate::limits::exceeded("a batch", n, crate::limits::MAX_BATCH)
+    )]
+    TooMany {
+        /// Configurations given.
+        n: usize,
+    },
     /// The output has the wrong length.
     #[error("the output has {got} values, expected {expected} ({n} configurations x {per})")]
     OutputLength {
@@ -40,6 +60,18 @@ fn check(model: &Model, qs: &[f64], out: &[f64], per: usize) -> Result<usize, Ba
         return Err(BatchError::RaggedJoints { len: qs.len(), dof });
     }
     let n = qs.len() / dof;
+    if n > crate::limits::MAX_BATCH {
+        return Err(BatchError::TooMany { n });
+    }
+    for (row, q) in qs.chunks_exact(dof).enumerate() {
+        if let Err((k, reason)) = super::joint_value_problem(model, q) {
+            return Err(BatchError::BadJointValue {
+                row,
+                joint: model.joints()[k].name().to_string(),
+                reason,
+            });
+        }
+    }
     if out.len() != n * per {
         return Err(BatchError::OutputLength {
             got: out.len(),

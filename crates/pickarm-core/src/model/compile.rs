@@ -30,8 +30,49 @@ pub fn parse_spec(text: &str, file: &str) -> Result<ModelSpec, ModelError> {
             message: e.message().trim().to_string(),
         }
     })?;
-    check_sizes(&spec, &Locator { file, text })?;
+    let loc = Locator { file, text };
+    check_sizes(&spec, &loc)?;
+    check_names(&spec, &loc)?;
     Ok(spec)
+}
+
+/// Every name in a parsed spec is printable ([`crate::text::name_problem`]): no control
+/// character reaches a terminal, a CSV header or a report from a model file.
+fn check_names(spec: &ModelSpec, loc: &Locator) -> Result<(), ModelError> {
+    let check = |n: &Spanned<String>, what: &str| -> Result<(), ModelError> {
+        match crate::text::name_problem(n.get_ref()) {
+            Some(p) => Err(loc.at(n.span(), format!("{what} {p}"))),
+            None => Ok(()),
+        }
+    };
+    check(&spec.name, "the model name")?;
+    if let Some(robot) = &spec.robot {
+        let r = robot.get_ref();
+        for l in &r.links {
+            check(&l.get_ref().name, "a link name")?;
+        }
+        for n in [&r.base_link, &r.tip_link].into_iter().flatten() {
+            check(n, "a frame name")?;
+        }
+    }
+    if let Some(m) = &spec.mechanism {
+        let m = m.get_ref();
+        for p in &m.parts {
+            check(&p.get_ref().name, "a part name")?;
+        }
+        for mk in &m.markers {
+            check(&mk.get_ref().name, "a marker name")?;
+        }
+        for j in &m.joints {
+            check(&j.get_ref().name, "a joint name")?;
+        }
+        for mo in &m.motions {
+            if let Some(n) = &mo.get_ref().name {
+                check(n, "a motion name")?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The limits of [`crate::limits`] on a parsed spec: counts, and lengths in the file's

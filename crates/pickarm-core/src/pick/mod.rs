@@ -173,8 +173,8 @@ pub fn compile_pick_task(scenario: Scenario) -> Result<PickTask, PickError> {
                     format!(
                         "{what}: joint `{}` = {r} is outside its range [{}, {}]",
                         j.name(),
-                        lo / scale(j),
-                        hi / scale(j)
+                        crate::model::fixed_trimmed(lo / scale(j), 9),
+                        crate::model::fixed_trimmed(hi / scale(j), 9)
                     ),
                 ));
             }
@@ -297,12 +297,15 @@ impl PickPlan {
     /// (scenario world) every `dt` seconds and at the end.
     pub fn trajectory_csv(&self, task: &PickTask, dt: f64) -> String {
         let names: Vec<&str> = task.model.joints().iter().map(|j| j.name()).collect();
+        use crate::text::csv_text;
         let mut out = String::from("time_s");
         for n in &names {
-            out.push_str(&format!(",{n}"));
+            out.push(',');
+            out.push_str(&csv_text(n));
         }
         for n in &names {
-            out.push_str(&format!(",{n}_speed"));
+            out.push(',');
+            out.push_str(&csv_text(&format!("{n}_speed")));
         }
         out.push_str(",platform_x_m,gripper_x_m,gripper_y_m,gripper_z_m\n");
         let total = self.report.total_time;

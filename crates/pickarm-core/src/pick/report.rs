@@ -143,18 +143,19 @@ impl PickReport {
     /// `picks.csv`: one row per fruit (id, picked, reason, stop, cycle time, position,
     /// grasp joints).
     pub fn picks_csv(&self, joint_names: &[&str]) -> String {
+        use crate::text::csv_text;
         let mut out = String::from("id,picked,reason,stop,cycle_time_s,x_m,y_m,z_m");
         for n in joint_names {
-            out.push_str(&format!(",{n}"));
+            out.push(',');
+            out.push_str(&csv_text(n));
         }
         out.push('\n');
         for p in &self.picks {
-            let reason = p.reason.as_deref().unwrap_or("").replace(',', ";");
             out.push_str(&format!(
                 "{},{},{},{},{},{},{},{}",
-                p.id,
+                csv_text(&p.id),
                 p.picked,
-                reason,
+                csv_text(p.reason.as_deref().unwrap_or("")),
                 p.stop.map_or(String::new(), |s| s.to_string()),
                 p.cycle_time.map_or(String::new(), |t| format!("{t:.6}")),
                 p.position[0],

@@ -402,6 +402,9 @@ pub fn parse_scenario_str(
     if name.is_empty() {
         return Err(loc.at(spec.name.span(), "scenario name is empty"));
     }
+    if let Some(p) = crate::text::name_problem(&name) {
+        return Err(loc.at(spec.name.span(), format!("the scenario name {p}")));
+    }
     let order = match spec.order.as_ref().map(|o| o.get_ref().as_str()) {
         None | Some("optimized") => PickOrder::Optimized,
         Some("given") => PickOrder::Given,
@@ -622,6 +625,9 @@ pub fn parse_scenario_str(
                         n.span(),
                         "box name is empty (leave `name` out for \"box N\")",
                     ));
+                }
+                if let Some(p) = crate::text::name_problem(n.get_ref()) {
+                    return Err(loc.at(n.span(), format!("the box name {p}")));
                 }
             }
             let center = c.vec3(Some(&bs.center), "box center")?.map(|v| v * ls);
@@ -930,7 +936,7 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
                 1,
                 format!(
                     "header must be `id,x,y,z` or `id,x,y,z,ax,ay,az`, got `{}`",
-                    header.trim()
+                    crate::text::excerpt(header.trim())
                 ),
             ));
         }
@@ -950,15 +956,21 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
         let mut v = Vec::with_capacity(cells.len());
         for (k, c) in cells.iter().enumerate() {
             if k > 0 {
-                let x: f64 = c
-                    .trim()
-                    .parse()
-                    .map_err(|_| err(i + 1, col, format!("`{}` is not a number", c.trim())))?;
+                let x: f64 = c.trim().parse().map_err(|_| {
+                    err(
+                        i + 1,
+                        col,
+                        format!("`{}` is not a number", crate::text::excerpt(c.trim())),
+                    )
+                })?;
                 if !x.is_finite() {
                     return Err(err(
                         i + 1,
                         col,
-                        format!("`{}` is not a finite number", c.trim()),
+                        format!(
+                            "`{}` is not a finite number",
+                            crate::text::excerpt(c.trim())
+                        ),
                     ));
                 }
                 if x.abs() * scale > crate::limits::MAX_LENGTH {
@@ -983,8 +995,15 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
         if id.is_empty() {
             return Err(err(i + 1, 1, "empty fruit id".into()));
         }
+        if let Some(p) = crate::text::name_problem(&id) {
+            return Err(err(i + 1, 1, format!("the fruit id {p}")));
+        }
         if !ids.insert(id.clone()) {
-            return Err(err(i + 1, 1, format!("duplicate fruit id `{id}`")));
+            return Err(err(
+                i + 1,
+                1,
+                format!("duplicate fruit id `{}`", crate::text::excerpt(&id)),
+            ));
         }
         let approach = if with_approach {
             let a = V3::new(v[3], v[4], v[5]);
@@ -1005,6 +1024,13 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
             approach,
             plant: None,
         });
+    }
+    if out.is_empty() {
+        return Err(err(
+            hl + 1,
+            1,
+            "the fruit file has a header but no fruit rows".into(),
+        ));
     }
     Ok(out)
 }

@@ -23,6 +23,9 @@ pub enum WorkspaceError {
     /// An option is out of its range.
     #[error("invalid workspace option: {0}")]
     InvalidOption(String),
+    /// The caller's progress callback asked to stop (a Python `KeyboardInterrupt`).
+    #[error("the workspace sampling was interrupted")]
+    Interrupted,
     /// A file could not be read or is not valid (file, line, column), or the model
     /// could not be loaded: the same located errors as model files.
     #[error(transparent)]

@@ -126,11 +126,13 @@ pub fn compute_workspace(
     model: &Model,
     options: &WorkspaceOptions,
 ) -> Result<WorkspaceMap, WorkspaceError> {
-    compute_workspace_with_progress(model, options, &|_| {})
+    compute_workspace_with_progress(model, options, &|_| true)
 }
 
 /// As [`compute_workspace`], calling `progress(done)` with the number of samples
-/// finished so far after each work item (from worker threads).
+/// finished so far after each work item (from worker threads). When `progress` returns
+/// false the sampling stops at the next work item and the call returns
+/// [`WorkspaceError::Interrupted`] (how a Python `KeyboardInterrupt` reaches it).
 ///
 /// Work is split into chunks of 16384 samples, grouped into a few contiguous blocks per
 /// thread; each block fills its own accumulator (lowest sample index per section cell,
@@ -139,7 +141,7 @@ pub fn compute_workspace(
 pub fn compute_workspace_with_progress(
     model: &Model,
     options: &WorkspaceOptions,
-    progress: &(dyn Fn(u64) + Sync),
+    progress: &(dyn Fn(u64) -> bool + Sync),
 ) -> Result<WorkspaceMap, WorkspaceError> {
     if options.samples == 0 {
         return Err(WorkspaceError::InvalidOption(
@@ -199,6 +201,7 @@ pub fn compute_workspace_with_progress(
     let nr = r_axis.cells;
     let chunks = options.samples.div_ceil(CHUNK);
     let done = AtomicU64::new(0);
+    let stopped = std::sync::atomic::AtomicBool::new(false);
     let dof = model.dof();
     // The closed-form family's position kinematics when the arm is exactly of it.
     let family = model.arm_geometry().filter(|g| g.is_exact());
@@ -225,6 +228,9 @@ pub fn compute_workspace_with_progress(
             let mut q4 = [wide::f64x4::ZERO; 4];
             let mut st = vec![0u64; dof];
             for c in (b * chunks / blocks)..((b + 1) * chunks / blocks) {
+                if stopped.load(Ordering::Relaxed) {
+                    break;
+                }
                 let start = c * CHUNK;
                 let end = (start + CHUNK).min(options.samples);
                 sampler.state(start, &mut st);
@@ -277,11 +283,16 @@ pub fn compute_workspace_with_progress(
                     }
                     i += 1;
                 }
-                progress(done.fetch_add(end - start, Ordering::Relaxed) + (end - start));
+                if !progress(done.fetch_add(end - start, Ordering::Relaxed) + (end - start)) {
+                    stopped.store(true, Ordering::Relaxed);
+                }
             }
             acc
         })
         .collect();
+    if stopped.load(Ordering::Relaxed) {
+        return Err(WorkspaceError::Interrupted);
+    }
     let mut accs = accs.into_iter();
     let first = accs.next().unwrap_or_else(|| Acc::new(n_cells, &voxels));
     let acc = accs.fold(first, Acc::merge);

@@ -376,6 +376,18 @@ pub(crate) fn compile_zone(
             ));
         }
     };
+    let own_approaches =
+        matches!(&shape, ZoneShape::Points(p) if p.iter().any(|p| p.approach.is_some()));
+    if let (Approach::Any, Some(t)) = (approach, &z.tolerance) {
+        // Points with their own approach take the tolerance; otherwise it is meaningless.
+        if tolerance > 0.0 && !own_approaches {
+            return Err(at(
+                t.span(),
+                "tolerance: `approach = \"any\"` has no direction for a tolerance to widen"
+                    .to_string(),
+            ));
+        }
+    }
     let spacing = match &z.spacing {
         None => {
             let (extent, n) = side;
@@ -424,14 +436,15 @@ fn grid_count(shape: &ZoneShape, spacing: f64) -> Option<f64> {
 
 /// The columns a points file's header may name.
 const POINT_COLUMNS: crate::csv_header::Columns<'static> = crate::csv_header::Columns {
-    known: &["x", "y", "z", "ax", "ay", "az"],
+    known: &["id", "x", "y", "z", "ax", "ay", "az"],
     required: &["x", "y", "z"],
     groups: &[("approach", &["ax", "ay", "az"])],
-    expected: "x, y, z and optionally ax, ay, az",
+    expected: "x, y, z and optionally id, ax, ay, az",
 };
 
 /// Parses `x,y,z[,ax,ay,az]` lines (optional header naming the columns, in any order;
-/// `#` comments; a leading byte-order mark is skipped).
+/// `#` comments; a leading byte-order mark is skipped). An `id` column (a picking
+/// scenario's fruit file is a zone file too) is read and not used.
 fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, WorkspaceError> {
     use crate::csv_header::{cells, check_header, strip_bom};
     let text = strip_bom(text);
@@ -488,6 +501,9 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
         };
         let mut v = std::collections::HashMap::new();
         for (name, f) in names.iter().zip(&fields) {
+            if *name == "id" {
+                continue;
+            }
             let at = start + f.offset;
             if f.text.is_empty() {
                 return Err(located(
@@ -507,7 +523,7 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
                         file,
                         text,
                         at,
-                        format!("`{}` is not a finite number", f.text),
+                        format!("`{}` is not a finite number", crate::text::excerpt(f.text)),
                     )
                 })?;
             v.insert(*name, x);
@@ -599,12 +615,12 @@ mod tests {
         );
         assert_eq!(
             points_err("x,y,z,foo\n1,2,3,4\n"),
-            "p.csv:1:7: unknown column `foo` (expected x, y, z and optionally ax, ay, az)"
+            "p.csv:1:7: unknown column `foo` (expected x, y, z and optionally id, ax, ay, az)"
         );
         assert_eq!(
             points_err("x,y,,z\n1,2,3,4\n"),
             "p.csv:1:5: empty column name in the header \
-             (expected x, y, z and optionally ax, ay, az)"
+             (expected x, y, z and optionally id, ax, ay, az)"
         );
         // A missing coordinate is still reported (at the header line).
         assert_eq!(
@@ -690,7 +706,7 @@ mod tests {
         // Columns are counted without it.
         assert_eq!(
             points_err("\u{feff}x,y,foo\n"),
-            "p.csv:1:5: unknown column `foo` (expected x, y, z and optionally ax, ay, az)"
+            "p.csv:1:5: unknown column `foo` (expected x, y, z and optionally id, ax, ay, az)"
         );
         assert_eq!(
             points_err("\u{feff}x,y,z\n1,2,oops\n"),

@@ -315,7 +315,7 @@ pub(crate) fn urdf_model(
         missing_meshes.dedup();
         let shown: Vec<&str> = missing_meshes.iter().take(3).map(String::as_str).collect();
         warnings.push(format!(
-            "{} mesh file{} not loaded ({}{}): replaced by primitive stand-ins",
+            "{} mesh file{} not loaded ({}{}; missing, not STL, or outside the package paths and the URDF's folder): replaced by primitive stand-ins",
             missing_meshes.len(),
             if missing_meshes.len() == 1 { "" } else { "s" },
             shown.join(", "),

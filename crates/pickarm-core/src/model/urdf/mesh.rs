@@ -11,11 +11,18 @@ pub use crate::limits::MAX_MESH_BYTES;
 /// Where a URDF mesh `filename` points: `package://PKG/REL` is looked up as
 /// `DIR/PKG/REL` then `DIR/REL` for every package directory, `file://ABS` is `ABS`, and a
 /// relative name is relative to the URDF's folder. `None` when no candidate exists.
+///
+/// A mesh is only read from inside the folders the user named: a package path, the
+/// URDF's folder or the one above it (where `../meshes/` of a description package
+/// points). A name that leads elsewhere (`package://pkg/../../x.stl`, `../../x.stl`, an
+/// absolute or `file://` path outside them; links followed) is not read: a URDF cannot
+/// pull arbitrary files on the disk into the outputs.
 pub fn resolve_mesh(
     filename: &str,
     urdf_dir: Option<&Path>,
     package_paths: &[PathBuf],
 ) -> Option<PathBuf> {
+    let here = urdf_dir.unwrap_or(Path::new("."));
     let candidates: Vec<PathBuf> = if let Some(rest) = filename.strip_prefix("package://") {
         let (pkg, rel) = rest.split_once('/').unwrap_or((rest, ""));
         package_paths
@@ -29,10 +36,20 @@ pub fn resolve_mesh(
         if p.is_absolute() {
             vec![p.to_path_buf()]
         } else {
-            vec![urdf_dir.unwrap_or(Path::new(".")).join(p)]
+            vec![here.join(p)]
         }
     };
-    candidates.into_iter().find(|p| p.is_file())
+    let mut roots: Vec<PathBuf> = package_paths
+        .iter()
+        .filter_map(|d| std::fs::canonicalize(d).ok())
+        .collect();
+    if let Ok(dir) = std::fs::canonicalize(here) {
+        roots.push(dir.parent().map_or(dir.clone(), Path::to_path_buf));
+    }
+    candidates.into_iter().find(|p| {
+        p.is_file()
+            && std::fs::canonicalize(p).is_ok_and(|c| roots.iter().any(|r| c.starts_with(r)))
+    })
 }
 
 /// Reads an STL file. `Err` says why it could not be used.
@@ -157,6 +174,33 @@ mod tests {
             resolve_mesh("package://other/x.stl", None, std::slice::from_ref(&dir)),
             None
         );
+        // Names that lead out of the package path and the URDF's folders are not read,
+        // whether by `..`, an absolute path or `file://` (issue 19).
+        let outside =
+            std::env::temp_dir().join(format!("pickarm-mesh-out-{}.stl", std::process::id()));
+        std::fs::write(&outside, b"solid\n").unwrap();
+        let pkg = dir.join("pkg");
+        let deep = dir.join("pkg/urdf/robot");
+        std::fs::create_dir_all(&deep).unwrap();
+        let name = outside.file_name().unwrap().to_str().unwrap();
+        for f in [
+            format!("package://pkg/../../../{name}"),
+            format!("file://{}", outside.display()),
+            outside.display().to_string(),
+            format!("../../../../{name}"),
+        ] {
+            assert_eq!(
+                resolve_mesh(&f, Some(&deep), std::slice::from_ref(&pkg)),
+                None,
+                "{f}"
+            );
+        }
+        // `../meshes/` beside the URDF's folder is a description package's layout.
+        assert_eq!(
+            resolve_mesh("../meshes/a.stl", Some(&dir.join("pkg/urdf")), &[]),
+            Some(dir.join("pkg/urdf/../meshes/a.stl"))
+        );
+        std::fs::remove_file(&outside).unwrap();
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

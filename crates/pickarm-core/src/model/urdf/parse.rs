@@ -208,9 +208,12 @@ impl Reader<'_> {
                 "name",
                 format!(
                     "{what} name `{}` begins or ends with whitespace",
-                    name.escape_debug()
+                    crate::text::excerpt(name)
                 ),
             ));
+        }
+        if let Some(p) = crate::text::name_problem(name) {
+            return Err(self.attr_err(node, "name", format!("{what} name {p}")));
         }
         Ok(name.to_string())
     }
