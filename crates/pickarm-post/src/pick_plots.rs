@@ -19,10 +19,14 @@ const PICKED: RGBColor = RGBColor(0, 150, 70);
 const STEM: RGBColor = RGBColor(120, 85, 40);
 const PATH: RGBColor = RGBColor(40, 90, 200);
 
-/// Outcome classes of a fruit, with the colour and marker drawn for each.
-const OUTCOMES: [(&str, RGBColor); 6] = [
+/// Outcome classes of a fruit, with the colour drawn for each: a picked fruit is a
+/// filled disc in its crop's colour (the scenario's, which replaces the one here), a
+/// fruit not picked a cross in the colour of its reason (the language of every figure,
+/// the time lapse and the 3-D view: disc = picked or reached, cross = not).
+const OUTCOMES: [(&str, RGBColor); 7] = [
     ("picked", PICKED),
-    ("out of reach", RGBColor(110, 110, 110)),
+    ("out of reach", RGBColor(66, 66, 66)),
+    ("no IK solution found", RGBColor(120, 144, 156)),
     ("approach impossible", RGBColor(230, 130, 0)),
     ("outside the joint limits", RGBColor(140, 60, 170)),
     ("collision", RGBColor(210, 30, 40)),
@@ -293,6 +297,8 @@ pub struct PickMap {
     picked: usize,
     /// The scenario's length unit: symbol (coordinates above are in it).
     unit: &'static str,
+    /// The crop's colour: picked fruit.
+    fruit_color: RGBColor,
 }
 
 impl PickMap {
@@ -300,6 +306,8 @@ impl PickMap {
     pub fn new(task: &PickTask, plan: &PickPlan) -> Self {
         let s = &task.scenario;
         let r = &plan.report;
+        let [cr, cg, cb] = s.fruit_color;
+        let fruit_color = RGBColor(cr, cg, cb);
         let fruit: Vec<([f64; 3], usize)> = r
             .picks
             .iter()
@@ -345,6 +353,7 @@ impl PickMap {
             floor: floor.map(|f| f * k),
             picked: r.picked,
             unit: s.length_unit.symbol(),
+            fruit_color,
         }
     }
 
@@ -385,7 +394,7 @@ impl Plot for MapView<'_> {
             .iter()
             .map(|&k| LegendEntry {
                 key: if k == 0 {
-                    LegendKey::Dot(OUTCOMES[k].1)
+                    LegendKey::Dot(m.fruit_color)
                 } else {
                     LegendKey::Cross(OUTCOMES[k].1)
                 },
@@ -399,6 +408,20 @@ impl Plot for MapView<'_> {
                     View::Side => LegendKey::Fill(STEM, 1.0),
                 },
                 label: "plant stem".into(),
+            });
+        }
+        if let (Some(f), View::Side) = (m.floor, self.view) {
+            entries.push(LegendEntry {
+                key: LegendKey::Line(crate::figure::LineStyle {
+                    color: BLACK,
+                    dash: &[],
+                    width: 1,
+                }),
+                label: format!(
+                    "floor (z = {} {})",
+                    pickarm_core::model::fixed_trimmed(f, 4),
+                    m.unit
+                ),
             });
         }
         let (w, h) = body.dim_in_pixel();
@@ -501,7 +524,11 @@ impl Plot for MapView<'_> {
                 .map_err(plot_err)?;
         }
         for (p, k) in &m.fruit {
-            let c = OUTCOMES[*k].1;
+            let c = if *k == 0 {
+                m.fruit_color
+            } else {
+                OUTCOMES[*k].1
+            };
             let at = (p[0], p[v]);
             if *k == 0 {
                 chart

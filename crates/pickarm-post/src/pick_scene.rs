@@ -14,7 +14,11 @@ use crate::scene::{Body, Scene, Shape};
 const ARM: [[f32; 3]; 2] = [[0.85, 0.45, 0.20], [0.20, 0.50, 0.80]];
 const PLATFORM: [f32; 3] = [0.55, 0.55, 0.60];
 const STEM: [f32; 3] = [0.30, 0.70, 0.35];
-const FRUIT: [f32; 3] = [0.45, 0.20, 0.55];
+
+/// An sRGB colour as the scene's floats.
+fn rgb(c: [u8; 3]) -> [f32; 3] {
+    c.map(|v| f32::from(v) / 255.0)
+}
 
 /// The capsule end points of the arm at `q` (robot world): frame origins without
 /// repeats, then the gripper centre.
@@ -133,14 +137,21 @@ pub fn pick_scene(
     let shown: Vec<usize> = (0..s.fruits.len())
         .filter(|&i| near(&s.fruits[i].position))
         .collect();
-    for f in shown.iter().map(|&i| &s.fruits[i]) {
+    // A fruit the run picks in its crop's colour, one it does not in dark grey.
+    for &i in &shown {
+        let f = &s.fruits[i];
+        let picked = plan.report.picks.get(i).is_some_and(|p| p.picked);
         bodies.push(Body {
             name: format!("fruit {}", f.id),
             shapes: vec![Shape::Sphere {
                 center: Vector3::zeros(),
                 radius: s.fruit_radius,
             }],
-            color: FRUIT,
+            color: rgb(if picked {
+                s.fruit_color
+            } else {
+                pickarm_core::pick::NOT_REACHED_COLOR
+            }),
             moving: true,
         });
     }

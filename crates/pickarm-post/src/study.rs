@@ -131,12 +131,7 @@ pub(super) fn point(u: pickarm_core::model::DisplayUnits, p: &nalgebra::Vector3<
 
 /// `x` with `digits` decimals (no `-0`), for quantities without a display unit.
 pub(super) fn fmt(x: f64, digits: usize) -> String {
-    let s = format!("{x:.digits$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
+    pickarm_core::model::fixed(x, digits)
 }
 
 /// Simulates the model's mechanism (as [`mbd::simulate`] with the file's settings).
@@ -439,7 +434,16 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
 
     // 4. Workspace and design.
     progress("workspace", 1, STAGES);
-    let workspace = workspace_section(&model, options, paper, &mut files, &mut summary)?;
+    // Zone points drawn in the crop's colour when a scenario names one.
+    let fruit_color = pick.as_ref().map(|(task, _)| task.scenario.fruit_color);
+    let workspace = workspace_section(
+        &model,
+        options,
+        paper,
+        fruit_color,
+        &mut files,
+        &mut summary,
+    )?;
     report.sections.push(workspace.section);
     progress("design optimization", 2, STAGES);
     report.sections.push(design_section(
@@ -507,6 +511,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         torque_note: torque_note(default_masses, added.as_ref()),
         workspace: workspace.map.as_ref(),
         zone_points: &workspace.zone_points,
+        fruit_color,
     };
     match mbd::simulate(mech, &loaded.simulation_options()) {
         Ok(results) => simulation_sections(
@@ -642,6 +647,8 @@ struct SimulationContext<'a> {
     torque_note: Option<String>,
     workspace: Option<&'a pickarm_core::workspace::WorkspaceMap>,
     zone_points: &'a [(nalgebra::Vector3<f64>, bool)],
+    /// The scenario's fruit colour, when a scenario runs.
+    fruit_color: Option<[u8; 3]>,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -759,9 +766,9 @@ fn simulation_sections(
         frame: &w.frame,
         section: &w.section,
     });
-    // The viewer plays the simulation; the zone's listed fruit are shown with it (grey:
-    // reached with the required approach; red: not reached). The picking run has its
-    // own section, GIF and glTF (picking/pick.glb).
+    // The viewer plays the simulation; the zone's listed fruit are shown with it (in the
+    // fruit colour: reached with the required approach; dark grey: not reached). The
+    // picking run has its own section, GIF and glTF (picking/pick.glb).
     let zone_fruit = (!context.zone_points.is_empty()).then(|| PickingView {
         fruits: context
             .zone_points
@@ -779,6 +786,7 @@ fn simulation_sections(
                 },
             })
             .collect(),
+        fruit_color: context.fruit_color,
         ..PickingView::default()
     });
     let scene = viewer_scene(
@@ -800,9 +808,10 @@ fn simulation_sections(
     ));
     if zone_fruit.is_some() {
         s.push(Block::Paragraph(
-            "The required zone's fruit are shown as spheres (the viewer's \"Picking\" layer; the picking run \
-             itself is in the section \"Picking task\" and picking/pick.glb): grey where the arm reaches them with the required approach, red where it does not; \
-             hover or tap one for its position."
+            "The required zone's fruit are shown as spheres (the viewer's \"Zone points\" layer; the picking run \
+             itself is in the section \"Picking task\" and picking/pick.glb): in the fruit colour where the arm reaches them \
+             with the required approach, dark grey where it does not (as in the section figure: a disc where reached, a \
+             cross where not); hover or tap one for its position."
                 .into(),
         ));
     }

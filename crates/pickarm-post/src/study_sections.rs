@@ -144,6 +144,7 @@ pub(super) fn workspace_section(
     model: &Model,
     options: &StudyOptions,
     paper: bool,
+    fruit_color: Option<[u8; 3]>,
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
 ) -> Result<WorkspaceOutput> {
@@ -237,7 +238,7 @@ pub(super) fn workspace_section(
                 blocks.push(Block::List(
                     c.uncovered
                         .iter()
-                        .map(|u| super::workspace_plots::uncovered_text(u, rectangle, ls, lsym))
+                        .map(|u| crate::text::uncovered_text(u, rectangle, ls, lsym))
                         .collect(),
                 ));
             }
@@ -252,8 +253,13 @@ pub(super) fn workspace_section(
                 .into(),
         )),
     }
-    let (mut fig, mut heat) =
-        section_figures(model, &map.section, &dex, zone.as_ref().map(|z| &z.0));
+    let (mut fig, mut heat) = section_figures(
+        model,
+        &map.section,
+        &dex,
+        zone.as_ref().map(|z| &z.0),
+        fruit_color,
+    );
     let frame = pickarm_core::workspace::SectionFrame::of_model(model);
     fig.zone.set_missed(&frame, &missed);
     heat.zone.set_missed(&frame, &missed);
@@ -302,7 +308,7 @@ pub(super) fn design_section(
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
 ) -> Result<Section> {
-    use super::workspace_plots::{DesignFigure, ObjectiveFigure, objective_label};
+    use super::workspace_plots::ObjectiveFigure;
     use pickarm_core::design::{load_study, optimize_study};
     let title = "Link-length design optimization".to_string();
     let name = match (&options.study, paper) {
@@ -325,30 +331,8 @@ pub(super) fn design_section(
     let report = optimize_study(&study)?;
     let lunit = study.base.display_units().length;
     let (lsym, ld) = (lunit.symbol(), lunit.decimals());
-    let show = |x: &[f64]| {
-        report
-            .variables
-            .iter()
-            .zip(x)
-            .map(|(n, v)| format!("{n} = {} {lsym}", fmt(*v, ld)))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    // The objective in the study's length unit to its power (a weighted sum of terms of
-    // different dimensions has no unit).
-    let unit = match study.objective.length_dimension() {
-        Some(1) => format!(" {lsym}"),
-        Some(2) => format!(" {lsym}²"),
-        Some(3) => format!(" {lsym}³"),
-        _ => String::new(),
-    };
-    let objective_text = |v: f64| {
-        if v.abs() >= 1e7 || (v != 0.0 && v.abs() < 1e-2) {
-            format!("{v:.4e}{unit}")
-        } else {
-            format!("{}{unit}", fmt(v, ld))
-        }
-    };
+    let show = |x: &[f64]| crate::text::design_values(&study, x);
+    let objective_text = |v: f64| crate::text::objective_value(&study, v);
     let mut rows = vec![
         vec![
             "as built (model file)".into(),
@@ -417,26 +401,17 @@ pub(super) fn design_section(
             report.active.join("; ")
         )));
     }
-    let o = &report.optimum.x;
-    let fig = DesignFigure {
-        figure: ObjectiveFigure {
-            title: format!("{}: design objective", study.base.name()),
-            map: &report.map,
-            optimum: (o[0], o.get(1).copied().unwrap_or(0.5)),
-            rounded: report
-                .rounded
-                .as_ref()
-                .map(|r| (r.x[0], r.x.get(1).copied().unwrap_or(0.5))),
-            unit: lsym,
-        },
-        value_label: objective_label(&study.objective, lsym),
-    };
+    let fig = ObjectiveFigure::for_study(
+        &study,
+        &report,
+        format!("{}: design objective", study.base.name()),
+    );
     blocks.push(figure_block(
         &fig,
         &options.out,
         "design_objective",
         "Objective over the two main design variables, feasible region and optimum".into(),
-        fig.figure.size_for_width(800),
+        fig.size_for_width(800),
         files,
     )?);
     summary.push(format!("design optimum: {}", show(&report.optimum.x)));

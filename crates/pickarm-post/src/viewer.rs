@@ -91,6 +91,9 @@ pub struct PickingView {
     pub fruits: Vec<FruitView>,
     /// Bins.
     pub bins: Vec<BinView>,
+    /// Drawing colour (sRGB) of picked and reached fruit: the crop's; `None` for the
+    /// generic crop's. Fruit not picked or not reached are dark grey.
+    pub fruit_color: Option<[u8; 3]>,
 }
 
 /// The workspace section to draw: the section plane and its occupied cells.
@@ -245,7 +248,8 @@ pub fn viewer_scene(
         "angle_unit": if display.angle.symbol() == "rad" { "rad" } else { "deg" },
         "glb": base64(glb),
         "times": results.times.iter().map(|&t| rounded(t)).collect::<Vec<_>>(),
-        "floor": rounded(results.floor.unwrap_or(0.0)),
+        // No floor in the model: null (the viewer draws its grid at the base plane).
+        "floor": results.floor.map(rounded),
     });
     // Joints and bodies.
     let chain = serial_chain(mech, results);
@@ -369,7 +373,13 @@ fn workspace_json(w: &WorkspaceView) -> Value {
 }
 
 fn picking_json(p: &PickingView) -> Value {
+    let [r, g, b] = p
+        .fruit_color
+        .unwrap_or(pickarm_core::pick::Crop::Generic.color());
+    let [nr, ng, nb] = pickarm_core::pick::NOT_REACHED_COLOR;
     json!({
+        "fruit_color": format!("#{r:02x}{g:02x}{b:02x}"),
+        "not_reached_color": format!("#{nr:02x}{ng:02x}{nb:02x}"),
         "plants": p.plants.iter().map(|s| json!({
             "base": vec_json(y_up(&s.base)),
             "height": rounded(s.height),

@@ -174,6 +174,7 @@ pub fn section_figures<'a>(
     section: &'a OccupancyGrid,
     dexterity: &'a DexterityMap,
     zone: Option<&pickarm_core::workspace::Zone>,
+    fruit_color: Option<[u8; 3]>,
 ) -> (SectionFigure<'a>, SectionFigure<'a>) {
     let u = model.display_units().length;
     let frame = SectionFrame::of_model(model);
@@ -191,6 +192,7 @@ pub fn section_figures<'a>(
         dexterity: Some(dexterity),
         zone: zone.map(|z| ZoneMarks::of(z, &frame)).unwrap_or_default(),
         fruits: Vec::new(),
+        fruit_color: rgb(fruit_color.unwrap_or(pickarm_core::pick::Crop::Generic.color())),
         kind: frame.kind,
         unit: (u.from_si(), u.symbol()),
         heat: false,
@@ -222,6 +224,9 @@ pub struct SectionFigure<'a> {
     pub zone: ZoneMarks,
     /// Fruit of a picking run (picked and not), if any.
     pub fruits: Vec<FruitMark>,
+    /// The colour of reached and picked fruit: the scenario's crop colour when the zone
+    /// is a scenario's fruit, else the generic crop's (a zone file names no crop).
+    pub fruit_color: RGBColor,
     /// Revolved (r from the waist axis, r >= 0) or planar section.
     pub kind: SectionKind,
     /// Display units per metre and unit symbol.
@@ -236,7 +241,14 @@ pub struct SectionFigure<'a> {
 const REACHABLE: RGBColor = RGBColor(190, 215, 240);
 const APPROACH: RGBColor = RGBColor(70, 130, 180);
 const ZONE: RGBColor = RGBColor(215, 25, 28);
-const PICKED: RGBColor = RGBColor(106, 44, 145);
+/// A fruit reached or picked: a filled disc in the fruit colour
+/// ([`SectionFigure::fruit_color`]); not reached or not picked: a dark grey cross. The
+/// same language as the picking maps, the time lapse and the 3-D view.
+const NOT_REACHED: RGBColor = rgb(pickarm_core::pick::NOT_REACHED_COLOR);
+
+const fn rgb(c: [u8; 3]) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
+}
 
 /// Title row; returns the area under it.
 fn with_title<DB: DrawingBackend>(
@@ -437,31 +449,27 @@ impl Plot for SectionFigure<'_> {
                 label: "required zone (box, swept into the section)".into(),
             });
         }
-        if !self.zone.points.is_empty() {
+        if self.zone.points.len() > self.zone.missed.len() {
             entries.push(LegendEntry {
-                key: LegendKey::Cross(ZONE),
-                label: if self.zone.missed.is_empty() {
-                    "required fruit positions".into()
-                } else {
-                    "required fruit, reached".into()
-                },
+                key: LegendKey::Dot(self.fruit_color),
+                label: "required fruit, reached with the approach".into(),
             });
         }
         if !self.zone.missed.is_empty() {
             entries.push(LegendEntry {
-                key: LegendKey::Ring(BLACK),
+                key: LegendKey::Cross(NOT_REACHED),
                 label: "required fruit, not reached with the approach".into(),
             });
         }
         if self.fruits.iter().any(|f| f.picked) {
             entries.push(LegendEntry {
-                key: LegendKey::Dot(PICKED),
+                key: LegendKey::Dot(self.fruit_color),
                 label: "picked fruit".into(),
             });
         }
         if self.fruits.iter().any(|f| !f.picked) {
             entries.push(LegendEntry {
-                key: LegendKey::Ring(ZONE),
+                key: LegendKey::Cross(NOT_REACHED),
                 label: "fruit not picked".into(),
             });
         }
@@ -577,26 +585,29 @@ impl Plot for SectionFigure<'_> {
                     .points
                     .iter()
                     .filter(|p| !self.zone.missed.contains(p))
-                    .map(|&(r, z)| {
-                        Cross::new((r * s, z * s), px(4.0), ZONE.stroke_width(upx(2.0)))
-                    }),
+                    .map(|&(r, z)| Circle::new((r * s, z * s), px(4.0), self.fruit_color.filled())),
             )
+            .map_err(plot_err)?;
+        chart
+            .draw_series(self.zone.missed.iter().map(|&(r, z)| {
+                Cross::new((r * s, z * s), px(4.0), NOT_REACHED.stroke_width(upx(2.0)))
+            }))
             .map_err(plot_err)?;
         chart
             .draw_series(
-                self.zone.missed.iter().map(|&(r, z)| {
-                    Circle::new((r * s, z * s), px(5.0), BLACK.stroke_width(upx(2.0)))
-                }),
+                self.fruits
+                    .iter()
+                    .filter(|f| f.picked)
+                    .map(|f| Circle::new((f.r * s, f.z * s), px(5.0), self.fruit_color.filled())),
             )
             .map_err(plot_err)?;
         chart
-            .draw_series(self.fruits.iter().map(|f| {
-                let style = if f.picked {
-                    PICKED.filled()
-                } else {
-                    ZONE.stroke_width(upx(2.0))
-                };
-                Circle::new((f.r * s, f.z * s), px(5.0), style)
+            .draw_series(self.fruits.iter().filter(|f| !f.picked).map(|f| {
+                Cross::new(
+                    (f.r * s, f.z * s),
+                    px(5.0),
+                    NOT_REACHED.stroke_width(upx(2.0)),
+                )
             }))
             .map_err(plot_err)?;
         if let Some(bar) = bar_cell {
@@ -617,9 +628,8 @@ impl Plot for SectionFigure<'_> {
 }
 
 /// The objective over the two main design variables: feasible cells coloured by the
-/// objective (colour bar beside), infeasible ones grey, optimum and rounded design
-/// marked, the legend under the data. The colour bar reads "objective"; a study knows
-/// its objective's name and unit: use [`DesignFigure`].
+/// objective (colour bar beside, naming the objective and its unit), infeasible ones
+/// grey, optimum and rounded design marked, the legend under the data.
 pub struct ObjectiveFigure<'a> {
     /// Title.
     pub title: String,
@@ -631,14 +641,28 @@ pub struct ObjectiveFigure<'a> {
     pub rounded: Option<(f64, f64)>,
     /// Length unit symbol.
     pub unit: &'static str,
+    /// Colour-bar label (`objective: paper's eq. 1 [{scale} mm²]`).
+    pub value_label: String,
 }
 
-/// An [`ObjectiveFigure`] whose colour bar names the objective and its unit.
-pub struct DesignFigure<'a> {
-    /// The figure.
-    pub figure: ObjectiveFigure<'a>,
-    /// Colour-bar label (`objective: paper eq. 1 [mm²]`).
-    pub value_label: String,
+impl<'a> ObjectiveFigure<'a> {
+    /// The figure of `report`, a run of `study`, in the model's length unit.
+    pub fn for_study(
+        study: &pickarm_core::design::Study,
+        report: &'a pickarm_core::design::OptimizationReport,
+        title: String,
+    ) -> Self {
+        let unit = study.base.display_units().length.symbol();
+        let point = |x: &[f64]| (x[0], x.get(1).copied().unwrap_or(0.5));
+        ObjectiveFigure {
+            title,
+            map: &report.map,
+            optimum: point(&report.optimum.x),
+            rounded: report.rounded.as_ref().map(|r| point(&r.x)),
+            unit,
+            value_label: objective_label(&study.objective, unit),
+        }
+    }
 }
 
 /// The colour-bar label of a study's objective: its terms and, when they share one,
@@ -708,23 +732,12 @@ impl Plot for ObjectiveFigure<'_> {
     }
 
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
-        draw_objective(self, "objective (model units)", area)
-    }
-}
-
-impl Plot for DesignFigure<'_> {
-    fn units_per_pixel(&self) -> u32 {
-        SVG_UNITS_PER_PIXEL
-    }
-
-    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
-        draw_objective(&self.figure, &self.value_label, area)
+        draw_objective(self, area)
     }
 }
 
 fn draw_objective<DB: DrawingBackend>(
     fig: &ObjectiveFigure,
-    value_label: &str,
     area: &DrawingArea<DB, Shift>,
 ) -> Result<()> {
     let m = fig.map;
@@ -754,7 +767,7 @@ fn draw_objective<DB: DrawingBackend>(
             label: "infeasible (coverage below the requirement)".into(),
         },
         LegendEntry {
-            key: LegendKey::Cross(ZONE),
+            key: LegendKey::Dot(ZONE),
             label: "optimum".into(),
         },
     ];
@@ -810,10 +823,17 @@ fn draw_objective<DB: DrawingBackend>(
         }))
         .map_err(plot_err)?;
     chart
-        .draw_series(std::iter::once(Cross::new(
+        .draw_series(std::iter::once(Circle::new(
             fig.optimum,
-            px(9.0),
-            ZONE.stroke_width(upx(3.0)),
+            px(7.0),
+            WHITE.stroke_width(upx(5.0)),
+        )))
+        .map_err(plot_err)?;
+    chart
+        .draw_series(std::iter::once(Circle::new(
+            fig.optimum,
+            px(6.0),
+            ZONE.filled(),
         )))
         .map_err(plot_err)?;
     if let Some(r) = fig.rounded {
@@ -836,7 +856,7 @@ fn draw_objective<DB: DrawingBackend>(
         &bar,
         (lo, if hi > lo { hi } else { lo + 1.0 }),
         &ramp,
-        value_label,
+        &fig.value_label,
         (upx(MARGIN.0), upx(MARGIN.3 + X_LABELS)),
     )?;
     let (lw, _) = legend.dim_in_pixel();
@@ -873,54 +893,4 @@ pub fn cloud_ply(points: &[Vector3<f64>], scale: f64) -> Vec<u8> {
         ));
     }
     s.into_bytes()
-}
-
-/// One line on a part of a zone that is not covered: the reason, the number of check
-/// points and their extent (`r`/`z` for a section rectangle, else `x`/`y`/`z`), in the
-/// model's length unit (`ls` units per metre).
-pub fn uncovered_text(
-    u: &pickarm_core::workspace::UncoveredPart,
-    rectangle: bool,
-    ls: f64,
-    lsym: &str,
-) -> String {
-    let prec = length_decimals(ls);
-    let range = if !rectangle && u.count == 1 {
-        format!(
-            "at x {:.prec$}, y {:.prec$}, z {:.prec$} {lsym}",
-            u.min.x * ls,
-            u.min.y * ls,
-            u.min.z * ls
-        )
-    } else if rectangle {
-        format!(
-            "r {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
-            u.min.x * ls,
-            u.max.x * ls,
-            u.min.y * ls,
-            u.max.y * ls
-        )
-    } else {
-        format!(
-            "x {:.prec$}..{:.prec$}, y {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
-            u.min.x * ls,
-            u.max.x * ls,
-            u.min.y * ls,
-            u.max.y * ls,
-            u.min.z * ls,
-            u.max.z * ls
-        )
-    };
-    format!(
-        "unreachable ({}): {} point{}, {range}",
-        u.reason.name(),
-        u.count,
-        if u.count == 1 { "" } else { "s" }
-    )
-}
-
-/// Decimals that show lengths to 0.1 mm in a unit of `ls` units per metre (1 for mm,
-/// 4 for m).
-pub fn length_decimals(ls: f64) -> usize {
-    (4.0 - ls.log10()).round().clamp(0.0, 6.0) as usize
 }

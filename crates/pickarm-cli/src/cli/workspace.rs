@@ -61,7 +61,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let (ls, lsym) = length_scale(&model);
     // Decimals for lengths: tenths of a millimetre, or tenths of a millimetre in metres.
-    let prec = crate::post::workspace_plots::length_decimals(ls);
+    let prec = crate::post::text::length_decimals(ls);
     let zone: Option<Zone> = match &args.zone {
         Some(z) => Some(load_zone(z, model.display_units().length)?),
         None => None,
@@ -127,7 +127,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
 
     if let Some(dir) = &args.out {
         let mut written = Vec::new();
-        let (fig, heat) = section_figures(&model, &map.section, &dex, zone.as_ref());
+        let (fig, heat) = section_figures(&model, &map.section, &dex, zone.as_ref(), None);
         written.extend(save_figure(&fig, dir, "section", (900, 900))?);
         written.extend(save_figure(&heat, dir, "manipulability", (900, 900))?);
         let cloud = point_cloud(&model, &map.sampler, args.cloud.min(args.samples));
@@ -261,7 +261,7 @@ pub fn print_coverage(c: &CoverageReport, ls: f64, lsym: &str, rectangle: bool) 
     for u in &c.uncovered {
         println!(
             "  {}",
-            crate::post::workspace_plots::uncovered_text(u, rectangle, ls, lsym)
+            crate::post::text::uncovered_text(u, rectangle, ls, lsym)
         );
     }
 }

@@ -251,57 +251,7 @@ pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> 
         rounded = best.cloned();
     }
 
-    // Objective map over the first two variables.
-    let map = if k == 2 {
-        let g = search.grid_points;
-        let axis = |i: usize| {
-            (0..g)
-                .map(|j| bounds[i][0] + (bounds[i][1] - bounds[i][0]) * j as f64 / (g - 1) as f64)
-                .collect()
-        };
-        ObjectiveMap {
-            x_name: study.variables[0].name.clone(),
-            y_name: Some(study.variables[1].name.clone()),
-            xs: axis(0),
-            ys: axis(1),
-            values: search.grid.clone(),
-        }
-    } else {
-        let n = if k == 1 { 81 } else { 21 };
-        let axis = |i: usize| -> Vec<f64> {
-            (0..n)
-                .map(|j| bounds[i][0] + (bounds[i][1] - bounds[i][0]) * j as f64 / (n - 1) as f64)
-                .collect()
-        };
-        let xs = axis(0);
-        let ys = if k == 1 { Vec::new() } else { axis(1) };
-        let pts: Vec<Vec<f64>> = if k == 1 {
-            xs.iter().map(|&a| vec![a]).collect()
-        } else {
-            ys.iter()
-                .flat_map(|&b| {
-                    let base = optimum.x.clone();
-                    xs.iter().map(move |&a| {
-                        let mut x = base.clone();
-                        x[0] = a;
-                        x[1] = b;
-                        x
-                    })
-                })
-                .collect()
-        };
-        let values = pts
-            .par_iter()
-            .map(|x| evaluate_design(study, x))
-            .collect::<Result<Vec<_>, _>>()?;
-        ObjectiveMap {
-            x_name: study.variables[0].name.clone(),
-            y_name: study.variables.get(1).map(|v| v.name.clone()),
-            xs,
-            ys,
-            values,
-        }
-    };
+    let map = objective_map(study, &optimum.x, &bounds)?;
 
     Ok(OptimizationReport {
         variables: study.variables.iter().map(|v| v.name.clone()).collect(),
@@ -314,6 +264,62 @@ pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> 
         search,
         map,
     })
+}
+
+/// Cells per axis of the objective map.
+const MAP_CELLS: usize = 21;
+
+/// The objective over the first two variables, the others held at the optimum: a grid of
+/// [`MAP_CELLS`] per axis (81 with one variable) placed so that the optimum is a cell
+/// centre, so the optimum's cell shows the optimum's own evaluation (feasible when the
+/// optimum is) rather than a neighbouring grid point's.
+fn objective_map(
+    study: &Study,
+    optimum: &[f64],
+    bounds: &[[f64; 2]],
+) -> Result<ObjectiveMap, DesignError> {
+    let k = bounds.len();
+    let n = if k == 1 { 81 } else { MAP_CELLS };
+    let axis = |i: usize| -> Vec<f64> { map_axis(bounds[i], optimum[i], n) };
+    let xs = axis(0);
+    let ys = if k == 1 { Vec::new() } else { axis(1) };
+    let pts: Vec<Vec<f64>> = if k == 1 {
+        xs.iter().map(|&a| vec![a]).collect()
+    } else {
+        ys.iter()
+            .flat_map(|&b| {
+                xs.iter().map(move |&a| {
+                    let mut x = optimum.to_vec();
+                    x[0] = a;
+                    x[1] = b;
+                    x
+                })
+            })
+            .collect()
+    };
+    let values = pts
+        .par_iter()
+        .map(|x| evaluate_design(study, x))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(ObjectiveMap {
+        x_name: study.variables[0].name.clone(),
+        y_name: study.variables.get(1).map(|v| v.name.clone()),
+        xs,
+        ys,
+        values,
+    })
+}
+
+/// Cell centres spaced `(hi - lo) / (n - 1)` within `[lo, hi]`, one of them exactly at
+/// `centre` (which lies in the bounds).
+fn map_axis([lo, hi]: [f64; 2], centre: f64, n: usize) -> Vec<f64> {
+    let h = (hi - lo) / (n - 1) as f64;
+    if h <= 0.0 {
+        return vec![centre];
+    }
+    let below = ((centre - lo) / h + 1e-9).floor() as i64;
+    let above = ((hi - centre) / h + 1e-9).floor() as i64;
+    (-below..=above).map(|j| centre + j as f64 * h).collect()
 }
 
 /// One evaluated design in report form, SI: the variable values by name (m), the
@@ -565,5 +571,19 @@ mod report_tests {
             "{}",
             sum.objective_kind
         );
+    }
+
+    #[test]
+    fn map_axis_has_the_optimum_as_a_cell_centre() {
+        // 0..100 in 21 cells: spacing 5; the optimum 37.5 is a centre, the others step
+        // by 5 and stay within the bounds.
+        let xs = map_axis([0.0, 100.0], 37.5, 21);
+        assert!(xs.contains(&37.5));
+        assert_eq!(xs.len(), 20);
+        assert!((xs[0] - 2.5).abs() < 1e-12 && (xs[19] - 97.5).abs() < 1e-12);
+        assert!(xs.windows(2).all(|w| (w[1] - w[0] - 5.0).abs() < 1e-12));
+        // An optimum on a bound keeps the full 21.
+        let xs = map_axis([0.0, 100.0], 100.0, 21);
+        assert_eq!((xs.len(), xs[0], xs[20]), (21, 0.0, 100.0));
     }
 }

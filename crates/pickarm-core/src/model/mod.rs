@@ -45,5 +45,5 @@ pub use mechanism_spec::{
 pub(crate) use robot::Kernel;
 pub use robot::{Joint, JointKind, Model, ModelFormat, rotation_z_to};
 pub use spec::{FrameSpec, LinkSpec, ModelSpec, RobotSpec, UnitsSpec};
-pub use units::{AngleUnit, DisplayUnits, LengthUnit, fixed_trimmed};
+pub use units::{AngleUnit, DisplayUnits, LengthUnit, fixed, fixed_trimmed};
 pub use urdf::{UrdfOptions, load_urdf_file, load_urdf_str};

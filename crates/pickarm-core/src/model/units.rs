@@ -76,7 +76,7 @@ pub fn fixed_trimmed(x: f64, decimals: usize) -> String {
 }
 
 /// `x` with `decimals` decimals, `-0` printed as `0` and infinities as `inf`.
-pub(crate) fn fixed(x: f64, decimals: usize) -> String {
+pub fn fixed(x: f64, decimals: usize) -> String {
     if x.is_infinite() {
         return if x > 0.0 { "inf".into() } else { "-inf".into() };
     }

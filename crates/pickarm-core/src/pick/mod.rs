@@ -15,6 +15,7 @@
 use std::path::Path;
 
 pub mod collision;
+pub mod crop;
 mod generate;
 pub mod grasp;
 pub mod line;
@@ -26,6 +27,7 @@ pub mod scenario;
 use nalgebra::Vector3;
 
 pub use collision::{Hit, Struck, World};
+pub use crop::{Crop, NOT_REACHED_COLOR};
 pub use grasp::{GraspOption, Unpicked};
 pub use line::{LineMotion, follow_line};
 pub use order::{MoveTimes, improve_order, joint_min_time, move_time, nearest_order};

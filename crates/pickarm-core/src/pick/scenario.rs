@@ -72,6 +72,12 @@ struct FruitsSpec {
     /// Fruit radius (length unit), for drawing and the gripper's clearance.
     #[serde(default)]
     radius: Option<Spanned<f64>>,
+    /// The crop (`eggplant`, `apple`, ...): the fruit's drawing colour.
+    #[serde(default)]
+    crop: Option<Spanned<String>>,
+    /// A drawing colour `#rrggbb` overriding the crop's.
+    #[serde(default)]
+    color: Option<Spanned<String>>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -287,6 +293,10 @@ pub struct Scenario {
     pub fruits: Vec<Fruit>,
     /// Fruit radius (m).
     pub fruit_radius: f64,
+    /// The crop (`[fruits] crop`, default generic).
+    pub crop: super::crop::Crop,
+    /// The fruit's drawing colour (sRGB): `[fruits] color`, else the crop's.
+    pub fruit_color: [u8; 3],
     /// Approach rule.
     pub approach: ApproachDirection,
     /// Pre-grasp distance back along the approach (m).
@@ -442,6 +452,23 @@ pub fn parse_scenario_str(
     let fruit_radius = match &fs.radius {
         None => 0.035,
         Some(r) => c.positive(r, "fruits radius")? * ls,
+    };
+    let crop = match &fs.crop {
+        None => super::crop::Crop::Generic,
+        Some(c) => super::crop::Crop::parse(c.get_ref()).ok_or_else(|| {
+            loc.at(
+                c.span(),
+                format!(
+                    "unknown crop `{}` (expected one of {})",
+                    crate::text::excerpt(c.get_ref()),
+                    super::crop::CROPS.join(", ")
+                ),
+            )
+        })?,
+    };
+    let fruit_color = match &fs.color {
+        None => crop.color(),
+        Some(c) => super::crop::parse_color(c.get_ref()).map_err(|e| loc.at(c.span(), e))?,
     };
     let mut stems = Vec::new();
     let fruits = match (&fs.file, &fs.row) {
@@ -756,6 +783,8 @@ pub fn parse_scenario_str(
         angle_unit: angle,
         fruits,
         fruit_radius,
+        crop,
+        fruit_color,
         approach,
         pre_grasp,
         approach_speed,
@@ -897,9 +926,10 @@ impl Checker<'_> {
     }
 }
 
-/// Reads a fruit CSV: header `id,x,y,z` and optionally `ax,ay,az`; lengths in the
-/// scenario's unit (`scale` to metres). Errors name the CSV's line and column. A leading
-/// byte-order mark is skipped.
+/// Reads a fruit CSV: header `[id,]x,y,z` and optionally `ax,ay,az`; lengths in the
+/// scenario's unit (`scale` to metres). Without an `id` column a fruit's id is its data
+/// row's number (`1`, `2`, ...), so a zone file of points is a fruit file. Errors name the
+/// CSV's line and column. A leading byte-order mark is skipped.
 pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>, ModelError> {
     let text = crate::csv_header::strip_bom(text);
     let err = |line: usize, column: usize, message: String| ModelError::Invalid {
@@ -915,27 +945,27 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
         return Err(err(
             1,
             1,
-            "empty fruit file: expected a header `id,x,y,z[,ax,ay,az]`".into(),
+            "empty fruit file: expected a header `[id,]x,y,z[,ax,ay,az]`".into(),
         ));
     };
     let cols: Vec<String> = crate::csv_header::cells(header)
         .iter()
         .map(|c| c.text.to_ascii_lowercase())
         .collect();
-    let with_approach = match cols
+    let has_id = cols.first().is_some_and(|c| c == "id");
+    let with_approach = match &cols[usize::from(has_id)..]
         .iter()
         .map(String::as_str)
-        .collect::<Vec<_>>()
-        .as_slice()
+        .collect::<Vec<_>>()[..]
     {
-        ["id", "x", "y", "z"] => false,
-        ["id", "x", "y", "z", "ax", "ay", "az"] => true,
+        ["x", "y", "z"] => false,
+        ["x", "y", "z", "ax", "ay", "az"] => true,
         _ => {
             return Err(err(
                 hl + 1,
                 1,
                 format!(
-                    "header must be `id,x,y,z` or `id,x,y,z,ax,ay,az`, got `{}`",
+                    "header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `{}`",
                     crate::text::excerpt(header.trim())
                 ),
             ));
@@ -955,7 +985,7 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
         let mut col = 1;
         let mut v = Vec::with_capacity(cells.len());
         for (k, c) in cells.iter().enumerate() {
-            if k > 0 {
+            if k > 0 || !has_id {
                 let x: f64 = c.trim().parse().map_err(|_| {
                     err(
                         i + 1,
@@ -991,7 +1021,11 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
             }
             col += c.chars().count() + 1;
         }
-        let id = cells[0].trim().to_string();
+        let id = if has_id {
+            cells[0].trim().to_string()
+        } else {
+            (out.len() + 1).to_string()
+        };
         if id.is_empty() {
             return Err(err(i + 1, 1, "empty fruit id".into()));
         }
@@ -1049,7 +1083,7 @@ mod tests {
         let e = parse_fruit_csv("\u{feff}id,x,y\na,1,2\n", "f.csv", 1e-3).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "f.csv:1:1: header must be `id,x,y,z` or `id,x,y,z,ax,ay,az`, got `id,x,y`"
+            "f.csv:1:1: header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `id,x,y`"
         );
         let e = parse_fruit_csv("\u{feff}id,x,y,z\na,1,zz,3\n", "f.csv", 1e-3).unwrap_err();
         assert_eq!(e.to_string(), "f.csv:2:5: `zz` is not a number");
@@ -1057,12 +1091,12 @@ mod tests {
 
     #[test]
     fn fruit_csv_header_errors_are_unchanged() {
-        for header in ["id,x,x,z", "id,x,y,z,ax", "id,x,y,z,foo", "x,y,z"] {
+        for header in ["id,x,x,z", "id,x,y,z,ax", "id,x,y,z,foo", "x,y", "y,x,z"] {
             let e = parse_fruit_csv(&format!("{header}\na,1,2,3\n"), "f.csv", 1.0).unwrap_err();
             assert_eq!(
                 e.to_string(),
                 format!(
-                    "f.csv:1:1: header must be `id,x,y,z` or `id,x,y,z,ax,ay,az`, got `{header}`"
+                    "f.csv:1:1: header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `{header}`"
                 )
             );
         }
@@ -1070,5 +1104,40 @@ mod tests {
         assert_eq!(e.to_string(), "f.csv:4:5: `` is not a number");
         let e = parse_fruit_csv("ID, X,y,z\na,1,2\n", "f.csv", 1.0).unwrap_err();
         assert_eq!(e.to_string(), "f.csv:2:1: expected 4 values, got 3");
+    }
+
+    #[test]
+    fn a_fruit_csv_without_ids_numbers_its_rows() {
+        let f = parse_fruit_csv(
+            "x,y,z
+# skipped
+1,2,3
+4,5,6
+",
+            "f.csv",
+            1e-3,
+        )
+        .unwrap();
+        let ids: Vec<&str> = f.iter().map(|f| f.id.as_str()).collect();
+        assert_eq!(ids, ["1", "2"]);
+        assert_eq!(f[1].position, V3::new(4e-3, 5e-3, 6e-3));
+        let f = parse_fruit_csv(
+            "x,y,z,ax,ay,az
+1,2,3,0,0,-2
+",
+            "f.csv",
+            1.0,
+        )
+        .unwrap();
+        assert_eq!(f[0].approach, Some(V3::new(0.0, 0.0, -1.0)));
+        let e = parse_fruit_csv(
+            "x,y,z
+1,2,zz
+",
+            "f.csv",
+            1.0,
+        )
+        .unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2:5: `zz` is not a number");
     }
 }

@@ -111,8 +111,9 @@ let scene = null;
     const { lo, hi, doc } = glbBounds(scene.glb);
     const fmt = (v) => v.map((x) => x.toFixed(3)).join(', ');
     console.log(`     glb bounds (m): min [${fmt(lo)}], max [${fmt(hi)}]`);
-    const floor = scene.floor || 0;
-    check(lo[1] > floor - 1e-3 && hi[1] > floor + 0.05, `glb is Y-up: at its first frame the arm spans y ${lo[1].toFixed(3)} .. ${hi[1].toFixed(3)} m, on the floor at y = ${floor} m`);
+    // A model without a floor (null) may reach below its base plane: only its height is checked.
+    const floor = scene.floor == null ? -Infinity : scene.floor;
+    check(lo[1] > floor - 1e-3 && hi[1] > Math.max(floor, lo[1]) + 0.05, `glb is Y-up: at its first frame the arm spans y ${lo[1].toFixed(3)} .. ${hi[1].toFixed(3)} m, above the floor at y = ${scene.floor == null ? 'none' : floor} m`);
     const base = scene.joints && scene.joints[0];
     if (base && base.type === 'revolute') {
       const a = base.axis;
@@ -148,8 +149,8 @@ let scene = null;
       return { bodies: v.bodies.length, lo, hi, canvas: [c.width, c.height] };
     });
     check(info.bodies > 0, `viewer matched ${info.bodies} bodies to glb nodes`);
-    const floor = (scene && scene.floor) || 0;
-    check(info.lo[1] > floor - 1e-3 && info.hi[1] > floor + 0.05, `arm stands on the floor in the page at t = 0 (Y-up): y ${info.lo[1].toFixed(3)} .. ${info.hi[1].toFixed(3)} m, floor ${floor} m`);
+    const floor = scene && scene.floor != null ? scene.floor : -Infinity;
+    check(info.lo[1] > floor - 1e-3 && info.hi[1] > Math.max(floor, info.lo[1]) + 0.05, `arm stands above the floor in the page at t = 0 (Y-up): y ${info.lo[1].toFixed(3)} .. ${info.hi[1].toFixed(3)} m, floor ${scene && scene.floor != null ? floor : 'none'} m`);
     check(info.canvas[0] > 600 && info.canvas[1] > 300, `canvas ${info.canvas.map(Math.round).join(' x ')} px`);
     await page.locator('#pickarm-viewer').scrollIntoViewIfNeeded();
     await page.waitForTimeout(200);

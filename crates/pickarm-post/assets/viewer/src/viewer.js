@@ -53,9 +53,8 @@ const COLORS = {
   dot: 0xc2185b,
   workspace: 0x2f6fde,
   stem: 0x3f8f2f,
-  fruit: 0x6a2c91, // picked (or to be picked) fruit: eggplant purple
-  unreachable: 0xd32f2f,
-  unpicked: 0x9e9e9e,
+  fruit: 0x00897b, // picked or reached fruit: the crop's colour (the scene's fruit_color), else teal
+  notReached: 0x424242, // fruit not picked, zone points not reached: dark grey
   bin: 0x8d6e63,
 };
 
@@ -516,6 +515,8 @@ function mount(host, data) {
 
   // picking
   const fruits = [];
+  let fruitColor = COLORS.fruit;
+  let notReachedColor = COLORS.notReached;
   if (data.picking && typeof data.picking === 'object') {
     const pk = data.picking;
     const grp = new Group();
@@ -530,10 +531,12 @@ function mount(host, data) {
       grp.add(m);
     }
     const sphere = new SphereGeometry(1, 24, 16);
+    const hex = (v, d) => (typeof v === 'string' && /^#[0-9a-f]{6}$/i.test(v) ? parseInt(v.slice(1), 16) : d);
+    fruitColor = hex(pk.fruit_color, COLORS.fruit);
+    notReachedColor = hex(pk.not_reached_color, COLORS.notReached);
     const mats = {
-      fruit: new MeshStandardMaterial({ color: COLORS.fruit, roughness: 0.35, metalness: 0.05 }),
-      unreachable: new MeshStandardMaterial({ color: COLORS.unreachable, roughness: 0.5 }),
-      unpicked: new MeshStandardMaterial({ color: COLORS.unpicked, roughness: 0.6 }),
+      fruit: new MeshStandardMaterial({ color: fruitColor, roughness: 0.35, metalness: 0.05 }),
+      notReached: new MeshStandardMaterial({ color: notReachedColor, roughness: 0.6 }),
     };
     for (const f of Array.isArray(pk.fruits) ? pk.fruits : []) {
       const pos = vec3(f && f.position);
@@ -541,7 +544,8 @@ function mount(host, data) {
       const r = finite(f.radius) && f.radius > 0 ? f.radius : 0.03;
       const pickedAt = finite(f.picked_at) ? f.picked_at : null;
       const outcome = typeof f.outcome === 'string' ? f.outcome : pickedAt !== null ? 'picked' : 'not picked';
-      const kind = pickedAt !== null ? 'fruit' : outcome === 'unreachable' ? 'unreachable' : 'unpicked';
+      // One language with the figures: the fruit colour where picked or reached, dark grey where not.
+      const kind = pickedAt !== null || outcome === 'picked' || outcome === 'reachable' ? 'fruit' : 'notReached';
       const m = new Mesh(sphere, mats[kind]);
       m.position.copy(pos);
       m.scale.setScalar(r);
@@ -899,14 +903,18 @@ function mount(host, data) {
   }
   addToggle('grid', 'Grid', null, (on) => setLayer('grid', on));
   if (layers.picking) {
-    addToggle('picking', 'Picking', null, (on) => setLayer('picking', on));
+    const outcomes = fruits.map((m) => m.userData.fruit);
+    const run = outcomes.some((f) => f.pickedAt !== null || f.outcome === 'picked' || f.outcome === 'skipped');
+    addToggle('picking', run ? 'Picking' : 'Zone points', null, (on) => setLayer('picking', on));
     const leg = el('div', { class: 'pv-legend' });
     const item = (c, text, round) => el('span', { class: 'pv-legend-item' }, [swatch(c, round ? 'pv-round' : ''), document.createTextNode(text)]);
-    const kinds = new Set(fruits.map((m) => m.material));
-    leg.append(item(COLORS.fruit, 'fruit (vanishes when picked)', true));
-    if ([...kinds].some((m) => m.color.getHex() === COLORS.unreachable)) leg.append(item(COLORS.unreachable, 'unreachable', true));
-    if ([...kinds].some((m) => m.color.getHex() === COLORS.unpicked)) leg.append(item(COLORS.unpicked, 'not picked', true));
-    leg.append(item(COLORS.stem, 'stem'), item(COLORS.bin, 'bin'));
+    if (outcomes.some((f) => f.pickedAt !== null)) leg.append(item(fruitColor, 'fruit (vanishes when picked)', true));
+    if (outcomes.some((f) => f.outcome === 'reachable')) leg.append(item(fruitColor, 'reached with the required approach', true));
+    if (outcomes.some((f) => f.outcome === 'unreachable')) leg.append(item(notReachedColor, run ? 'not picked (out of reach)' : 'not reached', true));
+    if (outcomes.some((f) => f.outcome === 'skipped')) leg.append(item(notReachedColor, 'not picked', true));
+    const pk = data.picking;
+    if (Array.isArray(pk.plants) && pk.plants.length > 0) leg.append(item(COLORS.stem, 'stem'));
+    if (Array.isArray(pk.bins) && pk.bins.length > 0) leg.append(item(COLORS.bin, 'bin'));
     layersGroup.appendChild(leg);
   }
   let gridStep = 0;

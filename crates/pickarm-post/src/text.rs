@@ -1,0 +1,205 @@
+//! Plain-text renderings of core reports that the CLI prints and the report quotes, so
+//! the two say the same thing in the same units and precision.
+use pickarm_core::design::{OptimizationReport, Study};
+use pickarm_core::model::fixed;
+
+/// Decimals that show lengths to 0.1 mm in a unit of `ls` units per metre (1 for mm,
+/// 4 for m).
+pub fn length_decimals(ls: f64) -> usize {
+    (4.0 - ls.log10()).round().clamp(0.0, 6.0) as usize
+}
+
+/// One line on a part of a zone that is not covered: the reason, the number of check
+/// points and their extent (`r`/`z` for a section rectangle, else `x`/`y`/`z`), in the
+/// model's length unit (`ls` units per metre).
+pub fn uncovered_text(
+    u: &pickarm_core::workspace::UncoveredPart,
+    rectangle: bool,
+    ls: f64,
+    lsym: &str,
+) -> String {
+    let prec = length_decimals(ls);
+    let range = if !rectangle && u.count == 1 {
+        format!(
+            "at x {:.prec$}, y {:.prec$}, z {:.prec$} {lsym}",
+            u.min.x * ls,
+            u.min.y * ls,
+            u.min.z * ls
+        )
+    } else if rectangle && u.count == 1 {
+        format!(
+            "at r {:.prec$}, z {:.prec$} {lsym}",
+            u.min.x * ls,
+            u.min.y * ls
+        )
+    } else if rectangle {
+        format!(
+            "r {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
+            u.min.x * ls,
+            u.max.x * ls,
+            u.min.y * ls,
+            u.max.y * ls
+        )
+    } else {
+        format!(
+            "x {:.prec$}..{:.prec$}, y {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
+            u.min.x * ls,
+            u.max.x * ls,
+            u.min.y * ls,
+            u.max.y * ls,
+            u.min.z * ls,
+            u.max.z * ls
+        )
+    };
+    format!(
+        "unreachable ({}): {} point{}, {range}",
+        u.reason.name(),
+        u.count,
+        if u.count == 1 { "" } else { "s" }
+    )
+}
+
+/// Design values by name in the study's length unit to 0.1 mm: `x1 = 464.6 mm, x2 =
+/// 266.5 mm` (study variables are in the model's length unit).
+pub fn design_values(study: &Study, x: &[f64]) -> String {
+    let unit = study.base.display_units().length;
+    study
+        .variables
+        .iter()
+        .zip(x)
+        .map(|(v, x)| {
+            format!(
+                "{} = {} {}",
+                v.name,
+                fixed(*x, unit.decimals()),
+                unit.symbol()
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// An objective value with its unit, the study's length unit to the objective's power
+/// (none for a weighted sum of terms of different dimensions): `4.9513e5 mm²`.
+pub fn objective_value(study: &Study, v: f64) -> String {
+    let lsym = study.base.display_units().length.symbol();
+    let unit = match study.objective.length_dimension() {
+        Some(1) => format!(" {lsym}"),
+        Some(2) => format!(" {lsym}²"),
+        Some(3) => format!(" {lsym}³"),
+        _ => String::new(),
+    };
+    format!("{v:.4e}{unit}")
+}
+
+/// `objective ..., coverage ... %` of one evaluated design.
+fn evaluation_text(study: &Study, objective: f64, coverage: f64) -> String {
+    format!(
+        "objective {}, coverage {:.2} %",
+        objective_value(study, objective),
+        coverage * 100.0
+    )
+}
+
+/// What `pickarm optimize` prints: the zone, the design as written, the optimum, the
+/// search, the active constraints with the zone points that bind, the rounded design
+/// and every rounding candidate.
+pub fn optimization_text(
+    study: &Study,
+    report: &OptimizationReport,
+    objective_name: &str,
+) -> String {
+    use pickarm_core::design::StopReason;
+    use pickarm_core::workspace::ZoneShape;
+    let unit = study.base.display_units().length;
+    let (ls, lsym) = (unit.from_si(), unit.symbol());
+    let mut out = vec![format!(
+        "study: {} (model {}, objective {objective_name})",
+        study.file,
+        study.base.name()
+    )];
+    if let ZoneShape::Rectangle { r, z } = &study.zone.shape {
+        out.push(format!(
+            "zone: r {}..{}, z {}..{} {lsym}, check spacing {}",
+            unit.number(r[0]),
+            unit.number(r[1]),
+            unit.number(z[0]),
+            unit.number(z[1]),
+            unit.format(study.zone.spacing)
+        ));
+    }
+    out.push(format!(
+        "required coverage: {} %",
+        study.min_coverage * 100.0
+    ));
+    let i = &report.initial;
+    out.push(format!(
+        "as written: {} -> {}",
+        design_values(study, &i.x),
+        evaluation_text(study, i.objective, i.coverage)
+    ));
+    let o = &report.optimum;
+    out.push(format!(
+        "optimum: {} -> {}{}",
+        design_values(study, &o.x),
+        evaluation_text(study, o.objective, o.coverage),
+        if o.feasible {
+            ""
+        } else {
+            " (INFEASIBLE: no design the search evaluated meets the coverage; a finer [solver] grid or narrower bounds may find one)"
+        }
+    ));
+    out.push(format!(
+        "search: {} evaluations ({}^{} grid, then mesh-adaptive polling), stopped: {}, final mesh {} {lsym}",
+        report.search.evaluations,
+        report.search.grid_points,
+        report.variables.len(),
+        match report.search.stop {
+            StopReason::MeshConverged => "mesh converged",
+            StopReason::EvaluationBudget => "evaluation budget spent",
+        },
+        report
+            .search
+            .final_step
+            .iter()
+            .map(|s| format!("{s:.2e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    if report.active.is_empty() {
+        out.push("active constraints: none".into());
+    } else {
+        out.push(format!("active constraints: {}", report.active.join("; ")));
+    }
+    let rectangle = matches!(study.zone.shape, ZoneShape::Rectangle { .. });
+    for b in &report.binding {
+        out.push(format!(
+            "  binding, a neighbouring design loses: {}",
+            uncovered_text(b, rectangle, ls, lsym)
+        ));
+    }
+    if let (Some(r), Some(step)) = (&report.rounded, study.rounding_step) {
+        out.push(format!(
+            "rounded to {} {lsym}: {} -> {}{}",
+            pickarm_core::model::fixed_trimmed(step, unit.decimals()),
+            design_values(study, &r.x),
+            evaluation_text(study, r.objective, r.coverage),
+            if r.feasible {
+                ""
+            } else {
+                " (no rounded candidate meets the coverage)"
+            }
+        ));
+        for c in &report.rounding_candidates {
+            out.push(format!(
+                "  candidate {}: {}",
+                design_values(study, &c.x),
+                evaluation_text(study, c.objective, c.coverage)
+            ));
+        }
+    }
+    out.join(
+        "
+",
+    )
+}
