@@ -219,3 +219,119 @@ fn demo_includes_the_picking_task() {
     assert!((last - direct["total_time"].as_f64().unwrap()).abs() < 1e-6);
     assert!(scene["glb"].as_str().is_some_and(|g| g.len() > 1000));
 }
+
+/// One reachability verdict, fruit by fruit: a scenario's fruit file used as a zone
+/// (`workspace --zone`) lists as unreached exactly the fruit `pick` leaves for a reach
+/// reason (out of reach, approach impossible, outside the limits, not found), with the
+/// same reason; the other fruit are picked or fail a later picking stage (the straight
+/// approach, a collision). On the lift5 example arm (a prismatic lift under the 4-DOF
+/// family: closed form over the held lift, numeric search otherwise) with fixed
+/// approach vectors and cones, the radial approach and its zone name `horizontal`.
+#[test]
+fn zone_coverage_and_pick_agree_fruit_by_fruit() {
+    let dir = temp_dir("pick-coverage");
+    let model = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../pickarm-core/models/examples/lift5.toml"
+    );
+    // A 5 x 4 x 4 grid of fruit in front of the arm, numbered by row (no id column).
+    let mut csv = String::from("x,y,z\n");
+    for x in [600, 700, 800, 900, 1000] {
+        for y in [-450, -150, 150, 450] {
+            for z in [450, 750, 1050, 1350] {
+                csv.push_str(&format!("{x},{y},{z}\n"));
+            }
+        }
+    }
+    std::fs::write(dir.join("fruit.csv"), csv).unwrap();
+    let reach_reasons = [
+        "out of reach",
+        "too close",
+        "approach impossible",
+        "outside the joint limits",
+        "no IK solution found",
+    ];
+    let cases = [
+        ("[1, 0, 0]", "[1, 0, 0]", 20),
+        ("[0, 1, 0]", "[0, 1, 0]", 60),
+        ("[0.5, 0.5, -0.7]", "[0.5, 0.5, -0.7]", 30),
+        ("\"radial\"", "\"horizontal\"", 0),
+        ("\"radial\"", "\"horizontal\"", 15),
+    ];
+    let mut reached_somewhere = 0;
+    let mut unreached_somewhere = 0;
+    for (direction, approach, tolerance) in cases {
+        let zone = dir.join("zone.toml");
+        std::fs::write(
+            &zone,
+            format!(
+                "[zone]\nunit = \"mm\"\npoints = \"fruit.csv\"\napproach = {approach}\ntolerance = {tolerance}\n"
+            ),
+        )
+        .unwrap();
+        let scenario = dir.join("task.toml");
+        std::fs::write(
+            &scenario,
+            format!(
+                "name = \"lift5\"\nmodel = \"{model}\"\norder = \"given\"\n[units]\nlength = \"mm\"\nangle = \"deg\"\n\
+                 [fruits]\nfile = \"fruit.csv\"\n[approach]\ndirection = {direction}\ntolerance = {tolerance}\n\
+                 [home]\njoints = [400, 0, 30, -60, 30]\n[drop]\njoints = [400, -90, 30, -60, 30]\nevery = 0\n"
+            ),
+        )
+        .unwrap();
+        let o = pickarm(&[
+            "workspace",
+            "-m",
+            model,
+            "--zone",
+            zone.to_str().unwrap(),
+            "--samples",
+            "20000",
+            "--dexterity-cells",
+            "4",
+            "--voxel-cells",
+            "0",
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let w: Value = serde_json::from_str(&stdout(&o)).unwrap();
+        let coverage: std::collections::BTreeMap<String, String> =
+            w["coverage_detail"]["unreached_points"]
+                .as_array()
+                .map(|a| {
+                    a.iter()
+                        .map(|p| {
+                            (
+                                p["id"].as_str().unwrap().to_string(),
+                                p["reason"].as_str().unwrap().to_string(),
+                            )
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+        let p = pick_json(&[scenario.to_str().unwrap()]);
+        let picks = p["picks"].as_array().unwrap();
+        assert_eq!(picks.len(), 80);
+        let by_pick: std::collections::BTreeMap<String, String> = picks
+            .iter()
+            .filter(|f| f["picked"] == false)
+            .map(|f| {
+                (
+                    f["id"].as_str().unwrap().to_string(),
+                    f["reason"].as_str().unwrap().to_string(),
+                )
+            })
+            .filter(|(_, reason)| reach_reasons.contains(&reason.as_str()))
+            .collect();
+        assert_eq!(
+            coverage, by_pick,
+            "direction {direction}, tolerance {tolerance}: coverage vs pick"
+        );
+        let covered = w["coverage_detail"]["covered"].as_u64().unwrap() as usize;
+        assert_eq!(covered, 80 - coverage.len());
+        reached_somewhere += covered;
+        unreached_somewhere += coverage.len();
+    }
+    // The cases are not trivial: both verdicts occur.
+    assert!(reached_somewhere > 40 && unreached_somewhere > 40);
+}

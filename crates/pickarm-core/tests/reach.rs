@@ -187,3 +187,89 @@ fn coverage_ik_and_pick_requests_agree_on_every_target() {
         }
     }
 }
+
+fn lift5() -> Model {
+    load_model_file(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/examples/lift5.toml"),
+    )
+    .unwrap()
+}
+
+/// A cone on a lift arm is a continuum of solutions (every lift value, every direction
+/// of the cone): the listing holds the configurations of one direction of the scan, the
+/// least deviation with one inside the limits (16 lift samples x 4 branches at most, and
+/// the numeric answers), each checked by FK, not every sample of the continuum.
+#[test]
+fn a_cone_lists_the_configurations_of_one_direction() {
+    let model = lift5();
+    let mut data = KinematicsData::new(&model);
+    let tolerance = 20f64.to_radians();
+    for p in [
+        [-0.3, 0.0, 1.5],
+        [0.5, 0.0, 0.5],
+        [0.1, 0.0, 0.1],
+        [1.05, 0.0, 1.0],
+    ] {
+        let p = Vector3::from(p);
+        let request = IkRequest {
+            tolerance,
+            ..reach_request(&model, p, Approach::Vector(Vector3::x()), tolerance)
+        };
+        let answer = solve_ik(
+            &model,
+            &IkRequest {
+                search: IkSearch::All,
+                ..request.clone()
+            },
+        )
+        .unwrap();
+        assert!(answer.chosen.is_some(), "{p:?}");
+        assert!(
+            answer.solutions.len() <= 16 * 4 + 5,
+            "{p:?}: {}",
+            answer.solutions.len()
+        );
+        let closed: Vec<f64> = answer
+            .solutions
+            .iter()
+            .filter(|s| s.branch.is_some())
+            .map(|s| s.deviation)
+            .collect();
+        for d in &closed {
+            assert!((d - closed[0]).abs() < 1e-9, "{p:?}: deviations {closed:?}");
+        }
+        for s in &answer.solutions {
+            let pose = gripper_pose(&model, &s.joints);
+            assert!((pose.translation - p).norm() < 1e-9);
+            let a = pose.rotation.column(2).into_owned();
+            assert!(a.angle(&Vector3::x()) <= tolerance + 1e-9);
+        }
+        // The decision is the same one.
+        assert!(reaches(&model, &mut data, &request));
+    }
+}
+
+/// lift5's arm plane contains the waist axis (no lateral offset) whatever the lift, so
+/// an approach along +x to (1.0, 0.45, 1.35) m leaves it by atan(0.45 / 1.0) = 24.23 deg:
+/// beyond a 20 deg cone, proved, even where the position alone is at the edge of reach.
+#[test]
+fn an_approach_out_of_the_arm_plane_is_proved_impossible() {
+    let model = lift5();
+    let p = Vector3::new(1.0, 0.45, 1.35);
+    let tolerance = 20f64.to_radians();
+    let e = solve_ik(
+        &model,
+        &reach_request(&model, p, Approach::Vector(Vector3::x()), tolerance),
+    )
+    .unwrap_err();
+    let expected = (0.45f64 / 1.0).atan().to_degrees();
+    assert!(
+        matches!(
+            &e,
+            pickarm_core::kinematics::ik::IkError::ApproachImpossible { proven: true, .. }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains(&format!("{expected:.2} deg")), "{e}");
+    assert_eq!(e.unreached(), Some(Unreached::ApproachImpossible));
+}

@@ -23,11 +23,13 @@ const PATH: RGBColor = RGBColor(40, 90, 200);
 /// filled disc in its crop's colour (the scenario's, which replaces the one here), a
 /// fruit not picked a cross in the colour of its reason (the language of every figure,
 /// the time lapse and the 3-D view: disc = picked or reached, cross = not).
-const OUTCOMES: [(&str, RGBColor); 7] = [
+const OUTCOMES: [(&str, RGBColor); 9] = [
     ("picked", PICKED),
     ("out of reach", RGBColor(66, 66, 66)),
+    ("too close", RGBColor(66, 66, 66)),
     ("no IK solution found", RGBColor(120, 144, 156)),
     ("approach impossible", RGBColor(230, 130, 0)),
+    ("straight approach impossible", RGBColor(150, 90, 40)),
     ("outside the joint limits", RGBColor(140, 60, 170)),
     ("collision", RGBColor(210, 30, 40)),
     ("not covered by any platform stop", RGBColor(60, 160, 220)),

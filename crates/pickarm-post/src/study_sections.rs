@@ -235,12 +235,9 @@ pub(super) fn workspace_section(
             )));
             if !c.uncovered.is_empty() {
                 let rectangle = matches!(z.shape, ZoneShape::Rectangle { .. });
-                blocks.push(Block::List(
-                    c.uncovered
-                        .iter()
-                        .map(|u| crate::text::uncovered_text(u, rectangle, ls, lsym))
-                        .collect(),
-                ));
+                blocks.push(Block::List(crate::text::uncovered_lines(
+                    &c, rectangle, ls, lsym,
+                )));
             }
             summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
         }

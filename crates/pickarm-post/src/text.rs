@@ -18,6 +18,17 @@ pub fn uncovered_text(
     ls: f64,
     lsym: &str,
 ) -> String {
+    uncovered_line(u, "", rectangle, ls, lsym)
+}
+
+/// [`uncovered_text`] with the points' ids (`names`, empty for none) after their count.
+fn uncovered_line(
+    u: &pickarm_core::workspace::UncoveredPart,
+    names: &str,
+    rectangle: bool,
+    ls: f64,
+    lsym: &str,
+) -> String {
     let prec = length_decimals(ls);
     let range = if !rectangle && u.count == 1 {
         format!(
@@ -52,11 +63,48 @@ pub fn uncovered_text(
         )
     };
     format!(
-        "unreachable ({}): {} point{}, {range}",
+        "unreachable ({}): {} point{}{}, {range}",
         u.reason.name(),
         u.count,
-        if u.count == 1 { "" } else { "s" }
+        if u.count == 1 { "" } else { "s" },
+        if names.is_empty() {
+            String::new()
+        } else {
+            format!(" ({names})")
+        }
     )
+}
+
+/// Ids listed by name before the rest is counted: a line stays readable for a zone of
+/// thousands of fruit.
+const LISTED_IDS: usize = 12;
+
+/// The uncovered parts of a coverage, one line per reason ([`uncovered_text`]); for a zone
+/// of listed points (a fruit file) each line names the unreached ids, so a reader can
+/// find them in the file and in `pick`'s list.
+pub fn uncovered_lines(
+    c: &pickarm_core::workspace::CoverageReport,
+    rectangle: bool,
+    ls: f64,
+    lsym: &str,
+) -> Vec<String> {
+    c.uncovered
+        .iter()
+        .map(|u| {
+            let ids: Vec<&str> = c
+                .unreached_points
+                .iter()
+                .filter(|p| p.reason == u.reason)
+                .map(|p| p.id.as_str())
+                .collect();
+            let more = ids.len().saturating_sub(LISTED_IDS);
+            let mut names = ids[..ids.len().min(LISTED_IDS)].join(", ");
+            if more > 0 {
+                names.push_str(&format!(" and {more} more"));
+            }
+            uncovered_line(u, &names, rectangle, ls, lsym)
+        })
+        .collect()
 }
 
 /// Design values by name in the study's length unit to 0.1 mm: `x1 = 464.6 mm, x2 =

@@ -912,16 +912,14 @@ impl PyModel {
     }
 }
 
-/// `"horizontal"`, `"any"` or a 3-vector.
+/// `"horizontal"` (or `"radial"`), `"any"` or a 3-vector.
 fn approach_arg(py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<Approach> {
     if let Ok(s) = a.extract::<String>() {
-        return match s.as_str() {
-            "horizontal" => Ok(Approach::Horizontal),
-            "any" => Ok(Approach::Any),
-            other => Err(value_error(format!(
-                "approach: expected \"horizontal\", \"any\" or a 3-vector, got {other:?}"
-            ))),
-        };
+        return Approach::named(&s).ok_or_else(|| {
+            value_error(format!(
+                "approach: expected \"horizontal\" (or \"radial\"), \"any\" or a 3-vector, got {s:?}"
+            ))
+        });
     }
     let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
     match pickarm_core::spatial::unit_direction(&v) {

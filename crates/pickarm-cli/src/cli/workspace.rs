@@ -246,22 +246,24 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
 
 /// Prints a coverage report.
 pub fn print_coverage(c: &CoverageReport, ls: f64, lsym: &str, rectangle: bool) {
+    // Listed points have no grid: their spacing is 0 and is not printed.
+    let spacing = if c.spacing > 0.0 {
+        format!(", spacing {:.2} {lsym}", c.spacing * ls)
+    } else {
+        String::new()
+    };
     println!(
-        "coverage: {:.2} % ({} of {} check points, spacing {:.2} {lsym}, {})",
+        "coverage: {:.2} % ({} of {} check points{spacing}, {})",
         c.fraction * 100.0,
         c.covered,
         c.points,
-        c.spacing * ls,
         if c.analytic {
             "closed-form IK"
         } else {
             "numeric IK"
         }
     );
-    for u in &c.uncovered {
-        println!(
-            "  {}",
-            crate::post::text::uncovered_text(u, rectangle, ls, lsym)
-        );
+    for line in crate::post::text::uncovered_lines(c, rectangle, ls, lsym) {
+        println!("  {line}");
     }
 }

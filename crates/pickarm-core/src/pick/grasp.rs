@@ -41,11 +41,17 @@ pub struct GraspOption {
 /// Why a fruit is not picked.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Unpicked {
-    /// No IK solution reaches the grasp point.
+    /// No IK solution reaches the grasp point (proved: beyond the reach bound).
     OutOfReach(String),
-    /// The grasp is reachable but not with the approach (outside the tolerance cone), or
-    /// the straight approach cannot be followed.
+    /// Proved unreachable from inside: closer than the folded arm reaches.
+    TooClose(String),
+    /// The grasp is reachable but not with the approach (outside the tolerance cone): the
+    /// zone coverage's verdict of the same point.
     ApproachImpossible(String),
+    /// The grasp is reachable with the approach, but the straight line from the pre-grasp
+    /// point cannot be followed (it leaves the workspace or the joint ranges, or needs a
+    /// jump): a picking verdict beyond reachability.
+    StraightApproach(String),
     /// Every solution has a joint outside its range.
     OutsideLimits(String),
     /// Every solution within the limits touches an obstacle (the first one named).
@@ -62,12 +68,16 @@ pub enum Unpicked {
 }
 
 impl Unpicked {
-    /// The reason, as reported: `out of reach`, `approach impossible`, `outside the joint
-    /// limits`, `collision with ...`, `not covered by any platform stop`.
+    /// The reason, as reported (the reach verdicts are coverage's, `Unreached::name`):
+    /// `out of reach`, `too close`, `approach impossible`, `straight approach
+    /// impossible`, `outside the joint limits`, `collision with ...`, `not covered by any
+    /// platform stop`, `no IK solution found`.
     pub fn reason(&self) -> String {
         match self {
             Self::OutOfReach(_) => "out of reach".into(),
+            Self::TooClose(_) => "too close".into(),
             Self::ApproachImpossible(_) => "approach impossible".into(),
+            Self::StraightApproach(_) => "straight approach impossible".into(),
             Self::OutsideLimits(_) => "outside the joint limits".into(),
             Self::Collision { with, .. } => format!("collision with {with}"),
             Self::NotCovered => "not covered by any platform stop".into(),
@@ -78,7 +88,9 @@ impl Unpicked {
     pub fn detail(&self) -> String {
         match self {
             Self::OutOfReach(d)
+            | Self::TooClose(d)
             | Self::ApproachImpossible(d)
+            | Self::StraightApproach(d)
             | Self::OutsideLimits(d)
             | Self::NotFound(d) => d.clone(),
             Self::Collision { with, during } => format!("the arm touches {with} {during}"),
@@ -90,10 +102,10 @@ impl Unpicked {
     pub(crate) fn stage(&self) -> u8 {
         match self {
             Self::NotCovered => 0,
-            Self::OutOfReach(_) | Self::NotFound(_) => 1,
+            Self::OutOfReach(_) | Self::TooClose(_) | Self::NotFound(_) => 1,
             Self::ApproachImpossible(_) => 2,
             Self::OutsideLimits(_) => 3,
-            Self::Collision { .. } => 4,
+            Self::Collision { .. } | Self::StraightApproach(_) => 4,
         }
     }
 }
@@ -128,9 +140,15 @@ pub fn grasp_request(task: &PickTask, position: V3, approach: Option<V3>) -> IkR
 
 /// A failed reachability decision as the reason a fruit is not picked.
 fn unpicked(model: &Model, e: &IkError) -> Unpicked {
-    let detail = crate::kinematics::describe_ik_error(model, e);
+    let full = crate::kinematics::describe_ik_error(model, e);
+    // The reason is reported beside its detail: the detail does not repeat it.
+    let detail = ["approach impossible: ", "outside the joint limits: "]
+        .iter()
+        .find_map(|label| full.strip_prefix(label))
+        .map_or_else(|| full.clone(), str::to_string);
     match e.unreached() {
-        Some(Unreached::OutOfReach | Unreached::TooClose) => Unpicked::OutOfReach(detail),
+        Some(Unreached::OutOfReach) => Unpicked::OutOfReach(detail),
+        Some(Unreached::TooClose) => Unpicked::TooClose(detail),
         Some(Unreached::ApproachImpossible) => Unpicked::ApproachImpossible(detail),
         Some(Unreached::JointLimit) => Unpicked::OutsideLimits(detail),
         Some(Unreached::NotFound) | None => Unpicked::NotFound(detail),
@@ -261,7 +279,7 @@ fn approach_line(
     )
     .map_err(|e| {
         let before = |at: f64| s.length_unit.format(at * s.pre_grasp);
-        Unpicked::ApproachImpossible(match e {
+        Unpicked::StraightApproach(match e {
             LineError::Unreachable { at } => format!(
                 "the straight approach leaves the workspace {} before the fruit",
                 before(at)
@@ -280,7 +298,7 @@ fn approach_line(
             .zip(joints)
             .all(|(j, &v)| j.within_limits(v))
         {
-            return Err(Unpicked::ApproachImpossible(format!(
+            return Err(Unpicked::StraightApproach(format!(
                 "the straight approach leaves the joint ranges {} before the fruit",
                 s.length_unit
                     .format(k as f64 * s.pre_grasp / (back.joints.len() - 1).max(1) as f64)

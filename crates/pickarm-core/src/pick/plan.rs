@@ -203,7 +203,9 @@ pub(crate) fn feasibility(
                 }
                 let reason = best.expect("at least one stop");
                 Feasibility::No(match reason {
-                    Unpicked::OutOfReach(_) if platform => Unpicked::NotCovered,
+                    Unpicked::OutOfReach(_) | Unpicked::TooClose(_) if platform => {
+                        Unpicked::NotCovered
+                    }
                     other => other,
                 })
             },

@@ -525,12 +525,15 @@ pub fn parse_scenario_str(
     let approach = match ap.and_then(|a| a.direction.as_ref()) {
         None => ApproachDirection::Radial,
         Some(d) => match d.get_ref() {
-            DirectionSpec::Named(n) if n == "radial" => ApproachDirection::Radial,
+            // "horizontal" is a zone file's word for the same approach.
+            DirectionSpec::Named(n) if n == "radial" || n == "horizontal" => {
+                ApproachDirection::Radial
+            }
             DirectionSpec::Named(n) => {
                 return Err(loc.at(
                     d.span(),
                     format!(
-                        "unknown approach direction `{n}` (expected \"radial\" or [ax, ay, az])"
+                        "unknown approach direction `{n}` (expected \"radial\" (or \"horizontal\") or [ax, ay, az])"
                     ),
                 ));
             }

@@ -33,6 +33,17 @@ pub struct UncoveredPart {
     pub max: Vector3<f64>,
 }
 
+/// A listed zone point the arm does not reach.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnreachedPoint {
+    /// The point's id (its `id` cell or data row number).
+    pub id: String,
+    /// World position (m).
+    pub position: Vector3<f64>,
+    /// Why.
+    pub reason: UnreachableReason,
+}
+
 /// The coverage of a zone.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoverageReport {
@@ -46,6 +57,9 @@ pub struct CoverageReport {
     pub uncovered: Vec<UncoveredPart>,
     /// Every unreachable check point with its reason.
     pub failures: Vec<(CheckPoint, UnreachableReason)>,
+    /// For a zone of listed points, each unreached point by id, in file order (a
+    /// fruit file's ids, so coverage and `pick` can be compared fruit by fruit).
+    pub unreached_points: Vec<UnreachedPoint>,
     /// Grid step of the check (m; 0 for listed points).
     pub spacing: f64,
     /// Whether the closed form decided (exact per point) or the numeric IK.
@@ -161,6 +175,21 @@ pub fn compute_coverage(model: &Model, zone: &Zone) -> CoverageReport {
         }
     }
     uncovered.sort_by(|a, b| b.count.cmp(&a.count).then(a.reason.cmp(&b.reason)));
+    let unreached_points = match &zone.shape {
+        ZoneShape::Points(listed) => listed
+            .iter()
+            .zip(&results)
+            .filter_map(|(p, r)| match r {
+                Reachability::Unreachable(reason) => Some(UnreachedPoint {
+                    id: p.id.clone(),
+                    position: p.position,
+                    reason: *reason,
+                }),
+                _ => None,
+            })
+            .collect(),
+        _ => Vec::new(),
+    };
     let covered = points.len() - failures.len();
     CoverageReport {
         points: points.len(),
@@ -172,6 +201,7 @@ pub fn compute_coverage(model: &Model, zone: &Zone) -> CoverageReport {
         },
         uncovered,
         failures,
+        unreached_points,
         spacing: if matches!(zone.shape, ZoneShape::Points(_)) {
             0.0
         } else {

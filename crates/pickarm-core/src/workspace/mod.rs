@@ -36,7 +36,7 @@ mod sequence;
 mod zone;
 
 pub use coverage::{
-    CheckPoint, CoverageReport, UncoveredPart, compute_coverage, coverage_fraction,
+    CheckPoint, CoverageReport, UncoveredPart, UnreachedPoint, compute_coverage, coverage_fraction,
     zone_check_points, zone_requirement,
 };
 pub use dexterity::{DexterityMap, DexterityOptions, compute_dexterity};
@@ -48,8 +48,8 @@ pub use reach::{
 };
 pub use sample::{
     BoundingBox, CoverageSummary, DexteritySummary, EstimateReport, UncoveredSummary,
-    WorkspaceEstimates, WorkspaceMap, WorkspaceOptions, WorkspaceReport, compute_workspace,
-    compute_workspace_with_progress, point_cloud,
+    UnreachedPointSummary, WorkspaceEstimates, WorkspaceMap, WorkspaceOptions, WorkspaceReport,
+    compute_workspace, compute_workspace_with_progress, point_cloud,
 };
 pub use section::{SectionFrame, SectionKind};
 pub use sequence::JointSampler;

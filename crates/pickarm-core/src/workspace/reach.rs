@@ -25,29 +25,38 @@ pub enum Approach {
     Vector(Vector3<f64>),
 }
 
+impl Approach {
+    /// The approach of a name: `horizontal` (or `radial`, a scenario's word for it) and
+    /// `any`; one list for zone files, the CLI and Python.
+    pub fn named(name: &str) -> Option<Self> {
+        match name {
+            "horizontal" | "radial" => Some(Self::Horizontal),
+            "any" => Some(Self::Any),
+            _ => None,
+        }
+    }
+}
+
 impl std::str::FromStr for Approach {
     type Err = String;
 
-    /// `horizontal`, `any`, or `ax,ay,az` (a direction of non-zero length).
+    /// `horizontal` (or `radial`), `any`, or `ax,ay,az` (a direction of non-zero length).
     fn from_str(text: &str) -> Result<Self, String> {
-        match text.trim() {
-            "horizontal" => Ok(Self::Horizontal),
-            "any" => Ok(Self::Any),
-            t => {
-                let parts: Vec<&str> = t.split(',').map(str::trim).collect();
-                let values: Result<Vec<f64>, _> = parts.iter().map(|p| p.parse::<f64>()).collect();
-                match values {
-                    Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
-                        let v = Vector3::new(v[0], v[1], v[2]);
-                        crate::spatial::unit_direction(&v)
-                            .map(Self::Vector)
-                            .ok_or_else(|| format!("`{t}` has no direction (zero length)"))
-                    }
-                    _ => Err(format!(
-                        "expected `horizontal`, `any` or three finite numbers `ax,ay,az`, got `{t}`"
-                    )),
-                }
+        let t = text.trim();
+        if let Some(a) = Self::named(t) {
+            return Ok(a);
+        }
+        let values: Result<Vec<f64>, _> = t.split(',').map(|p| p.trim().parse::<f64>()).collect();
+        match values {
+            Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
+                let v = Vector3::new(v[0], v[1], v[2]);
+                crate::spatial::unit_direction(&v)
+                    .map(Self::Vector)
+                    .ok_or_else(|| format!("`{t}` has no direction (zero length)"))
             }
+            _ => Err(format!(
+                "expected `horizontal` (or `radial`), `any` or three finite numbers `ax,ay,az`, got `{t}`"
+            )),
         }
     }
 }

@@ -413,6 +413,20 @@ pub struct CoverageSummary {
     pub analytic: bool,
     /// The unreached points, one entry per reason, by decreasing count.
     pub uncovered: Vec<UncoveredSummary>,
+    /// A listed zone's unreached points by id, in file order (absent for grids).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unreached_points: Vec<UnreachedPointSummary>,
+}
+
+/// One unreached listed point in report form (SI).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct UnreachedPointSummary {
+    /// The point's id.
+    pub id: String,
+    /// World position (m).
+    pub position: [f64; 3],
+    /// Why (`out of reach`, `approach impossible`, ...).
+    pub reason: &'static str,
 }
 
 impl From<&CoverageReport> for CoverageSummary {
@@ -432,6 +446,15 @@ impl From<&CoverageReport> for CoverageSummary {
                     count: u.count,
                     min: v(&u.min),
                     max: v(&u.max),
+                })
+                .collect(),
+            unreached_points: c
+                .unreached_points
+                .iter()
+                .map(|u| UnreachedPointSummary {
+                    id: u.id.clone(),
+                    position: v(&u.position),
+                    reason: u.reason.name(),
                 })
                 .collect(),
         }

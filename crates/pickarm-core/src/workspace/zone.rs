@@ -6,7 +6,7 @@
 //! rectangle = { r = [450, 650], z = [200, 900] }  # gripper centre: r from the waist axis, z height
 //! # or: box = { min = [x, y, z], max = [x, y, z] } (world coordinates)
 //! # or: points = "fruit.csv"  (columns x,y,z and optional ax,ay,az; relative to this file)
-//! approach = "horizontal"     # "horizontal" | "any" | [ax, ay, az]
+//! approach = "horizontal"     # "horizontal" (or "radial") | "any" | [ax, ay, az]
 //! tolerance = 0               # degrees allowed off the approach
 //! unit = "mm"                 # optional: length unit of this table (default: the model's)
 //! spacing = 5                 # optional: grid step of the coverage check (length unit)
@@ -43,8 +43,11 @@ pub enum ZoneShape {
 }
 
 /// One listed zone point.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ZonePoint {
+    /// The point's name: its `id` cell, else its data row's number (`1`, `2`, ...), as a
+    /// picking scenario names the fruit of the same file.
+    pub id: String,
     /// World position of the gripper centre (m).
     pub position: Vector3<f64>,
     /// This point's approach (world), overriding the zone's.
@@ -340,16 +343,17 @@ pub(crate) fn compile_zone(
     let approach = match &z.approach {
         None => Approach::Horizontal,
         Some(a) => match a.get_ref() {
-            ApproachSpec::Name(n) if n == "horizontal" => Approach::Horizontal,
-            ApproachSpec::Name(n) if n == "any" => Approach::Any,
-            ApproachSpec::Name(n) => {
-                return Err(at(
-                    a.span(),
-                    format!(
-                        "unknown approach `{n}` (expected \"horizontal\", \"any\" or [ax, ay, az])"
-                    ),
-                ));
-            }
+            ApproachSpec::Name(n) => match Approach::named(n) {
+                Some(a) => a,
+                None => {
+                    return Err(at(
+                        a.span(),
+                        format!(
+                            "unknown approach `{n}` (expected \"horizontal\" (or \"radial\"), \"any\" or [ax, ay, az])"
+                        ),
+                    ));
+                }
+            },
             ApproachSpec::Vector(v) => {
                 // A direction however large or small its components ([1e200, 0, 0]).
                 match crate::spatial::unit_direction(&Vector3::from(*v)) {
@@ -444,7 +448,7 @@ const POINT_COLUMNS: crate::csv_header::Columns<'static> = crate::csv_header::Co
 
 /// Parses `x,y,z[,ax,ay,az]` lines (optional header naming the columns, in any order;
 /// `#` comments; a leading byte-order mark is skipped). An `id` column (a picking
-/// scenario's fruit file is a zone file too) is read and not used.
+/// scenario's fruit file is a zone file too) names the points in the coverage report.
 fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, WorkspaceError> {
     use crate::csv_header::{cells, check_header, strip_bom};
     let text = strip_bom(text);
@@ -500,8 +504,10 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
             }
         };
         let mut v = std::collections::HashMap::new();
+        let mut id = None;
         for (name, f) in names.iter().zip(&fields) {
             if *name == "id" {
+                id = Some(f.text.to_string());
                 continue;
             }
             let at = start + f.offset;
@@ -545,7 +551,12 @@ fn parse_points_csv(text: &str, file: &str, ls: f64) -> Result<Vec<ZonePoint>, W
             }
             _ => None,
         };
-        out.push(ZonePoint { position, approach });
+        let id = id.unwrap_or_else(|| (out.len() + 1).to_string());
+        out.push(ZonePoint {
+            id,
+            position,
+            approach,
+        });
     }
     if out.is_empty() {
         return Err(located(file, text, 0, "points file has no points"));

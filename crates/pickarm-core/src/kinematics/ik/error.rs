@@ -191,15 +191,16 @@ pub enum Unreached {
 }
 
 impl Unreached {
-    /// Short name for reports (`out of reach`, `too close`, `joint limit`, `approach
-    /// impossible`, `not found`).
+    /// Short name for reports, the words picking reports for the same verdict (`out of
+    /// reach`, `too close`, `outside the joint limits`, `approach impossible`, `no IK
+    /// solution found`).
     pub fn name(self) -> &'static str {
         match self {
             Self::OutOfReach => "out of reach",
             Self::TooClose => "too close",
-            Self::JointLimit => "joint limit",
+            Self::JointLimit => "outside the joint limits",
             Self::ApproachImpossible => "approach impossible",
-            Self::NotFound => "not found",
+            Self::NotFound => "no IK solution found",
         }
     }
 }

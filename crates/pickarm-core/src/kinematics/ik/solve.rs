@@ -481,7 +481,7 @@ fn decide(
     let sampled = !matches!(coverage, Coverage::Complete(_));
     if !found.any_within && sampled && request.method != IkMethod::Analytic {
         // The closed forms' answers outside the limits seed the numeric search.
-        let seeds: Vec<Vec<f64>> = found.raw_seeds.clone();
+        let seeds = numeric_seeds(model, &found.raw_seeds);
         stats = found.numeric(
             &goal,
             true,
@@ -542,6 +542,38 @@ fn decide(
     })
 }
 
+/// The scan group of the numeric search's answers (kept beside any closed-form group).
+const NUMERIC_GROUP: usize = usize::MAX;
+
+/// At most this many closed-form answers outside the limits seed the numeric search.
+const MAX_CLOSED_FORM_SEEDS: usize = 32;
+
+/// The seeds of the numeric search from the closed forms' answers outside the limits:
+/// those nearest the ranges first (least total excess; ties in the order found), at most
+/// [`MAX_CLOSED_FORM_SEEDS`]. A sampled scan of a lift arm's cone yields thousands, each
+/// a Levenberg-Marquardt run; the nearest slide into the ranges soonest.
+fn numeric_seeds(model: &Model, raw: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let excess = |q: &[f64]| -> f64 {
+        model
+            .joints()
+            .iter()
+            .zip(q)
+            .map(|(j, &v)| j.limit_excess(v).abs())
+            .sum()
+    };
+    let mut order: Vec<(f64, usize)> = raw
+        .iter()
+        .enumerate()
+        .map(|(i, q)| (excess(q), i))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    order
+        .into_iter()
+        .take(MAX_CLOSED_FORM_SEEDS)
+        .map(|(_, i)| raw[i].clone())
+        .collect()
+}
+
 /// Verifies candidates as the closed forms and the numeric search produce them and
 /// keeps each distinct configuration once.
 struct Collector<'m, 'd, 'r> {
@@ -551,6 +583,11 @@ struct Collector<'m, 'd, 'r> {
     goal: Goal,
     first: bool,
     candidates: Vec<IkCandidate>,
+    /// The approach direction (closed-form scan group) of each candidate;
+    /// [`NUMERIC_GROUP`] for the numeric search's answers.
+    groups: Vec<usize>,
+    /// The closed-form scan group being pushed (counted by `end_direction`).
+    direction: usize,
     /// Verified answers outside the limits, as found (numeric seeds).
     raw_seeds: Vec<Vec<f64>>,
     rejected: usize,
@@ -572,6 +609,8 @@ impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
             goal: *goal,
             first: request.search == IkSearch::First,
             candidates: Vec::new(),
+            groups: Vec::new(),
+            direction: 0,
             raw_seeds: Vec::new(),
             rejected: 0,
             any_within: false,
@@ -580,9 +619,28 @@ impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
     }
 
     /// Adds a verified solution (its representative nearest the start) unless its
-    /// configuration is listed already.
-    fn add(&mut self, joints: Vec<f64>, raw: &RawInfo, check: GoalCheck) {
+    /// configuration is listed already. Of a sampled closed-form scan (a cone's
+    /// directions, in order of deviation) only one direction's answers are kept: the
+    /// first with an answer inside the limits, or without one the first with any, so a
+    /// cone lists the configurations at its least feasible deviation, not every sample
+    /// of a continuum (thousands on a lift arm).
+    fn add(&mut self, joints: Vec<f64>, raw: &RawInfo, check: GoalCheck, group: usize) {
         let joints = representative(self.model, &joints, &self.request.from);
+        let violations = limit_violations(self.model, &joints);
+        let within_limits = violations.is_empty();
+        if group != NUMERIC_GROUP {
+            let earlier = |g: usize| g != NUMERIC_GROUP && g < group;
+            if self.groups.iter().any(|&g| earlier(g)) {
+                if !within_limits {
+                    return;
+                }
+                // The first direction with an answer inside the limits: the earlier
+                // directions' answers (all outside them) give way.
+                let mut keep = self.groups.iter().map(|&g| !earlier(g));
+                self.candidates.retain(|_| keep.next().unwrap_or(true));
+                self.groups.retain(|&g| !earlier(g));
+            }
+        }
         if self
             .candidates
             .iter()
@@ -590,9 +648,8 @@ impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
         {
             return;
         }
-        let violations = limit_violations(self.model, &joints);
-        let within_limits = violations.is_empty();
         self.any_within |= within_limits;
+        self.groups.push(group);
         self.candidates.push(IkCandidate {
             joints,
             branch: raw.branch,
@@ -648,7 +705,7 @@ impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
                 orientation_error: f.orientation_error,
                 deviation: f.deviation,
             };
-            self.add(f.joints, &RawInfo::NUMERIC, check);
+            self.add(f.joints, &RawInfo::NUMERIC, check, NUMERIC_GROUP);
         }
         stats
     }
@@ -682,7 +739,7 @@ impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
                 .zip(&q)
                 .all(|(j, v)| j.within_limits(*v))
         {
-            self.add(q, &RawInfo::NUMERIC, check);
+            self.add(q, &RawInfo::NUMERIC, check, NUMERIC_GROUP);
         }
     }
 
@@ -770,6 +827,23 @@ impl<'m, 'd, 'r> Collector<'m, 'd, 'r> {
             if !probe.candidates.is_empty() {
                 return Err(IkError::OnlyOutsideLimits {
                     detail: "the position is reachable only with a joint outside its range, and not with the approach".into(),
+                });
+            }
+            // No arm plane through the target comes within the cone: proved whatever
+            // the position alone does (here the search did not reach it either).
+            if let Coverage::Complete(Some(IkError::ApproachOutOfPlane { deviation })) = coverage {
+                let cone = self.goal.cone();
+                let beyond = if cone > 0.0 {
+                    format!(", beyond the {:.2} deg tolerance", cone.to_degrees())
+                } else {
+                    String::new()
+                };
+                return Err(IkError::ApproachImpossible {
+                    detail: format!(
+                        "the requested approach is {:.2} deg out of the arm's vertical plane through the target{beyond} (this arm approaches only within that plane); the position alone was not reached either",
+                        deviation.to_degrees()
+                    ),
+                    proven: true,
                 });
             }
         }
@@ -917,11 +991,12 @@ impl Sink for Collector<'_, '_, '_> {
             singular: raw.singular,
             redundant: raw.redundant,
         };
-        self.add(q, &info, check);
+        self.add(q, &info, check, self.direction);
         self.first && self.any_within
     }
 
     fn end_direction(&mut self) -> bool {
+        self.direction += 1;
         self.any_within
     }
 }
