@@ -81,7 +81,7 @@ impl Kronecker {
 
 /// The positive root of `x^(d+1) = x + 1` by Newton's method (`phi_1` is the golden
 /// ratio, `phi_2` the plastic number).
-fn plastic_root(d: usize) -> f64 {
+pub(crate) fn plastic_root(d: usize) -> f64 {
     let p = (d + 1) as i32;
     let mut x: f64 = 2.0;
     for _ in 0..60 {

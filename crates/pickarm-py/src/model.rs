@@ -259,14 +259,10 @@ impl PyModel {
         if let Err(IkError::ZeroApproach) = &result {
             return Err(value_error("approach: the vector has zero length"));
         }
-        if let Err(
-            e @ (IkError::WrongJointCount { .. }
-            | IkError::NotInFamily { .. }
-            | IkError::BadRequest { .. }
-            | IkError::BadTarget { .. }),
-        ) = &result
-        {
-            return Err(value_error(e.to_string()));
+        if let Err(e) = &result {
+            if e.is_request_error() {
+                return Err(value_error(e.to_string()));
+            }
         }
         Ok((result, report))
     }

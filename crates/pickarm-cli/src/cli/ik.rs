@@ -104,14 +104,10 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
     if let Err(IkError::ZeroApproach) = &result {
         bail!("--approach: the vector has zero length");
     }
-    if let Err(
-        e @ (IkError::WrongJointCount { .. }
-        | IkError::NotInFamily { .. }
-        | IkError::BadRequest { .. }
-        | IkError::BadTarget { .. }),
-    ) = &result
-    {
-        bail!(e.clone());
+    if let Err(e) = &result {
+        if e.is_request_error() {
+            bail!(e.clone());
+        }
     }
     if args.json {
         let report = ik_report(&model, &request, &result);

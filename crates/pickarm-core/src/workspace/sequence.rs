@@ -60,7 +60,7 @@ impl JointSampler {
             lower.push(lo);
             width.push(hi - lo);
         }
-        let phi = plastic_root(n);
+        let phi = crate::rng::plastic_root(n);
         let mut step = Vec::with_capacity(n);
         let mut a = 1.0;
         for _ in 0..n {
@@ -129,26 +129,14 @@ impl JointSampler {
     }
 }
 
-/// The positive root of `x^(d+1) = x + 1` (golden ratio for d = 1, plastic number for d = 2).
-fn plastic_root(d: usize) -> f64 {
-    let p = (d + 1) as i32;
-    let mut x: f64 = 2.0;
-    for _ in 0..60 {
-        let f = x.powi(p) - x - 1.0;
-        let df = f64::from(p) * x.powi(p - 1) - 1.0;
-        x -= f / df;
-    }
-    x
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn roots_are_golden_and_plastic() {
-        assert!((plastic_root(1) - 1.618_033_988_749_895).abs() < 1e-14);
-        assert!((plastic_root(2) - 1.324_717_957_244_746).abs() < 1e-14);
+        assert!((crate::rng::plastic_root(1) - 1.618_033_988_749_895).abs() < 1e-14);
+        assert!((crate::rng::plastic_root(2) - 1.324_717_957_244_746).abs() < 1e-14);
     }
 
     #[test]

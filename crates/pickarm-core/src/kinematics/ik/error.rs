@@ -133,6 +133,19 @@ pub enum IkError {
 }
 
 impl IkError {
+    /// Whether the request itself is wrong (joint count, family, options, target
+    /// values), not the target unreached: front ends report it as a usage error.
+    pub fn is_request_error(&self) -> bool {
+        matches!(
+            self,
+            Self::ZeroApproach
+                | Self::WrongJointCount { .. }
+                | Self::NotInFamily { .. }
+                | Self::BadRequest { .. }
+                | Self::BadTarget { .. }
+        )
+    }
+
     /// Whether the target is proved out of reach with its approach (as opposed to the
     /// search not finding a solution, or the request being malformed): what
     /// `"reachable": false` means.
