@@ -273,3 +273,79 @@ fn an_approach_out_of_the_arm_plane_is_proved_impossible() {
     assert!(e.to_string().contains(&format!("{expected:.2} deg")), "{e}");
     assert_eq!(e.unreached(), Some(Unreached::ApproachImpossible));
 }
+
+/// Zone coverage point by point against `fixtures/zone_scan.json` (written by
+/// `tools/fixtures/zone_scan.py`: numpy D-H FK, 400,000 seeded joint samples and a
+/// damped Gauss-Newton search from the nearest, nothing of pickarm's): lift5, apple5 and
+/// offset5 (a 5R arm with a shoulder offset, numeric IK only) with fixed approach
+/// vectors, cones and the radial approach over a grid and seeded boxes of points. Every
+/// point the scan labels is unreached by coverage exactly when the scan found no
+/// configuration.
+#[test]
+fn zone_coverage_equals_an_independent_scan_point_by_point() {
+    let text = std::fs::read_to_string(fixtures().join("zone_scan.json")).unwrap();
+    let fx: Value = serde_json::from_str(&text).unwrap();
+    let dir = crate::common::TempDir::new("zone-scan");
+    let mut compared = 0;
+    for case in fx["cases"].as_array().unwrap() {
+        let model_path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../..")
+            .join(case["model"].as_str().unwrap());
+        let model = load_model_file(&model_path).unwrap();
+        let mut csv = String::from("x,y,z\n");
+        for p in case["points_mm"].as_array().unwrap() {
+            let p: Vec<f64> = p
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            csv.push_str(&format!("{},{},{}\n", p[0], p[1], p[2]));
+        }
+        dir.write("points.csv", &csv);
+        let approach = match &case["approach"] {
+            Value::String(s) if s == "radial" => "\"horizontal\"".to_string(),
+            v => v.to_string(),
+        };
+        let zone = pickarm_core::workspace::parse_zone_str(
+            &format!(
+                "[zone]\nunit = \"mm\"\npoints = \"points.csv\"\napproach = {approach}\ntolerance = {}\n",
+                case["tolerance_deg"]
+            ),
+            "zone.toml",
+            pickarm_core::model::LengthUnit::Millimetre,
+            Some(dir.path()),
+        )
+        .unwrap();
+        let coverage = pickarm_core::workspace::compute_coverage(&model, &zone);
+        let unreached: std::collections::BTreeSet<usize> = coverage
+            .unreached_points
+            .iter()
+            .map(|u| u.id.parse().unwrap())
+            .collect();
+        let mut differ = Vec::new();
+        for (k, label) in case["labels"].as_array().unwrap().iter().enumerate() {
+            let id = k + 1;
+            match label.as_str().unwrap() {
+                "reachable" if unreached.contains(&id) => {
+                    differ.push(format!("{id}: scan reaches it"))
+                }
+                "unreachable" if !unreached.contains(&id) => {
+                    differ.push(format!("{id}: scan does not"))
+                }
+                "ambiguous" => continue,
+                _ => {}
+            }
+            compared += 1;
+        }
+        assert!(
+            differ.is_empty(),
+            "{} {} {} {} deg: {differ:?}",
+            case["arm"],
+            case["points_kind"],
+            case["approach"],
+            case["tolerance_deg"]
+        );
+    }
+    assert!(compared >= 900, "{compared}");
+}
