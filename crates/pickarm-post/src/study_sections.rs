@@ -150,30 +150,39 @@ pub(super) fn workspace_section(
 ) -> Result<WorkspaceOutput> {
     use super::workspace_plots::section_figures;
     use pickarm_core::workspace::{
-        Approach, DexterityOptions, WorkspaceOptions, ZoneShape, compute_coverage,
-        compute_dexterity, compute_workspace, zone_requirement,
+        Approach, ApproachRequirement, WorkspaceOptions, WorkspaceRequest, ZoneShape,
+        analyze_workspace,
     };
     let (ls, lsym) = (
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
     );
     let zone = study_zone(model, options, paper)?;
-    let ws = WorkspaceOptions {
-        samples: options.workspace_samples,
-        seed: options.seed,
-        ..WorkspaceOptions::default()
-    };
-    let map = compute_workspace(model, &ws)?;
-    let mut dex_options = DexterityOptions::default();
-    match &zone {
-        Some((z, _)) => dex_options.requirement = zone_requirement(model, z),
+    let request = WorkspaceRequest {
+        options: WorkspaceOptions {
+            samples: options.workspace_samples,
+            seed: options.seed,
+            ..WorkspaceOptions::default()
+        },
         // No zone: no approach is required of any arm but the paper's (whose fruit are
         // approached horizontally), so the dexterity map is the reach with any approach.
-        None if !paper => dex_options.requirement.approach = Approach::Any,
-        None => {}
-    }
-    let approach_name = dex_options.requirement.to_string();
-    let dex = compute_dexterity(model, &map, &dex_options);
+        requirement: ApproachRequirement {
+            approach: if paper {
+                Approach::Horizontal
+            } else {
+                Approach::Any
+            },
+            tolerance: 0.0,
+        },
+        zone: zone.as_ref().map(|(z, _)| z.clone()),
+        ..WorkspaceRequest::default()
+    };
+    let approach_name = request.dexterity_requirement(model).to_string();
+    let pickarm_core::workspace::WorkspaceAnalysis {
+        map,
+        dexterity: dex,
+        coverage,
+    } = analyze_workspace(model, &request, &|_| true)?;
     let section = map.section_area();
     let approach = dex.approach_area();
     let a2 = ls * ls;
@@ -219,7 +228,7 @@ pub(super) fn workspace_section(
     let mut zone_points = Vec::new();
     match &zone {
         Some((z, source)) => {
-            let c = compute_coverage(model, z);
+            let c = coverage.as_ref().expect("a zone is covered");
             if let ZoneShape::Points(points) = &z.shape {
                 missed = c.failures.iter().map(|(p, _)| p.position).collect();
                 zone_points = points
@@ -236,7 +245,7 @@ pub(super) fn workspace_section(
             if !c.uncovered.is_empty() {
                 let rectangle = matches!(z.shape, ZoneShape::Rectangle { .. });
                 blocks.push(Block::List(crate::text::uncovered_lines(
-                    &c, rectangle, ls, lsym,
+                    c, rectangle, ls, lsym,
                 )));
             }
             summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));

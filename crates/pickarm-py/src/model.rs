@@ -17,9 +17,8 @@ use pickarm_core::model::{
 };
 use pickarm_core::spatial::{Pose, rotation_from_rpy};
 use pickarm_core::workspace::{
-    Approach, ApproachRequirement, CoverageSummary, DexterityOptions, WorkspaceError,
-    WorkspaceOptions, WorkspaceReport, compute_coverage, compute_dexterity,
-    compute_workspace_with_progress, load_zone, zone_requirement,
+    Approach, ApproachRequirement, CoverageSummary, WorkspaceError, WorkspaceOptions,
+    WorkspaceReport, WorkspaceRequest, analyze_workspace, compute_coverage, load_zone,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
@@ -805,79 +804,35 @@ impl PyModel {
         voxel_cells: usize,
         dexterity_cells: usize,
     ) -> PyResult<Bound<'py, PyDict>> {
-        use pickarm_core::limits::{
-            MAX_DEXTERITY_CELLS, MAX_SAMPLES, MAX_SECTION_CELLS, MAX_VOXEL_CELLS,
-        };
-        let range = |name: &str, v: u64, lo: u64, hi: u64| -> PyResult<()> {
-            if v < lo || v > hi {
-                return Err(value_error(format!(
-                    "{name}: must be {lo} to {hi}, got {v}"
-                )));
-            }
-            Ok(())
-        };
-        range("samples", samples, 1, MAX_SAMPLES)?;
-        range(
-            "section_cells",
-            section_cells as u64,
-            4,
-            MAX_SECTION_CELLS as u64,
-        )?;
-        range("voxel_cells", voxel_cells as u64, 0, MAX_VOXEL_CELLS as u64)?;
-        range(
-            "dexterity_cells",
-            dexterity_cells as u64,
-            4,
-            MAX_DEXTERITY_CELLS as u64,
-        )?;
-        if !(tolerance.is_finite() && (0.0..=std::f64::consts::PI).contains(&tolerance)) {
-            return Err(value_error(format!(
-                "tolerance: must be 0 to pi rad, got {tolerance}"
-            )));
-        }
         let approach = match approach {
             None => Approach::Horizontal,
             Some(a) => approach_arg(py, a)?,
         };
         let zone = zone.map(|z| path_text(&z, "zone")).transpose()?;
         let model = &self.model;
-        let options = WorkspaceOptions {
-            samples,
-            seed,
-            section_cells,
-            voxel_cells,
+        let mut request = WorkspaceRequest {
+            options: WorkspaceOptions {
+                samples,
+                seed,
+                section_cells,
+                voxel_cells,
+            },
+            dexterity_cells,
+            requirement: ApproachRequirement {
+                approach,
+                tolerance,
+            },
+            zone: None,
         };
+        request.validate().map_err(|e| workspace_error(&e))?;
         let report = interruptible(py, |stop| -> Result<WorkspaceReport, WorkspaceError> {
-            let zone = match &zone {
-                Some(z) => Some(load_zone(z, model.display_units().length)?),
-                None => None,
-            };
-            let requirement = match &zone {
-                Some(z) => zone_requirement(model, z),
-                None => ApproachRequirement {
-                    approach,
-                    tolerance,
-                },
-            };
-            let map = compute_workspace_with_progress(model, &options, &|_| {
+            if let Some(z) = &zone {
+                request.zone = Some(load_zone(z, model.display_units().length)?);
+            }
+            let analysis = analyze_workspace(model, &request, &|_| {
                 !stop.load(std::sync::atomic::Ordering::Relaxed)
             })?;
-            let dex = compute_dexterity(
-                model,
-                &map,
-                &DexterityOptions {
-                    cells: dexterity_cells,
-                    requirement,
-                },
-            );
-            let coverage = zone.as_ref().map(|z| compute_coverage(model, z));
-            Ok(WorkspaceReport::new(
-                model,
-                &options,
-                &map,
-                &dex,
-                coverage.as_ref(),
-            ))
+            Ok(analysis.report(model, &request))
         })?
         .map_err(pickarm_error)?
         .map_err(|e| workspace_error(&e))?;

@@ -2,11 +2,10 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use pickarm_core::workspace::{
-    Approach, ApproachRequirement, CoverageReport, DexterityOptions, Estimate, WorkspaceOptions,
-    WorkspaceReport, Zone, ZoneShape, compute_coverage, compute_dexterity,
-    compute_workspace_with_progress, load_zone, point_cloud,
+    Approach, ApproachRequirement, CoverageReport, Estimate, WorkspaceAnalysis, WorkspaceOptions,
+    WorkspaceRequest, Zone, ZoneShape, analyze_workspace, load_zone, point_cloud,
 };
 
 use super::common::{ModelArg, length_scale};
@@ -66,30 +65,25 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         Some(z) => Some(load_zone(z, model.display_units().length)?),
         None => None,
     };
-    let requirement = match &zone {
-        Some(z) => pickarm_core::workspace::zone_requirement(&model, z),
-        None => {
-            let approach: Approach = match &args.approach {
-                Some(a) => a
-                    .parse()
-                    .map_err(|e: String| anyhow::anyhow!("--approach: {e}"))?,
-                None => Approach::Horizontal,
-            };
-            let tolerance = args.tolerance.unwrap_or(0.0);
-            if approach == Approach::Any && tolerance > 0.0 {
-                bail!("--tolerance: `--approach any` has no direction for a tolerance to widen");
-            }
-            ApproachRequirement {
-                approach,
-                tolerance: tolerance.to_radians(),
-            }
-        }
+    let requirement = ApproachRequirement {
+        approach: match &args.approach {
+            Some(a) => a
+                .parse()
+                .map_err(|e: String| anyhow::anyhow!("--approach: {e}"))?,
+            None => Approach::Horizontal,
+        },
+        tolerance: args.tolerance.unwrap_or(0.0).to_radians(),
     };
-    let options = WorkspaceOptions {
-        samples: args.samples,
-        seed: args.seed,
-        section_cells: args.section_cells,
-        voxel_cells: args.voxel_cells,
+    let request = WorkspaceRequest {
+        options: WorkspaceOptions {
+            samples: args.samples,
+            seed: args.seed,
+            section_cells: args.section_cells,
+            voxel_cells: args.voxel_cells,
+        },
+        dexterity_cells: args.dexterity_cells,
+        requirement,
+        zone,
     };
     let bar = (args.samples >= 20_000_000 && !args.json).then(|| {
         let b = indicatif::ProgressBar::new(args.samples);
@@ -101,7 +95,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         );
         b
     });
-    let map = compute_workspace_with_progress(&model, &options, &|done| {
+    let analysis = analyze_workspace(&model, &request, &|done| {
         if let Some(b) = &bar {
             b.set_position(done);
         }
@@ -110,15 +104,12 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let dex = compute_dexterity(
-        &model,
-        &map,
-        &DexterityOptions {
-            cells: args.dexterity_cells,
-            requirement,
-        },
-    );
-    let coverage = zone.as_ref().map(|z| compute_coverage(&model, z));
+    let WorkspaceAnalysis {
+        map,
+        dexterity: dex,
+        coverage,
+    } = &analysis;
+    let zone = request.zone.as_ref();
     let section = map.section_area();
     let approach = dex.approach_area();
     let volume = map.volume();
@@ -127,7 +118,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
 
     if let Some(dir) = &args.out {
         let mut written = Vec::new();
-        let (fig, heat) = section_figures(&model, &map.section, &dex, zone.as_ref(), None);
+        let (fig, heat) = section_figures(&model, &map.section, dex, zone, None);
         written.extend(save_figure(&fig, dir, "section", (900, 900))?);
         written.extend(save_figure(&heat, dir, "manipulability", (900, 900))?);
         let cloud = point_cloud(&model, &map.sampler, args.cloud.min(args.samples));
@@ -147,7 +138,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     }
 
     if args.json {
-        let report = WorkspaceReport::new(&model, &options, &map, &dex, coverage.as_ref());
+        let report = analysis.report(&model, &request);
         println!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(ExitCode::SUCCESS);
     }

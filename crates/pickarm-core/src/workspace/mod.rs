@@ -25,6 +25,7 @@
 //! assert!(map.reach > 0.87 && map.reach <= 0.88 + 1e-9);
 //! ```
 
+mod analyze;
 mod coverage;
 mod dexterity;
 mod error;
@@ -35,6 +36,7 @@ mod section;
 mod sequence;
 mod zone;
 
+pub use analyze::{WorkspaceAnalysis, WorkspaceRequest, analyze_workspace};
 pub use coverage::{
     CheckPoint, CoverageReport, UncoveredPart, UnreachedPoint, compute_coverage, coverage_fraction,
     zone_check_points, zone_requirement,

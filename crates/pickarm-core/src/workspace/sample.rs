@@ -28,6 +28,37 @@ pub struct WorkspaceOptions {
     pub voxel_cells: usize,
 }
 
+impl WorkspaceOptions {
+    /// Samples and grids within [`crate::limits`]. Messages name the field as the
+    /// Python keyword does (`samples: must be 1 to ...`).
+    pub fn validate(&self) -> Result<(), WorkspaceError> {
+        use crate::limits::{MAX_SAMPLES, MAX_SECTION_CELLS, MAX_VOXEL_CELLS};
+        option_in_range("samples", self.samples, 1, MAX_SAMPLES)?;
+        option_in_range(
+            "section_cells",
+            self.section_cells as u64,
+            4,
+            MAX_SECTION_CELLS as u64,
+        )?;
+        option_in_range(
+            "voxel_cells",
+            self.voxel_cells as u64,
+            0,
+            MAX_VOXEL_CELLS as u64,
+        )
+    }
+}
+
+/// `name: must be lo to hi, got v` unless `lo <= v <= hi`.
+pub(crate) fn option_in_range(name: &str, v: u64, lo: u64, hi: u64) -> Result<(), WorkspaceError> {
+    if v < lo || v > hi {
+        return Err(WorkspaceError::InvalidOption(format!(
+            "{name}: must be {lo} to {hi}, got {v}"
+        )));
+    }
+    Ok(())
+}
+
 impl Default for WorkspaceOptions {
     fn default() -> Self {
         Self {
@@ -143,23 +174,7 @@ pub fn compute_workspace_with_progress(
     options: &WorkspaceOptions,
     progress: &(dyn Fn(u64) -> bool + Sync),
 ) -> Result<WorkspaceMap, WorkspaceError> {
-    if options.samples == 0 {
-        return Err(WorkspaceError::InvalidOption(
-            "samples must be at least 1".into(),
-        ));
-    }
-    if !(4..=8192).contains(&options.section_cells) {
-        return Err(WorkspaceError::InvalidOption(format!(
-            "section cells must be in 4..=8192, got {}",
-            options.section_cells
-        )));
-    }
-    if options.voxel_cells > 1024 {
-        return Err(WorkspaceError::InvalidOption(format!(
-            "voxel cells must be at most 1024, got {}",
-            options.voxel_cells
-        )));
-    }
+    options.validate()?;
     let sampler = JointSampler::new(model, options.seed)?;
     let frame = SectionFrame::of_model(model);
     let base = model.world_from_base().translation;
