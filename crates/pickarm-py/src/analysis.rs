@@ -9,7 +9,7 @@ use pickarm_core::expr::{
 };
 use pickarm_core::mbd::{
     Freedom, LoadedMechanism, MbdError, SimulationOptions, SimulationResults, SimulationSummary,
-    simulate as run_simulation, with_default_drive_over,
+    simulate_loaded,
 };
 use pickarm_core::model::{BUILTIN_NAMES, builtin_source as core_builtin_source};
 use pickarm_core::pick::{PickReport, load_pick_task_named, plan_picks};
@@ -82,17 +82,15 @@ pub fn simulate<'py>(
                         Source::Named { name, options } => LoadedMechanism::load(name, options)?,
                         Source::Text { text, file } => LoadedMechanism::parse(text, file)?,
                     };
-                    let options = SimulationOptions {
-                        end,
-                        steps,
-                        ..Default::default()
-                    }
-                    .or_settings(&loaded.settings);
-                    let end = options.end.unwrap_or(loaded.settings.end);
-                    let (mech, note) = with_default_drive_over(loaded.mechanism, end);
-                    let res = run_simulation(&mech, &options)?;
-                    let summary = SimulationSummary::new(&res, &loaded.warnings);
-                    Ok((res, summary, note))
+                    let run = simulate_loaded(
+                        loaded,
+                        SimulationOptions {
+                            end,
+                            steps,
+                            ..Default::default()
+                        },
+                    )?;
+                    Ok((run.results, run.summary, run.drive_note))
                 },
             )
         })

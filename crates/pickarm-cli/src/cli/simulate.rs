@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use pickarm_core::mbd::{
     FloorSubject, Freedom, LoadedMechanism, SimulationResults, SimulationSummary, Violation,
-    simulate, with_default_drive_over,
+    simulate_loaded,
 };
 use serde::Serialize;
 
@@ -40,23 +40,21 @@ struct SimulateOutput {
 /// Runs `pickarm simulate`.
 pub fn run(args: &SimulateArgs) -> Result<ExitCode> {
     let loaded = LoadedMechanism::load(&args.model.model, &args.model.urdf_options()?)?;
-    let options = args.grid.options().or_settings(&loaded.settings);
-    // A mechanism without motions is swept over the whole run.
-    let end = options.end.unwrap_or(loaded.settings.end);
-    let (mech, note) = with_default_drive_over(loaded.mechanism, end);
-    if let Some(n) = note {
+    let warnings = loaded.warnings.clone();
+    let run = simulate_loaded(loaded, args.grid.options())?;
+    if let Some(n) = &run.drive_note {
         eprintln!("note: {n}");
     }
-    let res = simulate(&mech, &options)?;
-    let csv = write_results(&args.out, &res)?;
+    let res = &run.results;
+    let csv = write_results(&args.out, res)?;
     if args.json {
         let out = SimulateOutput {
-            summary: SimulationSummary::new(&res, &loaded.warnings),
+            summary: run.summary,
             csv: csv.display().to_string(),
         };
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
-        print!("{}", describe(&res, &csv, &loaded.warnings));
+        print!("{}", describe(res, &csv, &warnings));
     }
     Ok(ExitCode::SUCCESS)
 }

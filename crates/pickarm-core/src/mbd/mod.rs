@@ -56,6 +56,7 @@ mod linalg;
 mod mass;
 mod mechanism;
 mod recursive;
+mod run;
 mod simulate;
 mod solve;
 mod stages;
@@ -85,6 +86,7 @@ pub use mechanism::{
     Marker, MarkerId, MassOrigin, Mechanism, Motion, MotionId, MotionType, Part, PartId,
     SimulationSettings,
 };
+pub use run::{SimulationRun, simulate_loaded};
 pub use simulate::{
     JointSeries, MarkerReading, MarkerSeries, PeakDriver, Reading, SimulationOptions,
     SimulationResults, SimulationSummary, ViolationSummary, simulate,
