@@ -157,7 +157,7 @@ pub(super) fn workspace_section(
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
     );
-    let zone = study_zone(model, options, paper)?;
+    let (zone, source) = study_zone(model, options, paper)?.unzip();
     let request = WorkspaceRequest {
         options: WorkspaceOptions {
             samples: options.workspace_samples,
@@ -174,7 +174,7 @@ pub(super) fn workspace_section(
             },
             tolerance: 0.0,
         },
-        zone: zone.as_ref().map(|(z, _)| z.clone()),
+        zone,
         ..WorkspaceRequest::default()
     };
     let approach_name = request.dexterity_requirement(model).to_string();
@@ -226,9 +226,8 @@ pub(super) fn workspace_section(
     }];
     let mut missed = Vec::new();
     let mut zone_points = Vec::new();
-    match &zone {
-        Some((z, source)) => {
-            let c = coverage.as_ref().expect("a zone is covered");
+    match (&request.zone, &coverage, &source) {
+        (Some(z), Some(c), Some(source)) => {
             if let ZoneShape::Points(points) = &z.shape {
                 missed = c.failures.iter().map(|(p, _)| p.position).collect();
                 zone_points = points
@@ -250,7 +249,7 @@ pub(super) fn workspace_section(
             }
             summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
         }
-        None => blocks.push(Block::Paragraph(
+        _ => blocks.push(Block::Paragraph(
             "No required zone given, so zone coverage is left out and no approach is required (the \
              dexterity map is the reach with any approach). \
              Add `--zone FILE` (a zone file: a section rectangle, a world box or a CSV of fruit positions, \
@@ -263,7 +262,7 @@ pub(super) fn workspace_section(
         model,
         &map.section,
         &dex,
-        zone.as_ref().map(|z| &z.0),
+        request.zone.as_ref(),
         fruit_color,
     );
     let frame = pickarm_core::workspace::SectionFrame::of_model(model);
@@ -275,7 +274,7 @@ pub(super) fn workspace_section(
         "workspace_section",
         if paper {
             "Reachable cross-section (the paper's Fig. 1, computed) with the required zone".into()
-        } else if zone.is_some() {
+        } else if request.zone.is_some() {
             "Reachable cross-section with the required zone".into()
         } else {
             "Reachable cross-section".into()

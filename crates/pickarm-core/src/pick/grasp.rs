@@ -140,12 +140,13 @@ pub fn grasp_request(task: &PickTask, position: V3, approach: Option<V3>) -> IkR
 
 /// A failed reachability decision as the reason a fruit is not picked.
 fn unpicked(model: &Model, e: &IkError) -> Unpicked {
-    let full = crate::kinematics::describe_ik_error(model, e);
     // The reason is reported beside its detail: the detail does not repeat it.
-    let detail = ["approach impossible: ", "outside the joint limits: "]
-        .iter()
-        .find_map(|label| full.strip_prefix(label))
-        .map_or_else(|| full.clone(), str::to_string);
+    let detail = match e {
+        IkError::ApproachImpossible { detail, .. } | IkError::OnlyOutsideLimits { detail } => {
+            detail.clone()
+        }
+        _ => crate::kinematics::describe_ik_error(model, e),
+    };
     match e.unreached() {
         Some(Unreached::OutOfReach) => Unpicked::OutOfReach(detail),
         Some(Unreached::TooClose) => Unpicked::TooClose(detail),
