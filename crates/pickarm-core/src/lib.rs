@@ -26,6 +26,7 @@ pub mod convert;
 mod csv_header;
 pub mod design;
 pub mod expr;
+pub mod info;
 pub mod kinematics;
 pub mod limits;
 pub mod mbd;

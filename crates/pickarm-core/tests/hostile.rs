@@ -85,7 +85,7 @@ fn angle_offsets_are_reduced_exactly() {
     let (_, b) = fk_rad(reduced);
     assert!((a.translation - b.translation).norm() < 1e-12);
     // The joint value survives the offset (it would vanish in 1e17 + q).
-    let info = pickarm_core::model::model_info(&model, None);
+    let info = pickarm_core::info::model_info(&model, None);
     let theta = info.dh.unwrap().rows[1].theta;
     assert!(theta.abs() <= std::f64::consts::PI, "{theta}");
 }

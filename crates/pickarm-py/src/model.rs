@@ -12,9 +12,8 @@ use pickarm_core::kinematics::{
     describe_ik_error, fk_batch, fk_report, get_frame, get_jacobian, gripper_pose, ik_report,
 };
 use pickarm_core::mbd::Mechanism;
-use pickarm_core::model::{
-    Model, ModelError, UrdfOptions, load_model_str, load_model_with, model_info,
-};
+use pickarm_core::info::model_info;
+use pickarm_core::model::{Model, ModelError, UrdfOptions, load_model_str, load_model_with};
 use pickarm_core::spatial::{Pose, rotation_from_rpy};
 use pickarm_core::workspace::{
     Approach, ApproachRequirement, CoverageSummary, WorkspaceError, WorkspaceOptions,
@@ -463,7 +462,7 @@ impl PyModel {
 
     /// info() -> dict
     ///
-    /// The model description of ``pickarm info --json`` (``model::ModelInfo``): joints
+    /// The model description of ``pickarm info --json`` (``info::ModelInfo``): joints
     /// with limits and placements, D-H table, reach, closed-form IK family, parts' mass
     /// properties (SI).
     fn info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {

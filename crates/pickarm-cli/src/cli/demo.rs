@@ -55,10 +55,7 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     let mech = pickarm_core::mbd::load_mechanism("eggplant")?;
     print!(
         "{}",
-        describe(
-            &model,
-            &pickarm_core::model::model_info(&model, Some(&mech))
-        )
+        describe(&model, &pickarm_core::info::model_info(&model, Some(&mech)))
     );
     println!("\n-- Forward kinematics at the zero configuration (eq. 4, corrected a_y sign) --");
     let q0 = model.zero_configuration();

@@ -2,7 +2,8 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use pickarm_core::model::{Model, ModelFormat, ModelInfo, model_info};
+use pickarm_core::info::{ModelInfo, model_info};
+use pickarm_core::model::{Model, ModelFormat};
 
 use super::common::{ModelArg, length_scale, limits_display, trim_num};
 

@@ -2,13 +2,15 @@
 //! D-H conversion), and the automatic mechanism of a D-H robot.
 use nalgebra::{Matrix3, Vector3};
 
+use super::element::MassOrigin;
+use super::element::{
+    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Motion, MotionId, MotionType,
+    Part, PartId,
+};
 use super::equations::{MarkerGeom, Source, displacement_primitive, joint_equations};
 use super::function::MotionFunction;
-use super::mechanism::{DEFAULT_END_TIME, MassOrigin};
-use super::mechanism::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Mechanism, Motion, MotionId,
-    MotionType, Part, PartId,
-};
+use super::mechanism::DEFAULT_END_TIME;
+use super::mechanism::{LoadedMechanism, Mechanism};
 use crate::kinematics::gripper_pose;
 use crate::model::{DisplayUnits, JointKind, Model, Shape, Visual, rotation_z_to};
 use crate::spatial::Pose;
@@ -121,7 +123,7 @@ impl Draft {
             measures,
             tree: None,
         };
-        mech.tree = super::recursive::Tree::of(&mech);
+        mech.tree = super::tree::Tree::of(&mech);
         mech
     }
 }
@@ -483,4 +485,20 @@ pub(crate) fn rebuild(mech: Mechanism) -> Mechanism {
         robot: mech.robot,
         generated: mech.generated,
     })
+}
+
+impl LoadedMechanism {
+    /// [`with_default_drive_over`] the settings' end time: a robot's mechanism without
+    /// motions gets the default sweep over the run.
+    pub fn with_default_drive(self) -> (Self, Option<String>) {
+        let (mechanism, note) = with_default_drive_over(self.mechanism, self.settings.end);
+        (
+            Self {
+                mechanism,
+                settings: self.settings,
+                warnings: self.warnings,
+            },
+            note,
+        )
+    }
 }

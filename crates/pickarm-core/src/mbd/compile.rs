@@ -6,10 +6,11 @@ use toml::Spanned;
 
 use super::build::{Draft, STANDARD_GRAVITY, Settings, draft_from_model};
 use super::compile_parts;
+use super::compile_values::{Loc, Units, finite3, suggest};
+use super::element::{Freedom, JointId, JointType, Motion, MotionType};
 use super::function::MotionFunction;
 use super::mechanism::{
-    DEFAULT_END_TIME, DEFAULT_STEPS, Freedom, JointId, JointType, LoadedMechanism, Mechanism,
-    Motion, MotionType, SimulationSettings,
+    DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,
 };
 use crate::expr::{DriveFunction, Expr, LintMode, SplineTables};
 use crate::model::{
@@ -18,8 +19,6 @@ use crate::model::{
 };
 
 type V3 = Vector3<f64>;
-
-pub(super) use crate::model::Locator as Loc;
 
 /// A built-in model name or a model-file path (what `--model` takes), compiled with its
 /// mechanism: the file's `[mechanism]`, or the one generated from its robot chain. The
@@ -223,71 +222,6 @@ pub fn compile_mechanism(
     })
 }
 
-#[derive(Clone, Copy)]
-pub(super) struct Units {
-    pub(super) ls: f64,
-    pub(super) as_: f64,
-}
-
-pub(super) fn suggest<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> String {
-    let all: Vec<&str> = candidates.collect();
-    if all.is_empty() {
-        return String::new();
-    }
-    let near: Vec<&str> = all
-        .iter()
-        .copied()
-        .filter(|c| c.contains(name) || name.contains(*c))
-        .collect();
-    let shown = if near.is_empty() { &all } else { &near };
-    let list: Vec<&str> = shown.iter().copied().take(8).collect();
-    format!(" (known: {})", list.join(", "))
-}
-
-pub(super) fn finite3(
-    loc: &Loc,
-    v: &Spanned<[f64; 3]>,
-    what: &str,
-) -> Result<[f64; 3], ModelError> {
-    if v.get_ref().iter().all(|x| x.is_finite()) {
-        Ok(*v.get_ref())
-    } else {
-        Err(loc.at(v.span(), format!("{what} must be three finite numbers")))
-    }
-}
-
-pub(super) fn point(
-    loc: &Loc,
-    v: &Spanned<[f64; 3]>,
-    what: &str,
-    u: Units,
-) -> Result<V3, ModelError> {
-    Ok(V3::from(finite3(loc, v, what)?) * u.ls)
-}
-
-pub(super) fn positive(
-    loc: &Loc,
-    v: &Spanned<f64>,
-    what: &str,
-    scale: f64,
-    allow_zero: bool,
-) -> Result<f64, ModelError> {
-    let x = *v.get_ref();
-    if x.is_finite() && (x > 0.0 || (allow_zero && x == 0.0)) {
-        Ok(x * scale)
-    } else {
-        let need = if allow_zero {
-            "zero or positive"
-        } else {
-            "positive"
-        };
-        Err(loc.at(
-            v.span(),
-            format!("{what} must be a {need} finite number, got {x}"),
-        ))
-    }
-}
-
 /// Byte offset in the file of byte `inner` of a TOML string value at `span`, when the
 /// string is written without escapes (else the start of the value).
 fn string_offset(text: &str, span: &Range<usize>, value: &str, inner: usize) -> usize {
@@ -489,4 +423,18 @@ pub(crate) fn declared_joint_gaps(mech: &Mechanism) -> Vec<String> {
         }
     }
     out
+}
+
+impl LoadedMechanism {
+    /// A built-in model name or a model-file path (TOML or URDF), with the URDF chain
+    /// options; see [`load_mechanism_with`](super::load_mechanism_with).
+    pub fn load(name_or_path: &str, options: &UrdfOptions) -> Result<Self, ModelError> {
+        load(name_or_path, options)
+    }
+
+    /// Parses and compiles model-file text (`file` names it in errors); see
+    /// [`load_mechanism_str`](super::load_mechanism_str).
+    pub fn parse(text: &str, file: &str) -> Result<Self, ModelError> {
+        parse(text, file)
+    }
 }

@@ -3,8 +3,8 @@ use nalgebra::{Matrix3, Vector3};
 use toml::Spanned;
 
 use super::build::Draft;
-use super::compile::{Loc, Units, finite3, point, positive, suggest};
-use super::mechanism::{Freedom, Geometry, Joint, JointType, MassOrigin, Part, PartId};
+use super::compile_values::{Loc, Units, finite3, point, positive, suggest};
+use super::element::{Freedom, Geometry, Joint, JointType, MassOrigin, Part, PartId};
 use crate::model::{GeometrySpec, MechanismSpec, Model, ModelError};
 use crate::spatial::{Pose, rotation_from_rpy};
 

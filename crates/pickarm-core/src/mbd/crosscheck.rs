@@ -1,8 +1,9 @@
 //! The seed paper's central claim, automated: the multibody solution of a D-H robot's
 //! mechanism against the robot's D-H forward kinematics at every step.
 use super::data::{MechanismData, get_marker_pose};
+use super::element::{Freedom, MarkerId, PartId};
 use super::error::MbdError;
-use super::mechanism::{Freedom, MarkerId, Mechanism, PartId};
+use super::mechanism::Mechanism;
 use super::simulate::{SimulationOptions, grid};
 use super::solve::{assemble, solve_position};
 use super::stages::{solve_acceleration, solve_velocity};

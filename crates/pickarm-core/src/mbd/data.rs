@@ -1,8 +1,9 @@
 //! State and scratch of the multibody solver, and the `get_*` readers.
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
+use super::element::{JointId, JointType, MarkerId, MotionId, PartId};
 use super::linalg::DenseLu;
-use super::mechanism::{JointId, MarkerId, Mechanism, MotionId, PartId};
+use super::mechanism::Mechanism;
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
@@ -289,7 +290,7 @@ pub fn get_driver_force(mech: &Mechanism, data: &MechanismData, motion: MotionId
 pub fn get_joint_reaction(mech: &Mechanism, data: &MechanismData, joint: JointId) -> (V3, V3) {
     use super::equations::Source;
     if data.tree_forces {
-        return super::recursive::tree_reaction(mech, data, joint.0);
+        return tree_reaction(mech, data, joint.0);
     }
     let j = &mech.joints[joint.0];
     let (mi, mj) = (&mech.markers[j.i.0], &mech.markers[j.j.0]);
@@ -316,4 +317,19 @@ pub fn get_joint_reaction(mech: &Mechanism, data: &MechanismData, joint: JointId
     let p_i = get_marker_pose(mech, data, j.i).translation;
     let t_i = t - (p_i - data.r[part]).cross(&f);
     (f * sign, t_i * sign)
+}
+
+/// The reaction (motion excluded) of joint `k` on its marker-i part about marker i's
+/// origin, world: the transmitted wrench less the motion's share.
+fn tree_reaction(mech: &Mechanism, data: &MechanismData, k: usize) -> (V3, V3) {
+    let (f, n) = data.tree_wrench[k];
+    let (z, o) = data.tree_axis[k];
+    let j = &mech.joints[k];
+    let (f, n) = match j.kind {
+        JointType::Revolute if mech.motion_of(JointId(k)).is_some() => (f, n - z * n.dot(&z)),
+        JointType::Translational if mech.motion_of(JointId(k)).is_some() => (f - z * f.dot(&z), n),
+        _ => (f, n),
+    };
+    let pi = get_marker_pose(mech, data, j.i).translation;
+    (f, n - (pi - o).cross(&f))
 }

@@ -8,7 +8,7 @@
 //! moving part, ground has none.
 use nalgebra::{Matrix3, Vector3};
 
-use super::mechanism::{Freedom, JointId, JointType, Mechanism, MotionId};
+use super::element::{Freedom, JointId, JointType, MotionId};
 
 type V3 = Vector3<f64>;
 
@@ -27,22 +27,6 @@ pub(crate) struct Equation {
     pub source: Source,
     pub label: &'static str,
     pub prim: Primitive,
-}
-
-impl Equation {
-    /// `joint `waist`: z_i . x_j` or `motion `m` (joint `waist`)`.
-    pub(crate) fn describe(&self, mech: &Mechanism) -> String {
-        match self.source {
-            Source::Joint(j) => format!("joint `{}`: {}", mech.joints[j.0].name, self.label),
-            Source::Motion(m) => {
-                let motion = &mech.motions[m.0];
-                format!(
-                    "motion `{}` ({} of joint `{}`)",
-                    motion.name, self.label, mech.joints[motion.joint.0].name
-                )
-            }
-        }
-    }
 }
 
 /// The geometric building blocks (vectors are in the part's body frame; parts are

@@ -1,7 +1,7 @@
 //! Mass properties of part shapes, and the shapes' lowest points for floor checks.
 use nalgebra::{Matrix3, Vector3};
 
-use super::mechanism::Geometry;
+use super::element::Geometry;
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;

@@ -1,7 +1,8 @@
 //! The mass-properties table of a mechanism (what `info` and `verify` print).
 use serde::Serialize;
 
-use super::mechanism::{MassOrigin, Mechanism};
+use super::element::MassOrigin;
+use super::mechanism::Mechanism;
 
 /// One part's mass properties, SI, world axes at the declared (assembly) positions.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -46,10 +46,13 @@
 mod build;
 mod compile;
 mod compile_parts;
+mod compile_values;
 mod crosscheck;
 mod data;
+mod element;
 mod equations;
 mod error;
+mod forward;
 mod function;
 mod geometry;
 mod linalg;
@@ -63,6 +66,7 @@ mod stages;
 #[cfg(test)]
 mod tests;
 mod trajectory_drive;
+mod tree;
 mod verify;
 mod violations;
 
@@ -77,25 +81,28 @@ pub use data::{
     get_marker_acceleration, get_marker_pose, get_marker_velocity, get_part_pose,
     get_part_velocity,
 };
+pub use element::{
+    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Motion, MotionId,
+    MotionType, Part, PartId,
+};
 pub use error::MbdError;
+pub use forward::{Formulation, ForwardOptions, forward};
 pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
 pub use geometry::MassProperties;
 pub use mass::{PartMassProperties, has_default_masses, mass_properties_table};
 pub use mechanism::{
-    DEFAULT_END_TIME, DEFAULT_STEPS, Freedom, Geometry, Joint, JointId, JointType, LoadedMechanism,
-    Marker, MarkerId, MassOrigin, Mechanism, Motion, MotionId, MotionType, Part, PartId,
-    SimulationSettings,
+    DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,
 };
 pub use run::{SimulationRun, simulate_loaded};
 pub use simulate::{
     JointSeries, MarkerReading, MarkerSeries, PeakDriver, Reading, SimulationOptions,
     SimulationResults, SimulationSummary, ViolationSummary, simulate,
 };
-pub use solve::{Assembly, assemble, solve_position};
-pub use stages::{
-    Formulation, ForwardOptions, compute_constraint_jacobian, compute_residuals, displace, forward,
-    get_joint_rates, get_residuals, solve_acceleration, solve_forces, solve_velocity,
+pub use solve::{
+    Assembly, assemble, compute_constraint_jacobian, compute_residuals, displace, get_residuals,
+    solve_position,
 };
+pub use stages::{get_joint_rates, solve_acceleration, solve_forces, solve_velocity};
 pub use trajectory_drive::with_trajectory;
 pub use verify::{RedundantEquation, VerifyOptions, VerifyReport, verify};
 pub use violations::{FLOOR_TOLERANCE, FloorSubject, LIMIT_TOLERANCE, Violation};

@@ -23,31 +23,13 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::data::MechanismData;
+use super::element::{JointType, MotionType};
 use super::error::MbdError;
-use super::mechanism::{JointType, Mechanism, MotionType};
+use super::mechanism::Mechanism;
+use super::tree::{Tree, TreeLink};
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
-
-/// One moving part in the tree: how it hangs from its parent.
-#[derive(Debug, Clone)]
-pub(crate) struct TreeLink {
-    part: usize,
-    parent: usize,
-    joint: usize,
-    kind: JointType,
-    /// The motion driving the joint (revolute / translational).
-    motion: Option<usize>,
-    /// `parent_from_marker_j` and `child_from_marker_i` (constant).
-    parent_from_j: Pose,
-    i_from_child: Pose,
-}
-
-/// The parts in order from ground outward, each with the joint it hangs from.
-#[derive(Debug, Clone)]
-pub(crate) struct Tree {
-    links: Vec<TreeLink>,
-}
 
 impl Tree {
     /// The tree of `mech`, or `None` when the recursive solver does not apply (a
@@ -242,23 +224,4 @@ pub(crate) fn solve_tree(
     data.tree_forces = true;
     data.quat_stale = true;
     Ok(())
-}
-
-/// The reaction (motion excluded) of joint `k` on its marker-i part about marker i's
-/// origin, world: the transmitted wrench less the motion's share.
-pub(crate) fn tree_reaction(mech: &Mechanism, data: &MechanismData, k: usize) -> (V3, V3) {
-    let (f, n) = data.tree_wrench[k];
-    let (z, o) = data.tree_axis[k];
-    let j = &mech.joints[k];
-    let (f, n) = match j.kind {
-        JointType::Revolute if mech.motion_of(super::JointId(k)).is_some() => {
-            (f, n - z * n.dot(&z))
-        }
-        JointType::Translational if mech.motion_of(super::JointId(k)).is_some() => {
-            (f - z * f.dot(&z), n)
-        }
-        _ => (f, n),
-    };
-    let pi = super::data::get_marker_pose(mech, data, j.i).translation;
-    (f, n - (pi - o).cross(&f))
 }

@@ -6,13 +6,14 @@ use super::data::{
     MechanismData, SolverOptions, get_driver_force, get_joint_reaction, get_marker_acceleration,
     get_marker_pose, get_marker_velocity, get_part_pose,
 };
+use super::element::{Freedom, Geometry, JointId, JointType, MarkerId, PartId};
 use super::error::MbdError;
+use super::forward::{Formulation, ForwardOptions, forward, recursive_tree};
 use super::mechanism::{
-    DEFAULT_END_TIME, DEFAULT_STEPS, Freedom, Geometry, JointId, JointType, MarkerId, Mechanism,
-    PartId, SimulationSettings,
+    DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,
 };
 use super::solve::assemble;
-use super::stages::{Formulation, ForwardOptions, forward, get_joint_rates, recursive_tree};
+use super::stages::get_joint_rates;
 use super::violations::{Tracker, Violation};
 use crate::model::DisplayUnits;
 use crate::spatial::Pose;
@@ -641,6 +642,26 @@ impl SimulationSummary {
                 .cloned()
                 .collect(),
         }
+    }
+}
+
+impl SimulationSettings {
+    /// Simulation options with this grid and these outputs, every other option at its
+    /// default.
+    pub fn options(&self) -> SimulationOptions {
+        SimulationOptions {
+            end: Some(self.end),
+            steps: Some(self.steps),
+            outputs: Some(self.outputs.clone()),
+            ..Default::default()
+        }
+    }
+}
+
+impl LoadedMechanism {
+    /// [`SimulationSettings::options`] of the file's settings.
+    pub fn simulation_options(&self) -> SimulationOptions {
+        self.settings.options()
     }
 }
 

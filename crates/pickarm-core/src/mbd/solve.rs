@@ -3,11 +3,12 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::data::{MechanismData, SolverOptions};
+use super::element::{Freedom, MotionType};
 use super::equations::{Primitive, Source, State};
 use super::error::MbdError;
 use super::function::integrate;
 use super::linalg::{DenseLu, independent_rows};
-use super::mechanism::{Freedom, Mechanism, MotionType};
+use super::mechanism::Mechanism;
 use super::stages::{solve_acceleration, solve_velocity};
 use crate::kinematics::wrap_angle;
 
@@ -24,11 +25,6 @@ pub struct Assembly {
     pub iterations: usize,
     /// Largest residual of the independent equations after assembly.
     pub residual: f64,
-}
-
-pub(super) fn driver_index(mech: &Mechanism, eq: usize) -> Option<usize> {
-    let first = mech.equations.len() - mech.motions.len();
-    (eq >= first).then(|| eq - first)
 }
 
 pub(crate) fn update_rotations(data: &mut MechanismData) {
@@ -548,4 +544,30 @@ pub(crate) fn newton_position(
     update_displacements(mech, data);
     commit_drives(data, time);
     Ok(())
+}
+
+/// Evaluates every residual at the current state (for checks); returns the largest
+/// over all equations, redundant included.
+pub fn compute_residuals(mech: &Mechanism, data: &mut MechanismData) -> f64 {
+    eval_phi(mech, data);
+    data.phi.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// The full constraint Jacobian at the current positions: row-major, one row per
+/// equation, 6 columns per moving part (`dr`, then the world rotation `dpi`).
+pub fn compute_constraint_jacobian<'a>(mech: &Mechanism, data: &'a mut MechanismData) -> &'a [f64] {
+    eval_jacobian(mech, data);
+    &data.jac
+}
+
+/// Residuals of every equation at the current state (after [`compute_residuals`]).
+pub fn get_residuals(data: &MechanismData) -> &[f64] {
+    &data.phi
+}
+
+/// Moves every part by the virtual displacement `dx` (6 per moving part, as the
+/// Jacobian's columns): positions add, orientations turn by `exp(dpi)` (for tests and
+/// finite differences).
+pub fn displace(data: &mut MechanismData, dx: &[f64]) {
+    apply_step(data, dx, 1.0);
 }

@@ -2,9 +2,10 @@
 use std::sync::Arc;
 
 use super::build::rebuild;
+use super::element::{Freedom, Motion, MotionType};
 use super::error::MbdError;
 use super::function::{MotionFunction, TimeFunction};
-use super::mechanism::{Freedom, Mechanism, Motion, MotionType};
+use super::mechanism::Mechanism;
 use crate::model::JointKind;
 use crate::traj::Trajectory;
 

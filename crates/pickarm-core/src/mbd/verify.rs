@@ -2,8 +2,9 @@
 //! the constraint Jacobian, redundant equations, unconnected and massless parts, and
 //! whether the mechanism assembles.
 use super::data::{MechanismData, SolverOptions};
+use super::element::JointType;
 use super::equations::Source;
-use super::mechanism::{JointType, Mechanism};
+use super::mechanism::{LoadedMechanism, Mechanism};
 use super::solve::assemble;
 
 /// Options of [`verify`].
@@ -298,6 +299,15 @@ impl VerifyReport {
             }
         }
         s
+    }
+}
+
+impl LoadedMechanism {
+    /// [`verify`] of the mechanism, with the load warnings in the report.
+    pub fn verify(&self, options: &VerifyOptions) -> VerifyReport {
+        let mut report = verify(&self.mechanism, options);
+        report.warnings.splice(0..0, self.warnings.iter().cloned());
+        report
     }
 }
 

@@ -6,8 +6,9 @@
 //! `[robot]` link, or the URDF joint, of the same name); the defaults that `traj` fills
 //! in are not limits a simulation is held to.
 use super::data::{MechanismData, SolverOptions, get_part_pose};
+use super::element::{JointId, MarkerId, PartId};
 use super::error::MbdError;
-use super::mechanism::{JointId, MarkerId, Mechanism, PartId};
+use super::mechanism::Mechanism;
 use super::solve::position_in_steps;
 use super::stages::get_joint_rates;
 
@@ -177,8 +178,8 @@ pub(crate) fn substeps(mech: &Mechanism, t0: f64, t1: f64) -> usize {
     let mut pieces = 1.0f64;
     for m in &mech.motions {
         let limit = match m.freedom {
-            super::mechanism::Freedom::Rotational => SUBSTEP_ANGLE,
-            super::mechanism::Freedom::Translational => SUBSTEP_LENGTH,
+            super::element::Freedom::Rotational => SUBSTEP_ANGLE,
+            super::element::Freedom::Translational => SUBSTEP_LENGTH,
         };
         let h = (t1 - t0) / SAMPLES as f64;
         let mut travel = 0.0;
@@ -189,15 +190,15 @@ pub(crate) fn substeps(mech: &Mechanism, t0: f64, t1: f64) -> usize {
                 continue;
             };
             match m.kind {
-                super::mechanism::MotionType::Displacement => {
+                super::element::MotionType::Displacement => {
                     if let Some(l) = last {
                         travel += (x - l).abs();
                     }
                     last = Some(x);
                 }
                 // The function is the velocity (or acceleration): travel from speed.
-                super::mechanism::MotionType::Velocity => travel += x.abs() * h,
-                super::mechanism::MotionType::Acceleration => travel += v.abs() * h * h,
+                super::element::MotionType::Velocity => travel += x.abs() * h,
+                super::element::MotionType::Acceleration => travel += v.abs() * h * h,
             }
         }
         if travel.is_finite() {
@@ -288,7 +289,7 @@ impl Tracker {
                     j.freedom?;
                     let limit = robot.joints()[robot.joint_index(&j.name)?].max_velocity()?;
                     let motion = mech.motion_of(JointId(k)).map(|m| m.0).filter(|&m| {
-                        mech.motions[m].kind == super::mechanism::MotionType::Displacement
+                        mech.motions[m].kind == super::element::MotionType::Displacement
                     });
                     Some(SpeedTrack {
                         joint: JointId(k),

@@ -14,7 +14,6 @@ mod builtin;
 mod compile;
 mod dh;
 mod error;
-mod info;
 mod mechanism_spec;
 pub(crate) mod numbers;
 mod robot;
@@ -37,7 +36,6 @@ pub use dh::{
 };
 pub(crate) use error::Locator;
 pub use error::{ModelError, SourcePos};
-pub use info::{DhInfo, DhRowInfo, JointInfo, ModelInfo, TransformInfo, model_info};
 pub use mechanism_spec::{
     BoxSpec, CylinderSpec, GeometrySpec, MarkerSpec, MechanismJointSpec, MechanismSpec, MotionSpec,
     PartSpec, SimulationSpec,

@@ -1,9 +1,10 @@
-//! A model described as data: what `pickarm info --json` prints (SI throughout).
+//! A model described as data: what `pickarm info --json` prints (SI throughout). It sits
+//! above `model` and `mbd` because it describes both: the chain and, when the file has
+//! one, its multibody mechanism's mass properties.
 use serde::Serialize;
 
-use super::dh::{Convention, DhTable};
-use super::robot::{JointKind, Model, ModelFormat};
 use crate::mbd::{Mechanism, PartMassProperties, mass_properties_table};
+use crate::model::{Convention, DhTable, JointKind, Model, ModelFormat};
 use crate::spatial::{Pose, rpy_from_rotation};
 
 /// A rigid transform as URDF writes it: translation (m) and roll-pitch-yaw (rad).
