@@ -34,6 +34,7 @@ pub mod model;
 pub mod pick;
 pub mod rng;
 pub mod spatial;
+pub mod study;
 pub mod text;
 pub mod traj;
 pub mod workspace;

@@ -51,6 +51,22 @@ pub enum PostError {
     Other(String),
 }
 
+impl From<pickarm_core::study::StudyError> for PostError {
+    /// The failing stage's error, as the stage itself would have given it.
+    fn from(e: pickarm_core::study::StudyError) -> Self {
+        use pickarm_core::study::StudyError;
+        match e {
+            StudyError::Model(e) => Self::Model(e),
+            StudyError::Mbd(e) => Self::Mbd(e),
+            StudyError::Workspace(e) => Self::Workspace(e),
+            StudyError::Design(e) => Self::Design(e),
+            StudyError::Pick(e) => Self::Pick(e),
+            StudyError::Options(m) => Self::Options(m),
+            StudyError::Other(m) => Self::Other(m),
+        }
+    }
+}
+
 /// Results of this crate.
 pub type Result<T> = std::result::Result<T, PostError>;
 

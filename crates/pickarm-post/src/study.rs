@@ -9,35 +9,29 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{PostError, Result};
 use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::mbd::{
-    self, LoadedMechanism, Mechanism, SimulationResults, VerifyOptions, VerifyReport,
-};
+use pickarm_core::mbd::{self, LoadedMechanism, Mechanism, SimulationResults, VerifyReport};
 use pickarm_core::model::{JointKind, Model};
+use pickarm_core::study::STUDY_STAGES;
+pub use pickarm_core::study::is_paper_model;
 
 use super::animation::{AnimationOptions, render_gif};
 use super::gltf::scene_to_glb;
 use super::report::{Block, Report};
 use super::scene::{Scene, scene_from_simulation};
 use super::sim_plots::{SimFigureOptions, simulation_figures};
+use super::study_blocks::{ang, fmt, joint_number, len, point};
 pub use super::study_mass::AddedMass;
-use super::study_mass::{AddedMasses, mass_blocks, with_added_masses};
+use super::study_mass::{AddedMasses, mass_blocks};
+pub use super::study_options::StudyOptions;
 use super::study_picking::{picking_blocks, write_pick_outputs};
 use super::study_sections::{
-    design_section, ik_section, is_paper_model, paper_differences, violation_row, workspace_section,
+    design_section, ik_section, paper_differences, violation_row, workspace_section,
 };
 use super::viewer::{
     FruitOutcome, FruitView, PickingView, ViewerInputs, WorkspaceView, base64, scene_script_text,
     viewer_scene,
 };
-use super::{Plot, save_figure, write_atomic};
-
-/// The paper's drives as printed (eqs. 7-10), for the lint comparison.
-pub const PRINTED_DRIVES: [(&str, &str); 4] = [
-    ("waist", "180 * sin(75d * time - 90d) + 180d"),
-    ("shoulder", "-45 * sin(180d * time - 90d) - 45d"),
-    ("elbow", "-30d * sin(145d * time - 90d) - 30d"),
-    ("wrist", "80d * sin(145d - time - 90d) + 80d"),
-];
+use super::{save_figure, write_atomic};
 
 /// What a study wrote and found.
 #[derive(Debug, Clone)]
@@ -48,90 +42,6 @@ pub struct StudyOutput {
     pub report_html: PathBuf,
     /// Short summary lines for the terminal.
     pub summary: Vec<String>,
-}
-
-/// Options of [`run_study`].
-#[derive(Debug, Clone)]
-pub struct StudyOptions {
-    /// Built-in model name or path.
-    pub model: String,
-    /// The chain of a URDF model (`--tip`, `--base`, `--package-path`).
-    pub urdf: pickarm_core::model::UrdfOptions,
-    /// Output folder (created; existing files other than the study's are kept).
-    pub out: PathBuf,
-    /// Animation settings.
-    pub animation: AnimationOptions,
-    /// Joint-space samples of the workspace map.
-    pub workspace_samples: u64,
-    /// Seed of every sampled part of the study.
-    pub seed: u64,
-    /// The required zone: a built-in zone name or a zone file. `None`: the paper's zone
-    /// for the paper's arm, else no zone (coverage left out, with how to add it).
-    pub zone: Option<String>,
-    /// The link-length design study: a built-in study name or a study file. `None`: the
-    /// paper's study for the paper's arm, else none.
-    pub study: Option<String>,
-    /// A picking scenario: a scenario file or a built-in scenario name (`eggplant-row`).
-    /// `None`: the built-in eggplant row for the paper's arm, else no picking task.
-    pub scenario: Option<String>,
-    /// A payload (the fruit held) added to the arm's last part.
-    pub payload: Option<AddedMass>,
-    /// A gripper added to the arm's last part.
-    pub gripper: Option<AddedMass>,
-    /// Sample inverse-kinematics targets (gripper poses of random in-limit
-    /// configurations).
-    pub ik_samples: usize,
-}
-
-impl Default for StudyOptions {
-    fn default() -> Self {
-        Self {
-            model: "eggplant".into(),
-            urdf: Default::default(),
-            out: PathBuf::from("pickarm-out"),
-            animation: AnimationOptions::default(),
-            workspace_samples: 4_000_000,
-            seed: pickarm_core::rng::DEFAULT_SEED,
-            zone: None,
-            study: None,
-            scenario: None,
-            payload: None,
-            gripper: None,
-            ik_samples: 3,
-        }
-    }
-}
-
-/// A length (m) in the display unit to 0.1 mm (mm: 1 decimal, m: 4), number only.
-pub(super) fn len(u: pickarm_core::model::DisplayUnits, v: f64) -> String {
-    u.length.number(v)
-}
-
-/// An angle (rad) in the display unit to 0.01 deg (deg: 2 decimals, rad: 4), number only.
-pub(super) fn ang(u: pickarm_core::model::DisplayUnits, v: f64) -> String {
-    u.angle.number(v)
-}
-
-/// A joint value (rad or m) in the display unit, number only.
-pub(super) fn joint_number(
-    u: pickarm_core::model::DisplayUnits,
-    kind: pickarm_core::model::JointKind,
-    v: f64,
-) -> String {
-    match kind {
-        pickarm_core::model::JointKind::Revolute => ang(u, v),
-        pickarm_core::model::JointKind::Prismatic => len(u, v),
-    }
-}
-
-/// `[x, y, z]` of a point (m) in the display unit.
-pub(super) fn point(u: pickarm_core::model::DisplayUnits, p: &nalgebra::Vector3<f64>) -> String {
-    format!("[{}, {}, {}]", len(u, p.x), len(u, p.y), len(u, p.z))
-}
-
-/// `x` with `digits` decimals (no `-0`), for quantities without a display unit.
-pub(super) fn fmt(x: f64, digits: usize) -> String {
-    pickarm_core::model::fixed(x, digits)
 }
 
 /// Simulates the model's mechanism (as [`mbd::simulate`] with the file's settings).
@@ -221,24 +131,6 @@ pub fn write_simulation_figures_with(
     Ok((blocks, files))
 }
 
-pub(super) fn figure_block(
-    plot: &impl Plot,
-    dir: &Path,
-    name: &str,
-    caption: String,
-    size: (u32, u32),
-    files: &mut Vec<PathBuf>,
-) -> Result<Block> {
-    let written = save_figure(plot, &dir.join("figures"), name, size)?;
-    let svg = std::fs::read_to_string(&written[0]).map_err(|e| PostError::io(&written[0], e))?;
-    files.extend(written);
-    Ok(Block::Figure {
-        caption,
-        svg,
-        file: format!("figures/{name}.svg"),
-    })
-}
-
 fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
     let u = model.display_units();
     match model.joints()[i].kind() {
@@ -250,32 +142,19 @@ fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
 /// Runs the whole study, reporting each stage through `progress` (stage name, stages
 /// done, stages in all).
 pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> Result<StudyOutput> {
-    const STAGES: u64 = 9;
+    const STAGES: u64 = STUDY_STAGES;
+    // Every analysis runs before anything is written: a bad zone, study or scenario, or
+    // a plan that fails, is an error with nothing left behind.
+    let results = pickarm_core::study::run(&options.request(), progress)?;
     let dir = &options.out;
-    let (model, _) = pickarm_core::model::load_model_with(&options.model, &options.urdf)?;
+    let model = &results.model;
     let (ls, lsym) = (
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
     );
-    let (loaded, drive_note) =
-        LoadedMechanism::load(&options.model, &options.urdf)?.with_default_drive();
     // The paper's own arm (by structure, not by name): captions and the differences
     // from the paper only then.
-    let paper = is_paper_model(&model, &loaded.mechanism);
-    // The picking task is loaded and planned before anything is written: a bad
-    // scenario, or one whose plan fails, is an error with nothing left behind.
-    let pick = match options
-        .scenario
-        .clone()
-        .or_else(|| paper.then(|| "eggplant-row".to_string()))
-    {
-        Some(name) => {
-            let task = pickarm_core::pick::load_pick_task_named(&name)?;
-            let plan = pickarm_core::pick::plan_picks(&task)?;
-            Some((task, plan))
-        }
-        None => None,
-    };
+    let paper = results.paper;
     std::fs::create_dir_all(dir).map_err(|e| PostError::io(dir, format!("cannot create: {e}")))?;
     let mut files = Vec::new();
     let mut summary = Vec::new();
@@ -315,14 +194,8 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     };
 
     // 1. Structure and D-H parameters.
-    progress("kinematics", 0, STAGES);
     let joints = model.joints();
-    let Some(table) = model.dh_given().or(model.dh()) else {
-        return Err(PostError::Other(format!(
-            "model `{}` has no accurate D-H table",
-            model.name()
-        )));
-    };
+    let table = &results.dh;
     let units = model.display_units();
     let base = table.world_from_base().translation;
     let s = report.section("Structure parameters");
@@ -333,7 +206,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             units.length(base.z),
         ])
         .chain(joints.iter().enumerate().map(|(i, j)| {
-            let (_, u) = joint_unit(&model, i);
+            let (_, u) = joint_unit(model, i);
             vec![format!("{} range", j.name()), range_text(j, units, u)]
         }))
         .chain(
@@ -372,7 +245,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             .zip(table.rows())
             .enumerate()
             .map(|(i, (j, r))| {
-                let (_, u) = joint_unit(&model, i);
+                let (_, u) = joint_unit(model, i);
                 vec![
                     (i + 1).to_string(),
                     j.name().into(),
@@ -399,7 +272,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     )));
 
     // 2. Forward kinematics at zero.
-    let zero = gripper_pose(&model, &model.zero_configuration());
+    let zero = gripper_pose(model, &model.zero_configuration());
     let rows = zero.to_rows(ls);
     let s = report.section("Forward kinematics at the zero configuration");
     s.push(Block::Paragraph(format!(
@@ -430,58 +303,47 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     // 3. Inverse kinematics of sample targets from the arm's own workspace.
     report
         .sections
-        .push(ik_section(&model, options, loaded.mechanism.floor()));
+        .push(ik_section(model, options, &results.ik_samples));
 
     // 4. Workspace and design.
-    progress("workspace", 1, STAGES);
     // Zone points drawn in the crop's colour when a scenario names one.
-    let fruit_color = pick.as_ref().map(|(task, _)| task.scenario.fruit_color);
+    let fruit_color = results
+        .pick
+        .as_ref()
+        .map(|(task, _)| task.scenario.fruit_color);
     let workspace = workspace_section(
-        &model,
+        model,
         options,
+        &results.workspace,
         paper,
         fruit_color,
         &mut files,
         &mut summary,
     )?;
     report.sections.push(workspace.section);
-    progress("design optimization", 2, STAGES);
     report.sections.push(design_section(
-        &model,
+        model,
         options,
         paper,
+        results.design.as_ref(),
         &mut files,
         &mut summary,
     )?);
 
     // Mass properties, with the payload and gripper of the options.
-    let added: Vec<(&str, &AddedMass)> =
-        [("gripper", &options.gripper), ("payload", &options.payload)]
-            .into_iter()
-            .filter_map(|(n, m)| m.as_ref().map(|m| (n, m)))
-            .collect();
-    let added = if added.is_empty() {
-        None
-    } else {
-        Some(with_added_masses(&model, &loaded, &added)?)
-    };
-    let default_masses = mbd::has_default_masses(&loaded.mechanism);
+    let added = results.added.as_ref();
+    let default_masses = results.default_masses;
     let s = report.section("Mass properties");
-    s.extend(mass_blocks(&loaded.mechanism, ls, lsym, added.as_ref()));
+    s.extend(mass_blocks(&results.loaded.mechanism, ls, lsym, added));
     if default_masses {
         summary.push(
             "mass properties: some parts made up from defaults (torques are estimates)".into(),
         );
     }
-    let loaded = match added.as_ref() {
-        Some(a) => a.loaded.clone(),
-        None => loaded,
-    };
 
     // 5. Verify.
-    progress("verify", 3, STAGES);
-    let verify = loaded.verify(&VerifyOptions::default());
-    let mech = &loaded.mechanism;
+    let verify = &results.verify;
+    let mech = &results.simulated().mechanism;
     let s = report.section("Model verify");
     s.push(Block::Pre(verify.to_text()));
     summary.push(format!(
@@ -497,28 +359,27 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
 
     // 6. Simulation (a mechanism with free coordinates cannot run kinematically: the
     // report then says why and skips the simulation parts).
-    progress("simulation", 4, STAGES);
-    if let Some(note) = drive_note {
+    if let Some(note) = &results.drive_note {
         report
             .section("Simulation")
             .push(Block::Paragraph(format!("Note: {note}.")));
     }
     let context = SimulationContext {
-        model: &model,
-        verify: &verify,
+        model,
+        verify,
         paper,
         default_masses,
-        torque_note: torque_note(default_masses, added.as_ref()),
+        torque_note: torque_note(default_masses, added),
         workspace: workspace.map.as_ref(),
         zone_points: &workspace.zone_points,
         fruit_color,
     };
-    match mbd::simulate(mech, &loaded.simulation_options()) {
-        Ok(results) => simulation_sections(
+    match &results.simulation {
+        Ok(simulation) => simulation_sections(
             &mut report,
             &context,
             mech,
-            &results,
+            simulation,
             options,
             &mut files,
             &mut summary,
@@ -539,7 +400,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         .iter()
         .position(|s| s.title == "Differences from the paper")
         .unwrap_or(report.sections.len());
-    let blocks = match &pick {
+    let blocks = match &results.pick {
         Some((task, plan)) => {
             let pick_dir = dir.join("picking");
             let outputs = write_pick_outputs(&pick_dir, task, plan, 0.02)?;

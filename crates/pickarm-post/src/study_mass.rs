@@ -1,153 +1,11 @@
-//! Mass properties in a study: the table of every part, and a payload (the fruit) and
-//! a gripper added to the arm's last part.
-//!
-//! The added masses are given in the gripper frame (the model's tool frame at the
-//! declared configuration, every joint at 0) and combined with the part's own mass
-//! properties by the parallel-axis theorem ([`Inertial::combine`]) in a new mechanism
-//! ([`Mechanism::with_added_mass`]), for TOML and URDF models alike.
-use nalgebra::{Matrix3, Vector3};
-use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::mbd::{LoadedMechanism, MassOrigin, Mechanism, PartId, mass_properties_table};
-use pickarm_core::model::{Inertial, Model};
+//! Mass properties in a study: the table of every part, with the payload (the fruit)
+//! and the gripper that [`pickarm_core::study::with_added_masses`] added to the arm's
+//! last part.
+use pickarm_core::mbd::{MassOrigin, Mechanism, mass_properties_table};
+pub use pickarm_core::study::{AddedMass, AddedMasses, gripper_part, with_added_masses};
 
-use crate::error::{PostError, Result};
 use crate::report::Block;
-use crate::study::fmt;
-
-/// A rigid mass added to the arm's last part: the gripper, or the fruit it holds.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AddedMass {
-    /// Mass (kg).
-    pub mass: f64,
-    /// Centre of mass in the gripper (tool) frame (m).
-    pub cm: Vector3<f64>,
-    /// Inertia about the centre of mass, gripper-frame axes (kg m^2); zero for a point
-    /// mass.
-    pub inertia: Matrix3<f64>,
-}
-
-impl AddedMass {
-    /// A point mass `mass` (kg) at `cm` (gripper frame, m).
-    pub fn point(mass: f64, cm: Vector3<f64>) -> Self {
-        Self {
-            mass,
-            cm,
-            inertia: Matrix3::zeros(),
-        }
-    }
-
-    /// A solid sphere of `mass` (kg) and `radius` (m) centred at `cm` (a fruit).
-    pub fn sphere(mass: f64, radius: f64, cm: Vector3<f64>) -> Self {
-        Self {
-            mass,
-            cm,
-            inertia: Matrix3::identity() * (0.4 * mass * radius * radius),
-        }
-    }
-
-    fn check(&self, what: &str) -> Result<()> {
-        let ok = self.mass.is_finite()
-            && self.mass >= 0.0
-            && self.cm.iter().all(|x| x.is_finite())
-            && self.inertia.iter().all(|x| x.is_finite());
-        if ok {
-            Ok(())
-        } else {
-            Err(PostError::Options(format!(
-                "{what}: mass must be finite and >= 0, centre of mass and inertia finite"
-            )))
-        }
-    }
-}
-
-/// The part that carries the gripper: the part of the marker `gripper` if there is
-/// one, else the last moving part.
-pub fn gripper_part(mech: &Mechanism) -> PartId {
-    mech.marker_id("gripper")
-        .map(|m| mech.marker(m).part())
-        .filter(|p| *p != PartId::GROUND)
-        .unwrap_or_else(|| {
-            mech.part_id(mech.parts().last().map_or("ground", |p| p.name()))
-                .unwrap_or(PartId::GROUND)
-        })
-}
-
-/// What [`with_added_masses`] did.
-#[derive(Debug, Clone)]
-pub struct AddedMasses {
-    /// The mechanism with the masses added.
-    pub loaded: LoadedMechanism,
-    /// The part they were added to.
-    pub part: String,
-    /// Rows for the mass table: `(what, mass, world cm)`.
-    pub rows: Vec<(String, f64, Vector3<f64>)>,
-    /// A sentence for the report.
-    pub note: String,
-}
-
-/// The model's mechanism with `added` (name, mass) combined into the gripper's part,
-/// for any model format: [`Mechanism::with_added_mass`] (the masses are a parameter of
-/// the run; the model file is not touched). `model` is the model the study runs;
-/// `loaded` its mechanism as loaded.
-pub fn with_added_masses(
-    model: &Model,
-    loaded: &LoadedMechanism,
-    added: &[(&str, &AddedMass)],
-) -> Result<AddedMasses> {
-    for (what, m) in added {
-        m.check(what)?;
-    }
-    let mech = &loaded.mechanism;
-    let part_id = gripper_part(mech);
-    if part_id == PartId::GROUND {
-        return Err(PostError::Options(
-            "the gripper and payload go on the arm's last moving part, and this mechanism has none"
-                .into(),
-        ));
-    }
-    let world_from_gripper = gripper_pose(model, &model.zero_configuration());
-    let mut rows = Vec::new();
-    let mut with_masses = mech.clone();
-    for (what, m) in added {
-        let r = world_from_gripper.rotation;
-        let world = Inertial {
-            mass: m.mass,
-            cm: world_from_gripper.transform_point(&m.cm),
-            inertia: r * m.inertia * r.transpose(),
-        };
-        rows.push((what.to_string(), m.mass, world.cm));
-        with_masses = with_masses.with_added_mass(part_id, &world);
-    }
-    let part = with_masses.part(part_id);
-    let names = added.iter().map(|a| a.0).collect::<Vec<_>>().join(" and ");
-    let units = model.display_units();
-    let cm = part.cm();
-    let note = format!(
-        "The {names} ({}) are added to part `{}`: its mass is {} kg with them, centre of mass \
-         [{}, {}, {}] {} at the reference configuration (parallel-axis theorem); torques \
-         and reactions include them.",
-        rows.iter()
-            .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
-            .collect::<Vec<_>>()
-            .join(", "),
-        part.name(),
-        fmt(part.mass().unwrap_or(0.0), 3),
-        units.length.number(cm.x),
-        units.length.number(cm.y),
-        units.length.number(cm.z),
-        units.length.symbol(),
-    );
-    let part = part.name().to_string();
-    Ok(AddedMasses {
-        loaded: LoadedMechanism {
-            mechanism: with_masses,
-            ..loaded.clone()
-        },
-        part,
-        rows,
-        note,
-    })
-}
+use crate::study_blocks::fmt;
 
 /// The mass-properties table of a mechanism in the model's units (kg, length unit,
 /// kg·unit²), with the added masses as extra rows, and the sentences under it.
@@ -255,7 +113,10 @@ fn sci(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Vector3;
+    use pickarm_core::kinematics::gripper_pose;
     use pickarm_core::mbd::LoadedMechanism;
+    use pickarm_core::model::Model;
 
     fn apple5() -> String {
         format!(

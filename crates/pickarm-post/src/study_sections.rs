@@ -11,9 +11,11 @@ use pickarm_core::kinematics::wrap_angle;
 use pickarm_core::mbd::{SimulationResults, VerifyReport, Violation};
 use pickarm_core::model::Model;
 use pickarm_core::rng::SplitMix64;
+use pickarm_core::study::{IkSample, StudyDesign, StudyWorkspace, full_pose_targets};
 
 use super::report::{Block, Section};
-use super::study::{PRINTED_DRIVES, StudyOptions, figure_block, fmt};
+use super::study_blocks::{ang, figure_block, fmt, joint_number, point};
+use super::study_options::StudyOptions;
 
 /// A position error (m) in the model's unit, for a table whose header carries the unit:
 /// `< 1e-9` (mm) below the 1e-12 m that counts as exact, else in scientific notation.
@@ -115,74 +117,29 @@ pub(super) struct WorkspaceOutput {
     pub(super) zone_points: Vec<(Vector3<f64>, bool)>,
 }
 
-/// The required zone of a study: the option's, else the paper's for the paper's arm.
-fn study_zone(
-    model: &Model,
-    options: &StudyOptions,
-    paper: bool,
-) -> Result<Option<(pickarm_core::workspace::Zone, String)>> {
-    use pickarm_core::workspace::load_zone;
-    let unit = model.display_units().length;
-    Ok(match (&options.zone, paper) {
-        (Some(z), _) => Some((
-            load_zone(z, unit)?,
-            if pickarm_core::workspace::builtin_zone_source(z).is_some() {
-                format!("built-in `{z}` zone")
-            } else {
-                format!("zone file `{z}`")
-            },
-        )),
-        (None, true) => Some((
-            load_zone("eggplant", unit)?,
-            "built-in `eggplant` zone, the paper's crop; assumptions in its comments".into(),
-        )),
-        (None, false) => None,
-    })
-}
-
 pub(super) fn workspace_section(
     model: &Model,
     options: &StudyOptions,
+    workspace: &StudyWorkspace,
     paper: bool,
     fruit_color: Option<[u8; 3]>,
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
 ) -> Result<WorkspaceOutput> {
     use super::workspace_plots::section_figures;
-    use pickarm_core::workspace::{
-        Approach, ApproachRequirement, WorkspaceOptions, WorkspaceRequest, ZoneShape,
-        analyze_workspace,
-    };
+    use pickarm_core::workspace::ZoneShape;
     let (ls, lsym) = (
         model.display_units().length.from_si(),
         model.display_units().length.symbol(),
     );
-    let (zone, source) = study_zone(model, options, paper)?.unzip();
-    let request = WorkspaceRequest {
-        options: WorkspaceOptions {
-            samples: options.workspace_samples,
-            seed: options.seed,
-            ..WorkspaceOptions::default()
-        },
-        // No zone: no approach is required of any arm but the paper's (whose fruit are
-        // approached horizontally), so the dexterity map is the reach with any approach.
-        requirement: ApproachRequirement {
-            approach: if paper {
-                Approach::Horizontal
-            } else {
-                Approach::Any
-            },
-            tolerance: 0.0,
-        },
-        zone,
-        ..WorkspaceRequest::default()
-    };
+    let request = &workspace.request;
+    let source = &workspace.zone_source;
     let approach_name = request.dexterity_requirement(model).to_string();
     let pickarm_core::workspace::WorkspaceAnalysis {
         map,
         dexterity: dex,
         coverage,
-    } = analyze_workspace(model, &request, &|_| true)?;
+    } = &workspace.analysis;
     let section = map.section_area();
     let approach = dex.approach_area();
     let a2 = ls * ls;
@@ -226,7 +183,7 @@ pub(super) fn workspace_section(
     }];
     let mut missed = Vec::new();
     let mut zone_points = Vec::new();
-    match (&request.zone, &coverage, &source) {
+    match (&request.zone, coverage, source) {
         (Some(z), Some(c), Some(source)) => {
             if let ZoneShape::Points(points) = &z.shape {
                 missed = c.failures.iter().map(|(p, _)| p.position).collect();
@@ -258,13 +215,8 @@ pub(super) fn workspace_section(
                 .into(),
         )),
     }
-    let (mut fig, mut heat) = section_figures(
-        model,
-        &map.section,
-        &dex,
-        request.zone.as_ref(),
-        fruit_color,
-    );
+    let (mut fig, mut heat) =
+        section_figures(model, &map.section, dex, request.zone.as_ref(), fruit_color);
     let frame = pickarm_core::workspace::SectionFrame::of_model(model);
     fig.zone.set_missed(&frame, &missed);
     heat.zone.set_missed(&frame, &missed);
@@ -301,7 +253,7 @@ pub(super) fn workspace_section(
             title: "Workspace".into(),
             blocks,
         },
-        map: Some(map),
+        map: Some(map.clone()),
         zone_points,
     })
 }
@@ -310,16 +262,15 @@ pub(super) fn design_section(
     model: &Model,
     options: &StudyOptions,
     paper: bool,
+    design: Option<&StudyDesign>,
     files: &mut Vec<PathBuf>,
     summary: &mut Vec<String>,
 ) -> Result<Section> {
     use super::workspace_plots::ObjectiveFigure;
-    use pickarm_core::design::{load_study, optimize_study};
     let title = "Link-length design optimization".to_string();
-    let name = match (&options.study, paper) {
-        (Some(s), _) => s.clone(),
-        (None, true) => "eggplant".into(),
-        (None, false) => {
+    let StudyDesign { study, report } = match design {
+        Some(design) => design,
+        None => {
             return Ok(Section {
                 title,
                 blocks: vec![Block::Paragraph(
@@ -332,12 +283,10 @@ pub(super) fn design_section(
             });
         }
     };
-    let study = load_study(&name)?;
-    let report = optimize_study(&study)?;
     let lunit = study.base.display_units().length;
     let (lsym, ld) = (lunit.symbol(), lunit.decimals());
-    let show = |x: &[f64]| crate::text::design_values(&study, x);
-    let objective_text = |v: f64| crate::text::objective_value(&study, v);
+    let show = |x: &[f64]| crate::text::design_values(study, x);
+    let objective_text = |v: f64| crate::text::objective_value(study, v);
     let mut rows = vec![
         vec![
             "as built (model file)".into(),
@@ -407,8 +356,8 @@ pub(super) fn design_section(
         )));
     }
     let fig = ObjectiveFigure::for_study(
-        &study,
-        &report,
+        study,
+        report,
         format!("{}: design objective", study.base.name()),
     );
     blocks.push(figure_block(
@@ -423,82 +372,10 @@ pub(super) fn design_section(
     Ok(Section { title, blocks })
 }
 
-/// Whether `model` and `mech` are the seed paper's eggplant arm: the same D-H table,
-/// base, tool and ranges as the built-in `eggplant`, and the same mechanism (parts with
-/// their masses, joints, drives), within 1e-9. Decided by structure, not by the name.
-pub fn is_paper_model(model: &Model, mech: &pickarm_core::mbd::Mechanism) -> bool {
-    let (Some(paper), Ok(paper_mech)) = (
-        pickarm_core::model::builtin_model("eggplant"),
-        pickarm_core::mbd::load_mechanism("eggplant"),
-    ) else {
-        return false;
-    };
-    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
-    let pose_close = |a: &pickarm_core::spatial::Pose, b: &pickarm_core::spatial::Pose| {
-        (a.translation - b.translation).norm() < 1e-9 && (a.rotation - b.rotation).norm() < 1e-9
-    };
-    let (Some(t), Some(p)) = (
-        model.dh_given().or(model.dh()),
-        paper.dh_given().or(paper.dh()),
-    ) else {
-        return false;
-    };
-    let same_robot = model.dof() == paper.dof()
-        && t.convention() == p.convention()
-        && t.rows().len() == p.rows().len()
-        && t.rows().iter().zip(p.rows()).all(|(a, b)| {
-            close(a.a(), b.a())
-                && close(a.alpha(), b.alpha())
-                && close(a.d(), b.d())
-                && close(a.theta(), b.theta())
-        })
-        && pose_close(t.world_from_base(), p.world_from_base())
-        && pose_close(t.last_from_gripper(), p.last_from_gripper())
-        && model.joints().iter().zip(paper.joints()).all(|(a, b)| {
-            a.kind() == b.kind()
-                && close(a.limits()[0], b.limits()[0])
-                && close(a.limits()[1], b.limits()[1])
-        });
-    if !same_robot {
-        return false;
-    }
-    let parts_same = mech.parts().len() == paper_mech.parts().len()
-        && mech.parts().iter().zip(paper_mech.parts()).all(|(a, b)| {
-            let mass = match (a.mass(), b.mass()) {
-                (Some(x), Some(y)) => close(x, y),
-                (None, None) => true,
-                _ => false,
-            };
-            mass && (a.cm() - b.cm()).norm() < 1e-9
-        });
-    let joints_same = mech.joints().len() == paper_mech.joints().len()
-        && mech
-            .joints()
-            .iter()
-            .zip(paper_mech.joints())
-            .all(|(a, b)| a.kind() == b.kind());
-    let motions_same = mech.motions().len() == paper_mech.motions().len()
-        && mech
-            .motions()
-            .iter()
-            .zip(paper_mech.motions())
-            .all(|(a, b)| {
-                a.joint().index() == b.joint().index()
-                    && [0.0, 0.37, 1.1, 2.9, 4.4].iter().all(|&t| {
-                        match (a.function().value(t), b.function().value(t)) {
-                            (Ok(x), Ok(y)) => close(x, y),
-                            _ => false,
-                        }
-                    })
-            });
-    parts_same && joints_same && motions_same
-}
-
 /// Inverse kinematics of sample targets: gripper poses of seeded random configurations
 /// inside the joint limits (so every target is reachable by construction), above the
 /// floor; every solution with its branch and whether it is within the limits.
-pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f64>) -> Section {
-    use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
+pub(super) fn ik_section(model: &Model, options: &StudyOptions, samples: &[IkSample]) -> Section {
     let units = model.display_units();
     let lsym = units.length.symbol();
     let joints = model.joints();
@@ -506,11 +383,8 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
         pickarm_core::model::JointKind::Revolute => units.angle.symbol(),
         pickarm_core::model::JointKind::Prismatic => lsym,
     };
-    let joint_value = |i: usize, v: f64| super::study::joint_number(units, joints[i].kind(), v);
-    // Arms of six joints and more control the gripper's full orientation: the targets
-    // are full poses (each configuration of the closed form once); others hold the
-    // approach only.
-    let full_pose = model.dof() >= 6;
+    let joint_value = |i: usize, v: f64| joint_number(units, joints[i].kind(), v);
+    let full_pose = full_pose_targets(model);
     let mut blocks = vec![Block::Paragraph(format!(
         "{} sample targets from the arm's own workspace: the gripper {} of random configurations inside \
          the joint limits (seed {}), above the floor. Each is solved back by inverse kinematics; every \
@@ -523,46 +397,19 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
         },
         options.seed
     ))];
-    let mut rng = SplitMix64::new(options.seed ^ 0x1c5a_3b1e);
-    // Without a declared floor, the world's z = 0 plane is the ground (pickarm's world
-    // frame is on the floor under the arm).
-    let floor = floor.unwrap_or(0.0);
-    let mut found = 0;
-    for _ in 0..200 * options.ik_samples.max(1) {
-        if found >= options.ik_samples {
-            break;
-        }
-        let q: Vec<f64> = joints
-            .iter()
-            .map(|j| {
-                let [lo, hi] = j.limits();
-                let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
-                rng.uniform(lo, hi)
-            })
-            .collect();
-        let pose = gripper_pose(model, &q);
-        // A fruit above the floor, with clearance for the gripper.
-        if pose.translation.z < floor + 0.05 * model.reach_bound() {
-            continue;
-        }
-        found += 1;
+    for (k, sample) in samples.iter().enumerate() {
+        let (found, pose, q) = (k + 1, &sample.pose, &sample.q);
         let approach = pose.rotation.column(2).into_owned();
-        let orientation = if full_pose {
-            OrientationGoal::Rotation(pose.rotation)
-        } else {
-            OrientationGoal::Approach(approach)
-        };
-        let request = IkRequest::new(model, pose.translation, orientation);
         let rpy = pickarm_core::spatial::rpy_from_rotation(&pose.rotation);
         blocks.push(Block::Paragraph(format!(
             "Target {found} at {} {lsym}, {} (from q = [{}]):",
-            super::study::point(units, &pose.translation),
+            point(units, &pose.translation),
             if full_pose {
                 format!(
                     "roll-pitch-yaw [{}, {}, {}] {}",
-                    super::study::ang(units, rpy[0]),
-                    super::study::ang(units, rpy[1]),
-                    super::study::ang(units, rpy[2]),
+                    ang(units, rpy[0]),
+                    ang(units, rpy[1]),
+                    ang(units, rpy[2]),
                     units.angle.symbol()
                 )
             } else {
@@ -579,7 +426,7 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
                 .collect::<Vec<_>>()
                 .join(", ")
         )));
-        match solve_ik(model, &request) {
+        match &sample.answer {
             Ok(answer) => blocks.push(Block::Table {
                 header: std::iter::once("solution".to_string())
                     .chain(
@@ -628,11 +475,11 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
             }),
             Err(e) => blocks.push(Block::Paragraph(format!(
                 "No solution: {}.",
-                pickarm_core::kinematics::describe_ik_error(model, &e)
+                pickarm_core::kinematics::describe_ik_error(model, e)
             ))),
         }
     }
-    if found == 0 {
+    if samples.is_empty() {
         blocks.push(Block::Paragraph(
             "No configuration inside the limits puts the gripper above the floor: no targets."
                 .into(),
@@ -643,6 +490,14 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, floor: Option<f6
         blocks,
     }
 }
+
+/// The paper's drives as printed (eqs. 7-10), for the lint comparison.
+pub const PRINTED_DRIVES: [(&str, &str); 4] = [
+    ("waist", "180 * sin(75d * time - 90d) + 180d"),
+    ("shoulder", "-45 * sin(180d * time - 90d) - 45d"),
+    ("elbow", "-30d * sin(145d * time - 90d) - 30d"),
+    ("wrist", "80d * sin(145d - time - 90d) + 80d"),
+];
 
 /// What the tool finds wrong in the seed paper, each item with the number computed now.
 pub fn paper_differences(
