@@ -3,7 +3,6 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
@@ -13,6 +12,7 @@ use super::common::length_scale;
 use super::fk::print_pose;
 use super::ik::print_answer;
 use super::info::describe;
+use super::progress::{advance, progress_bar};
 use super::report::StudyArgs;
 use crate::post::study::run_study;
 
@@ -26,24 +26,6 @@ pub struct DemoArgs {
     /// and design study).
     #[command(flatten)]
     study: StudyArgs,
-}
-
-/// A progress bar over the study's stages (hidden when stderr is not a terminal).
-pub fn progress_bar() -> ProgressBar {
-    let bar = ProgressBar::new(8);
-    bar.set_style(
-        ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} {msg} ({elapsed})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar
-}
-
-/// Moves `bar` to a stage.
-pub fn advance(bar: &ProgressBar, stage: &str, done: u64, total: u64) {
-    bar.set_length(total);
-    bar.set_position(done);
-    bar.set_message(stage.to_string());
 }
 
 /// Runs `pickarm demo`.

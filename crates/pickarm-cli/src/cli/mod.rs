@@ -16,6 +16,7 @@ mod model;
 mod optimize;
 mod pick;
 mod plot;
+mod progress;
 mod report;
 mod simulate;
 mod traj;

@@ -6,6 +6,7 @@ use anyhow::{Context, Result, bail};
 use nalgebra::Vector3;
 
 use super::common::{ModelArg, parse_number, parse_position};
+use super::progress::{advance, progress_bar};
 use crate::post::study::{AddedMass, StudyOptions, run_study};
 
 /// What a study covers beyond the model: zone, design study, scenario, added masses.
@@ -127,9 +128,9 @@ pub struct ReportArgs {
 /// Runs `pickarm report`.
 pub fn run(args: &ReportArgs) -> Result<ExitCode> {
     let options = args.study.options(&args.model, args.out.clone())?;
-    let bar = super::demo::progress_bar();
+    let bar = progress_bar();
     let out = run_study(&options, &|stage, done, total| {
-        super::demo::advance(&bar, stage, done, total)
+        advance(&bar, stage, done, total)
     })?;
     bar.finish_and_clear();
     for line in &out.summary {
