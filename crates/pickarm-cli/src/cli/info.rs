@@ -74,126 +74,14 @@ fn sci(x: f64) -> String {
 /// The text `pickarm info` prints (also used by `demo`).
 pub fn describe(model: &Model, info: &ModelInfo) -> String {
     use std::fmt::Write;
-    let units = model.display_units();
     let (ls, lsym) = length_scale(model);
-    let asc = units.angle.from_si();
-    let asym = units.angle.symbol();
     let mut s = String::new();
-    let source = match model.format() {
-        ModelFormat::Urdf => format!("URDF chain {} -> {}", model.base_link(), model.tip_link()),
-        ModelFormat::Toml => "D-H model file".to_string(),
-    };
-    let _ = writeln!(s, "model: {} ({source}, {} DOF)", model.name(), model.dof());
-    let _ = writeln!(s, "units: length {lsym}, angle {asym}");
-    let _ = writeln!(s);
+    s.push_str(&header_text(model));
     if model.format() == &ModelFormat::Urdf {
-        let _ = writeln!(
-            s,
-            "joints (placement: parent joint frame -> joint frame at q = 0):"
-        );
-        let rows: Vec<Vec<String>> = model
-            .joints()
-            .iter()
-            .enumerate()
-            .map(|(i, j)| {
-                let p = &info.joints[i].placement;
-                let v3 = |v: [f64; 3], k: f64| {
-                    format!(
-                        "{} {} {}",
-                        trim_num(v[0] * k),
-                        trim_num(v[1] * k),
-                        trim_num(v[2] * k)
-                    )
-                };
-                vec![
-                    (i + 1).to_string(),
-                    j.name().into(),
-                    j.kind().name().into(),
-                    v3(info.joints[i].axis, 1.0),
-                    v3(p.translation, ls),
-                    v3(p.rpy, asc),
-                    limits_display(model, i),
-                ]
-            })
-            .collect();
-        let header = [
-            "i",
-            "joint",
-            "type",
-            "axis",
-            &format!("xyz [{lsym}]"),
-            &format!("rpy [{asym}]"),
-            "range",
-        ]
-        .map(String::from);
-        s.push_str(&table(&header, &rows));
+        s.push_str(&urdf_joints_text(model, info));
         let _ = writeln!(s);
     }
-    match model.dh_given().or(model.dh()) {
-        Some(table_dh) => {
-            let _ = writeln!(
-                s,
-                "D-H table ({}{}):",
-                table_dh.convention().name(),
-                if model.dh_given().is_some() {
-                    ""
-                } else {
-                    ", converted from the chain"
-                }
-            );
-            let rows: Vec<Vec<String>> = model
-                .joints()
-                .iter()
-                .zip(table_dh.rows())
-                .enumerate()
-                .map(|(i, (j, r))| {
-                    vec![
-                        (i + 1).to_string(),
-                        j.name().into(),
-                        j.kind().name().into(),
-                        trim_num(r.a() * ls),
-                        trim_num(r.alpha() * asc),
-                        trim_num(r.d() * ls),
-                        trim_num(r.theta() * asc),
-                        limits_display(model, i),
-                    ]
-                })
-                .collect();
-            let header = [
-                "i".to_string(),
-                "joint".into(),
-                "type".into(),
-                format!("a [{lsym}]"),
-                format!("alpha [{asym}]"),
-                format!("d [{lsym}]"),
-                format!("theta [{asym}]"),
-                "range".into(),
-            ];
-            s.push_str(&table(&header, &rows));
-            let b = table_dh.world_from_base().translation * ls;
-            let t = table_dh.last_from_gripper().translation * ls;
-            let _ = writeln!(
-                s,
-                "base translation: [{}, {}, {}] {lsym}",
-                trim_num(b.x),
-                trim_num(b.y),
-                trim_num(b.z)
-            );
-            let _ = writeln!(
-                s,
-                "tool translation: [{}, {}, {}] {lsym}",
-                trim_num(t.x),
-                trim_num(t.y),
-                trim_num(t.z)
-            );
-        }
-        None => {
-            let _ = writeln!(
-                s,
-                "D-H table: none (nearly parallel joint axes have no accurate D-H form; kinematics runs on the chain)"
-            );
-        }
-    }
+    s.push_str(&dh_table_text(model));
     let _ = writeln!(
         s,
         "reach (sum of link offsets from the base): {} {lsym}",
@@ -211,6 +99,142 @@ pub fn describe(model: &Model, info: &ModelInfo) -> String {
         let _ = writeln!(s);
         s.push_str(&mass_table_text(&info.parts, info.default_masses, ls, lsym));
     }
+    s
+}
+
+/// The model's name, source, DOF and display units, and a blank line.
+fn header_text(model: &Model) -> String {
+    use std::fmt::Write;
+    let (_, lsym) = length_scale(model);
+    let asym = model.display_units().angle.symbol();
+    let mut s = String::new();
+    let source = match model.format() {
+        ModelFormat::Urdf => format!("URDF chain {} -> {}", model.base_link(), model.tip_link()),
+        ModelFormat::Toml => "D-H model file".to_string(),
+    };
+    let _ = writeln!(s, "model: {} ({source}, {} DOF)", model.name(), model.dof());
+    let _ = writeln!(s, "units: length {lsym}, angle {asym}");
+    let _ = writeln!(s);
+    s
+}
+
+/// The joint table of a URDF chain: axis, placement in the parent joint frame and range.
+fn urdf_joints_text(model: &Model, info: &ModelInfo) -> String {
+    let units = model.display_units();
+    let (ls, lsym) = length_scale(model);
+    let asc = units.angle.from_si();
+    let asym = units.angle.symbol();
+    let mut s = String::from("joints (placement: parent joint frame -> joint frame at q = 0):\n");
+    let rows: Vec<Vec<String>> = model
+        .joints()
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let p = &info.joints[i].placement;
+            let v3 = |v: [f64; 3], k: f64| {
+                format!(
+                    "{} {} {}",
+                    trim_num(v[0] * k),
+                    trim_num(v[1] * k),
+                    trim_num(v[2] * k)
+                )
+            };
+            vec![
+                (i + 1).to_string(),
+                j.name().into(),
+                j.kind().name().into(),
+                v3(info.joints[i].axis, 1.0),
+                v3(p.translation, ls),
+                v3(p.rpy, asc),
+                limits_display(model, i),
+            ]
+        })
+        .collect();
+    let header = [
+        "i",
+        "joint",
+        "type",
+        "axis",
+        &format!("xyz [{lsym}]"),
+        &format!("rpy [{asym}]"),
+        "range",
+    ]
+    .map(String::from);
+    s.push_str(&table(&header, &rows));
+    s
+}
+
+/// The D-H table (given, or converted from the chain) with the base and tool
+/// translations, or why there is none.
+fn dh_table_text(model: &Model) -> String {
+    use std::fmt::Write;
+    let units = model.display_units();
+    let (ls, lsym) = length_scale(model);
+    let asc = units.angle.from_si();
+    let asym = units.angle.symbol();
+    let mut s = String::new();
+    let Some(table_dh) = model.dh_given().or(model.dh()) else {
+        let _ = writeln!(
+            s,
+            "D-H table: none (nearly parallel joint axes have no accurate D-H form; kinematics runs on the chain)"
+        );
+        return s;
+    };
+    let _ = writeln!(
+        s,
+        "D-H table ({}{}):",
+        table_dh.convention().name(),
+        if model.dh_given().is_some() {
+            ""
+        } else {
+            ", converted from the chain"
+        }
+    );
+    let rows: Vec<Vec<String>> = model
+        .joints()
+        .iter()
+        .zip(table_dh.rows())
+        .enumerate()
+        .map(|(i, (j, r))| {
+            vec![
+                (i + 1).to_string(),
+                j.name().into(),
+                j.kind().name().into(),
+                trim_num(r.a() * ls),
+                trim_num(r.alpha() * asc),
+                trim_num(r.d() * ls),
+                trim_num(r.theta() * asc),
+                limits_display(model, i),
+            ]
+        })
+        .collect();
+    let header = [
+        "i".to_string(),
+        "joint".into(),
+        "type".into(),
+        format!("a [{lsym}]"),
+        format!("alpha [{asym}]"),
+        format!("d [{lsym}]"),
+        format!("theta [{asym}]"),
+        "range".into(),
+    ];
+    s.push_str(&table(&header, &rows));
+    let b = table_dh.world_from_base().translation * ls;
+    let t = table_dh.last_from_gripper().translation * ls;
+    let _ = writeln!(
+        s,
+        "base translation: [{}, {}, {}] {lsym}",
+        trim_num(b.x),
+        trim_num(b.y),
+        trim_num(b.z)
+    );
+    let _ = writeln!(
+        s,
+        "tool translation: [{}, {}, {}] {lsym}",
+        trim_num(t.x),
+        trim_num(t.y),
+        trim_num(t.z)
+    );
     s
 }
 

@@ -1,11 +1,12 @@
 //! `pickarm workspace`: reachable workspace, dexterity and coverage of a required zone.
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
+use pickarm_core::model::Model;
 use pickarm_core::workspace::{
-    Approach, ApproachRequirement, CoverageReport, Estimate, WorkspaceAnalysis, WorkspaceOptions,
-    WorkspaceRequest, Zone, ZoneShape, analyze_workspace, load_zone, point_cloud,
+    Approach, ApproachRequirement, CoverageReport, Estimate, WorkspaceAnalysis, WorkspaceMap,
+    WorkspaceOptions, WorkspaceRequest, Zone, ZoneShape, analyze_workspace, load_zone, point_cloud,
 };
 
 use super::common::{ModelArg, length_scale};
@@ -58,9 +59,23 @@ pub struct WorkspaceArgs {
 /// Runs `pickarm workspace`.
 pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
-    let (ls, lsym) = length_scale(&model);
-    // Decimals for lengths: tenths of a millimetre, or tenths of a millimetre in metres.
-    let prec = crate::post::text::length_decimals(ls);
+    let request = workspace_request(args, &model)?;
+    let analysis = analyze_with_progress(args, &model, &request)?;
+    if let Some(dir) = &args.out {
+        write_workspace_files(args, &model, &analysis, request.zone.as_ref(), dir)?;
+    }
+    if args.json {
+        let report = analysis.report(&model, &request);
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    print_workspace(args, &model, &analysis, request.zone.as_ref());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The library's workspace request of the command line: zone (in the model's length
+/// unit), approach requirement, sampling and grid sizes.
+fn workspace_request(args: &WorkspaceArgs, model: &Model) -> Result<WorkspaceRequest> {
     let zone: Option<Zone> = match &args.zone {
         Some(z) => Some(load_zone(z, model.display_units().length)?),
         None => None,
@@ -74,7 +89,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         },
         tolerance: args.tolerance.unwrap_or(0.0).to_radians(),
     };
-    let request = WorkspaceRequest {
+    Ok(WorkspaceRequest {
         options: WorkspaceOptions {
             samples: args.samples,
             seed: args.seed,
@@ -84,7 +99,16 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         dexterity_cells: args.dexterity_cells,
         requirement,
         zone,
-    };
+    })
+}
+
+/// Runs the analysis, with a sampling progress bar on long text runs (20 million
+/// samples or more).
+fn analyze_with_progress(
+    args: &WorkspaceArgs,
+    model: &Model,
+    request: &WorkspaceRequest,
+) -> Result<WorkspaceAnalysis> {
     let bar = (args.samples >= 20_000_000 && !args.json).then(|| {
         let b = indicatif::ProgressBar::new(args.samples);
         b.set_style(
@@ -95,7 +119,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         );
         b
     });
-    let analysis = analyze_workspace(&model, &request, &|done| {
+    let analysis = analyze_workspace(model, request, &|done| {
         if let Some(b) = &bar {
             b.set_position(done);
         }
@@ -104,49 +128,71 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let WorkspaceAnalysis {
-        map,
-        dexterity: dex,
-        coverage,
-    } = &analysis;
-    let zone = request.zone.as_ref();
-    let section = map.section_area();
-    let approach = dex.approach_area();
-    let volume = map.volume();
-    let a2 = ls * ls;
-    let v3 = ls * ls * ls;
+    Ok(analysis)
+}
 
-    if let Some(dir) = &args.out {
-        let mut written = Vec::new();
-        let (fig, heat) = section_figures(&model, &map.section, dex, zone, None);
-        written.extend(save_figure(&fig, dir, "section", (900, 900))?);
-        written.extend(save_figure(&heat, dir, "manipulability", (900, 900))?);
-        let cloud = point_cloud(&model, &map.sampler, args.cloud.min(args.samples));
-        for (name, bytes) in [
-            ("cloud.csv", cloud_csv(&cloud, ls)),
-            ("cloud.ply", cloud_ply(&cloud, ls)),
-        ] {
-            let p = dir.join(name);
-            write_atomic(&p, &bytes)?;
-            written.push(p);
-        }
-        if !args.json {
-            for p in &written {
-                eprintln!("wrote {}", p.display());
-            }
+/// Writes the section and manipulability figures and the point cloud into `dir`
+/// (and names them on stderr in text mode).
+fn write_workspace_files(
+    args: &WorkspaceArgs,
+    model: &Model,
+    analysis: &WorkspaceAnalysis,
+    zone: Option<&Zone>,
+    dir: &Path,
+) -> Result<()> {
+    let (ls, _) = length_scale(model);
+    let WorkspaceAnalysis { map, dexterity, .. } = analysis;
+    let mut written = Vec::new();
+    let (fig, heat) = section_figures(model, &map.section, dexterity, zone, None);
+    written.extend(save_figure(&fig, dir, "section", (900, 900))?);
+    written.extend(save_figure(&heat, dir, "manipulability", (900, 900))?);
+    let cloud = point_cloud(model, &map.sampler, args.cloud.min(args.samples));
+    for (name, bytes) in [
+        ("cloud.csv", cloud_csv(&cloud, ls)),
+        ("cloud.ply", cloud_ply(&cloud, ls)),
+    ] {
+        let p = dir.join(name);
+        write_atomic(&p, &bytes)?;
+        written.push(p);
+    }
+    if !args.json {
+        for p in &written {
+            eprintln!("wrote {}", p.display());
         }
     }
+    Ok(())
+}
 
-    if args.json {
-        let report = analysis.report(&model, &request);
-        println!("{}", serde_json::to_string_pretty(&report)?);
-        return Ok(ExitCode::SUCCESS);
+/// Prints the text report: extent, areas and volumes, manipulability, coverage.
+fn print_workspace(
+    args: &WorkspaceArgs,
+    model: &Model,
+    analysis: &WorkspaceAnalysis,
+    zone: Option<&Zone>,
+) {
+    let (ls, lsym) = length_scale(model);
+    let WorkspaceAnalysis { map, coverage, .. } = analysis;
+    print_extent(model, map, args.seed, ls, lsym);
+    print_sizes(analysis, ls, lsym);
+    if let Some(c) = &coverage {
+        print_coverage(
+            c,
+            ls,
+            lsym,
+            matches!(zone.map(|z| &z.shape), Some(ZoneShape::Rectangle { .. })),
+        );
     }
+}
+
+/// Prints the model and sampling line, the reach and the bounding box.
+fn print_extent(model: &Model, map: &WorkspaceMap, seed: u64, ls: f64, lsym: &str) {
+    // Decimals for lengths: tenths of a millimetre, or tenths of a millimetre in metres.
+    let prec = crate::post::text::length_decimals(ls);
     println!(
         "model: {} ({} joint samples, seed {})",
         model.name(),
         map.samples,
-        args.seed
+        seed
     );
     println!(
         "reach: {:.prec$} {lsym} from the base origin, {:.prec$} {lsym} from the waist axis",
@@ -166,6 +212,21 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         b(map.bbox_min),
         b(map.bbox_max)
     );
+}
+
+/// Prints the section and approach areas, the volumes and the largest manipulability,
+/// each estimate with its error bound and grid.
+fn print_sizes(analysis: &WorkspaceAnalysis, ls: f64, lsym: &str) {
+    let WorkspaceAnalysis {
+        map,
+        dexterity: dex,
+        ..
+    } = analysis;
+    let section = map.section_area();
+    let approach = dex.approach_area();
+    let volume = map.volume();
+    let a2 = ls * ls;
+    let v3 = ls * ls * ls;
     let line = |name: &str, e: &Estimate, s: f64, unit: &str, cell: String| {
         println!(
             "{name}: {:.6e} +- {:.2e} {unit} ({cell})",
@@ -221,18 +282,6 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         "max manipulability (position rows): {:.4e} m^3",
         dex.max_manipulability()
     );
-    if let Some(c) = &coverage {
-        print_coverage(
-            c,
-            ls,
-            lsym,
-            matches!(
-                zone.as_ref().map(|z| &z.shape),
-                Some(ZoneShape::Rectangle { .. })
-            ),
-        );
-    }
-    Ok(ExitCode::SUCCESS)
 }
 
 /// Prints a coverage report.
