@@ -18,13 +18,15 @@ use pickarm_core::traj::{TrajectoryReport, motion_limits, plan_trajectory};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::arrays;
+use crate::args::path_text;
+use crate::arrays::{self, array_from};
 use crate::convert::report_to_dict;
 use crate::errors::{
-    design_error, expr_error, guarded, mbd_error, model_error_message, pick_error, pickarm_error,
-    value_error,
+    design_error, emit_warnings, expr_error, guarded, mbd_error, model_error_message, pick_error,
+    pickarm_error, value_error,
 };
-use crate::model::{PyModel, Source, array_from, emit_warnings, path_text, source_of};
+use crate::model::{PyModel, source_of};
+use crate::source::Source;
 
 /// simulate(model="eggplant", end=None, steps=None) -> dict
 ///
@@ -196,39 +198,11 @@ pub fn expr_eval<'py>(
     lint_as: &str,
     tables: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let mode = match lint_as {
-        "revolute" => LintMode::Revolute,
-        "translational" => LintMode::Translational,
-        "none" => LintMode::None,
-        other => {
-            return Err(value_error(format!(
-                "lint_as: expected \"revolute\", \"translational\" or \"none\", got {other:?}"
-            )));
-        }
+    let mode = lint_mode(lint_as)?;
+    let splines = match tables {
+        Some(t) => spline_tables(py, t)?,
+        None => SplineTables::new(),
     };
-    let mut splines = SplineTables::new();
-    if let Some(t) = tables {
-        for (k, v) in t.iter() {
-            let name: String = k
-                .extract()
-                .map_err(|_| value_error("tables: the keys must be strings"))?;
-            if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-                return Err(value_error(format!(
-                    "tables: `{name}` is not a valid table name"
-                )));
-            }
-            let (x, y): (Bound<'py, PyAny>, Bound<'py, PyAny>) = v.extract().map_err(|_| {
-                value_error(format!(
-                    "tables[{name:?}]: expected a pair (x, y) of arrays"
-                ))
-            })?;
-            let x = arrays::any_vector(py, &x, &format!("tables[{name:?}] x"))?;
-            let y = arrays::any_vector(py, &y, &format!("tables[{name:?}] y"))?;
-            let table = SplineTable::new(x, y)
-                .map_err(|e| value_error(format!("tables[{name:?}]: {e}")))?;
-            splines.insert(&name, table);
-        }
-    }
     let src = expression;
     let parsed = guarded(|| {
         let expr = Expr::parse(src).map_err(|e| e.render(src))?;
@@ -241,7 +215,6 @@ pub fn expr_eval<'py>(
     emit_warnings(py, &warnings)?;
 
     let t = arrays::float_array(py, times, "times")?;
-    let shape = t.shape().to_vec();
     let max = pickarm_core::limits::MAX_EXPRESSION_SAMPLES;
     if t.len() > max {
         return Err(value_error(format!(
@@ -252,46 +225,93 @@ pub fn expr_eval<'py>(
     let ts = t
         .as_slice()
         .map_err(|e| value_error(format!("times: {e}")))?;
-    let outputs = [(); 3].map(|_| numpy::PyArrayDyn::<f64>::zeros(py, shape.as_slice(), false));
-    {
-        let mut rws: Vec<PyReadwriteArrayDyn<'py, f64>> = Vec::with_capacity(3);
-        for a in &outputs {
-            rws.push(
-                a.try_readwrite()
-                    .map_err(|e| pickarm_error(e.to_string()))?,
-            );
-        }
-        let [v, d1, d2] = rws.as_mut_slice() else {
-            return Err(pickarm_error("expected three output arrays"));
-        };
-        let v = v.as_slice_mut().map_err(|e| pickarm_error(e.to_string()))?;
-        let d1 = d1
-            .as_slice_mut()
-            .map_err(|e| pickarm_error(e.to_string()))?;
-        let d2 = d2
-            .as_slice_mut()
-            .map_err(|e| pickarm_error(e.to_string()))?;
-        let drive = &drive;
-        let failed = py
-            .detach(|| {
-                guarded(|| -> Result<(), SampleError> {
-                    for (k, &time) in ts.iter().enumerate() {
-                        let at = |stage: SampleStage, f: &pickarm_core::expr::CompiledExpr| {
-                            f.eval(time)
-                                .map_err(|error| SampleError { time, stage, error })
-                        };
-                        v[k] = at(SampleStage::Value, drive.value())?;
-                        d1[k] = at(SampleStage::FirstDerivative, drive.d1())?;
-                        d2[k] = at(SampleStage::SecondDerivative, drive.d2())?;
-                    }
-                    Ok(())
-                })
-            })
-            .map_err(pickarm_error)?;
-        failed.map_err(|e| expr_error(e.render(src)))?;
-    }
+    let outputs = [(); 3].map(|_| numpy::PyArrayDyn::<f64>::zeros(py, t.shape(), false));
+    sample_drive(py, &drive, ts, &outputs)?.map_err(|e| expr_error(e.render(src)))?;
     let [v, d1, d2] = outputs;
     Ok((v.into_any(), d1.into_any(), d2.into_any()))
+}
+
+/// `lint_as`: which unit mistakes the lint looks for.
+fn lint_mode(lint_as: &str) -> PyResult<LintMode> {
+    match lint_as {
+        "revolute" => Ok(LintMode::Revolute),
+        "translational" => Ok(LintMode::Translational),
+        "none" => Ok(LintMode::None),
+        other => Err(value_error(format!(
+            "lint_as: expected \"revolute\", \"translational\" or \"none\", got {other:?}"
+        ))),
+    }
+}
+
+/// `tables`: spline name (for CUBSPL / AKISPL) to its `(x, y)` arrays.
+fn spline_tables<'py>(py: Python<'py>, tables: &Bound<'py, PyDict>) -> PyResult<SplineTables> {
+    let mut splines = SplineTables::new();
+    for (k, v) in tables.iter() {
+        let name: String = k
+            .extract()
+            .map_err(|_| value_error("tables: the keys must be strings"))?;
+        if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            return Err(value_error(format!(
+                "tables: `{name}` is not a valid table name"
+            )));
+        }
+        let (x, y): (Bound<'py, PyAny>, Bound<'py, PyAny>) = v.extract().map_err(|_| {
+            value_error(format!(
+                "tables[{name:?}]: expected a pair (x, y) of arrays"
+            ))
+        })?;
+        let x = arrays::any_vector(py, &x, &format!("tables[{name:?}] x"))?;
+        let y = arrays::any_vector(py, &y, &format!("tables[{name:?}] y"))?;
+        let table =
+            SplineTable::new(x, y).map_err(|e| value_error(format!("tables[{name:?}]: {e}")))?;
+        splines.insert(&name, table);
+    }
+    Ok(splines)
+}
+
+/// Writes the drive's value and first and second derivatives at each of `ts` into the
+/// three `outputs`, with the GIL released; the inner error is the first sample that
+/// fails.
+fn sample_drive<'py>(
+    py: Python<'py>,
+    drive: &DriveFunction,
+    ts: &[f64],
+    outputs: &[Bound<'py, numpy::PyArrayDyn<f64>>; 3],
+) -> PyResult<Result<(), SampleError>> {
+    let mut rws: Vec<PyReadwriteArrayDyn<'py, f64>> = Vec::with_capacity(3);
+    for a in outputs {
+        rws.push(
+            a.try_readwrite()
+                .map_err(|e| pickarm_error(e.to_string()))?,
+        );
+    }
+    let [v, d1, d2] = rws.as_mut_slice() else {
+        return Err(pickarm_error("expected three output arrays"));
+    };
+    let v = v.as_slice_mut().map_err(|e| pickarm_error(e.to_string()))?;
+    let d1 = d1
+        .as_slice_mut()
+        .map_err(|e| pickarm_error(e.to_string()))?;
+    let d2 = d2
+        .as_slice_mut()
+        .map_err(|e| pickarm_error(e.to_string()))?;
+    let failed = py
+        .detach(|| {
+            guarded(|| -> Result<(), SampleError> {
+                for (k, &time) in ts.iter().enumerate() {
+                    let at = |stage: SampleStage, f: &pickarm_core::expr::CompiledExpr| {
+                        f.eval(time)
+                            .map_err(|error| SampleError { time, stage, error })
+                    };
+                    v[k] = at(SampleStage::Value, drive.value())?;
+                    d1[k] = at(SampleStage::FirstDerivative, drive.d1())?;
+                    d2[k] = at(SampleStage::SecondDerivative, drive.d2())?;
+                }
+                Ok(())
+            })
+        })
+        .map_err(pickarm_error)?;
+    Ok(failed)
 }
 
 /// optimize(study="eggplant") -> dict

@@ -1,6 +1,7 @@
 //! Array arguments: anything numpy turns into float64 (arrays, lists, tuples, scalars),
-//! checked for shape with errors that name the argument.
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+//! checked for shape with errors that name the argument; and array results.
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pickarm_core::spatial::Pose;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyAny;
@@ -133,4 +134,20 @@ pub fn any_vector(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &str) -> PyResul
     Ok(a.as_slice()
         .map_err(|e| value_error(format!("{name}: {e}")))?
         .to_vec())
+}
+
+/// A flat row-major buffer as an array of `shape`, without a copy.
+pub fn array_from<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, data).reshape(shape)?.into_any())
+}
+
+/// A pose's 4 x 4 matrix, row by row.
+pub fn push_pose(out: &mut Vec<f64>, pose: &Pose) {
+    for row in pose.to_rows(1.0) {
+        out.extend_from_slice(&row);
+    }
 }

@@ -197,3 +197,14 @@ pub fn interruptible<T: Send>(
 pub fn guard<T>(f: impl FnOnce() -> T) -> PyResult<T> {
     guarded(f).map_err(pickarm_error)
 }
+
+/// Emits each load warning as a Python `UserWarning`.
+pub fn emit_warnings(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    for w in warnings {
+        let text = std::ffi::CString::new(w.replace('\0', " "))
+            .map_err(|e| pickarm_error(e.to_string()))?;
+        PyErr::warn(py, category.as_any(), &text, 1)?;
+    }
+    Ok(())
+}

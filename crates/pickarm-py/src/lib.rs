@@ -7,10 +7,14 @@
 #![deny(unsafe_code)]
 
 mod analysis;
+mod args;
 mod arrays;
+mod batch;
 mod convert;
 mod errors;
+mod ik;
 mod model;
+mod source;
 
 use pyo3::prelude::*;
 

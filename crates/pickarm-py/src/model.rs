@@ -2,20 +2,12 @@
 //! workspace analysis, SI units throughout (m, rad).
 use std::path::PathBuf;
 
-use nalgebra::Vector3;
-use numpy::{PyArray1, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
-use pickarm_core::kinematics::ik::{
-    IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection, solve_ik,
-};
+use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pickarm_core::kinematics::{
-    IkReport, JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian,
-    describe_ik_error, fk_batch, fk_report, get_frame, get_jacobian, gripper_pose, ik_report,
+    JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian, fk_batch,
+    fk_report, get_frame, get_jacobian, gripper_pose,
 };
-use pickarm_core::mbd::Mechanism;
-use pickarm_core::model::{
-    Model, ModelError, UrdfOptions, load_model_str, load_model_with, model_info,
-};
-use pickarm_core::spatial::{Pose, rotation_from_rpy};
+use pickarm_core::model::{Model, UrdfOptions, load_model_str, load_model_with, model_info};
 use pickarm_core::workspace::{
     Approach, ApproachRequirement, CoverageSummary, WorkspaceError, WorkspaceOptions,
     WorkspaceReport, WorkspaceRequest, analyze_workspace, compute_coverage, load_zone,
@@ -23,77 +15,16 @@ use pickarm_core::workspace::{
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 
-use crate::arrays::{self, shape_text};
-use crate::convert::{report_to_dict, report_to_py};
+use crate::args::{approach_arg, path_text, tool_arg};
+use crate::arrays::{self, array_from, push_pose};
+use crate::batch;
+use crate::convert::report_to_dict;
 use crate::errors::{
-    guard, guarded, interruptible, model_error, pickarm_error, unreachable, value_error,
+    emit_warnings, guard, guarded, interruptible, model_error, pickarm_error, value_error,
     workspace_error,
 };
-
-/// Where a model came from: what `simulate` and `info` reload its mechanism from.
-#[derive(Debug, Clone)]
-pub enum Source {
-    /// A built-in name or a file path, with the URDF chain options.
-    Named {
-        /// The name or path as given.
-        name: String,
-        /// `tip`, `base`, `package_path`.
-        options: UrdfOptions,
-    },
-    /// Model-file text (`Model.from_toml`).
-    Text {
-        /// The TOML text.
-        text: String,
-        /// The name errors give.
-        file: String,
-    },
-}
-
-impl Source {
-    /// The model's mechanism (its `[mechanism]`, or generated from the chain).
-    pub fn mechanism(&self) -> Result<Mechanism, ModelError> {
-        match self {
-            Source::Named { name, options } => {
-                pickarm_core::mbd::load_mechanism_with(name, options)
-            }
-            Source::Text { text, file } => pickarm_core::mbd::load_mechanism_str(text, file),
-        }
-    }
-}
-
-/// A path or name argument (`str` or `os.PathLike`) as text.
-pub fn path_text(path: &std::path::Path, what: &str) -> PyResult<String> {
-    path.to_str()
-        .map(str::to_string)
-        .ok_or_else(|| value_error(format!("{what}: the path is not valid UTF-8")))
-}
-
-/// Emits each load warning as a Python `UserWarning`.
-pub fn emit_warnings(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
-    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
-    for w in warnings {
-        let text = std::ffi::CString::new(w.replace('\0', " "))
-            .map_err(|e| pickarm_error(e.to_string()))?;
-        PyErr::warn(py, category.as_any(), &text, 1)?;
-    }
-    Ok(())
-}
-
-/// A flat row-major buffer as an array of `shape`, without a copy.
-pub fn array_from<'py>(
-    py: Python<'py>,
-    data: Vec<f64>,
-    shape: &[usize],
-) -> PyResult<Bound<'py, PyAny>> {
-    Ok(PyArray1::from_vec(py, data).reshape(shape)?.into_any())
-}
-
-/// A pose's 4 x 4 matrix, row by row.
-fn push_pose(out: &mut Vec<f64>, pose: &Pose) {
-    for row in pose.to_rows(1.0) {
-        out.extend_from_slice(&row);
-    }
-}
+use crate::ik::{ik_request, solution_list, solve};
+use crate::source::Source;
 
 /// A compiled serial arm (SI units: m, rad).
 ///
@@ -131,140 +62,6 @@ impl PyModel {
         }
         Ok(q)
     }
-
-    /// The request of `ik` / `ik_report`: the arrays parsed (finite, of their length);
-    /// everything else is checked by [`IkRequest::validate`] when it is solved, as for
-    /// the CLI.
-    #[allow(clippy::too_many_arguments)]
-    fn ik_args(
-        &self,
-        py: Python<'_>,
-        position: &Bound<'_, PyAny>,
-        approach: Option<&Bound<'_, PyAny>>,
-        rpy: Option<&Bound<'_, PyAny>>,
-        pitch: Option<f64>,
-        start: Option<&Bound<'_, PyAny>>,
-        select: &str,
-        weights: Option<&Bound<'_, PyAny>>,
-        default_speed: f64,
-        method: &str,
-        seed: u64,
-        approach_tolerance: f64,
-        redundant: Option<f64>,
-        redundant_samples: Option<usize>,
-        turns: bool,
-    ) -> PyResult<IkRequest> {
-        let dof = self.n_joints();
-        let position = arrays::finite_vector(py, position, 3, "position")?;
-        let given = [approach.is_some(), rpy.is_some(), pitch.is_some()];
-        if given.iter().filter(|g| **g).count() > 1 {
-            return Err(value_error(
-                "give at most one of approach, rpy and pitch".to_string(),
-            ));
-        }
-        let orientation = if let Some(a) = approach {
-            OrientationGoal::Approach(Vector3::from_column_slice(&arrays::finite_vector(
-                py, a, 3, "approach",
-            )?))
-        } else if let Some(p) = pitch {
-            OrientationGoal::Pitch(p)
-        } else if let Some(r) = rpy {
-            let r = arrays::finite_vector(py, r, 3, "rpy")?;
-            OrientationGoal::Rotation(rotation_from_rpy([r[0], r[1], r[2]]))
-        } else {
-            OrientationGoal::Free
-        };
-        let from = match start {
-            Some(s) => arrays::finite_vector(py, s, dof, "start")?,
-            None => self.model.zero_configuration(),
-        };
-        let weights = match weights {
-            None => None,
-            Some(w) => Some(arrays::finite_vector(py, w, dof, "weights")?),
-        };
-        let selection = match select {
-            "nearest" => Selection::Nearest(weights),
-            "shortest" if weights.is_some() => {
-                return Err(value_error(
-                    "weights: the weights are for select=\"nearest\"",
-                ));
-            }
-            "shortest" => Selection::Shortest(default_speed),
-            other => {
-                return Err(value_error(format!(
-                    "select: expected \"nearest\" or \"shortest\", got {other:?}"
-                )));
-            }
-        };
-        let method = match method {
-            "auto" => IkMethod::Auto,
-            "analytic" => IkMethod::Analytic,
-            "numeric" => IkMethod::Numeric,
-            other => {
-                return Err(value_error(format!(
-                    "method: expected \"auto\", \"analytic\" or \"numeric\", got {other:?}"
-                )));
-            }
-        };
-        let redundancy = match (redundant, redundant_samples) {
-            (Some(_), Some(_)) => {
-                return Err(value_error(
-                    "give at most one of redundant and redundant_samples",
-                ));
-            }
-            (Some(v), None) => Some(Redundancy::Fixed(v)),
-            (None, Some(n)) => Some(Redundancy::Sampled(n)),
-            (None, None) => None,
-        };
-        Ok(IkRequest {
-            tolerance: approach_tolerance,
-            from,
-            method,
-            selection,
-            options: IkOptions {
-                seed,
-                ..IkOptions::default()
-            },
-            redundancy,
-            turns,
-            ..IkRequest::new(
-                &self.model,
-                Vector3::from_column_slice(&position),
-                orientation,
-            )
-        })
-    }
-
-    /// Solves, releasing the GIL; a malformed request (wrong joint count, a closed form
-    /// asked of an arm outside its family, a zero approach) is a `ValueError`.
-    fn solve(
-        &self,
-        py: Python<'_>,
-        request: &IkRequest,
-    ) -> PyResult<(
-        Result<pickarm_core::kinematics::ik::IkAnswer, IkError>,
-        IkReport,
-    )> {
-        let model = &self.model;
-        let (result, report) = py
-            .detach(|| {
-                guarded(|| {
-                    let result = solve_ik(model, request);
-                    let report = ik_report(model, request, &result);
-                    (result, report)
-                })
-            })
-            .map_err(pickarm_error)?;
-        if let Err(IkError::ZeroApproach) = &result {
-            return Err(value_error("approach: the vector has zero length"));
-        }
-        if let Err(e) = &result {
-            if e.is_request_error() {
-                return Err(value_error(e.to_string()));
-            }
-        }
-        Ok((result, report))
-    }
 }
 
 #[pymethods]
@@ -281,18 +78,11 @@ impl PyModel {
         tool: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let name = path_text(&model, "model")?;
-        let tool = match tool {
-            None => None,
-            Some(t) => {
-                let v = arrays::finite_vector(py, t, 6, "tool")?;
-                Some(Pose::from_xyz_rpy([v[0], v[1], v[2]], [v[3], v[4], v[5]]))
-            }
-        };
         let options = UrdfOptions {
             tip,
             base,
             package_paths: package_path,
-            tool,
+            tool: tool_arg(py, tool)?,
         };
         let loaded = py
             .detach(|| guarded(|| load_model_with(&name, &options)))
@@ -435,30 +225,7 @@ impl PyModel {
 
     /// Pickles by source: the name or path (reloaded where unpickled) or the TOML text.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
-        let py = slf.py();
-        let me = slf.get();
-        match &me.source {
-            Source::Named { name, options } => {
-                let paths: Vec<String> = options
-                    .package_paths
-                    .iter()
-                    .map(|p| p.display().to_string())
-                    .collect();
-                let args = (
-                    name.clone(),
-                    options.tip.clone(),
-                    options.base.clone(),
-                    paths,
-                )
-                    .into_pyobject(py)?;
-                PyTuple::new(py, [slf.get_type().into_any(), args.into_any()])
-            }
-            Source::Text { text, file } => {
-                let ctor = slf.get_type().getattr("from_toml")?;
-                let args = (text.clone(), file.clone()).into_pyobject(py)?;
-                PyTuple::new(py, [ctor, args.into_any()])
-            }
-        }
+        slf.get().source.pickle(slf.get_type())
     }
 
     /// info() -> dict
@@ -503,55 +270,10 @@ impl PyModel {
         qs: &Bound<'py, PyAny>,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let dof = self.n_joints();
-        // Refused before a copy is made: more rows than one batch takes.
-        if let Ok(rows) = qs
-            .getattr("shape")
-            .and_then(|s| s.get_item(0))
-            .and_then(|n| n.extract::<usize>())
-        {
-            let max = pickarm_core::limits::MAX_BATCH;
-            if rows > max {
-                return Err(value_error(format!(
-                    "qs: {}",
-                    pickarm_core::limits::exceeded("the number of configurations", rows, max)
-                )));
-            }
-        }
-        let qa = arrays::float_array(py, qs, "qs")?;
-        let shape = qa.shape().to_vec();
-        if shape.len() != 2 || shape[1] != dof {
-            return Err(value_error(format!(
-                "qs: expected shape (n, {dof}), got {}",
-                shape_text(&shape)
-            )));
-        }
-        let n = shape[0];
+        let qa = batch::configurations(py, qs, self.n_joints())?;
+        let n = qa.shape()[0];
         let q = qa.as_slice().map_err(|e| value_error(format!("qs: {e}")))?;
-        let poses = match out {
-            None => PyArray3::<f64>::zeros(py, [n, 4, 4], false),
-            Some(o) => {
-                let a = o.cast::<PyArray3<f64>>().map_err(|_| {
-                    value_error(format!(
-                        "out: expected a float64 numpy array of shape ({n}, 4, 4)"
-                    ))
-                })?;
-                if a.shape() != [n, 4, 4] {
-                    return Err(value_error(format!(
-                        "out: expected shape ({n}, 4, 4), got {}",
-                        shape_text(a.shape())
-                    )));
-                }
-                // A Fortran-ordered (or strided) array would be written in the wrong
-                // order: the poses go in row-major memory.
-                if !a.is_c_contiguous() {
-                    return Err(value_error(
-                        "out: expected a C-contiguous array (numpy.empty((n, 4, 4)), not order=\"F\" or a slice)",
-                    ));
-                }
-                a.clone()
-            }
-        };
+        let poses = batch::pose_output(py, out, n)?;
         {
             let mut rw = poses
                 .try_readwrite()
@@ -683,8 +405,9 @@ impl PyModel {
         redundant_samples: Option<usize>,
         turns: bool,
     ) -> PyResult<Bound<'py, PyList>> {
-        let args = self.ik_args(
+        let request = ik_request(
             py,
+            &self.model,
             position,
             approach,
             rpy,
@@ -700,39 +423,8 @@ impl PyModel {
             redundant_samples,
             turns,
         )?;
-        let (result, report) = self.solve(py, &args)?;
-        let answer = match &result {
-            Ok(a) => a,
-            Err(e) => {
-                let dict = report_to_py(py, &report)?.unbind();
-                return Err(unreachable(
-                    format!("no solution: {}", describe_ik_error(&self.model, e)),
-                    dict,
-                ));
-            }
-        };
-        if !all && answer.chosen.is_none() {
-            let dict = report_to_py(py, &report)?.unbind();
-            return Err(unreachable(
-                format!(
-                    "no solution within the joint limits ({} found outside them)",
-                    answer.solutions.len()
-                ),
-                dict,
-            ));
-        }
-        let list = PyList::empty(py);
-        for (i, s) in report.solutions.iter().enumerate() {
-            let chosen = report.chosen == Some(i);
-            if !all && !chosen {
-                continue;
-            }
-            let d = report_to_dict(py, s)?;
-            d.set_item("joints", PyArray1::from_slice(py, &s.joints))?;
-            d.set_item("chosen", chosen)?;
-            list.append(d)?;
-        }
-        Ok(list)
+        let (result, report) = solve(py, &self.model, &request)?;
+        solution_list(py, &self.model, &result, &report, all)
     }
 
     /// ik_report(position, approach=None, rpy=None, pitch=None, *, ...) -> dict
@@ -760,8 +452,9 @@ impl PyModel {
         redundant_samples: Option<usize>,
         turns: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let args = self.ik_args(
+        let request = ik_request(
             py,
+            &self.model,
             position,
             approach,
             rpy,
@@ -777,7 +470,7 @@ impl PyModel {
             redundant_samples,
             turns,
         )?;
-        let (_, report) = self.solve(py, &args)?;
+        let (_, report) = solve(py, &self.model, &request)?;
         report_to_dict(py, &report)
     }
 
@@ -860,22 +553,6 @@ impl PyModel {
             .map_err(pickarm_error)?
             .map_err(|e| workspace_error(&e))?;
         report_to_dict(py, &summary)
-    }
-}
-
-/// `"horizontal"` (or `"radial"`), `"any"` or a 3-vector.
-fn approach_arg(py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<Approach> {
-    if let Ok(s) = a.extract::<String>() {
-        return Approach::named(&s).ok_or_else(|| {
-            value_error(format!(
-                "approach: expected \"horizontal\" (or \"radial\"), \"any\" or a 3-vector, got {s:?}"
-            ))
-        });
-    }
-    let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
-    match pickarm_core::spatial::unit_direction(&v) {
-        Some(u) => Ok(Approach::Vector(u)),
-        None => Err(value_error("approach: the vector is zero")),
     }
 }
 
