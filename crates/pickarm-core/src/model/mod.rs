@@ -9,28 +9,27 @@
 //! assert_eq!(model.dof(), 4);
 //! ```
 
+mod assemble;
 pub(crate) mod body;
 mod builtin;
 mod compile;
 mod dh;
 mod error;
 mod info;
+mod load;
 mod mechanism_spec;
 pub(crate) mod numbers;
+mod parse;
 mod robot;
 mod spec;
+mod text_file;
 mod units;
 pub mod urdf;
 
 pub use body::{Body, Inertial, Shape, TriangleMesh, Visual};
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
-pub(crate) use compile::check_toml_options;
-pub use compile::{
-    MAX_MODEL_FILE_BYTES, ModelSource, compile, load_model, load_model_file, load_model_str,
-    load_model_with, parse_spec, read_model_text, resolve_model_source,
-};
-pub(crate) use compile::{ModelParts, assemble_model};
 pub(crate) use compile::{check_units, compile_units};
+pub use compile::{compile, load_model_str};
 pub(crate) use dh::Twist;
 pub use dh::{
     Convention, ConvertedDh, DH_TOLERANCE, DhConversionError, DhRow, DhTable, dh_from_chain,
@@ -38,12 +37,16 @@ pub use dh::{
 pub(crate) use error::Locator;
 pub use error::{ModelError, SourcePos};
 pub use info::{DhInfo, DhRowInfo, JointInfo, ModelInfo, TransformInfo, model_info};
+pub(crate) use load::check_toml_options;
+pub use load::{ModelSource, load_model, load_model_file, load_model_with, resolve_model_source};
 pub use mechanism_spec::{
     BoxSpec, CylinderSpec, GeometrySpec, MarkerSpec, MechanismJointSpec, MechanismSpec, MotionSpec,
     PartSpec, SimulationSpec,
 };
+pub use parse::parse_spec;
 pub(crate) use robot::Kernel;
 pub use robot::{Joint, JointKind, Model, ModelFormat, rotation_z_to};
 pub use spec::{FrameSpec, LinkSpec, ModelSpec, RobotSpec, UnitsSpec};
+pub use text_file::{MAX_MODEL_FILE_BYTES, read_model_text};
 pub use units::{AngleUnit, DisplayUnits, LengthUnit, fixed, fixed_trimmed};
 pub use urdf::{UrdfOptions, load_urdf_file, load_urdf_str};

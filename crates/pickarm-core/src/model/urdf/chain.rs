@@ -1,34 +1,18 @@
 //! The serial chain of a URDF tree: base link -> tip link, fixed joints merged into
 //! placements, bodies with merged inertials and visuals.
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 use super::mesh::{read_stl, resolve_mesh};
+use super::options::UrdfOptions;
 use super::parse::{UrdfGeometry, UrdfJoint, UrdfJointType, UrdfRobot, UrdfShape};
+use crate::model::assemble::{ModelParts, assemble_model};
+use crate::model::body::{Body, Inertial, Shape, Visual};
 use crate::model::error::{Locator, ModelError};
-use crate::model::{
-    AngleUnit, Body, DisplayUnits, Inertial, Joint, JointKind, LengthUnit, Model, ModelFormat,
-    ModelParts, Shape, Visual, assemble_model,
-};
+use crate::model::robot::{Joint, JointKind, Model, ModelFormat};
+use crate::model::units::{AngleUnit, DisplayUnits, LengthUnit};
 use crate::spatial::Pose;
-
-/// How to cut a chain out of a URDF tree, and where its meshes are.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct UrdfOptions {
-    /// The end link (default: the only end link of the longest chain of movable joints).
-    pub tip: Option<String>,
-    /// The base link (default: the root link).
-    pub base: Option<String>,
-    /// Directories `package://PKG/...` mesh names are looked up in (as `DIR/PKG/...`,
-    /// then `DIR/...`).
-    pub package_paths: Vec<PathBuf>,
-    /// A tool frame beyond the tip link (`tip_from_tool`, SI): the gripper frame the
-    /// kinematics and every verdict use, for arms whose approach is not the tip's z axis
-    /// (Kinova's end effector approaches along its x). The frame is named
-    /// `<tip>_tool`.
-    pub tool: Option<Pose>,
-}
 
 fn is_movable(kind: UrdfJointType) -> bool {
     matches!(
