@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use super::mesh::{read_stl, resolve_mesh};
 use super::options::UrdfOptions;
-use super::parse::{UrdfGeometry, UrdfJoint, UrdfJointType, UrdfRobot, UrdfShape};
+use super::parse::{UrdfGeometry, UrdfJoint, UrdfJointType, UrdfLink, UrdfRobot, UrdfShape};
 use crate::model::assemble::{ModelParts, assemble_model};
 use crate::model::body::{Body, Inertial, Shape, Visual};
 use crate::model::error::{Locator, ModelError};
@@ -28,167 +28,273 @@ pub(crate) fn urdf_model(
     urdf_dir: Option<&Path>,
     options: &UrdfOptions,
 ) -> Result<(Model, Vec<String>), ModelError> {
-    let chain_err = |message: String| ModelError::Chain {
-        file: loc.file.to_string(),
-        message,
-    };
-    let link_names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
-    let link_index: HashMap<&str, usize> = link_names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (*n, i))
-        .collect();
-    // Tree structure: each link's parent joint, each link's child joints.
-    let mut parent_joint: Vec<Option<usize>> = vec![None; robot.links.len()];
-    let mut child_joints: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
-    for (k, j) in robot.joints.iter().enumerate() {
-        let c = link_index[j.child.as_str()];
-        if let Some(other) = parent_joint[c] {
-            return Err(loc.at_offset(
-                j.offset,
-                format!(
-                    "link `{}` has two parent joints, `{}` and `{}` (a URDF is a tree)",
-                    j.child, robot.joints[other].name, j.name
-                ),
-            ));
-        }
-        parent_joint[c] = Some(k);
-        child_joints[link_index[j.parent.as_str()]].push(k);
-    }
-    if let Some(cycle) = first_cycle(robot, &link_index, &parent_joint) {
-        let closing = &robot.joints[*cycle.last().expect("a cycle has joints")];
-        // The links around the loop from the closing joint's child, at most 20 named.
-        let mut links = vec![format!("`{}`", closing.child)];
-        links.extend(
-            cycle[..cycle.len() - 1]
-                .iter()
-                .take(20)
-                .map(|&k| format!("`{}`", robot.joints[k].child)),
-        );
-        if cycle.len() > 21 {
-            links.push(format!("... ({} links in all)", cycle.len()));
-        }
-        links.push(format!("`{}`", closing.child));
-        let mut names: Vec<String> = cycle
-            .iter()
-            .take(20)
-            .map(|&k| format!("`{}`", robot.joints[k].name))
-            .collect();
-        if cycle.len() > 20 {
-            names.push("...".into());
-        }
-        return Err(loc.at_offset(
-            closing.offset,
-            format!(
-                "joint `{}` closes a cycle: the joints {} form the loop {} (a URDF is a tree)",
-                closing.name,
-                names.join(", "),
-                links.join(" -> ")
-            ),
-        ));
-    }
-    let roots: Vec<&str> = (0..robot.links.len())
-        .filter(|&l| parent_joint[l].is_none())
-        .map(|l| link_names[l])
-        .collect();
-    let root = match roots.as_slice() {
-        [r] => *r,
-        [] => return Err(chain_err("the links form a loop: no root link".into())),
-        many => {
-            return Err(chain_err(format!(
-                "several root links ({}): a URDF has one",
-                many.join(", ")
-            )));
-        }
-    };
-    let unknown = |what: &str, name: &str| {
-        chain_err(format!(
-            "no link `{name}` in the URDF ({what}); links: {}",
-            link_names.join(", ")
-        ))
-    };
+    let tree = Tree::new(robot, loc)?;
+    check_no_cycle(&tree, loc)?;
+    let root = tree.root(loc)?;
     let base = match &options.base {
-        Some(b) => *link_index
-            .get(b.as_str())
-            .ok_or_else(|| unknown("--base", b))?,
-        None => link_index[root],
+        Some(b) => tree.link(b, "--base", loc)?,
+        None => tree.link_index[root],
     };
-    // Movable-joint depth of every link below the base.
-    let mut depth: Vec<Option<usize>> = vec![None; robot.links.len()];
-    let mut stack = vec![(base, 0usize)];
-    while let Some((l, d)) = stack.pop() {
-        depth[l] = Some(d);
-        for &j in &child_joints[l] {
-            let joint = &robot.joints[j];
-            stack.push((
-                link_index[joint.child.as_str()],
-                d + usize::from(is_movable(joint.kind)),
-            ));
-        }
-    }
+    let depth = tree.movable_depths(base);
     let tip = match &options.tip {
         Some(t) => {
-            let t = *link_index
-                .get(t.as_str())
-                .ok_or_else(|| unknown("--tip", t))?;
+            let t = tree.link(t, "--tip", loc)?;
             if depth[t].is_none() {
-                return Err(chain_err(format!(
-                    "link `{}` is not below the base link `{}`",
-                    link_names[t], link_names[base]
-                )));
+                return Err(chain_error(
+                    loc,
+                    format!(
+                        "link `{}` is not below the base link `{}`",
+                        tree.link_names[t], tree.link_names[base]
+                    ),
+                ));
             }
             t
         }
-        None => {
-            let leaves: Vec<usize> = (0..robot.links.len())
-                .filter(|&l| depth[l].is_some() && child_joints[l].is_empty())
-                .collect();
-            let best = leaves.iter().filter_map(|&l| depth[l]).max().unwrap_or(0);
-            let candidates: Vec<usize> = leaves
-                .iter()
-                .copied()
-                .filter(|&l| depth[l] == Some(best))
-                .collect();
-            match candidates.as_slice() {
-                [one] => *one,
-                many => {
-                    return Err(chain_err(format!(
-                        "several end links are {best} movable joints from `{}`: choose one with --tip ({})",
-                        link_names[base],
-                        {
-                            // At most 20 named; the rest counted.
-                            let mut names = many
-                                .iter()
-                                .take(20)
-                                .map(|&l| link_names[l].to_string())
-                                .collect::<Vec<_>>();
-                            if many.len() > 20 {
-                                names.push(format!("and {} more", many.len() - 20));
-                            }
-                            names.join(", ")
-                        }
-                    )));
-                }
+        None => tree.deepest_end_link(base, &depth, loc)?,
+    };
+    let path = tree.path(base, tip);
+    let (joints, last_from_gripper) = chain_joints(robot, &path, loc)?;
+    if joints.is_empty() {
+        return Err(chain_error(
+            loc,
+            format!(
+                "no movable joint between `{}` and `{}`",
+                tree.link_names[base], tree.link_names[tip]
+            ),
+        ));
+    }
+    let bodies = chain_bodies(&tree, base, &path, joints.len(), urdf_dir, options);
+    let warnings = load_warnings(bodies.held, bodies.missing_meshes);
+    let (last_from_gripper, tip_link) = match &options.tool {
+        Some(t) => (
+            last_from_gripper.compose(t),
+            format!("{}_tool", tree.link_names[tip]),
+        ),
+        None => (last_from_gripper, tree.link_names[tip].to_string()),
+    };
+    let model = assemble_model(ModelParts {
+        name: robot.name.clone(),
+        format: ModelFormat::Urdf,
+        world_from_base: Pose::IDENTITY,
+        joints,
+        last_from_gripper,
+        bodies: bodies.bodies,
+        base_link: tree.link_names[base].to_string(),
+        tip_link,
+        dh_given: None,
+        display: DisplayUnits {
+            length: LengthUnit::Metre,
+            angle: AngleUnit::Radian,
+        },
+    });
+    Ok((model, warnings))
+}
+
+fn chain_error(loc: &Locator, message: String) -> ModelError {
+    ModelError::Chain {
+        file: loc.file.to_string(),
+        message,
+    }
+}
+
+/// The link tree of a URDF: each link's parent joint and child joints, by index.
+struct Tree<'r> {
+    robot: &'r UrdfRobot,
+    link_names: Vec<&'r str>,
+    link_index: HashMap<&'r str, usize>,
+    parent_joint: Vec<Option<usize>>,
+    child_joints: Vec<Vec<usize>>,
+}
+
+impl<'r> Tree<'r> {
+    /// The tree of `robot`; a link with two parent joints is an error at the second.
+    fn new(robot: &'r UrdfRobot, loc: &Locator) -> Result<Self, ModelError> {
+        let link_names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+        let link_index: HashMap<&str, usize> = link_names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (*n, i))
+            .collect();
+        let mut parent_joint: Vec<Option<usize>> = vec![None; robot.links.len()];
+        let mut child_joints: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
+        for (k, j) in robot.joints.iter().enumerate() {
+            let c = link_index[j.child.as_str()];
+            if let Some(other) = parent_joint[c] {
+                return Err(loc.at_offset(
+                    j.offset,
+                    format!(
+                        "link `{}` has two parent joints, `{}` and `{}` (a URDF is a tree)",
+                        j.child, robot.joints[other].name, j.name
+                    ),
+                ));
+            }
+            parent_joint[c] = Some(k);
+            child_joints[link_index[j.parent.as_str()]].push(k);
+        }
+        Ok(Self {
+            robot,
+            link_names,
+            link_index,
+            parent_joint,
+            child_joints,
+        })
+    }
+
+    /// The one link without a parent joint.
+    fn root(&self, loc: &Locator) -> Result<&'r str, ModelError> {
+        let roots: Vec<&str> = (0..self.robot.links.len())
+            .filter(|&l| self.parent_joint[l].is_none())
+            .map(|l| self.link_names[l])
+            .collect();
+        match roots.as_slice() {
+            [r] => Ok(*r),
+            [] => Err(chain_error(
+                loc,
+                "the links form a loop: no root link".into(),
+            )),
+            many => Err(chain_error(
+                loc,
+                format!("several root links ({}): a URDF has one", many.join(", ")),
+            )),
+        }
+    }
+
+    /// The link named by the option `what` (`--base`, `--tip`).
+    fn link(&self, name: &str, what: &str, loc: &Locator) -> Result<usize, ModelError> {
+        self.link_index.get(name).copied().ok_or_else(|| {
+            chain_error(
+                loc,
+                format!(
+                    "no link `{name}` in the URDF ({what}); links: {}",
+                    self.link_names.join(", ")
+                ),
+            )
+        })
+    }
+
+    /// The number of movable joints between `base` and every link below it (`None` for
+    /// links not below it).
+    fn movable_depths(&self, base: usize) -> Vec<Option<usize>> {
+        let mut depth: Vec<Option<usize>> = vec![None; self.robot.links.len()];
+        let mut stack = vec![(base, 0usize)];
+        while let Some((l, d)) = stack.pop() {
+            depth[l] = Some(d);
+            for &j in &self.child_joints[l] {
+                let joint = &self.robot.joints[j];
+                stack.push((
+                    self.link_index[joint.child.as_str()],
+                    d + usize::from(is_movable(joint.kind)),
+                ));
             }
         }
-    };
-    // The path base -> tip as joint indices.
-    let mut path = Vec::new();
-    let mut l = tip;
-    while l != base {
-        let j = parent_joint[l].expect("the tip is below the base");
-        path.push(j);
-        l = link_index[robot.joints[j].parent.as_str()];
+        depth
     }
-    path.reverse();
 
-    // Joints: fixed ones merged into the next placement (or the tool).
+    /// The default tip: the only end link most movable joints below the base.
+    fn deepest_end_link(
+        &self,
+        base: usize,
+        depth: &[Option<usize>],
+        loc: &Locator,
+    ) -> Result<usize, ModelError> {
+        let leaves: Vec<usize> = (0..self.robot.links.len())
+            .filter(|&l| depth[l].is_some() && self.child_joints[l].is_empty())
+            .collect();
+        let best = leaves.iter().filter_map(|&l| depth[l]).max().unwrap_or(0);
+        let candidates: Vec<usize> = leaves
+            .iter()
+            .copied()
+            .filter(|&l| depth[l] == Some(best))
+            .collect();
+        match candidates.as_slice() {
+            [one] => Ok(*one),
+            many => {
+                // At most 20 named; the rest counted.
+                let mut names = many
+                    .iter()
+                    .take(20)
+                    .map(|&l| self.link_names[l].to_string())
+                    .collect::<Vec<_>>();
+                if many.len() > 20 {
+                    names.push(format!("and {} more", many.len() - 20));
+                }
+                Err(chain_error(
+                    loc,
+                    format!(
+                        "several end links are {best} movable joints from `{}`: choose one with --tip ({})",
+                        self.link_names[base],
+                        names.join(", ")
+                    ),
+                ))
+            }
+        }
+    }
+
+    /// The joints from `base` down to `tip` (which is below it), in chain order.
+    fn path(&self, base: usize, tip: usize) -> Vec<usize> {
+        let mut path = Vec::new();
+        let mut l = tip;
+        while l != base {
+            let j = self.parent_joint[l].expect("the tip is below the base");
+            path.push(j);
+            l = self.link_index[self.robot.joints[j].parent.as_str()];
+        }
+        path.reverse();
+        path
+    }
+}
+
+/// A loop of parent links is an error at the joint that closes it, naming the joints
+/// and the links around it (at most 20 of each).
+fn check_no_cycle(tree: &Tree, loc: &Locator) -> Result<(), ModelError> {
+    let robot = tree.robot;
+    let Some(cycle) = first_cycle(robot, &tree.link_index, &tree.parent_joint) else {
+        return Ok(());
+    };
+    let closing = &robot.joints[*cycle.last().expect("a cycle has joints")];
+    // The links around the loop from the closing joint's child, at most 20 named.
+    let mut links = vec![format!("`{}`", closing.child)];
+    links.extend(
+        cycle[..cycle.len() - 1]
+            .iter()
+            .take(20)
+            .map(|&k| format!("`{}`", robot.joints[k].child)),
+    );
+    if cycle.len() > 21 {
+        links.push(format!("... ({} links in all)", cycle.len()));
+    }
+    links.push(format!("`{}`", closing.child));
+    let mut names: Vec<String> = cycle
+        .iter()
+        .take(20)
+        .map(|&k| format!("`{}`", robot.joints[k].name))
+        .collect();
+    if cycle.len() > 20 {
+        names.push("...".into());
+    }
+    Err(loc.at_offset(
+        closing.offset,
+        format!(
+            "joint `{}` closes a cycle: the joints {} form the loop {} (a URDF is a tree)",
+            closing.name,
+            names.join(", "),
+            links.join(" -> ")
+        ),
+    ))
+}
+
+/// The movable joints of the chain `path`, with the fixed joints merged into the next
+/// placement; the fixed joints after the last movable one are returned as the tool
+/// (`last_from_gripper`). Floating, planar and mimic joints on the chain are errors.
+fn chain_joints(
+    robot: &UrdfRobot,
+    path: &[usize],
+    loc: &Locator,
+) -> Result<(Vec<Joint>, Pose), ModelError> {
     let mut joints = Vec::new();
     let mut pending = Pose::IDENTITY;
-    let mut on_chain = vec![false; robot.joints.len()];
-    for &j in &path {
+    for &j in path {
         let uj = &robot.joints[j];
-        on_chain[j] = true;
         match uj.kind {
             UrdfJointType::Fixed => pending = pending.compose(&uj.origin),
             UrdfJointType::Floating | UrdfJointType::Planar => {
@@ -216,77 +322,114 @@ pub(crate) fn urdf_model(
             }
         }
     }
-    if joints.is_empty() {
-        return Err(chain_err(format!(
-            "no movable joint between `{}` and `{}`",
-            link_names[base], link_names[tip]
-        )));
-    }
-    let last_from_gripper = pending;
+    Ok((joints, pending))
+}
 
-    // Bodies: every link below the base belongs to the body of the last chain joint
-    // above it; its pose in that body's frame follows the joints held at 0.
-    let n = joints.len();
-    let mut bodies: Vec<Body> = (0..=n).map(|_| Body::default()).collect();
-    let mut held = Vec::new();
-    let mut warnings = Vec::new();
-    let mut missing_meshes = Vec::new();
-    let mut stack = vec![(base, 0usize, Pose::IDENTITY)];
+/// The bodies of a chain with what loading them noticed.
+struct ChainBodies {
+    /// The base body, then one per movable joint.
+    bodies: Vec<Body>,
+    /// Movable joints off the chain, held at 0.
+    held: Vec<String>,
+    /// Mesh files not loaded (drawn as stand-ins).
+    missing_meshes: Vec<String>,
+}
+
+/// Every link below the base belongs to the body of the last chain joint above it; its
+/// pose in that body's frame follows the joints held at 0. Inertials are merged
+/// ([`Inertial::combine`]), visuals and collisions collected.
+fn chain_bodies(
+    tree: &Tree,
+    base: usize,
+    path: &[usize],
+    n: usize,
+    urdf_dir: Option<&Path>,
+    options: &UrdfOptions,
+) -> ChainBodies {
+    let robot = tree.robot;
+    let mut out = ChainBodies {
+        bodies: (0..=n).map(|_| Body::default()).collect(),
+        held: Vec::new(),
+        missing_meshes: Vec::new(),
+    };
+    let mut on_chain = vec![false; robot.joints.len()];
     let mut movable_seen = 0usize;
     let mut body_of_joint: HashMap<usize, usize> = HashMap::new();
-    for &j in &path {
+    for &j in path {
+        on_chain[j] = true;
         if is_movable(robot.joints[j].kind) {
             movable_seen += 1;
             body_of_joint.insert(j, movable_seen);
         }
     }
+    let mut stack = vec![(base, 0usize, Pose::IDENTITY)];
     while let Some((l, b, body_from_link)) = stack.pop() {
         let link = &robot.links[l];
-        let body = &mut bodies[b];
-        if body.name.is_empty() {
-            body.name = link.name.clone();
-        }
-        body.links.push(link.name.clone());
-        if let Some(i) = &link.inertial {
-            let pose = body_from_link.compose(&i.origin);
-            let part = Inertial {
-                mass: i.mass,
-                cm: pose.translation,
-                inertia: pose.rotation * i.inertia * pose.rotation.transpose(),
-            };
-            body.inertial = Some(match &body.inertial {
-                None => part,
-                Some(prev) => prev.combine(&part),
-            });
-        }
-        for (shapes, out) in [
-            (&link.visuals, &mut body.visuals),
-            (&link.collisions, &mut body.collisions),
-        ] {
-            for s in shapes {
-                out.push(visual(
-                    s,
-                    &body_from_link,
-                    urdf_dir,
-                    options,
-                    &mut missing_meshes,
-                ));
-            }
-        }
-        for &j in &child_joints[l] {
+        add_link(
+            &mut out.bodies[b],
+            link,
+            &body_from_link,
+            urdf_dir,
+            options,
+            &mut out.missing_meshes,
+        );
+        for &j in &tree.child_joints[l] {
             let uj = &robot.joints[j];
-            let c = link_index[uj.child.as_str()];
+            let c = tree.link_index[uj.child.as_str()];
             match body_of_joint.get(&j) {
                 Some(&nb) => stack.push((c, nb, Pose::IDENTITY)),
                 None => {
                     if is_movable(uj.kind) && !on_chain[j] {
-                        held.push(uj.name.clone());
+                        out.held.push(uj.name.clone());
                     }
                     stack.push((c, b, body_from_link.compose(&uj.origin)));
                 }
             }
         }
     }
+    out
+}
+
+/// Adds a link at `body_from_link` to a body: its name (the first link names the
+/// body), inertial, visuals and collisions.
+fn add_link(
+    body: &mut Body,
+    link: &UrdfLink,
+    body_from_link: &Pose,
+    urdf_dir: Option<&Path>,
+    options: &UrdfOptions,
+    missing_meshes: &mut Vec<String>,
+) {
+    if body.name.is_empty() {
+        body.name = link.name.clone();
+    }
+    body.links.push(link.name.clone());
+    if let Some(i) = &link.inertial {
+        let pose = body_from_link.compose(&i.origin);
+        let part = Inertial {
+            mass: i.mass,
+            cm: pose.translation,
+            inertia: pose.rotation * i.inertia * pose.rotation.transpose(),
+        };
+        body.inertial = Some(match &body.inertial {
+            None => part,
+            Some(prev) => prev.combine(&part),
+        });
+    }
+    for (shapes, out) in [
+        (&link.visuals, &mut body.visuals),
+        (&link.collisions, &mut body.collisions),
+    ] {
+        for s in shapes {
+            out.push(visual(s, body_from_link, urdf_dir, options, missing_meshes));
+        }
+    }
+}
+
+/// The load warnings: joints held at 0, and mesh files replaced by stand-ins (three
+/// named).
+fn load_warnings(mut held: Vec<String>, mut missing_meshes: Vec<String>) -> Vec<String> {
+    let mut warnings = Vec::new();
     if !held.is_empty() {
         held.sort();
         warnings.push(format!(
@@ -310,29 +453,7 @@ pub(crate) fn urdf_model(
             }
         ));
     }
-    let (last_from_gripper, tip_link) = match &options.tool {
-        Some(t) => (
-            last_from_gripper.compose(t),
-            format!("{}_tool", link_names[tip]),
-        ),
-        None => (last_from_gripper, link_names[tip].to_string()),
-    };
-    let model = assemble_model(ModelParts {
-        name: robot.name.clone(),
-        format: ModelFormat::Urdf,
-        world_from_base: Pose::IDENTITY,
-        joints,
-        last_from_gripper,
-        bodies,
-        base_link: link_names[base].to_string(),
-        tip_link,
-        dh_given: None,
-        display: DisplayUnits {
-            length: LengthUnit::Metre,
-            angle: AngleUnit::Radian,
-        },
-    });
-    Ok((model, warnings))
+    warnings
 }
 
 /// The joints of the loop of parent links (each link has at most one parent joint here)
