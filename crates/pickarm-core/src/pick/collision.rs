@@ -8,7 +8,7 @@
 //! stems. Self-collision is not checked.
 use nalgebra::Vector3;
 
-use super::scenario::{Obstacle, Stem};
+use super::scenario::objects::{Obstacle, Stem};
 use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose};
 use crate::model::Model;
 

@@ -4,7 +4,9 @@
 use nalgebra::Vector3;
 use toml::Spanned;
 
-use super::scenario::{Checker, Fruit, RowSpec, Stem};
+use super::scenario::checker::Checker;
+use super::scenario::objects::{Fruit, Stem};
+use super::scenario::spec::RowSpec;
 use crate::model::ModelError;
 use crate::rng::SplitMix64;
 

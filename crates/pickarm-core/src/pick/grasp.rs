@@ -8,10 +8,10 @@
 //! candidate that got furthest is returned ([`Unpicked`]).
 use nalgebra::Vector3;
 
-use super::PickTask;
 use super::collision::World;
 use super::line::{LineError, LineMotion, follow_line};
-use super::scenario::ApproachDirection;
+use super::scenario::checked::ApproachDirection;
+use super::task::PickTask;
 use crate::kinematics::ik::{IkError, IkRequest, OrientationGoal, Unreached, solve_ik_with};
 use crate::kinematics::{KinematicsData, gripper_pose};
 use crate::model::Model;

@@ -1,0 +1,286 @@
+//! Fruit CSV files: `[id,]x,y,z[,ax,ay,az]`, lengths in the scenario's unit.
+use std::collections::HashSet;
+
+use nalgebra::Vector3;
+
+use super::objects::Fruit;
+use crate::model::{ModelError, SourcePos};
+
+type V3 = Vector3<f64>;
+
+/// Reads a fruit CSV: header `[id,]x,y,z` and optionally `ax,ay,az`; lengths in the
+/// scenario's unit (`scale` to metres). Without an `id` column a fruit's id is its data
+/// row's number (`1`, `2`, ...), so a zone file of points is a fruit file. Errors name the
+/// CSV's line and column. A leading byte-order mark is skipped.
+pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>, ModelError> {
+    let text = crate::csv_header::strip_bom(text);
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let Some((hl, header)) = lines.next() else {
+        return Err(csv_error(
+            file,
+            1,
+            1,
+            "empty fruit file: expected a header `[id,]x,y,z[,ax,ay,az]`".into(),
+        ));
+    };
+    let columns = parse_header(file, hl, header)?;
+    let mut out = Vec::new();
+    let mut ids = HashSet::new();
+    for (i, line) in lines {
+        let fruit = parse_row(file, i, line, &columns, scale, out.len(), &mut ids)?;
+        out.push(fruit);
+    }
+    if out.is_empty() {
+        return Err(csv_error(
+            file,
+            hl + 1,
+            1,
+            "the fruit file has a header but no fruit rows".into(),
+        ));
+    }
+    Ok(out)
+}
+
+/// An error at a line and column (1-based) of the fruit file.
+fn csv_error(file: &str, line: usize, column: usize, message: String) -> ModelError {
+    ModelError::Invalid {
+        file: file.to_string(),
+        pos: SourcePos { line, column },
+        message,
+    }
+}
+
+/// What the header says the rows hold.
+struct Columns {
+    /// Number of columns.
+    count: usize,
+    /// Whether the first is `id`.
+    has_id: bool,
+    /// Whether `ax,ay,az` follow `x,y,z`.
+    with_approach: bool,
+}
+
+/// The header (line `hl`, 0-based): `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, any case.
+fn parse_header(file: &str, hl: usize, header: &str) -> Result<Columns, ModelError> {
+    let cols: Vec<String> = crate::csv_header::cells(header)
+        .iter()
+        .map(|c| c.text.to_ascii_lowercase())
+        .collect();
+    let has_id = cols.first().is_some_and(|c| c == "id");
+    let with_approach = match &cols[usize::from(has_id)..]
+        .iter()
+        .map(String::as_str)
+        .collect::<Vec<_>>()[..]
+    {
+        ["x", "y", "z"] => false,
+        ["x", "y", "z", "ax", "ay", "az"] => true,
+        _ => {
+            return Err(csv_error(
+                file,
+                hl + 1,
+                1,
+                format!(
+                    "header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `{}`",
+                    crate::text::excerpt(header.trim())
+                ),
+            ));
+        }
+    };
+    Ok(Columns {
+        count: cols.len(),
+        has_id,
+        with_approach,
+    })
+}
+
+/// One data row (line `i`, 0-based) as a fruit; `index` is the number of fruit before
+/// it, which names a fruit of a file without ids, and `ids` the ids taken so far.
+fn parse_row(
+    file: &str,
+    i: usize,
+    line: &str,
+    columns: &Columns,
+    scale: f64,
+    index: usize,
+    ids: &mut HashSet<String>,
+) -> Result<Fruit, ModelError> {
+    let cells: Vec<&str> = line.split(',').collect();
+    if cells.len() != columns.count {
+        return Err(csv_error(
+            file,
+            i + 1,
+            1,
+            format!("expected {} values, got {}", columns.count, cells.len()),
+        ));
+    }
+    let v = parse_row_numbers(file, i, &cells, columns.has_id, scale)?;
+    let id = if columns.has_id {
+        cells[0].trim().to_string()
+    } else {
+        (index + 1).to_string()
+    };
+    if id.is_empty() {
+        return Err(csv_error(file, i + 1, 1, "empty fruit id".into()));
+    }
+    if let Some(p) = crate::text::name_problem(&id) {
+        return Err(csv_error(file, i + 1, 1, format!("the fruit id {p}")));
+    }
+    if !ids.insert(id.clone()) {
+        return Err(csv_error(
+            file,
+            i + 1,
+            1,
+            format!("duplicate fruit id `{}`", crate::text::excerpt(&id)),
+        ));
+    }
+    let approach = if columns.with_approach {
+        let a = V3::new(v[3], v[4], v[5]);
+        if a.norm() < 1e-12 {
+            return Err(csv_error(
+                file,
+                i + 1,
+                1,
+                format!("fruit `{id}`: approach direction has zero length"),
+            ));
+        }
+        Some(a.normalize())
+    } else {
+        None
+    };
+    Ok(Fruit {
+        id,
+        position: V3::new(v[0], v[1], v[2]) * scale,
+        approach,
+        plant: None,
+    })
+}
+
+/// The numbers of a row (every cell but the id), finite and within the length limit;
+/// an error names the cell's column.
+fn parse_row_numbers(
+    file: &str,
+    i: usize,
+    cells: &[&str],
+    has_id: bool,
+    scale: f64,
+) -> Result<Vec<f64>, ModelError> {
+    let mut col = 1;
+    let mut v = Vec::with_capacity(cells.len());
+    for (k, c) in cells.iter().enumerate() {
+        if k > 0 || !has_id {
+            let x: f64 = c.trim().parse().map_err(|_| {
+                csv_error(
+                    file,
+                    i + 1,
+                    col,
+                    format!("`{}` is not a number", crate::text::excerpt(c.trim())),
+                )
+            })?;
+            if !x.is_finite() {
+                return Err(csv_error(
+                    file,
+                    i + 1,
+                    col,
+                    format!(
+                        "`{}` is not a finite number",
+                        crate::text::excerpt(c.trim())
+                    ),
+                ));
+            }
+            if x.abs() * scale > crate::limits::MAX_LENGTH {
+                return Err(csv_error(
+                    file,
+                    i + 1,
+                    col,
+                    crate::limits::exceeded(
+                        "a coordinate",
+                        format!("{x:e}"),
+                        format!(
+                            "{:e} (1000 km in the scenario's length unit)",
+                            crate::limits::MAX_LENGTH / scale
+                        ),
+                    ),
+                ));
+            }
+            v.push(x);
+        }
+        col += c.chars().count() + 1;
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_fruit_csv_may_start_with_a_byte_order_mark() {
+        let f = parse_fruit_csv("\u{feff}id,x,y,z\na,1,2,3\n", "f.csv", 1e-3).unwrap();
+        assert_eq!(f.len(), 1);
+        assert_eq!(f[0].id, "a");
+        assert_eq!(f[0].position, V3::new(1e-3, 2e-3, 3e-3));
+        // The message shows the header as written, without the mark.
+        let e = parse_fruit_csv("\u{feff}id,x,y\na,1,2\n", "f.csv", 1e-3).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "f.csv:1:1: header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `id,x,y`"
+        );
+        let e = parse_fruit_csv("\u{feff}id,x,y,z\na,1,zz,3\n", "f.csv", 1e-3).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2:5: `zz` is not a number");
+    }
+
+    #[test]
+    fn fruit_csv_header_errors_are_unchanged() {
+        for header in ["id,x,x,z", "id,x,y,z,ax", "id,x,y,z,foo", "x,y", "y,x,z"] {
+            let e = parse_fruit_csv(&format!("{header}\na,1,2,3\n"), "f.csv", 1.0).unwrap_err();
+            assert_eq!(
+                e.to_string(),
+                format!(
+                    "f.csv:1:1: header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `{header}`"
+                )
+            );
+        }
+        let e = parse_fruit_csv("# fruit\n\nid,x,y,z\na,1,,3\n", "f.csv", 1.0).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:4:5: `` is not a number");
+        let e = parse_fruit_csv("ID, X,y,z\na,1,2\n", "f.csv", 1.0).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2:1: expected 4 values, got 3");
+    }
+
+    #[test]
+    fn a_fruit_csv_without_ids_numbers_its_rows() {
+        let f = parse_fruit_csv(
+            "x,y,z
+# skipped
+1,2,3
+4,5,6
+",
+            "f.csv",
+            1e-3,
+        )
+        .unwrap();
+        let ids: Vec<&str> = f.iter().map(|f| f.id.as_str()).collect();
+        assert_eq!(ids, ["1", "2"]);
+        assert_eq!(f[1].position, V3::new(4e-3, 5e-3, 6e-3));
+        let f = parse_fruit_csv(
+            "x,y,z,ax,ay,az
+1,2,3,0,0,-2
+",
+            "f.csv",
+            1.0,
+        )
+        .unwrap();
+        assert_eq!(f[0].approach, Some(V3::new(0.0, 0.0, -1.0)));
+        let e = parse_fruit_csv(
+            "x,y,z
+1,2,zz
+",
+            "f.csv",
+            1.0,
+        )
+        .unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2:5: `zz` is not a number");
+    }
+}

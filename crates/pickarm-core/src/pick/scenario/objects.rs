@@ -1,0 +1,40 @@
+//! What stands around the arm: the fruit to pick, the plants' stems and box obstacles
+//! (SI, world).
+use nalgebra::Vector3;
+
+type V3 = Vector3<f64>;
+
+/// One fruit to pick.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fruit {
+    /// Identifier (CSV `id`, or `p<plant>f<k>` for a generated row).
+    pub id: String,
+    /// Centre, world (m).
+    pub position: V3,
+    /// Approach direction (unit, world) when the file gives one.
+    pub approach: Option<V3>,
+    /// The plant (stem index) it grows on, if known.
+    pub plant: Option<usize>,
+}
+
+/// A vertical stem: an obstacle and a drawn plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stem {
+    /// Foot of the stem, world (m).
+    pub base: V3,
+    /// Height (m).
+    pub height: f64,
+    /// Radius (m).
+    pub radius: f64,
+}
+
+/// An axis-aligned box obstacle, world (m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Obstacle {
+    /// Name for the reasons (`box 1` when the file gives none).
+    pub name: String,
+    /// Centre.
+    pub center: V3,
+    /// Edge lengths.
+    pub size: V3,
+}
