@@ -28,8 +28,8 @@ pub(super) fn assemble_report(
         let segments = std::mem::take(&mut by_fruit[i]);
         picks.push(picked_record(task, stops, feasible, (i, c), segments));
     }
-    for i in 0..s.fruits.len() {
-        if !picked_set[i] {
+    for (i, &done) in picked_set.iter().enumerate() {
+        if !done {
             picks.push(unpicked_record(task, feasible, run, i));
         }
     }

@@ -191,6 +191,56 @@ fn segment_box(a: &V3, b: &V3, center: &V3, half: &V3) -> f64 {
     f(0.0).min(f(1.0)).min(f1).min(f2)
 }
 
+/// The arm at one configuration as a chain of capsule axes: `points[..count]`, from the
+/// base through the frame origins (repeated origins merged) to the gripper centre, and
+/// the body each segment `k -> k + 1` belongs to.
+struct CapsuleChain {
+    points: [V3; 16],
+    body: [usize; 16],
+    count: usize,
+}
+
+impl CapsuleChain {
+    /// The chain of the arm at the configuration `data` holds the kinematics of.
+    fn new(model: &Model, data: &KinematicsData) -> Self {
+        let n = model.dof();
+        let mut points = [V3::zeros(); 16];
+        // The body each capsule (from point k to k + 1) belongs to: frame i's origin
+        // rides on body i (body 0 the base).
+        let mut body = [0usize; 16];
+        let mut count = 0;
+        for i in 0..=n.min(14) {
+            let p = get_frame(data, i).translation;
+            if count == 0 || (p - points[count - 1]).norm() > 1e-9 {
+                points[count] = p;
+                body[count] = i;
+                count += 1;
+            } else {
+                body[count - 1] = i;
+            }
+        }
+        let g = get_gripper_pose(data).translation;
+        if (g - points[count - 1]).norm() > 1e-9 {
+            points[count] = g;
+            body[count] = n;
+            count += 1;
+        }
+        Self {
+            points,
+            body,
+            count,
+        }
+    }
+
+    /// The model's name of the body segment `seg` belongs to.
+    fn link(&self, model: &Model, seg: usize) -> String {
+        model
+            .bodies()
+            .get(self.body[seg])
+            .map_or_else(|| format!("link {}", self.body[seg]), |b| b.name.clone())
+    }
+}
+
 impl World {
     /// The first obstacle the arm at `q` touches, if any. `own_plants`: the plants of the
     /// fruit being picked (or moved between), whose stems the gripper end may touch.
@@ -202,41 +252,16 @@ impl World {
         own_plants: &[usize],
     ) -> Option<Hit> {
         compute_forward_kinematics(model, data, q);
-        let n = model.dof();
-        let mut pts = [V3::zeros(); 16];
-        // The body each capsule (from point k to k + 1) belongs to: frame i's origin
-        // rides on body i (body 0 the base).
-        let mut body = [0usize; 16];
-        let mut count = 0;
-        for i in 0..=n.min(14) {
-            let p = get_frame(data, i).translation;
-            if count == 0 || (p - pts[count - 1]).norm() > 1e-9 {
-                pts[count] = p;
-                body[count] = i;
-                count += 1;
-            } else {
-                body[count - 1] = i;
-            }
-        }
-        let g = get_gripper_pose(data).translation;
-        if (g - pts[count - 1]).norm() > 1e-9 {
-            pts[count] = g;
-            body[count] = n;
-            count += 1;
-        }
-        let link = |seg: usize| {
-            model
-                .bodies()
-                .get(body[seg])
-                .map_or_else(|| format!("link {}", body[seg]), |b| b.name.clone())
-        };
+        let chain = CapsuleChain::new(model, data);
+        let pts = &chain.points;
+        let count = chain.count;
         let r = self.radius;
         if let Some(floor) = self.floor {
             // The first frame is the base: the pedestal stands on the floor.
             if let Some(k) = (1..count).find(|&k| pts[k].z - r < floor) {
                 return Some(Hit {
                     obstacle: Struck::Floor,
-                    link: link(k - 1),
+                    link: chain.link(model, k - 1),
                     depth: floor - (pts[k].z - r),
                 });
             }
@@ -244,60 +269,79 @@ impl World {
         for seg in 0..count.saturating_sub(1) {
             let (a, b) = (pts[seg], pts[seg + 1]);
             let last = seg + 2 == count;
-            for bx in &self.boxes {
-                let d = segment_box(&a, &b, &bx.center, &(bx.size / 2.0));
-                if d < r {
-                    return Some(Hit {
-                        obstacle: Struck::Box(bx.name.clone()),
-                        link: link(seg),
-                        depth: r - d,
-                    });
-                }
+            let touch = self
+                .box_touched(&a, &b)
+                .or_else(|| self.stem_touched(&a, &b, last, own_plants));
+            if let Some((obstacle, depth)) = touch {
+                return Some(Hit {
+                    obstacle,
+                    link: chain.link(model, seg),
+                    depth,
+                });
             }
-            // The gripper end may touch its own plant: that stem sees the last capsule
-            // shortened by the clearance (or not at all when it is shorter).
-            let shortened = if last {
-                let d = b - a;
-                let len = d.norm();
-                (len > self.clearance).then(|| a + d * ((len - self.clearance) / len))
+        }
+        None
+    }
+
+    /// The first box the capsule on `a b` touches, and how deep.
+    fn box_touched(&self, a: &V3, b: &V3) -> Option<(Struck, f64)> {
+        let r = self.radius;
+        self.boxes.iter().find_map(|bx| {
+            let d = segment_box(a, b, &bx.center, &(bx.size / 2.0));
+            (d < r).then(|| (Struck::Box(bx.name.clone()), r - d))
+        })
+    }
+
+    /// The first stem the capsule on `a b` touches, and how deep; `last`: the capsule
+    /// ends at the gripper centre.
+    fn stem_touched(
+        &self,
+        a: &V3,
+        b: &V3,
+        last: bool,
+        own_plants: &[usize],
+    ) -> Option<(Struck, f64)> {
+        let (a, b) = (*a, *b);
+        let r = self.radius;
+        // The gripper end may touch its own plant: that stem sees the last capsule
+        // shortened by the clearance (or not at all when it is shorter).
+        let shortened = if last {
+            let d = b - a;
+            let len = d.norm();
+            (len > self.clearance).then(|| a + d * ((len - self.clearance) / len))
+        } else {
+            Some(b)
+        };
+        // Only stems whose x lies within the capsule's reach (sorted by x).
+        let margin = r + self.max_stem_radius;
+        let (x0, x1) = (a.x.min(b.x) - margin, a.x.max(b.x) + margin);
+        let first = self.stems.partition_point(|(_, s)| s.base.x < x0);
+        for (k, s) in self.stems[first..]
+            .iter()
+            .take_while(|(_, s)| s.base.x <= x1)
+        {
+            let k = *k;
+            let b = if own_plants.contains(&k) {
+                match shortened {
+                    Some(end) => end,
+                    None => continue,
+                }
             } else {
-                Some(b)
+                b
             };
-            // Only stems whose x lies within the capsule's reach (sorted by x).
-            let margin = r + self.max_stem_radius;
-            let (x0, x1) = (a.x.min(b.x) - margin, a.x.max(b.x) + margin);
-            let first = self.stems.partition_point(|(_, s)| s.base.x < x0);
-            for (k, s) in self.stems[first..]
-                .iter()
-                .take_while(|(_, s)| s.base.x <= x1)
+            // Quick reject by horizontal distance.
+            let m = r + s.radius;
+            if s.base.y < a.y.min(b.y) - m
+                || s.base.y > a.y.max(b.y) + m
+                || s.base.x < a.x.min(b.x) - m
+                || s.base.x > a.x.max(b.x) + m
             {
-                let k = *k;
-                let b = if own_plants.contains(&k) {
-                    match shortened {
-                        Some(end) => end,
-                        None => continue,
-                    }
-                } else {
-                    b
-                };
-                // Quick reject by horizontal distance.
-                let m = r + s.radius;
-                if s.base.y < a.y.min(b.y) - m
-                    || s.base.y > a.y.max(b.y) + m
-                    || s.base.x < a.x.min(b.x) - m
-                    || s.base.x > a.x.max(b.x) + m
-                {
-                    continue;
-                }
-                let top = s.base + V3::new(0.0, 0.0, s.height);
-                let d = segment_distance(&a, &b, &s.base, &top);
-                if d < r + s.radius {
-                    return Some(Hit {
-                        obstacle: Struck::Stem(k),
-                        link: link(seg),
-                        depth: r + s.radius - d,
-                    });
-                }
+                continue;
+            }
+            let top = s.base + V3::new(0.0, 0.0, s.height);
+            let d = segment_distance(&a, &b, &s.base, &top);
+            if d < r + s.radius {
+                return Some((Struck::Stem(k), r + s.radius - d));
             }
         }
         None

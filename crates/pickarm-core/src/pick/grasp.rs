@@ -12,7 +12,9 @@ use super::collision::World;
 use super::line::{LineError, LineMotion, follow_line};
 use super::scenario::checked::ApproachDirection;
 use super::task::PickTask;
-use crate::kinematics::ik::{IkError, IkRequest, OrientationGoal, Unreached, solve_ik_with};
+use crate::kinematics::ik::{
+    IkCandidate, IkError, IkRequest, OrientationGoal, Unreached, solve_ik_with,
+};
 use crate::kinematics::{KinematicsData, gripper_pose};
 use crate::model::Model;
 
@@ -166,37 +168,7 @@ pub(crate) fn grasp_options(
     let model = &task.model;
     let request = grasp_request(task, q.position, q.approach);
     let answer = solve_ik_with(model, data, &request).map_err(|e| unpicked(model, &e))?;
-    // Solutions within limits: (joints, branch, direction, deviation).
-    let mut found: Vec<(Vec<f64>, Option<String>, V3, f64)> = Vec::new();
-    let mut outside = Vec::new();
-    for s in &answer.solutions {
-        if !s.within_limits {
-            outside.extend(
-                s.violations
-                    .iter()
-                    .map(|v| model.joints()[v.joint].name().to_string()),
-            );
-            continue;
-        }
-        let a = gripper_pose(model, &s.joints)
-            .rotation
-            .column(2)
-            .into_owned();
-        found.push((
-            s.joints.clone(),
-            s.branch.map(|b| b.describe()),
-            a,
-            s.deviation,
-        ));
-    }
-    if found.is_empty() {
-        outside.sort();
-        outside.dedup();
-        return Err(Unpicked::OutsideLimits(format!(
-            "every solution has a joint outside its range ({})",
-            outside.join(", ")
-        )));
-    }
+    let mut found = in_limit_solutions(model, &answer.solutions)?;
     let mut worst: Option<Unpicked> = None;
     let mut note = |u: Unpicked| {
         if worst.as_ref().is_none_or(|w| u.stage() > w.stage()) {
@@ -238,6 +210,46 @@ pub(crate) fn grasp_options(
         return Err(worst.expect("every in-limit solution failed a check and said why"));
     }
     Ok(options)
+}
+
+/// An IK solution within the joint limits: joints, branch (described), approach
+/// direction used (world, unit) and its deviation from the wanted one (rad).
+type InLimits = (Vec<f64>, Option<String>, V3, f64);
+
+/// The solutions within the joint limits; when there is none, the joints outside their
+/// ranges as the reason.
+fn in_limit_solutions(model: &Model, solutions: &[IkCandidate]) -> Result<Vec<InLimits>, Unpicked> {
+    let mut found: Vec<InLimits> = Vec::new();
+    let mut outside = Vec::new();
+    for s in solutions {
+        if !s.within_limits {
+            outside.extend(
+                s.violations
+                    .iter()
+                    .map(|v| model.joints()[v.joint].name().to_string()),
+            );
+            continue;
+        }
+        let a = gripper_pose(model, &s.joints)
+            .rotation
+            .column(2)
+            .into_owned();
+        found.push((
+            s.joints.clone(),
+            s.branch.map(|b| b.describe()),
+            a,
+            s.deviation,
+        ));
+    }
+    if found.is_empty() {
+        outside.sort();
+        outside.dedup();
+        return Err(Unpicked::OutsideLimits(format!(
+            "every solution has a joint outside its range ({})",
+            outside.join(", ")
+        )));
+    }
+    Ok(found)
 }
 
 /// A collision as the reason a fruit is not picked: the obstacle, and the link and

@@ -132,6 +132,28 @@ pub fn follow_line(
 ) -> Result<LineMotion, LineError> {
     let length = (p1 - p0).norm();
     let n = ((length / LINE_STEP).ceil() as usize).max(1);
+    let (joints, max_deviation) = line_joints(model, data, from, p0, p1, rotation, n)?;
+    let times = time_law(&joints, length / n as f64, limits, speed, acceleration);
+    Ok(LineMotion {
+        times,
+        joints,
+        max_deviation,
+    })
+}
+
+/// The joint values at the `n + 1` points from `p0` to `p1` (the first `from`), each
+/// the IK solution nearest the previous one, and the largest distance of the gripper
+/// from the line.
+fn line_joints(
+    model: &Model,
+    data: &mut KinematicsData,
+    from: &[f64],
+    p0: &V3,
+    p1: &V3,
+    rotation: &Matrix3<f64>,
+    n: usize,
+) -> Result<(Vec<Vec<f64>>, f64), LineError> {
+    let length = (p1 - p0).norm();
     let mask = line_mask(model);
     let options = IkOptions {
         max_starts: 1,
@@ -170,9 +192,21 @@ pub fn follow_line(
         max_dev = max_dev.max(dev);
         joints.push(q.clone());
     }
+    Ok((joints, max_dev))
+}
+
+/// The time (s) at each point of a line whose points are `ds` apart: the fastest law
+/// under `speed`, `acceleration` and the joints' velocity limits, from rest to rest.
+fn time_law(
+    joints: &[Vec<f64>],
+    ds: f64,
+    limits: &[MotionLimits],
+    speed: f64,
+    acceleration: f64,
+) -> Vec<f64> {
+    let n = joints.len() - 1;
     // Speed ceiling at each point from the joint speed limits: ds per point over the
     // largest dq_j / v_j.
-    let ds = length / n as f64;
     let mut ceiling = vec![speed; n + 1];
     for k in 0..n {
         let worst = joints[k + 1]
@@ -204,9 +238,5 @@ pub fn follow_line(
         let dt = if avg > 0.0 { ds / avg } else { 0.0 };
         times.push(times[k] + dt);
     }
-    Ok(LineMotion {
-        times,
-        joints,
-        max_deviation: max_dev,
-    })
+    times
 }

@@ -51,6 +51,9 @@ impl MoveCache {
 /// A planned move: the trajectory (`None`: already there), or the obstacle it touches.
 type PlannedMove = Result<Option<Trajectory>, Hit>;
 
+/// A route's time and its legs.
+type Route = (f64, Vec<Trajectory>);
+
 /// A move that touches an obstacle: what, and the fruit it serves.
 type Blocked = (usize, Unpicked);
 
@@ -155,35 +158,70 @@ impl Builder<'_> {
         fruit: usize,
         what: &str,
     ) -> Result<Result<(), Blocked>, TrajError> {
+        let start = self.current.clone();
+        let routes = self.routes_to(to);
+        let (best, last_hit) = self.fastest_clear_route(world, &start, &routes, own)?;
+        let direct = best
+            .as_ref()
+            .is_some_and(|b| b.1.len() <= 1 && self.plan_is_direct(&b.1, to));
+        if !direct {
+            self.found.push((
+                start.clone(),
+                to.to_vec(),
+                best.as_ref().map_or(f64::INFINITY, |b| b.0),
+            ));
+        }
+        let from = self.origin_name(&start);
+        self.current = start;
+        match best {
+            Some((_, legs)) => {
+                for leg in legs {
+                    self.push_move(leg, fruit);
+                }
+                Ok(Ok(()))
+            }
+            None => {
+                let hit = last_hit.expect("a route failed on a collision");
+                Ok(Err((fruit, self.blocked_move(&hit, from, what))))
+            }
+        }
+    }
+
+    /// The routes to `to` in the order they are tried: direct, folded, through home,
+    /// through the bin (each a list of joint values to pass).
+    fn routes_to(&self, to: &[f64]) -> [Vec<Vec<f64>>; 4] {
         let home = self.task.home.clone();
         let mut folded_here = home.clone();
         folded_here[0] = self.current[0];
         let mut folded_there = home.clone();
         folded_there[0] = to[0];
-        let routes: [Vec<Vec<f64>>; 4] = [
+        [
             vec![to.to_vec()],
             vec![folded_here, folded_there, to.to_vec()],
             vec![home, to.to_vec()],
             vec![self.task.drop.clone(), to.to_vec()],
-        ];
-        let start = self.current.clone();
-        // Where the move starts, for the message when it is blocked.
-        let from = if start == self.task.home {
-            "from home"
-        } else if start == self.task.drop {
-            "from the bin"
-        } else {
-            "from the last fruit"
-        };
+        ]
+    }
+
+    /// The fastest of `routes` from `start` whose every leg is clear (its time and
+    /// legs; the direct one when it is clear, the others then not tried), and the last
+    /// obstacle a route met.
+    fn fastest_clear_route(
+        &mut self,
+        world: &World,
+        start: &[f64],
+        routes: &[Vec<Vec<f64>>],
+        own: &[usize],
+    ) -> Result<(Option<Route>, Option<Hit>), TrajError> {
         let mut last_hit: Option<Hit> = None;
-        let mut best: Option<(f64, Vec<Trajectory>)> = None;
+        let mut best: Option<Route> = None;
         'route: for (r, route) in routes.iter().enumerate() {
             if r == 1 && best.is_some() {
                 // The direct move is clear: nothing is faster.
                 break;
             }
             let mut legs = Vec::with_capacity(route.len());
-            self.current = start.clone();
+            self.current = start.to_vec();
             for via in route {
                 match self.plan_move(world, via, own)? {
                     Ok(leg) => {
@@ -201,39 +239,31 @@ impl Builder<'_> {
                 best = Some((time, legs));
             }
         }
-        let direct = best
-            .as_ref()
-            .is_some_and(|b| b.1.len() <= 1 && self.plan_is_direct(&b.1, to));
-        if !direct {
-            self.found.push((
-                start.clone(),
-                to.to_vec(),
-                best.as_ref().map_or(f64::INFINITY, |b| b.0),
-            ));
+        Ok((best, last_hit))
+    }
+
+    /// Where a move from `start` starts, for the message when it is blocked.
+    fn origin_name(&self, start: &[f64]) -> &'static str {
+        if start == self.task.home.as_slice() {
+            "from home"
+        } else if start == self.task.drop.as_slice() {
+            "from the bin"
+        } else {
+            "from the last fruit"
         }
-        self.current = start;
-        match best {
-            Some((_, legs)) => {
-                for leg in legs {
-                    self.push_move(leg, fruit);
-                }
-                Ok(Ok(()))
-            }
-            None => {
-                let hit = last_hit.expect("a route failed on a collision");
-                let unit = self.task.scenario.length_unit;
-                Ok(Err((
-                    fruit,
-                    Unpicked::Collision {
-                        with: hit.obstacle.to_string(),
-                        during: format!(
-                            "with link `{}` ({} deep) on every move {from} {what} tried (direct, folded, through home, through the bin)",
-                            hit.link,
-                            unit.format(hit.depth)
-                        ),
-                    },
-                )))
-            }
+    }
+
+    /// Why a fruit is given up when every route of the move `from` ... `what` touches
+    /// an obstacle (`hit`, the last one met).
+    fn blocked_move(&self, hit: &Hit, from: &str, what: &str) -> Unpicked {
+        let unit = self.task.scenario.length_unit;
+        Unpicked::Collision {
+            with: hit.obstacle.to_string(),
+            during: format!(
+                "with link `{}` ({} deep) on every move {from} {what} tried (direct, folded, through home, through the bin)",
+                hit.link,
+                unit.format(hit.depth)
+            ),
         }
     }
 

@@ -28,11 +28,7 @@ pub fn parse_scenario_str(
     dir: Option<&Path>,
 ) -> Result<Scenario, ModelError> {
     let loc = Locator { file, text };
-    let spec: ScenarioSpec = toml::from_str(text).map_err(|e| ModelError::Invalid {
-        file: file.to_string(),
-        pos: SourcePos::from_offset(text, e.span().map_or(0, |s| s.start)),
-        message: e.message().trim().to_string(),
-    })?;
+    let spec = read_spec(text, file)?;
     let DisplayUnits { length, angle } = check_units(&spec.units, &loc)?;
     let (ls, asc) = (length.to_si(), angle.to_si());
     // Every number of a scenario within the length limit in its length unit (1e9 mm,
@@ -102,6 +98,15 @@ pub fn parse_scenario_str(
         positions,
         file: file.to_string(),
         dir: dir.map(Path::to_path_buf),
+    })
+}
+
+/// The file as written; a TOML or field error names its line and column.
+fn read_spec(text: &str, file: &str) -> Result<ScenarioSpec, ModelError> {
+    toml::from_str(text).map_err(|e| ModelError::Invalid {
+        file: file.to_string(),
+        pos: SourcePos::from_offset(text, e.span().map_or(0, |s| s.start)),
+        message: e.message().trim().to_string(),
     })
 }
 
