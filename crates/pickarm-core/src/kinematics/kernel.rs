@@ -20,84 +20,8 @@
 use nalgebra::{Matrix3, Vector3};
 use wide::f64x4;
 
-use crate::model::{DhTable, JointKind, Twist};
+use crate::model::{DhPlan, DhTable, Twist};
 use crate::spatial::{Pose, sin_cos_x4};
-
-/// Longest chain the kernel handles (longer chains use the per-link kernel).
-pub(crate) const PLAN_MAX_JOINTS: usize = 8;
-
-/// The evaluation plan of a standard D-H table: the rows as fixed arrays (no bounds
-/// checks, no enum matches in the hot loop), with the runs of parallel axes marked.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct DhPlan {
-    n: usize,
-    theta: [f64; 8],
-    a: [f64; 8],
-    d: [f64; 8],
-    /// 1 for a revolute joint (its value adds to theta), 0 for prismatic.
-    revolute: [f64; 8],
-    /// 1 for a prismatic joint (its value adds to d), 0 for revolute.
-    prismatic: [f64; 8],
-    /// Link k starts a run of parallel axes.
-    run_start: [bool; 8],
-    /// Link k ends a run: the frame turns by the run's angle and the link's twist.
-    run_end: [bool; 8],
-    /// At a run's end: whether the run moves the origin.
-    translates: [bool; 8],
-    twist: [Twist; 8],
-    cos_alpha: [f64; 8],
-    sin_alpha: [f64; 8],
-    base_identity: bool,
-    tool_offset: bool,
-}
-
-impl DhPlan {
-    /// The plan of `table`, or `None` (modified convention, or too many joints).
-    pub(crate) fn new(table: &DhTable) -> Option<Self> {
-        use crate::model::Convention;
-        let n = table.rows.len();
-        if table.convention != Convention::Standard || n == 0 || n > PLAN_MAX_JOINTS {
-            return None;
-        }
-        let mut p = Self {
-            n,
-            theta: [0.0; 8],
-            a: [0.0; 8],
-            d: [0.0; 8],
-            revolute: [0.0; 8],
-            prismatic: [0.0; 8],
-            run_start: [false; 8],
-            run_end: [false; 8],
-            translates: [false; 8],
-            twist: [Twist::Zero; 8],
-            cos_alpha: [1.0; 8],
-            sin_alpha: [0.0; 8],
-            base_identity: table.world_from_base.rotation == Matrix3::identity(),
-            tool_offset: table.last_from_gripper.translation != Vector3::zeros(),
-        };
-        let mut first = 0;
-        for (k, r) in table.rows.iter().enumerate() {
-            p.theta[k] = r.theta;
-            p.a[k] = r.a;
-            p.d[k] = r.d;
-            let prismatic = r.kind == JointKind::Prismatic;
-            p.revolute[k] = if prismatic { 0.0 } else { 1.0 };
-            p.prismatic[k] = if prismatic { 1.0 } else { 0.0 };
-            p.twist[k] = r.twist;
-            p.cos_alpha[k] = r.cos_alpha;
-            p.sin_alpha[k] = r.sin_alpha;
-            p.run_start[k] = k == first;
-            if k + 1 == n || r.twist != Twist::Zero {
-                p.run_end[k] = true;
-                p.translates[k] = table.rows[first..=k]
-                    .iter()
-                    .any(|r| r.a != 0.0 || r.d != 0.0 || r.kind == JointKind::Prismatic);
-                first = k + 1;
-            }
-        }
-        Some(p)
-    }
-}
 
 /// A frame as four columns in SIMD registers (lane 3 unused): a column update
 /// `u c + v s` is two multiplications and an addition of whole columns.

@@ -22,7 +22,6 @@ pub use fk::{
 pub use jacobian::{
     JacobianFrame, Manipulability, compute_jacobian, get_jacobian, manipulability, singular_values,
 };
-pub(crate) use kernel::DhPlan;
 
 /// Wraps an angle into `[-pi, pi]` (either end for odd multiples of pi), without a
 /// libm call: subtracts the nearest whole number of turns. Exact to rounding for

@@ -1,6 +1,6 @@
-//! Denavit-Hartenberg tables: the rows a model file gives, the fast forward-kinematics
-//! kernel they compile into, and the conversion of any serial chain (joint placements
-//! and axes, as URDF writes them) into D-H rows.
+//! The conversion of any serial chain (joint placements and axes, as URDF writes them)
+//! into Denavit-Hartenberg rows. The table types themselves are in `dh_table.rs`
+//! (re-exported here, where the model compiler and the info report take them from).
 //!
 //! # From a chain to D-H rows ([`dh_from_chain`])
 //!
@@ -28,7 +28,8 @@
 //! refuses a table that disagrees by more than [`DH_TOLERANCE`].
 use nalgebra::{Matrix3, Vector3};
 
-use super::robot::{Joint, JointKind};
+pub use super::dh_table::{Convention, DhRow, DhTable};
+use super::joint::{Joint, JointKind, chain_gripper_pose};
 use crate::rng::SplitMix64;
 use crate::spatial::Pose;
 
@@ -37,261 +38,6 @@ type V3 = Vector3<f64>;
 /// Largest position disagreement (m, relative to the arm's size above 1 m) allowed
 /// between a converted D-H table and the chain it came from.
 pub const DH_TOLERANCE: f64 = 1e-12;
-
-/// Which Denavit-Hartenberg convention the rows follow.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Convention {
-    /// Standard (distal) D-H: `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`; joint i
-    /// moves about / along `z_{i-1}` (the seed paper's eq. 3).
-    Standard,
-    /// Modified (proximal, Craig) D-H: `A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)`,
-    /// with row i holding `a_{i-1}, alpha_{i-1}, d_i, theta_i`; joint i moves about `z_i`.
-    Modified,
-}
-
-impl Convention {
-    /// The name used in model files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Standard => "standard",
-            Self::Modified => "modified",
-        }
-    }
-}
-
-/// The twist angle classified once at compile so forward kinematics can skip the
-/// multiplications of the common 0, +-90 and 180 deg cases.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Twist {
-    Zero,
-    Plus90,
-    Minus90,
-    Half,
-    General,
-}
-
-impl Twist {
-    pub(crate) fn classify(cos_alpha: f64, sin_alpha: f64) -> Self {
-        match (cos_alpha, sin_alpha) {
-            (1.0, 0.0) => Self::Zero,
-            (0.0, 1.0) => Self::Plus90,
-            (0.0, -1.0) => Self::Minus90,
-            (-1.0, 0.0) => Self::Half,
-            _ => Self::General,
-        }
-    }
-}
-
-/// One D-H row (SI: m, rad) and the kind of joint it carries.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DhRow {
-    pub(crate) kind: JointKind,
-    pub(crate) a: f64,
-    pub(crate) alpha: f64,
-    pub(crate) d: f64,
-    pub(crate) theta: f64,
-    pub(crate) cos_alpha: f64,
-    pub(crate) sin_alpha: f64,
-    pub(crate) twist: Twist,
-}
-
-impl DhRow {
-    /// A row; the twist's sine and cosine are snapped so 90 deg gives exact zeros.
-    pub fn new(kind: JointKind, a: f64, alpha: f64, d: f64, theta: f64) -> Self {
-        let (s, c) = alpha.sin_cos();
-        let snap = |x: f64| {
-            if x.abs() < 1e-15 {
-                0.0
-            } else if (x.abs() - 1.0).abs() < 1e-15 {
-                x.signum()
-            } else {
-                x
-            }
-        };
-        let (cos_alpha, sin_alpha) = (snap(c), snap(s));
-        Self {
-            kind,
-            a,
-            alpha,
-            d,
-            theta,
-            cos_alpha,
-            sin_alpha,
-            twist: Twist::classify(cos_alpha, sin_alpha),
-        }
-    }
-    /// Revolute or prismatic.
-    pub fn kind(&self) -> JointKind {
-        self.kind
-    }
-    /// Link length a (m).
-    pub fn a(&self) -> f64 {
-        self.a
-    }
-    /// Link twist alpha (rad).
-    pub fn alpha(&self) -> f64 {
-        self.alpha
-    }
-    /// Link offset d (m); for a prismatic joint, the offset at joint value 0.
-    pub fn d(&self) -> f64 {
-        self.d
-    }
-    /// Joint offset theta (rad): the D-H angle is `q + theta` for a revolute joint.
-    pub fn theta(&self) -> f64 {
-        self.theta
-    }
-    /// `(cos alpha, sin alpha)`, precomputed.
-    #[inline]
-    pub(crate) fn cs_alpha(&self) -> (f64, f64) {
-        (self.cos_alpha, self.sin_alpha)
-    }
-
-    /// The row's transform at joint value 0 with the joint's own motion left out:
-    /// `A_i(q) = motion(q) * fixed` (standard) or `fixed * motion(q)` (modified), with the
-    /// motion a rotation about or translation along z.
-    pub fn fixed(&self, convention: Convention) -> Pose {
-        let rz = Pose::new(rot_z(self.theta), V3::zeros());
-        let tz = Pose::from_translation(V3::new(0.0, 0.0, self.d));
-        let tx = Pose::from_translation(V3::new(self.a, 0.0, 0.0));
-        let (c, s) = self.cs_alpha();
-        let rx = Pose::new(
-            Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
-            V3::zeros(),
-        );
-        match convention {
-            Convention::Standard => rz * tz * tx * rx,
-            Convention::Modified => rx * tx * rz * tz,
-        }
-    }
-}
-
-fn rot_z(t: f64) -> Matrix3<f64> {
-    let (s, c) = t.sin_cos();
-    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
-}
-
-/// A D-H table: rows, base (world -> frame 0) and tool (frame n -> gripper). The fast
-/// forward-kinematics kernel of a [`Model`](super::Model).
-#[derive(Debug, Clone, PartialEq)]
-pub struct DhTable {
-    pub(crate) convention: Convention,
-    pub(crate) rows: Vec<DhRow>,
-    pub(crate) world_from_base: Pose,
-    pub(crate) last_from_gripper: Pose,
-    /// `Some` when the tool rotation is a signed permutation of axes (e.g. the seed
-    /// paper's Rot(y, 90 deg)): gripper column k = sign_k * last-frame column index_k.
-    pub(crate) tool_axes: Option<[(usize, f64); 3]>,
-    /// The fast kernel's evaluation plan (standard convention, up to 8 joints).
-    pub(crate) plan: Option<crate::kinematics::DhPlan>,
-}
-
-impl DhTable {
-    /// A table from its parts.
-    pub fn new(
-        convention: Convention,
-        rows: Vec<DhRow>,
-        world_from_base: Pose,
-        last_from_gripper: Pose,
-    ) -> Self {
-        let mut table = Self {
-            convention,
-            rows,
-            world_from_base,
-            tool_axes: signed_permutation(&last_from_gripper.rotation),
-            last_from_gripper,
-            plan: None,
-        };
-        table.plan = crate::kinematics::DhPlan::new(&table);
-        table
-    }
-    /// The convention of the rows.
-    pub fn convention(&self) -> Convention {
-        self.convention
-    }
-    /// The rows, base first.
-    pub fn rows(&self) -> &[DhRow] {
-        &self.rows
-    }
-    /// World -> D-H frame 0.
-    pub fn world_from_base(&self) -> &Pose {
-        &self.world_from_base
-    }
-    /// D-H frame n -> gripper.
-    pub fn last_from_gripper(&self) -> &Pose {
-        &self.last_from_gripper
-    }
-
-    /// The general chain of this table: `(placements, axes, last_from_gripper)` with every
-    /// joint frame the D-H frame its joint moves (standard: frame i-1 turned by q_i;
-    /// modified: frame i), axes along z. The base stays `world_from_base`.
-    pub(crate) fn chain(&self) -> (Vec<Pose>, Pose) {
-        let n = self.rows.len();
-        let mut placements = Vec::with_capacity(n);
-        match self.convention {
-            Convention::Standard => {
-                placements.push(Pose::IDENTITY);
-                for row in &self.rows[..n.saturating_sub(1)] {
-                    placements.push(row.fixed(self.convention));
-                }
-                let last = self
-                    .rows
-                    .last()
-                    .map_or(Pose::IDENTITY, |r| r.fixed(self.convention));
-                (placements, last.compose(&self.last_from_gripper))
-            }
-            Convention::Modified => {
-                for row in &self.rows {
-                    placements.push(row.fixed(self.convention));
-                }
-                (placements, self.last_from_gripper)
-            }
-        }
-    }
-
-    /// Gripper pose at `q` by plain 4 x 4 products of the rows (the reference the fast
-    /// kernel is tested against). `signs[i]` multiplies joint i's value (all 1 for a
-    /// table read from a file).
-    pub fn gripper_pose_plain(&self, q: &[f64], signs: &[f64]) -> Pose {
-        let mut f = self.world_from_base;
-        for (i, row) in self.rows.iter().enumerate() {
-            let v = q[i] * signs.get(i).copied().unwrap_or(1.0);
-            let motion = match row.kind {
-                JointKind::Revolute => Pose::new(rot_z(v), V3::zeros()),
-                JointKind::Prismatic => Pose::from_translation(V3::new(0.0, 0.0, v)),
-            };
-            let fixed = row.fixed(self.convention);
-            f = match self.convention {
-                Convention::Standard => f * motion * fixed,
-                Convention::Modified => f * fixed * motion,
-            };
-        }
-        f.compose(&self.last_from_gripper)
-    }
-}
-
-/// `Some([(index, sign); 3])` when every column of `r` is +-1 times a unit axis (to
-/// 1e-15), else `None`.
-pub(crate) fn signed_permutation(r: &Matrix3<f64>) -> Option<[(usize, f64); 3]> {
-    let mut out = [(0, 0.0); 3];
-    for (k, slot) in out.iter_mut().enumerate() {
-        let col = r.column(k);
-        let (i, v) = col
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
-        if (v.abs() - 1.0).abs() > 1e-15
-            || col
-                .iter()
-                .enumerate()
-                .any(|(j, x)| j != i && x.abs() > 1e-15)
-        {
-            return None;
-        }
-        *slot = (i, v.signum());
-    }
-    Some(out)
-}
 
 /// Why a chain has no accurate D-H table.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -563,8 +309,7 @@ pub fn dh_from_chain(
                 }
             };
         }
-        let chain =
-            super::robot::chain_gripper_pose(world_from_base, joints, last_from_gripper, &q);
+        let chain = chain_gripper_pose(world_from_base, joints, last_from_gripper, &q);
         let dh = table.gripper_pose_plain(&q, &signs);
         let e = (chain.translation - dh.translation).norm()
             + (chain.rotation - dh.rotation).abs().max() * scale;

@@ -13,8 +13,11 @@ pub(crate) mod body;
 mod builtin;
 mod compile;
 mod dh;
+mod dh_table;
 mod error;
+pub(crate) mod family;
 mod info;
+mod joint;
 mod mechanism_spec;
 pub(crate) mod numbers;
 mod robot;
@@ -31,10 +34,10 @@ pub use compile::{
 };
 pub(crate) use compile::{ModelParts, assemble_model};
 pub(crate) use compile::{check_units, compile_units};
-pub(crate) use dh::Twist;
 pub use dh::{
     Convention, ConvertedDh, DH_TOLERANCE, DhConversionError, DhRow, DhTable, dh_from_chain,
 };
+pub(crate) use dh_table::{DhPlan, Twist};
 pub(crate) use error::Locator;
 pub use error::{ModelError, SourcePos};
 pub use info::{DhInfo, DhRowInfo, JointInfo, ModelInfo, TransformInfo, model_info};

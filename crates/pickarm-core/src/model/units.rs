@@ -172,10 +172,10 @@ impl DisplayUnits {
         self.angle.format(v)
     }
     /// A joint value (rad for revolute, m for prismatic) in the display unit.
-    pub fn joint(&self, kind: super::JointKind, v: f64) -> String {
+    pub fn joint(&self, kind: super::joint::JointKind, v: f64) -> String {
         match kind {
-            super::JointKind::Revolute => self.angle(v),
-            super::JointKind::Prismatic => self.length(v),
+            super::joint::JointKind::Revolute => self.angle(v),
+            super::joint::JointKind::Prismatic => self.length(v),
         }
     }
 }

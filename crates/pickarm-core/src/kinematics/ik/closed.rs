@@ -15,13 +15,13 @@
 //! kinematics, polish, limits); a candidate never counts unverified.
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
-use super::analytic::{ArmGeometry, GripperTarget, TargetOrientation, arm_planes, solve_arm};
+use super::analytic::{GripperTarget, TargetOrientation, arm_planes, solve_arm};
 use super::error::IkError;
 use super::goal::{Aim, Goal, outward};
-use super::redundant::locked_chain;
-use super::six::{Singularity, SixGeometry, solve_six};
+use super::six::{Singularity, solve_six};
 use super::solve::{IkRequest, Redundancy, SolutionBranch};
 use crate::model::Model;
+use crate::model::family::{ArmGeometry, SixGeometry, locked_chain};
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;

@@ -12,29 +12,31 @@ mod configurations;
 mod error;
 mod goal;
 mod numeric;
-mod redundant;
 mod search;
 mod select;
 mod six;
 mod solve;
 mod subproblems;
 
+pub use crate::model::family::{
+    ArmGeometry, FAMILY_TOLERANCE, HELD_SAMPLES, LockedJoint, RedundantJoint, SIX_TOLERANCE,
+    SixFamily, SixGeometry,
+};
 pub use analytic::{
-    APPROACH_PLANE_TOLERANCE, ArmGeometry, ArmSolution, ArmSolutions, Branch, ElbowBranch,
-    FAMILY_TOLERANCE, GripperTarget, TargetOrientation, WaistBranch, arm_planes, solve_arm,
+    APPROACH_PLANE_TOLERANCE, ArmSolution, ArmSolutions, Branch, ElbowBranch, GripperTarget,
+    TargetOrientation, WaistBranch, arm_planes, solve_arm,
 };
 pub use closed::{ANY_PITCH_STEP, CONE_RINGS, PITCH_STEP, ROLLS};
 pub use configurations::MAX_TURN_COPIES;
 pub use error::{IkError, UnreachableKind, Unreached};
 pub use numeric::{IkOptions, NumericIkReport, PoseTarget, TaskMask, solve_numeric};
-pub use redundant::{HELD_SAMPLES, LockedJoint, RedundantJoint};
 pub use select::{
     LimitViolation, choose_nearest, choose_shortest, default_joint_weights, limit_violations,
     normalize_into_limits,
 };
 pub use six::{
-    Branch6, ElbowSide, SIX_TOLERANCE, ShoulderBranch, Singularity, SixFamily, SixGeometry,
-    SixSolution, SixSolutions, WristBranch, solve_six,
+    Branch6, ElbowSide, ShoulderBranch, Singularity, SixSolution, SixSolutions, WristBranch,
+    solve_six,
 };
 pub use solve::{
     IkAnswer, IkCandidate, IkMethod, IkRequest, IkSearch, MAX_NUMERIC_SOLUTIONS, OrientationGoal,

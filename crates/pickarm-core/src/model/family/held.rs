@@ -1,9 +1,12 @@
-//! 7R arms: one joint as the redundancy parameter. With that joint locked at a value the
-//! other six form a 6R chain of a closed-form family (for the Franka Panda, locking the
-//! last joint leaves a spherical shoulder, solved as a reversed spherical wrist), so every
-//! solution at that value is analytic; sampling the value covers the self-motion.
+//! Arms that are a closed-form family with one joint held. 7R arms: one joint as the
+//! redundancy parameter. With that joint locked at a value the other six form a 6R chain
+//! of a closed-form family (for the Franka Panda, locking the last joint leaves a
+//! spherical shoulder, solved as a reversed spherical wrist), so every solution at that
+//! value is analytic; sampling the value covers the self-motion. 5-DOF arms: the 4-DOF
+//! family with a lift or a wrist roll held.
+use super::arm::ArmGeometry;
 use super::six::{SixFamily, SixGeometry};
-use crate::model::Joint;
+use crate::model::joint::{Joint, JointKind};
 use crate::spatial::Pose;
 
 /// The joint of a 7R arm whose value parameterises its analytic solutions.
@@ -87,7 +90,7 @@ pub struct LockedJoint {
     pub joint: usize,
     /// Whether the joint is a roll about the approach axis through the gripper centre.
     pub free_roll: bool,
-    samples: Vec<(f64, super::analytic::ArmGeometry)>,
+    samples: Vec<(f64, ArmGeometry)>,
 }
 
 impl LockedJoint {
@@ -98,7 +101,6 @@ impl LockedJoint {
         joints: &[Joint],
         last_from_gripper: &Pose,
     ) -> Result<Self, String> {
-        use super::analytic::ArmGeometry;
         if joints.len() != 5 {
             return Err(format!("it has {} joints, not 5", joints.len()));
         }
@@ -145,10 +147,7 @@ impl LockedJoint {
 
     /// The held values and the 4-DOF geometry at each. A free roll is held at `from`'s
     /// value (kept within its range) so that it does not move needlessly.
-    pub(crate) fn samples_for(
-        &self,
-        from: Option<f64>,
-    ) -> Vec<(f64, super::analytic::ArmGeometry)> {
+    pub(crate) fn samples_for(&self, from: Option<f64>) -> Vec<(f64, ArmGeometry)> {
         match (self.free_roll, from, self.samples.first()) {
             (true, Some(v), Some((_, g))) if v.is_finite() => vec![(v, g.clone())],
             _ => self.samples.clone(),
@@ -161,10 +160,8 @@ impl LockedJoint {
 fn sample_values(joint: &Joint, n: usize, reach: f64) -> Vec<f64> {
     let [lo, hi] = joint.limits;
     let (lo, hi) = match joint.kind {
-        crate::model::JointKind::Revolute => {
-            (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
-        }
-        crate::model::JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
+        JointKind::Revolute => (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI)),
+        JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
     };
     (0..n)
         .map(|i| lo + (hi - lo) * (i as f64 + 0.5) / n as f64)
@@ -174,7 +171,7 @@ fn sample_values(joint: &Joint, n: usize, reach: f64) -> Vec<f64> {
 /// Whether a revolute last joint turns the gripper about its own approach axis through
 /// the gripper centre (its value then moves neither).
 fn is_approach_roll(joint: &Joint, last_from_gripper: &Pose) -> bool {
-    if joint.kind != crate::model::JointKind::Revolute {
+    if joint.kind != JointKind::Revolute {
         return false;
     }
     let a = joint.axis;
