@@ -3,7 +3,7 @@
 //! per configuration. What the Python `Model.fk_batch` and sampling studies call.
 use rayon::prelude::*;
 
-use super::gripper_pose;
+use super::fk::gripper_pose;
 use crate::model::Model;
 
 /// Configurations per parallel task (large enough that scheduling costs nothing).
@@ -64,7 +64,7 @@ fn check(model: &Model, qs: &[f64], out: &[f64], per: usize) -> Result<usize, Ba
         return Err(BatchError::TooMany { n });
     }
     for (row, q) in qs.chunks_exact(dof).enumerate() {
-        if let Err((k, reason)) = super::joint_value_problem(model, q) {
+        if let Err((k, reason)) = super::joint_values::joint_value_problem(model, q) {
             return Err(BatchError::BadJointValue {
                 row,
                 joint: model.joints()[k].name().to_string(),

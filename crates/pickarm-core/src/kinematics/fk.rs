@@ -324,7 +324,7 @@ pub struct FkReport {
 /// [`FkReport`] of `model` at `q` (rad / m), with every joint frame when `frames`.
 /// Errors: `q` of the wrong length ([`IkError::WrongJointCount`](super::ik::IkError)).
 pub fn fk_report(model: &Model, q: &[f64], frames: bool) -> Result<FkReport, super::ik::IkError> {
-    super::check_len(model, q)?;
+    super::joint_values::check_len(model, q)?;
     let mut data = KinematicsData::new(model);
     compute_forward_kinematics(model, &mut data, q);
     let frames = frames.then(|| {

@@ -381,7 +381,7 @@ pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutio
                     s.joints
                         .iter()
                         .zip(&joints)
-                        .all(|(a, b)| super::super::wrap_angle(a - b).abs() < 1e-12)
+                        .all(|(a, b)| super::super::angles::wrap_angle(a - b).abs() < 1e-12)
                 });
             if !duplicate {
                 out.push(ArmSolution {

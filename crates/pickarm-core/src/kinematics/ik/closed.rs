@@ -16,10 +16,11 @@
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use super::analytic::{GripperTarget, TargetOrientation, arm_planes, solve_arm};
+use super::answer::SolutionBranch;
 use super::error::IkError;
 use super::goal::{Aim, Goal, outward};
+use super::request::{IkRequest, IkSearch, Redundancy};
 use super::six::{Singularity, solve_six};
-use super::solve::{IkRequest, Redundancy, SolutionBranch};
 use crate::model::Model;
 use crate::model::family::{ArmGeometry, SixGeometry, locked_chain};
 use crate::spatial::Pose;
@@ -134,7 +135,7 @@ pub(crate) fn closed_form_candidates(
         let pose = Pose::new(rot, goal.position);
         // Listing every solution adds the start's own value of the redundant joint
         // (the decision uses the fixed samples only).
-        let start = (request.search == super::solve::IkSearch::All).then(|| request.from[k]);
+        let start = (request.search == IkSearch::All).then(|| request.from[k]);
         let redundancy = request.redundancy.unwrap_or_default();
         let values = redundancy_values(model, k, redundancy, start);
         let mut any = 0;

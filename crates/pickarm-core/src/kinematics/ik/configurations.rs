@@ -35,7 +35,7 @@ pub(crate) fn same_configuration(model: &Model, a: &[f64], b: &[f64]) -> bool {
         .iter()
         .zip(a.iter().zip(b))
         .all(|(j, (&x, &y))| match j.kind() {
-            JointKind::Revolute => crate::kinematics::wrap_angle(x - y).abs() < 1e-9,
+            JointKind::Revolute => crate::kinematics::angles::wrap_angle(x - y).abs() < 1e-9,
             JointKind::Prismatic => (x - y).abs() < 1e-9,
         })
 }

@@ -1,3 +1,5 @@
+use crate::model::Model;
+
 /// Why an inverse-kinematics problem has no (accepted) solution.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IkError {
@@ -237,5 +239,47 @@ impl std::fmt::Display for UnreachableKind {
             Self::TooClose => "too close",
             Self::InsideOffset => "inside the lateral-offset cylinder",
         })
+    }
+}
+
+/// The IK error as a sentence with lengths in the model's unit (the error's own
+/// `Display` speaks SI): the one wording `ik`, `pick`, coverage and the report use.
+pub fn describe_ik_error(model: &Model, e: &IkError) -> String {
+    let u = model.display_units().length;
+    let (ls, lsym) = (u.from_si(), u.symbol());
+    let len = |v: f64| u.format(v);
+    match e {
+        IkError::Unreachable {
+            kind,
+            distance_outside,
+        } => format!(
+            "target unreachable: {kind}, the wrist point is {} outside the reachable annulus",
+            len(*distance_outside)
+        ),
+        IkError::OutOfReach { distance, bound } => format!(
+            "target out of reach: {} from the base origin, beyond the arm's longest reach of {}",
+            len(*distance),
+            len(*bound)
+        ),
+        IkError::NotFound {
+            starts,
+            position_error,
+            orientation_error,
+            ..
+        } => format!(
+            "no solution found after {starts} numeric starts (best residual {:.3e} {lsym}, {:.3} deg); the target may still be reachable",
+            position_error * ls,
+            orientation_error.to_degrees()
+        ),
+        IkError::NotConverged {
+            iterations,
+            starts,
+            position_error,
+            orientation_error,
+        } => format!(
+            "numeric IK did not converge: best residual {:.3e} {lsym}, {orientation_error:.3e} rad after {iterations} iterations from {starts} starts",
+            position_error * ls
+        ),
+        other => other.to_string(),
     }
 }

@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::error::IkError;
 use super::numeric::{PoseTarget, TaskMask};
-use super::solve::{IkRequest, OrientationGoal};
+use super::request::{IkRequest, OrientationGoal};
 use crate::model::Model;
 use crate::spatial::{Pose, rotation_log};
 
@@ -199,7 +199,7 @@ impl Goal {
                         } else {
                             h
                         };
-                        crate::kinematics::wrap_angle(a.z.atan2(along) - psi).abs()
+                        crate::kinematics::angles::wrap_angle(a.z.atan2(along) - psi).abs()
                     }
                     None => angle_between(&a, &axis),
                 };

@@ -7,11 +7,14 @@
 //! configuration listed once, checked against the limits, and one chosen.
 
 mod analytic;
+mod answer;
 mod closed;
+mod collect;
 mod configurations;
 mod error;
 mod goal;
 mod numeric;
+mod request;
 mod search;
 mod select;
 mod six;
@@ -26,10 +29,15 @@ pub use analytic::{
     APPROACH_PLANE_TOLERANCE, ArmSolution, ArmSolutions, Branch, ElbowBranch, GripperTarget,
     TargetOrientation, WaistBranch, arm_planes, solve_arm,
 };
+pub use answer::{IkAnswer, IkCandidate, SolutionBranch, SolverUsed};
 pub use closed::{ANY_PITCH_STEP, CONE_RINGS, PITCH_STEP, ROLLS};
 pub use configurations::MAX_TURN_COPIES;
-pub use error::{IkError, UnreachableKind, Unreached};
+pub use error::{IkError, UnreachableKind, Unreached, describe_ik_error};
+pub use goal::{VERIFY_ORIENTATION, VERIFY_POSITION};
 pub use numeric::{IkOptions, NumericIkReport, PoseTarget, TaskMask, solve_numeric};
+pub use request::{
+    IkMethod, IkRequest, IkSearch, MAX_NUMERIC_SOLUTIONS, OrientationGoal, Redundancy, Selection,
+};
 pub use select::{
     LimitViolation, choose_nearest, choose_shortest, default_joint_weights, limit_violations,
     normalize_into_limits,
@@ -38,8 +46,4 @@ pub use six::{
     Branch6, ElbowSide, ShoulderBranch, Singularity, SixSolution, SixSolutions, WristBranch,
     solve_six,
 };
-pub use solve::{
-    IkAnswer, IkCandidate, IkMethod, IkRequest, IkSearch, MAX_NUMERIC_SOLUTIONS, OrientationGoal,
-    Redundancy, Selection, SolutionBranch, SolverUsed, VERIFY_ORIENTATION, VERIFY_POSITION,
-    reaches, solve_ik, solve_ik_with, solver_for,
-};
+pub use solve::{reaches, solve_ik, solve_ik_with, solver_for};

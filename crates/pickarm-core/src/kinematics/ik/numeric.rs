@@ -4,7 +4,8 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::error::IkError;
 use crate::kinematics::data::KinematicsData;
-use crate::kinematics::{JacobianFrame, compute_jacobian, gripper_pose};
+use crate::kinematics::fk::gripper_pose;
+use crate::kinematics::jacobian::{JacobianFrame, compute_jacobian};
 use crate::model::{JointKind, Model};
 use crate::rng::{DEFAULT_SEED, SplitMix64};
 use crate::spatial::{Pose, rotation_log, skew};
@@ -253,8 +254,8 @@ pub fn solve_numeric(
     options: &IkOptions,
     q_out: &mut [f64],
 ) -> Result<NumericIkReport, IkError> {
-    super::super::check_len(model, q0)?;
-    super::super::check_len(model, q_out)?;
+    super::super::joint_values::check_len(model, q0)?;
+    super::super::joint_values::check_len(model, q_out)?;
     let mut rng = SplitMix64::new(options.seed);
     let mut iterations = 0;
     let mut best_cost = f64::INFINITY;

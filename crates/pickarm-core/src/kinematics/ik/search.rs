@@ -7,7 +7,8 @@
 //! the same question gets the same answer.
 use super::goal::Goal;
 use super::numeric::{IkOptions, lm_start, polish};
-use crate::kinematics::{KinematicsData, gripper_pose};
+use crate::kinematics::data::KinematicsData;
+use crate::kinematics::fk::gripper_pose;
 use crate::model::JointKind;
 use crate::model::Model;
 use crate::rng::Kronecker;

@@ -10,7 +10,7 @@ use crate::model::{JointKind, Model};
 pub fn normalize_into_limits(q: f64, limits: [f64; 2], reference: f64) -> f64 {
     let [lo, hi] = limits;
     // The representative nearest the reference; the common case is already in range.
-    let base = super::super::wrap_angle(q - reference) + reference;
+    let base = super::super::angles::wrap_angle(q - reference) + reference;
     if base >= lo && base <= hi {
         return base;
     }

@@ -160,7 +160,7 @@ pub fn solve_six(geo: &SixGeometry, target: &Pose) -> SixSolutions {
         // and elbow tags are those of the reversed chain).
         for s in &mut out.items[..out.len] {
             let q = s.joints;
-            s.joints = std::array::from_fn(|j| crate::kinematics::wrap_angle(-q[5 - j]));
+            s.joints = std::array::from_fn(|j| crate::kinematics::angles::wrap_angle(-q[5 - j]));
             s.branch.wrist = wrist_branch(s.joints[4]);
         }
     }
@@ -207,7 +207,7 @@ fn elbow_side(h1: &V3, shoulder: &V3, elbow: &V3, wrist: &V3) -> ElbowSide {
 }
 
 fn wrist_branch(q5: f64) -> WristBranch {
-    if crate::kinematics::wrap_angle(q5) >= 0.0 {
+    if crate::kinematics::angles::wrap_angle(q5) >= 0.0 {
         WristBranch::NoFlip
     } else {
         WristBranch::Flip

@@ -211,7 +211,7 @@ mod tests {
     }
 
     fn close_angle(a: Turn, b: f64) -> bool {
-        crate::kinematics::wrap_angle(a.radians() - b).abs() < 1e-9
+        crate::kinematics::angles::wrap_angle(a.radians() - b).abs() < 1e-9
     }
 
     fn turn(t: f64) -> Turn {
