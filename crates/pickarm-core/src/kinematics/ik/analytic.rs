@@ -262,6 +262,9 @@ pub fn arm_planes(
 /// Errors: [`IkError::ApproachOutOfPlane`] when the approach leaves the arm plane by more
 /// than [`APPROACH_PLANE_TOLERANCE`]; [`IkError::Unreachable`] with the wrist point's
 /// distance outside the annulus when no branch reaches.
+// A math kernel kept whole: the closed form above, step by step (waist, pitch, wrist
+// point, elbow, shoulder, wrist) over both waist and elbow branches, sharing the sines and
+// cosines formed once per branch; it runs allocation-free in the benchmarked hot path.
 pub fn solve_arm(geo: &ArmGeometry, target: &GripperTarget) -> Result<ArmSolutions, IkError> {
     let p = geo.base_from_world.transform_point(&target.position);
     let approach = match target.orientation {

@@ -22,7 +22,7 @@ use super::goal::{Aim, Goal, outward};
 use super::request::{IkRequest, IkSearch, Redundancy};
 use super::six::{Singularity, solve_six};
 use crate::model::Model;
-use crate::model::family::{ArmGeometry, SixGeometry, locked_chain};
+use crate::model::family::{ArmGeometry, LockedJoint, SixGeometry, locked_chain};
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
@@ -82,87 +82,19 @@ pub(crate) fn closed_form_candidates(
         return planar(model, &[(None, geo.clone())], goal, sink, false);
     }
     if let Some(locked) = model.locked_joint() {
-        match goal.aim {
-            Aim::Rotation(_) => {
-                return Coverage::None(
-                    "the closed form of this arm with one joint held needs an approach direction or a pitch".into(),
-                );
-            }
-            // Three equations for five joints: the numeric search meets them from
-            // almost any start, sooner than a scan of every pitch at every held value.
-            Aim::Free => {
-                return Coverage::None(
-                    "a position-only goal leaves this arm two joints of freedom".into(),
-                );
-            }
-            Aim::Approach { .. } => {}
-        }
-        let samples = locked.samples_for(request.from.get(locked.joint).copied());
-        let geos: Vec<(Option<(usize, f64)>, ArmGeometry)> = samples
-            .into_iter()
-            .map(|(v, g)| (Some((locked.joint, v)), g))
-            .collect();
-        return planar(model, &geos, goal, sink, true);
+        return held_joint_candidates(model, request, locked, goal, sink);
     }
     if let Some(geo) = model.six_geometry() {
-        return match goal.aim {
-            Aim::Rotation(r) => {
-                let n = push_six(geo, &Pose::new(r, goal.position), None, sink);
-                Coverage::Complete((n == 0).then(|| IkError::NoRealSolution {
-                    family: geo.family().describe().into(),
-                }))
-            }
-            Aim::Approach { axis, cone, .. } => {
-                for dir in cone_directions(&axis, cone) {
-                    for k in 0..ROLLS {
-                        let roll = k as f64 * std::f64::consts::TAU / ROLLS as f64;
-                        let pose = Pose::new(rotation_along(&dir, roll), goal.position);
-                        if push_six(geo, &pose, None, sink) == usize::MAX {
-                            return Coverage::Sampled;
-                        }
-                    }
-                    if sink.end_direction() {
-                        break;
-                    }
-                }
-                Coverage::Sampled
-            }
-            Aim::Free => Coverage::None("the 6-DOF closed forms need an orientation".into()),
-        };
+        return six_candidates(geo, goal, sink);
     }
     if let (Some(r), Aim::Rotation(rot)) = (model.redundant_joint(), goal.aim) {
-        let k = r.joint;
-        let pose = Pose::new(rot, goal.position);
-        // Listing every solution adds the start's own value of the redundant joint
-        // (the decision uses the fixed samples only).
-        let start = (request.search == IkSearch::All).then(|| request.from[k]);
-        let redundancy = request.redundancy.unwrap_or_default();
-        let values = redundancy_values(model, k, redundancy, start);
-        let mut any = 0;
-        for v in values {
-            let (b, j, t) = locked_chain(
-                &model.world_from_base,
-                &model.joints,
-                &model.last_from_gripper,
-                k,
-                v,
-            );
-            if let Ok(geo) = SixGeometry::classify(&b, &j, &t) {
-                let n = push_six(&geo, &pose, Some((k, v)), sink);
-                if n == usize::MAX {
-                    return Coverage::Sampled;
-                }
-                any += n;
-            }
-        }
-        return match redundancy {
-            Redundancy::Fixed(v) => {
-                Coverage::Complete((any == 0).then(|| IkError::NoRealSolution {
-                    family: format!("7R with joint `{}` held at {v} rad", model.joints[k].name()),
-                }))
-            }
-            Redundancy::Sampled(_) => Coverage::Sampled,
-        };
+        return redundant_candidates(
+            model,
+            request,
+            r.joint,
+            &Pose::new(rot, goal.position),
+            sink,
+        );
     }
     Coverage::None(if !model.analytic_reason().is_empty() {
         model.analytic_reason().to_string()
@@ -171,6 +103,106 @@ pub(crate) fn closed_form_candidates(
     } else {
         "the 6-DOF closed forms need a full pose (--rpy)".into()
     })
+}
+
+/// A 5-DOF arm that is the 4-DOF family with one joint held: the planar closed form at
+/// each sampled value of that joint (approach and pitch goals only).
+fn held_joint_candidates(
+    model: &Model,
+    request: &IkRequest,
+    locked: &LockedJoint,
+    goal: &Goal,
+    sink: &mut dyn Sink,
+) -> Coverage {
+    match goal.aim {
+        Aim::Rotation(_) => {
+            return Coverage::None(
+                "the closed form of this arm with one joint held needs an approach direction or a pitch".into(),
+            );
+        }
+        // Three equations for five joints: the numeric search meets them from
+        // almost any start, sooner than a scan of every pitch at every held value.
+        Aim::Free => {
+            return Coverage::None(
+                "a position-only goal leaves this arm two joints of freedom".into(),
+            );
+        }
+        Aim::Approach { .. } => {}
+    }
+    let samples = locked.samples_for(request.from.get(locked.joint).copied());
+    let geos: Vec<(Option<(usize, f64)>, ArmGeometry)> = samples
+        .into_iter()
+        .map(|(v, g)| (Some((locked.joint, v)), g))
+        .collect();
+    planar(model, &geos, goal, sink, true)
+}
+
+/// A 6R arm: a full pose directly, an approach (or cone) at [`ROLLS`] rolls about each
+/// direction of the cone.
+fn six_candidates(geo: &SixGeometry, goal: &Goal, sink: &mut dyn Sink) -> Coverage {
+    match goal.aim {
+        Aim::Rotation(r) => {
+            let n = push_six(geo, &Pose::new(r, goal.position), None, sink);
+            Coverage::Complete((n == 0).then(|| IkError::NoRealSolution {
+                family: geo.family().describe().into(),
+            }))
+        }
+        Aim::Approach { axis, cone, .. } => {
+            for dir in cone_directions(&axis, cone) {
+                for k in 0..ROLLS {
+                    let roll = k as f64 * std::f64::consts::TAU / ROLLS as f64;
+                    let pose = Pose::new(rotation_along(&dir, roll), goal.position);
+                    if push_six(geo, &pose, None, sink) == usize::MAX {
+                        return Coverage::Sampled;
+                    }
+                }
+                if sink.end_direction() {
+                    break;
+                }
+            }
+            Coverage::Sampled
+        }
+        Aim::Free => Coverage::None("the 6-DOF closed forms need an orientation".into()),
+    }
+}
+
+/// A 7R arm and a full pose: the 6R closed form of the chain left with redundant joint
+/// `k` held at each of its values.
+fn redundant_candidates(
+    model: &Model,
+    request: &IkRequest,
+    k: usize,
+    pose: &Pose,
+    sink: &mut dyn Sink,
+) -> Coverage {
+    // Listing every solution adds the start's own value of the redundant joint
+    // (the decision uses the fixed samples only).
+    let start = (request.search == IkSearch::All).then(|| request.from[k]);
+    let redundancy = request.redundancy.unwrap_or_default();
+    let values = redundancy_values(model, k, redundancy, start);
+    let mut any = 0;
+    for v in values {
+        let (b, j, t) = locked_chain(
+            &model.world_from_base,
+            &model.joints,
+            &model.last_from_gripper,
+            k,
+            v,
+        );
+        if let Ok(geo) = SixGeometry::classify(&b, &j, &t) {
+            let n = push_six(&geo, pose, Some((k, v)), sink);
+            if n == usize::MAX {
+                return Coverage::Sampled;
+            }
+            any += n;
+        }
+    }
+    match redundancy {
+        Redundancy::Fixed(v) => Coverage::Complete((any == 0).then(|| IkError::NoRealSolution {
+            family: format!("7R with joint `{}` held at {v} rad", model.joints[k].name()),
+        })),
+        Redundancy::Sampled(_) => Coverage::Sampled,
+    }
 }
 
 /// The directions of an approach cone: the axis, then rings at `k/3` of the half-angle

@@ -132,8 +132,17 @@ impl IkRequest {
     /// all zero. Every front end calls this (via [`solve_ik`](super::solve_ik)), so none needs checks
     /// of its own.
     pub fn validate(&self, model: &Model) -> Result<(), IkError> {
-        let bad = |reason: String| Err(IkError::BadRequest { reason });
         super::super::joint_values::check_len(model, &self.from)?;
+        self.check_target()?;
+        self.check_tolerance()?;
+        self.check_start()?;
+        self.check_redundancy(model)?;
+        self.check_selection(model)
+    }
+
+    /// The position within the length limit and a finite orientation goal.
+    fn check_target(&self) -> Result<(), IkError> {
+        let bad = |reason: String| Err(IkError::BadRequest { reason });
         if !self.position.iter().all(|v| v.is_finite()) {
             return Err(IkError::BadTarget {
                 reason: "the target position is not finite".into(),
@@ -160,6 +169,12 @@ impl IkRequest {
             }
             _ => {}
         }
+        Ok(())
+    }
+
+    /// The cone's half-angle within 0-180 deg, and only about an approach or a pitch.
+    fn check_tolerance(&self) -> Result<(), IkError> {
+        let bad = |reason: String| Err(IkError::BadRequest { reason });
         if !(self.tolerance.is_finite() && (0.0..=std::f64::consts::PI).contains(&self.tolerance)) {
             return bad(format!(
                 "the approach tolerance must be 0 to 180 deg, got {} deg",
@@ -177,6 +192,12 @@ impl IkRequest {
                     .into(),
             );
         }
+        Ok(())
+    }
+
+    /// Finite start joint values within the angle limit.
+    fn check_start(&self) -> Result<(), IkError> {
+        let bad = |reason: String| Err(IkError::BadRequest { reason });
         if let Some(v) = self
             .from
             .iter()
@@ -187,6 +208,12 @@ impl IkRequest {
                 crate::limits::MAX_ANGLE
             ));
         }
+        Ok(())
+    }
+
+    /// Redundancy options only for a 7-DOF arm with a closed form, within their limits.
+    fn check_redundancy(&self, model: &Model) -> Result<(), IkError> {
+        let bad = |reason: String| Err(IkError::BadRequest { reason });
         let seven = model.redundant_joint().is_some();
         match self.redundancy {
             Some(_) if !seven => {
@@ -212,6 +239,13 @@ impl IkRequest {
             }
             _ => {}
         }
+        Ok(())
+    }
+
+    /// Joint weights for every joint, not negative and not all zero; a positive default
+    /// speed.
+    fn check_selection(&self, model: &Model) -> Result<(), IkError> {
+        let bad = |reason: String| Err(IkError::BadRequest { reason });
         match &self.selection {
             Selection::Nearest(Some(w)) => {
                 if w.len() != model.dof() {

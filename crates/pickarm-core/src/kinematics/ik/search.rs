@@ -79,23 +79,7 @@ pub(crate) fn numeric_search(
         if found.len() >= search.want {
             break;
         }
-        if start < seeds.len() {
-            q.copy_from_slice(&seeds[start]);
-        } else if start == seeds.len() {
-            q.iter_mut().for_each(|v| *v = 0.0);
-        } else {
-            let index = (start - seeds.len()) as u64;
-            for (k, (v, j)) in q.iter_mut().zip(model.joints()).enumerate() {
-                let [lo, hi] = j.limits();
-                let (a, b) = match j.kind() {
-                    JointKind::Revolute => {
-                        (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
-                    }
-                    JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
-                };
-                *v = (a + (b - a) * sequence.unit(index, k)).clamp(lo, hi);
-            }
-        }
+        start_configuration(model, seeds, start, &sequence, reach, &mut q);
         let run = lm_start(
             model,
             data,
@@ -115,40 +99,80 @@ pub(crate) fn numeric_search(
             }
             continue;
         }
-        let polish_target = search.goal.polish_target(&gripper_pose(model, &q));
-        polish(
-            model,
-            data,
-            &polish_target,
-            mask,
-            &mut q,
-            search.within_limits,
-        );
-        let check = search.goal.check(&gripper_pose(model, &q));
-        if !check.passes() {
-            continue;
+        if let Some(f) = polished_answer(model, data, search, &mut q, found) {
+            found.push(f);
         }
-        if search.within_limits
-            && !model
-                .joints()
-                .iter()
-                .zip(&q)
-                .all(|(j, v)| j.within_limits(*v))
-        {
-            continue;
-        }
-        if found
-            .iter()
-            .any(|f| super::configurations::same_configuration(model, &f.joints, &q))
-        {
-            continue;
-        }
-        found.push(Found {
-            joints: q.clone(),
-            position_error: check.position_error,
-            orientation_error: check.orientation_error,
-            deviation: check.deviation,
-        });
     }
     stats
+}
+
+/// Start `start` of the list into `q`: a seed, the zero configuration, or point
+/// `start - seeds - 1` of the low-discrepancy sequence over the joint ranges (a revolute
+/// joint's within one turn about 0, a prismatic one's within the reach).
+#[inline]
+fn start_configuration(
+    model: &Model,
+    seeds: &[Vec<f64>],
+    start: usize,
+    sequence: &Kronecker,
+    reach: f64,
+    q: &mut [f64],
+) {
+    if start < seeds.len() {
+        q.copy_from_slice(&seeds[start]);
+    } else if start == seeds.len() {
+        q.iter_mut().for_each(|v| *v = 0.0);
+    } else {
+        let index = (start - seeds.len()) as u64;
+        for (k, (v, j)) in q.iter_mut().zip(model.joints()).enumerate() {
+            let [lo, hi] = j.limits();
+            let (a, b) = match j.kind() {
+                JointKind::Revolute => {
+                    (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
+                }
+                JointKind::Prismatic => (lo.max(-reach), hi.min(reach)),
+            };
+            *v = (a + (b - a) * sequence.unit(index, k)).clamp(lo, hi);
+        }
+    }
+}
+
+/// A converged start's answer polished and checked: the goal met by forward kinematics,
+/// inside the ranges when the search holds them, and a configuration not found yet.
+#[inline]
+fn polished_answer(
+    model: &Model,
+    data: &mut KinematicsData,
+    search: &Search,
+    q: &mut [f64],
+    found: &[Found],
+) -> Option<Found> {
+    let mask = search.goal.mask();
+    let polish_target = search.goal.polish_target(&gripper_pose(model, q));
+    polish(model, data, &polish_target, mask, q, search.within_limits);
+    let check = search.goal.check(&gripper_pose(model, q));
+    if !check.passes() {
+        return None;
+    }
+    if search.within_limits
+        && !model
+            .joints()
+            .iter()
+            .zip(q.iter())
+            .all(|(j, v)| j.within_limits(*v))
+    {
+        return None;
+    }
+    if found
+        .iter()
+        .any(|f| super::configurations::same_configuration(model, &f.joints, q))
+    {
+        return None;
+    }
+    Some(Found {
+        joints: q.to_vec(),
+        position_error: check.position_error,
+        orientation_error: check.orientation_error,
+        deviation: check.deviation,
+    })
 }

@@ -272,6 +272,9 @@ fn wrist(
     }
 }
 
+// A math kernel kept whole: Pieper's decomposition of the module docs (subproblems 4, 3,
+// 1 or 3, 2 for the position, then the wrist) over every branch, on vectors only and
+// allocation-free in the benchmarked hot path.
 fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
     let (h, p) = (&geo.h, &geo.p);
     let wt = t.transform_point(&geo.w_gripper);
@@ -359,6 +362,9 @@ fn spherical_wrist(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
     }
 }
 
+// A math kernel kept whole: the three-parallel-axes decomposition of the module docs
+// (q1, q5, q6, q2 + q3 + q4, q3, q2 in that order, each by a subproblem) over every
+// branch, allocation-free in the benchmarked hot path.
 fn three_parallel(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
     let (h, p) = (&geo.h, &geo.p);
     let pt = t.transform_point(&geo.w_gripper);
