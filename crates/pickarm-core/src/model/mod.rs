@@ -14,7 +14,10 @@ pub(crate) mod body;
 mod builtin;
 mod compile;
 mod dh;
+mod dh_table;
 mod error;
+pub(crate) mod family;
+mod joint;
 mod load;
 mod mechanism_spec;
 pub(crate) mod numbers;
@@ -29,10 +32,10 @@ pub use body::{Body, Inertial, Shape, TriangleMesh, Visual};
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
 pub(crate) use compile::{check_units, compile_units};
 pub use compile::{compile, load_model_str};
-pub(crate) use dh::Twist;
 pub use dh::{
     Convention, ConvertedDh, DH_TOLERANCE, DhConversionError, DhRow, DhTable, dh_from_chain,
 };
+pub(crate) use dh_table::{DhPlan, Twist};
 pub(crate) use error::Locator;
 pub use error::{ModelError, SourcePos};
 pub(crate) use load::check_toml_options;
