@@ -16,17 +16,21 @@
 //! `pickarm optimize`) is SI.
 
 mod error;
+mod objective;
 mod optimize;
 mod search;
 mod study;
+mod study_file;
+mod study_spec;
 
 pub use error::DesignError;
+pub use objective::{Objective, ObjectiveTerm};
 pub use optimize::{
-    EvaluationReport, ObjectiveMap, OptimizationReport, OptimizationSummary, coarse_grid_points,
-    evaluate_design, objective_value, optimize_study, paper_objective,
+    EvaluationReport, ObjectiveMap, OptimizationReport, OptimizationSummary, evaluate_design,
+    objective_value, optimize_study, paper_objective,
 };
-pub use search::{Evaluation, SearchOptions, SearchResult, StopReason, minimize};
-pub use study::{
-    BUILTIN_STUDIES, DesignVariable, Objective, ObjectiveTerm, SolverOptions, Study, VariableField,
-    builtin_study_source, load_study, parse_study_str,
+pub use search::{
+    Evaluation, SearchOptions, SearchResult, StopReason, coarse_grid_points, minimize,
 };
+pub use study::{DesignVariable, SolverOptions, Study, VariableField};
+pub use study_file::{BUILTIN_STUDIES, builtin_study_source, load_study, parse_study_str};

@@ -2,8 +2,11 @@
 use rayon::prelude::*;
 
 use super::error::DesignError;
-use super::search::{Evaluation, SearchOptions, SearchResult, StopReason, minimize};
-use super::study::{ObjectiveTerm, Study};
+use super::objective::ObjectiveTerm;
+use super::search::{
+    Evaluation, SearchOptions, SearchResult, StopReason, coarse_grid_points, minimize,
+};
+use super::study::Study;
 use crate::model::Model;
 use crate::workspace::{
     UncoveredPart, WorkspaceOptions, compute_coverage, compute_workspace, coverage_fraction,
@@ -62,41 +65,6 @@ pub fn objective_value(study: &Study, model: &Model, x: &[f64]) -> Result<f64, D
         total += w * v;
     }
     Ok(total)
-}
-
-/// Points per variable of the coarse grid: `grid`, or for 0 the default for `variables`
-/// (41, 21, 9, 5, then 3), lowered (not below 2) until the grid fits the evaluation
-/// budget. A grid given explicitly that exceeds the budget is an error, as is one of 2
-/// points per variable that still does.
-pub fn coarse_grid_points(
-    grid: usize,
-    variables: usize,
-    max_evaluations: usize,
-) -> Result<usize, String> {
-    let size = |g: usize| {
-        g.checked_pow(variables as u32)
-            .filter(|n| *n <= max_evaluations)
-    };
-    let mut g = match grid {
-        0 => [41, 21, 9, 5]
-            .get(variables.max(1) - 1)
-            .copied()
-            .unwrap_or(3),
-        g => g,
-    };
-    if grid == 0 {
-        while g > 2 && size(g).is_none() {
-            g -= 1;
-        }
-    }
-    match size(g) {
-        Some(_) => Ok(g),
-        None => Err(format!(
-            "a coarse grid of {g} points per variable over {variables} variables is {} designs, more than solver max_evaluations = {max_evaluations}: lower [solver] grid or raise max_evaluations",
-            g.checked_pow(variables as u32)
-                .map_or_else(|| format!("{g}^{variables}"), |n| n.to_string())
-        )),
-    }
 }
 
 /// Objective and coverage of design `x` (model length unit).
@@ -164,92 +132,24 @@ pub struct OptimizationReport {
 /// Runs `study`: coarse grid and mesh-adaptive search ([`super::minimize`]), rounding to
 /// the manufacturing step with every rounded candidate re-checked, active constraints.
 pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> {
-    let k = study.variables.len();
     let bounds: Vec<[f64; 2]> = study.variables.iter().map(|v| v.bounds).collect();
-    let widest = bounds.iter().map(|b| b[1] - b[0]).fold(0.0, f64::max);
-    let grid_points = coarse_grid_points(study.solver.grid, k, study.solver.max_evaluations)
-        .map_err(DesignError::Solver)?;
-    let options = SearchOptions {
-        grid_points,
-        min_step: if study.solver.min_step > 0.0 {
-            study.solver.min_step
-        } else {
-            1e-5 * widest
-        },
-        max_evaluations: study.solver.max_evaluations,
-        seed: study.solver.seed,
-    };
+    let options = search_options(study, &bounds)?;
     let eval = |x: &[f64]| evaluate_design(study, x);
     let search = minimize(&bounds, &options, &eval)?;
     let initial = evaluate_design(study, &study.initial_values())?;
     let optimum = search.best.clone();
 
-    // Active constraints.
-    let mut active = Vec::new();
-    for (i, v) in study.variables.iter().enumerate() {
-        let tol = 2.0 * search.final_step[i].max(1e-12);
-        if optimum.x[i] - v.bounds[0] <= tol {
-            active.push(format!("{} >= {} (lower bound)", v.name, v.bounds[0]));
-        }
-        if v.bounds[1] - optimum.x[i] <= tol {
-            active.push(format!("{} <= {} (upper bound)", v.name, v.bounds[1]));
-        }
+    let mut active = active_bounds(study, &search);
+    let lost = coverage_losing_polls(&search);
+    if !lost.is_empty() {
+        active.push(format!("coverage >= {} %", study.min_coverage * 100.0));
     }
-    let mut binding: Vec<UncoveredPart> = Vec::new();
-    if optimum.feasible && search.stop == StopReason::MeshConverged {
-        let lost: Vec<&Evaluation> = search.last_poll.iter().filter(|e| !e.feasible).collect();
-        if !lost.is_empty() {
-            active.push(format!("coverage >= {} %", study.min_coverage * 100.0));
-            for e in lost {
-                let report = compute_coverage(&study.model_at(&e.x)?, &study.zone);
-                for part in report.uncovered {
-                    match binding.iter_mut().find(|b| b.reason == part.reason) {
-                        Some(b) => {
-                            b.count = b.count.max(part.count);
-                            b.min = b.min.inf(&part.min);
-                            b.max = b.max.sup(&part.max);
-                        }
-                        None => binding.push(part),
-                    }
-                }
-            }
-        }
-    }
+    let binding = binding_coverage(study, &lost)?;
 
-    // Rounding: every floor / ceil combination, re-checked.
-    let mut rounding_candidates = Vec::new();
-    let mut rounded = None;
-    if let Some(step) = study.rounding_step {
-        let combos = 1usize << k.min(10);
-        let xs: Vec<Vec<f64>> = (0..combos)
-            .map(|mask| {
-                (0..k)
-                    .map(|i| {
-                        let x = optimum.x[i] / step;
-                        let up = i < 10 && mask & (1 << i) != 0;
-                        step * if up { x.ceil() } else { x.floor() }
-                    })
-                    .collect()
-            })
-            .collect();
-        let mut unique: Vec<Vec<f64>> = Vec::new();
-        for x in xs {
-            if !unique.contains(&x) {
-                unique.push(x);
-            }
-        }
-        rounding_candidates = unique
-            .par_iter()
-            .map(|x| evaluate_design(study, x))
-            .collect::<Result<Vec<_>, _>>()?;
-        let mut best: Option<&Evaluation> = None;
-        for c in &rounding_candidates {
-            if best.is_none_or(|b| c.better_than(b)) {
-                best = Some(c);
-            }
-        }
-        rounded = best.cloned();
-    }
+    let (rounding_candidates, rounded) = match study.rounding_step {
+        Some(step) => round_to_step(study, &optimum.x, step)?,
+        None => (Vec::new(), None),
+    };
 
     let map = objective_map(study, &optimum.x, &bounds)?;
 
@@ -264,6 +164,117 @@ pub fn optimize_study(study: &Study) -> Result<OptimizationReport, DesignError> 
         search,
         map,
     })
+}
+
+/// The search settings of `study` over `bounds`: its coarse grid within the budget,
+/// a final mesh of 1e-5 of the widest range unless the study gives one.
+fn search_options(study: &Study, bounds: &[[f64; 2]]) -> Result<SearchOptions, DesignError> {
+    let widest = bounds.iter().map(|b| b[1] - b[0]).fold(0.0, f64::max);
+    let grid_points = coarse_grid_points(
+        study.solver.grid,
+        bounds.len(),
+        study.solver.max_evaluations,
+    )
+    .map_err(DesignError::Solver)?;
+    Ok(SearchOptions {
+        grid_points,
+        min_step: if study.solver.min_step > 0.0 {
+            study.solver.min_step
+        } else {
+            1e-5 * widest
+        },
+        max_evaluations: study.solver.max_evaluations,
+        seed: study.solver.seed,
+    })
+}
+
+/// The bounds the optimum lies on, within two final mesh steps, in words.
+fn active_bounds(study: &Study, search: &SearchResult) -> Vec<String> {
+    let optimum = &search.best;
+    let mut active = Vec::new();
+    for (i, v) in study.variables.iter().enumerate() {
+        let tol = 2.0 * search.final_step[i].max(1e-12);
+        if optimum.x[i] - v.bounds[0] <= tol {
+            active.push(format!("{} >= {} (lower bound)", v.name, v.bounds[0]));
+        }
+        if v.bounds[1] - optimum.x[i] <= tol {
+            active.push(format!("{} <= {} (upper bound)", v.name, v.bounds[1]));
+        }
+    }
+    active
+}
+
+/// The infeasible points of the last failed poll around a feasible, converged optimum:
+/// the coverage constraint binds when there are any.
+fn coverage_losing_polls(search: &SearchResult) -> Vec<&Evaluation> {
+    if search.best.feasible && search.stop == StopReason::MeshConverged {
+        search.last_poll.iter().filter(|e| !e.feasible).collect()
+    } else {
+        Vec::new()
+    }
+}
+
+/// The zone points `lost` poll points miss, merged per reason (largest count, union of
+/// the extents).
+fn binding_coverage(
+    study: &Study,
+    lost: &[&Evaluation],
+) -> Result<Vec<UncoveredPart>, DesignError> {
+    let mut binding: Vec<UncoveredPart> = Vec::new();
+    for e in lost {
+        let report = compute_coverage(&study.model_at(&e.x)?, &study.zone);
+        for part in report.uncovered {
+            match binding.iter_mut().find(|b| b.reason == part.reason) {
+                Some(b) => {
+                    b.count = b.count.max(part.count);
+                    b.min = b.min.inf(&part.min);
+                    b.max = b.max.sup(&part.max);
+                }
+                None => binding.push(part),
+            }
+        }
+    }
+    Ok(binding)
+}
+
+/// Rounding of `optimum` to multiples of `step`: every floor / ceil combination (of the
+/// first 10 variables), re-checked; the candidates and the best of them.
+fn round_to_step(
+    study: &Study,
+    optimum: &[f64],
+    step: f64,
+) -> Result<(Vec<Evaluation>, Option<Evaluation>), DesignError> {
+    let k = optimum.len();
+    let combos = 1usize << k.min(10);
+    let xs: Vec<Vec<f64>> = (0..combos)
+        .map(|mask| {
+            (0..k)
+                .map(|i| {
+                    let x = optimum[i] / step;
+                    let up = i < 10 && mask & (1 << i) != 0;
+                    step * if up { x.ceil() } else { x.floor() }
+                })
+                .collect()
+        })
+        .collect();
+    let mut unique: Vec<Vec<f64>> = Vec::new();
+    for x in xs {
+        if !unique.contains(&x) {
+            unique.push(x);
+        }
+    }
+    let rounding_candidates = unique
+        .par_iter()
+        .map(|x| evaluate_design(study, x))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut best: Option<&Evaluation> = None;
+    for c in &rounding_candidates {
+        if best.is_none_or(|b| c.better_than(b)) {
+            best = Some(c);
+        }
+    }
+    let rounded = best.cloned();
+    Ok((rounding_candidates, rounded))
 }
 
 /// Cells per axis of the objective map.
@@ -383,31 +394,6 @@ pub struct OptimizationSummary {
     pub stop: &'static str,
     /// Final mesh size per variable (m).
     pub final_step: Vec<f64>,
-}
-
-impl super::study::Objective {
-    /// The power of length the objective has when every term has the same one (`None`
-    /// for a weighted sum of terms of different dimensions: it has no unit).
-    pub fn length_dimension(&self) -> Option<i32> {
-        let dims: Vec<i32> = self
-            .terms
-            .iter()
-            .map(|(t, _)| t.length_dimension())
-            .collect();
-        let first = *dims.first()?;
-        dims.iter().all(|d| *d == first).then_some(first)
-    }
-}
-
-impl ObjectiveTerm {
-    /// The power of length the term has (paper and area 2, volume 3, reach 1).
-    pub fn length_dimension(self) -> i32 {
-        match self {
-            Self::Paper | Self::Area => 2,
-            Self::Volume => 3,
-            Self::Reach => 1,
-        }
-    }
 }
 
 impl OptimizationSummary {

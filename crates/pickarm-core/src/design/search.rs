@@ -100,26 +100,90 @@ pub fn minimize(
     options: &SearchOptions,
     eval: &(dyn Fn(&[f64]) -> Result<Evaluation, DesignError> + Sync),
 ) -> Result<SearchResult, DesignError> {
-    let k = bounds.len();
     let g = options.grid_points.max(2);
     let width: Vec<f64> = bounds.iter().map(|b| b[1] - b[0]).collect();
-    let to_x = |u: &[f64]| -> Vec<f64> {
-        (0..k)
-            .map(|i| bounds[i][0] + u[i].clamp(0.0, 1.0) * width[i])
-            .collect()
-    };
+    let grid = evaluate_coarse_grid(bounds, &width, g, options.max_evaluations, eval)?;
+    let mut best_i = 0;
+    for (i, e) in grid.iter().enumerate() {
+        if e.better_than(&grid[best_i]) {
+            best_i = i;
+        }
+    }
+    let start = grid[best_i].clone();
+    let mesh = mesh_adaptive_search(bounds, &width, g, options, eval, start, grid.len())?;
+    Ok(SearchResult {
+        best: mesh.best,
+        grid,
+        grid_points: g,
+        evaluations: mesh.evaluations,
+        final_step: width.iter().map(|w| w * mesh.step).collect(),
+        stop: mesh.stop,
+        last_poll: mesh.last_poll,
+    })
+}
 
-    // Coarse grid.
+/// Points per variable of the coarse grid: `grid`, or for 0 the default for `variables`
+/// (41, 21, 9, 5, then 3), lowered (not below 2) until the grid fits the evaluation
+/// budget. A grid given explicitly that exceeds the budget is an error, as is one of 2
+/// points per variable that still does.
+pub fn coarse_grid_points(
+    grid: usize,
+    variables: usize,
+    max_evaluations: usize,
+) -> Result<usize, String> {
+    let size = |g: usize| {
+        g.checked_pow(variables as u32)
+            .filter(|n| *n <= max_evaluations)
+    };
+    let mut g = match grid {
+        0 => [41, 21, 9, 5]
+            .get(variables.max(1) - 1)
+            .copied()
+            .unwrap_or(3),
+        g => g,
+    };
+    if grid == 0 {
+        while g > 2 && size(g).is_none() {
+            g -= 1;
+        }
+    }
+    match size(g) {
+        Some(_) => Ok(g),
+        None => Err(format!(
+            "a coarse grid of {g} points per variable over {variables} variables is {} designs, more than solver max_evaluations = {max_evaluations}: lower [solver] grid or raise max_evaluations",
+            g.checked_pow(variables as u32)
+                .map_or_else(|| format!("{g}^{variables}"), |n| n.to_string())
+        )),
+    }
+}
+
+/// The design at point `u` of the unit box (clamped into it): the box `bounds` of
+/// widths `width`.
+fn design_point(bounds: &[[f64; 2]], width: &[f64], u: &[f64]) -> Vec<f64> {
+    (0..bounds.len())
+        .map(|i| bounds[i][0] + u[i].clamp(0.0, 1.0) * width[i])
+        .collect()
+}
+
+/// Evaluates the coarse grid of `g` points per variable over the box, in parallel,
+/// first variable fastest; a grid beyond the evaluation budget is an error.
+fn evaluate_coarse_grid(
+    bounds: &[[f64; 2]],
+    width: &[f64],
+    g: usize,
+    max_evaluations: usize,
+    eval: &(dyn Fn(&[f64]) -> Result<Evaluation, DesignError> + Sync),
+) -> Result<Vec<Evaluation>, DesignError> {
+    let k = bounds.len();
     let total = g
         .checked_pow(k as u32)
-        .filter(|n| *n <= options.max_evaluations.max(1))
+        .filter(|n| *n <= max_evaluations.max(1))
         .ok_or_else(|| {
             DesignError::Solver(format!(
-                "a coarse grid of {g}^{k} points exceeds the budget of {} evaluations",
-                options.max_evaluations
+                "a coarse grid of {g}^{k} points exceeds the budget of {max_evaluations} evaluations"
             ))
         })?;
-    let grid: Vec<Evaluation> = (0..total)
+    (0..total)
         .into_par_iter()
         .map(|mut idx| {
             let mut u = vec![0.0; k];
@@ -127,22 +191,39 @@ pub fn minimize(
                 *ui = (idx % g) as f64 / (g - 1) as f64;
                 idx /= g;
             }
-            eval(&to_x(&u))
+            eval(&design_point(bounds, width, &u))
         })
-        .collect::<Result<_, _>>()?;
-    let mut evaluations = total;
-    let mut best_i = 0;
-    for (i, e) in grid.iter().enumerate() {
-        if e.better_than(&grid[best_i]) {
-            best_i = i;
-        }
-    }
-    let mut best = grid[best_i].clone();
+        .collect::<Result<_, _>>()
+}
+
+/// Where the mesh-adaptive search ended.
+struct MeshSearch {
+    best: Evaluation,
+    /// Evaluations in all, the coarse grid's included.
+    evaluations: usize,
+    /// Final mesh size in the unit box.
+    step: f64,
+    stop: StopReason,
+    last_poll: Vec<Evaluation>,
+}
+
+/// The mesh-adaptive direct search in the unit box from `start` (the best grid point),
+/// with `evaluations` already spent: poll, move to the best improving point and double
+/// the mesh (up to the grid spacing), else halve it.
+fn mesh_adaptive_search(
+    bounds: &[[f64; 2]],
+    width: &[f64],
+    g: usize,
+    options: &SearchOptions,
+    eval: &(dyn Fn(&[f64]) -> Result<Evaluation, DesignError> + Sync),
+    start: Evaluation,
+    mut evaluations: usize,
+) -> Result<MeshSearch, DesignError> {
+    let k = bounds.len();
+    let mut best = start;
     let mut u: Vec<f64> = (0..k)
         .map(|i| (best.x[i] - bounds[i][0]) / width[i])
         .collect();
-
-    // Mesh-adaptive direct search in the unit box.
     let max_width = width.iter().copied().fold(0.0, f64::max);
     let h_min = options.min_step / max_width;
     let h0 = 1.0 / (g - 1) as f64;
@@ -166,7 +247,7 @@ pub fn minimize(
         }
         let polled: Vec<(Vec<f64>, Evaluation)> = points
             .into_par_iter()
-            .map(|p| eval(&to_x(&p)).map(|e| (p, e)))
+            .map(|p| eval(&design_point(bounds, width, &p)).map(|e| (p, e)))
             .collect::<Result<_, _>>()?;
         evaluations += polled.len();
         let mut winner: Option<usize> = None;
@@ -187,12 +268,10 @@ pub fn minimize(
             }
         }
     };
-    Ok(SearchResult {
+    Ok(MeshSearch {
         best,
-        grid,
-        grid_points: g,
         evaluations,
-        final_step: width.iter().map(|w| w * h).collect(),
+        step: h,
         stop,
         last_poll,
     })
