@@ -31,6 +31,7 @@ mod dexterity;
 mod error;
 mod grid;
 mod reach;
+mod report;
 mod sample;
 mod section;
 mod sequence;
@@ -48,10 +49,12 @@ pub use reach::{
     ANY_PITCH_STEP, Approach, ApproachRequirement, PITCH_STEP, ReachChecker, Reachability,
     UnreachableReason, position_manipulability, reach_request,
 };
-pub use sample::{
+pub use report::{
     BoundingBox, CoverageSummary, DexteritySummary, EstimateReport, UncoveredSummary,
-    UnreachedPointSummary, WorkspaceEstimates, WorkspaceMap, WorkspaceOptions, WorkspaceReport,
-    compute_workspace, compute_workspace_with_progress, point_cloud,
+    UnreachedPointSummary, WorkspaceEstimates, WorkspaceReport,
+};
+pub use sample::{
+    WorkspaceMap, WorkspaceOptions, compute_workspace, compute_workspace_with_progress, point_cloud,
 };
 pub use section::{SectionFrame, SectionKind};
 pub use sequence::JointSampler;
