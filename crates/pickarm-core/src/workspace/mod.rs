@@ -36,6 +36,9 @@ mod sample;
 mod section;
 mod sequence;
 mod zone;
+mod zone_file;
+mod zone_points;
+mod zone_table;
 
 pub use analyze::{WorkspaceAnalysis, WorkspaceRequest, analyze_workspace};
 pub use coverage::{
@@ -58,8 +61,8 @@ pub use sample::{
 };
 pub use section::{SectionFrame, SectionKind};
 pub use sequence::JointSampler;
-pub use zone::{
-    BUILTIN_ZONES, Zone, ZonePoint, ZoneShape, builtin_zone_source, load_zone, load_zone_file,
-    parse_zone_str,
+pub use zone::{Zone, ZonePoint, ZoneShape};
+pub use zone_file::{
+    BUILTIN_ZONES, builtin_zone_source, load_zone, load_zone_file, parse_zone_str,
 };
-pub(crate) use zone::{ZoneSpec, compile_zone};
+pub(crate) use zone_table::{ZoneSpec, compile_zone};

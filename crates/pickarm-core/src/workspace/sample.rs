@@ -317,8 +317,10 @@ impl SamplingRun<'_> {
         Ok(accs.fold(first, Acc::merge))
     }
 
-    /// The samples of work items `chunks` into one accumulator: the sampling kernel,
-    /// kept whole (benchmarked; nothing allocates per sample).
+    /// The samples of work items `chunks` into one accumulator. The sampling kernel, kept
+    /// whole: its per-sample loop is the benchmarked hot path (the SIMD lanes of the exact
+    /// family, the box, reach, voxel and section updates), and a split would put calls
+    /// and borrows of the accumulator inside it; nothing allocates per sample.
     fn sample_block(&self, chunks: std::ops::Range<u64>) -> Acc {
         let SamplingRun {
             model,
