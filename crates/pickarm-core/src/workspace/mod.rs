@@ -31,10 +31,14 @@ mod dexterity;
 mod error;
 mod grid;
 mod reach;
+mod report;
 mod sample;
 mod section;
 mod sequence;
 mod zone;
+mod zone_file;
+mod zone_points;
+mod zone_table;
 
 pub use analyze::{WorkspaceAnalysis, WorkspaceRequest, analyze_workspace};
 pub use coverage::{
@@ -48,15 +52,17 @@ pub use reach::{
     ANY_PITCH_STEP, Approach, ApproachRequirement, PITCH_STEP, ReachChecker, Reachability,
     UnreachableReason, position_manipulability, reach_request,
 };
-pub use sample::{
+pub use report::{
     BoundingBox, CoverageSummary, DexteritySummary, EstimateReport, UncoveredSummary,
-    UnreachedPointSummary, WorkspaceEstimates, WorkspaceMap, WorkspaceOptions, WorkspaceReport,
-    compute_workspace, compute_workspace_with_progress, point_cloud,
+    UnreachedPointSummary, WorkspaceEstimates, WorkspaceReport,
+};
+pub use sample::{
+    WorkspaceMap, WorkspaceOptions, compute_workspace, compute_workspace_with_progress, point_cloud,
 };
 pub use section::{SectionFrame, SectionKind};
 pub use sequence::JointSampler;
-pub use zone::{
-    BUILTIN_ZONES, Zone, ZonePoint, ZoneShape, builtin_zone_source, load_zone, load_zone_file,
-    parse_zone_str,
+pub use zone::{Zone, ZonePoint, ZoneShape};
+pub use zone_file::{
+    BUILTIN_ZONES, builtin_zone_source, load_zone, load_zone_file, parse_zone_str,
 };
-pub(crate) use zone::{ZoneSpec, compile_zone};
+pub(crate) use zone_table::{ZoneSpec, compile_zone};
