@@ -63,6 +63,7 @@ mod run;
 mod simulate;
 mod solve;
 mod stages;
+mod summary;
 #[cfg(test)]
 mod tests;
 mod trajectory_drive;
@@ -94,15 +95,13 @@ pub use mechanism::{
     DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,
 };
 pub use run::{SimulationRun, simulate_loaded};
-pub use simulate::{
-    JointSeries, MarkerReading, MarkerSeries, PeakDriver, Reading, SimulationOptions,
-    SimulationResults, SimulationSummary, ViolationSummary, simulate,
-};
+pub use simulate::{JointSeries, MarkerSeries, SimulationOptions, SimulationResults, simulate};
 pub use solve::{
     Assembly, assemble, compute_constraint_jacobian, compute_residuals, displace, get_residuals,
     solve_position,
 };
 pub use stages::{get_joint_rates, solve_acceleration, solve_forces, solve_velocity};
+pub use summary::{MarkerReading, PeakDriver, Reading, SimulationSummary, ViolationSummary};
 pub use trajectory_drive::with_trajectory;
 pub use verify::{RedundantEquation, VerifyOptions, VerifyReport, verify};
 pub use violations::{FLOOR_TOLERANCE, FloorSubject, LIMIT_TOLERANCE, Violation};
