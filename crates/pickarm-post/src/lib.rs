@@ -26,33 +26,17 @@ pub mod viewer;
 #[cfg(feature = "plots")]
 pub mod workspace_plots;
 
+pub use data_range::padded_range;
 pub use error::{PostError, Result};
 #[cfg(any(feature = "plots", feature = "gif"))]
-pub use figure::encode_png;
+pub use figure::png_encoder::encode_png;
 #[cfg(feature = "plots")]
-pub use figure::{Plot, plot_err, save_figure};
+pub use figure::render::{Plot, plot_err, save_figure};
 pub use files::write_atomic;
 
+mod data_range;
 #[cfg(any(feature = "plots", feature = "gif"))]
 mod figure;
-
-/// The bounding range of values with a 5 % margin (a unit range when degenerate).
-pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.filter(|v| v.is_finite()) {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    if !(lo.is_finite() && hi.is_finite()) {
-        return (0.0, 1.0);
-    }
-    let pad = if hi > lo {
-        0.05 * (hi - lo)
-    } else {
-        0.5f64.max(lo.abs() * 0.05)
-    };
-    (lo - pad, hi + pad)
-}
 
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study;
