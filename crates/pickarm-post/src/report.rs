@@ -169,93 +169,7 @@ impl Report {
         for (i, sec) in self.sections.iter().enumerate() {
             let _ = writeln!(s, "<section id=\"s{i}\"><h2>{}</h2>", esc(&sec.title));
             for b in &sec.blocks {
-                match b {
-                    Block::Paragraph(p) => {
-                        let _ = writeln!(s, "<p>{}</p>", inline(p));
-                    }
-                    Block::List(items) => {
-                        let _ = writeln!(
-                            s,
-                            "<ul>{}</ul>",
-                            items
-                                .iter()
-                                .map(|i| format!("<li>{}</li>", inline(i)))
-                                .collect::<String>()
-                        );
-                    }
-                    Block::Table { header, rows } => {
-                        let _ = write!(
-                            s,
-                            "<div class=\"table-wrap\"><table><thead><tr>{}</tr></thead><tbody>",
-                            header
-                                .iter()
-                                .map(|h| format!("<th>{}</th>", esc(h)))
-                                .collect::<String>()
-                        );
-                        for r in rows {
-                            let _ = write!(
-                                s,
-                                "<tr>{}</tr>",
-                                r.iter()
-                                    .map(|c| format!("<td>{}</td>", esc(c)))
-                                    .collect::<String>()
-                            );
-                        }
-                        let _ = writeln!(s, "</tbody></table></div>");
-                    }
-                    Block::Pre(t) => {
-                        let _ = writeln!(s, "<pre>{}</pre>", esc(t.trim_end()));
-                    }
-                    Block::Figure { caption, svg, .. } => {
-                        let _ = writeln!(
-                            s,
-                            "<figure>{}<figcaption>{}</figcaption></figure>",
-                            strip_xml_prolog(svg),
-                            esc(caption)
-                        );
-                    }
-                    Block::Image {
-                        caption,
-                        mime,
-                        base64,
-                        size,
-                        ..
-                    } => {
-                        let _ = writeln!(
-                            s,
-                            "<figure><img src=\"data:{};base64,{base64}\" width=\"{}\" height=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>",
-                            esc(mime),
-                            size.0,
-                            size.1,
-                            esc(caption),
-                            esc(caption)
-                        );
-                    }
-                    Block::Viewer { scene, note } => {
-                        // The first viewer is the main one (`#pickarm-viewer`); others
-                        // name their scene element in `data-scene`.
-                        let (host, data) = if viewers == 0 {
-                            ("pickarm-viewer".to_string(), "pickarm-scene".to_string())
-                        } else {
-                            (
-                                format!("pickarm-viewer-{}", viewers + 1),
-                                format!("pickarm-scene-{}", viewers + 1),
-                            )
-                        };
-                        let attr = if viewers == 0 {
-                            String::new()
-                        } else {
-                            format!(" data-scene=\"{data}\"")
-                        };
-                        viewers += 1;
-                        let _ = writeln!(
-                            s,
-                            "<p class=\"print-only\">{}</p>\n<div id=\"{host}\" class=\"pickarm-viewer\"{attr}></div>\n\
-                             <script type=\"application/json\" id=\"{data}\">{scene}</script>",
-                            inline(note)
-                        );
-                    }
-                }
+                write_html_block(&mut s, b, &mut viewers);
             }
             let _ = writeln!(s, "</section>");
         }
@@ -271,6 +185,103 @@ impl Report {
         s.push_str("</body></html>\n");
         s
     }
+}
+
+/// One block as HTML; `viewers` counts the viewers written so far.
+fn write_html_block(s: &mut String, b: &Block, viewers: &mut usize) {
+    match b {
+        Block::Paragraph(p) => {
+            let _ = writeln!(s, "<p>{}</p>", inline(p));
+        }
+        Block::List(items) => {
+            let _ = writeln!(
+                s,
+                "<ul>{}</ul>",
+                items
+                    .iter()
+                    .map(|i| format!("<li>{}</li>", inline(i)))
+                    .collect::<String>()
+            );
+        }
+        Block::Table { header, rows } => write_html_table(s, header, rows),
+        Block::Pre(t) => {
+            let _ = writeln!(s, "<pre>{}</pre>", esc(t.trim_end()));
+        }
+        Block::Figure { caption, svg, .. } => {
+            let _ = writeln!(
+                s,
+                "<figure>{}<figcaption>{}</figcaption></figure>",
+                strip_xml_prolog(svg),
+                esc(caption)
+            );
+        }
+        Block::Image {
+            caption,
+            mime,
+            base64,
+            size,
+            ..
+        } => {
+            let _ = writeln!(
+                s,
+                "<figure><img src=\"data:{};base64,{base64}\" width=\"{}\" height=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>",
+                esc(mime),
+                size.0,
+                size.1,
+                esc(caption),
+                esc(caption)
+            );
+        }
+        Block::Viewer { scene, note } => write_html_viewer(s, scene, note, viewers),
+    }
+}
+
+/// A table in a scrolling wrapper (wide tables scroll instead of widening the page).
+fn write_html_table(s: &mut String, header: &[String], rows: &[Vec<String>]) {
+    let _ = write!(
+        s,
+        "<div class=\"table-wrap\"><table><thead><tr>{}</tr></thead><tbody>",
+        header
+            .iter()
+            .map(|h| format!("<th>{}</th>", esc(h)))
+            .collect::<String>()
+    );
+    for r in rows {
+        let _ = write!(
+            s,
+            "<tr>{}</tr>",
+            r.iter()
+                .map(|c| format!("<td>{}</td>", esc(c)))
+                .collect::<String>()
+        );
+    }
+    let _ = writeln!(s, "</tbody></table></div>");
+}
+
+/// A viewer's host element and scene, after its note for print.
+fn write_html_viewer(s: &mut String, scene: &str, note: &str, viewers: &mut usize) {
+    // The first viewer is the main one (`#pickarm-viewer`); others name their scene
+    // element in `data-scene`.
+    let (host, data) = if *viewers == 0 {
+        ("pickarm-viewer".to_string(), "pickarm-scene".to_string())
+    } else {
+        (
+            format!("pickarm-viewer-{}", *viewers + 1),
+            format!("pickarm-scene-{}", *viewers + 1),
+        )
+    };
+    let attr = if *viewers == 0 {
+        String::new()
+    } else {
+        format!(" data-scene=\"{data}\"")
+    };
+    *viewers += 1;
+    let _ = writeln!(
+        s,
+        "<p class=\"print-only\">{}</p>\n<div id=\"{host}\" class=\"pickarm-viewer\"{attr}></div>\n\
+         <script type=\"application/json\" id=\"{data}\">{scene}</script>",
+        inline(note)
+    );
 }
 
 const CSS: &str = "html{-webkit-text-size-adjust:100%;text-size-adjust:100%}\

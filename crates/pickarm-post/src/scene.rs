@@ -323,8 +323,35 @@ pub fn scene_from_simulation(
     mech: &pickarm_core::mbd::Mechanism,
     results: &pickarm_core::mbd::SimulationResults,
 ) -> Scene {
-    use pickarm_core::mbd::{Geometry, PartId};
-    let mut bodies: Vec<Body> = results
+    let mut bodies = moving_part_bodies(results);
+    // Shapes fixed to ground (a URDF base link's visuals) as one still body, last.
+    let mut poses = results.part_poses.clone();
+    if let Some(still) = ground_body(mech, results, &bodies) {
+        bodies.push(still);
+        for frame in &mut poses {
+            frame.push(pickarm_core::spatial::Pose::IDENTITY);
+        }
+    }
+    let trace = results
+        .markers
+        .first()
+        .map(|m| m.position.clone())
+        .unwrap_or_default();
+    Scene {
+        title: results.name.clone(),
+        bodies,
+        times: results.times.clone(),
+        poses,
+        joints: joint_centres(mech, results),
+        trace,
+        floor: results.floor.unwrap_or(0.0),
+    }
+}
+
+/// One body per moving part: its geometry in the part frame; moving when its pose
+/// changes during the run.
+fn moving_part_bodies(results: &pickarm_core::mbd::SimulationResults) -> Vec<Body> {
+    results
         .part_names
         .iter()
         .enumerate()
@@ -343,13 +370,19 @@ pub fn scene_from_simulation(
                 moving,
             }
         })
-        .collect();
-    // Shapes fixed to ground (a URDF base link's visuals) as one still body, last. A
-    // robot whose base stands above the floor with nothing drawn under it (a generated
-    // mechanism) gets a pedestal column from the floor to the base origin, so the arm
-    // does not float.
+        .collect()
+}
+
+/// The still body fixed to ground: the ground's shapes, or for a robot whose base
+/// stands above the floor with nothing drawn under it (a generated mechanism) a
+/// pedestal column from the floor to the base origin, so the arm does not float.
+fn ground_body(
+    mech: &pickarm_core::mbd::Mechanism,
+    results: &pickarm_core::mbd::SimulationResults,
+    bodies: &[Body],
+) -> Option<Body> {
+    use pickarm_core::mbd::{Geometry, PartId};
     let ground = mech.part(PartId::GROUND);
-    let mut poses = results.part_poses.clone();
     let lowest = bodies
         .iter()
         .enumerate()
@@ -375,23 +408,28 @@ pub fn scene_from_simulation(
         }
         _ => None,
     };
-    if let Some(g) = ground.geometry().or(pedestal.as_ref()) {
-        let mut shapes = Vec::new();
-        push_shapes(g, &pickarm_core::spatial::Pose::IDENTITY, &mut shapes);
-        bodies.push(Body {
-            name: if ground.geometry().is_some() {
-                "base".into()
-            } else {
-                "pedestal".into()
-            },
-            shapes,
-            color: BODY_COLORS[0],
-            moving: false,
-        });
-        for frame in &mut poses {
-            frame.push(pickarm_core::spatial::Pose::IDENTITY);
-        }
-    }
+    let g = ground.geometry().or(pedestal.as_ref())?;
+    let mut shapes = Vec::new();
+    push_shapes(g, &pickarm_core::spatial::Pose::IDENTITY, &mut shapes);
+    Some(Body {
+        name: if ground.geometry().is_some() {
+            "base".into()
+        } else {
+            "pedestal".into()
+        },
+        shapes,
+        color: BODY_COLORS[0],
+        moving: false,
+    })
+}
+
+/// Per frame the joint centres: marker i of every joint, carried by its moving part
+/// (or where it was declared, on ground).
+fn joint_centres(
+    mech: &pickarm_core::mbd::Mechanism,
+    results: &pickarm_core::mbd::SimulationResults,
+) -> Vec<Vec<Vector3<f64>>> {
+    use pickarm_core::mbd::PartId;
     // Moving part index of a part id (ground has none).
     let index_of = |id: PartId| {
         results
@@ -399,7 +437,7 @@ pub fn scene_from_simulation(
             .iter()
             .position(|n| n == mech.part(id).name())
     };
-    let joints = (0..results.times.len())
+    (0..results.times.len())
         .map(|k| {
             mech.joints()
                 .iter()
@@ -413,21 +451,7 @@ pub fn scene_from_simulation(
                 })
                 .collect()
         })
-        .collect();
-    let trace = results
-        .markers
-        .first()
-        .map(|m| m.position.clone())
-        .unwrap_or_default();
-    Scene {
-        title: results.name.clone(),
-        bodies,
-        times: results.times.clone(),
-        poses,
-        joints,
-        trace,
-        floor: results.floor.unwrap_or(0.0),
-    }
+        .collect()
 }
 
 #[cfg(test)]

@@ -157,10 +157,22 @@ pub fn optimization_text(
     report: &OptimizationReport,
     objective_name: &str,
 ) -> String {
-    use pickarm_core::design::StopReason;
+    let mut out = study_lines(study, objective_name);
+    out.extend(evaluated_design_lines(study, report));
+    out.push(search_line(study, report));
+    out.extend(constraint_lines(study, report));
+    out.extend(rounding_lines(study, report));
+    out.join(
+        "
+",
+    )
+}
+
+/// The study, its zone (when a section rectangle) and the required coverage.
+fn study_lines(study: &Study, objective_name: &str) -> Vec<String> {
     use pickarm_core::workspace::ZoneShape;
     let unit = study.base.display_units().length;
-    let (ls, lsym) = (unit.from_si(), unit.symbol());
+    let lsym = unit.symbol();
     let mut out = vec![format!(
         "study: {} (model {}, objective {objective_name})",
         study.file,
@@ -180,24 +192,37 @@ pub fn optimization_text(
         "required coverage: {} %",
         study.min_coverage * 100.0
     ));
+    out
+}
+
+/// The design as written and the optimum, each with its evaluation.
+fn evaluated_design_lines(study: &Study, report: &OptimizationReport) -> [String; 2] {
     let i = &report.initial;
-    out.push(format!(
-        "as written: {} -> {}",
-        design_values(study, &i.x),
-        evaluation_text(study, i.objective, i.coverage)
-    ));
     let o = &report.optimum;
-    out.push(format!(
-        "optimum: {} -> {}{}",
-        design_values(study, &o.x),
-        evaluation_text(study, o.objective, o.coverage),
-        if o.feasible {
-            ""
-        } else {
-            " (INFEASIBLE: no design the search evaluated meets the coverage; a finer [solver] grid or narrower bounds may find one)"
-        }
-    ));
-    out.push(format!(
+    [
+        format!(
+            "as written: {} -> {}",
+            design_values(study, &i.x),
+            evaluation_text(study, i.objective, i.coverage)
+        ),
+        format!(
+            "optimum: {} -> {}{}",
+            design_values(study, &o.x),
+            evaluation_text(study, o.objective, o.coverage),
+            if o.feasible {
+                ""
+            } else {
+                " (INFEASIBLE: no design the search evaluated meets the coverage; a finer [solver] grid or narrower bounds may find one)"
+            }
+        ),
+    ]
+}
+
+/// The search: evaluations, grid, why it stopped and its final mesh.
+fn search_line(study: &Study, report: &OptimizationReport) -> String {
+    use pickarm_core::design::StopReason;
+    let lsym = study.base.display_units().length.symbol();
+    format!(
         "search: {} evaluations ({}^{} grid, then mesh-adaptive polling), stopped: {}, final mesh {} {lsym}",
         report.search.evaluations,
         report.search.grid_points,
@@ -213,7 +238,15 @@ pub fn optimization_text(
             .map(|s| format!("{s:.2e}"))
             .collect::<Vec<_>>()
             .join(", ")
-    ));
+    )
+}
+
+/// The active constraints, then what a neighbouring design loses at each binding one.
+fn constraint_lines(study: &Study, report: &OptimizationReport) -> Vec<String> {
+    use pickarm_core::workspace::ZoneShape;
+    let unit = study.base.display_units().length;
+    let (ls, lsym) = (unit.from_si(), unit.symbol());
+    let mut out = Vec::new();
     if report.active.is_empty() {
         out.push("active constraints: none".into());
     } else {
@@ -226,6 +259,14 @@ pub fn optimization_text(
             uncovered_text(b, rectangle, ls, lsym)
         ));
     }
+    out
+}
+
+/// The rounded design and every rounding candidate, when the study rounds.
+fn rounding_lines(study: &Study, report: &OptimizationReport) -> Vec<String> {
+    let unit = study.base.display_units().length;
+    let lsym = unit.symbol();
+    let mut out = Vec::new();
     if let (Some(r), Some(step)) = (&report.rounded, study.rounding_step) {
         out.push(format!(
             "rounded to {} {lsym}: {} -> {}{}",
@@ -246,8 +287,5 @@ pub fn optimization_text(
             ));
         }
     }
-    out.join(
-        "
-",
-    )
+    out
 }
