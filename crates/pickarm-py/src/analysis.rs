@@ -63,19 +63,12 @@ pub fn simulate<'py>(
             options: Default::default(),
         },
     };
-    if let Some(e) = end {
-        if !(e.is_finite() && e > 0.0) {
-            return Err(value_error(format!(
-                "end: must be positive (seconds), got {e}"
-            )));
-        }
-    }
-    if let Some(s) = steps {
-        let max = pickarm_core::limits::MAX_STEPS;
-        if !(1..=max).contains(&s) {
-            return Err(value_error(format!("steps: must be 1 to {max}, got {s}")));
-        }
-    }
+    let options = SimulationOptions {
+        end,
+        steps,
+        ..Default::default()
+    };
+    options.validate().map_err(|e| mbd_error(&e))?;
     let outcome = py
         .detach(|| {
             guarded(
@@ -84,14 +77,7 @@ pub fn simulate<'py>(
                         Source::Named { name, options } => LoadedMechanism::load(name, options)?,
                         Source::Text { text, file } => LoadedMechanism::parse(text, file)?,
                     };
-                    let run = simulate_loaded(
-                        loaded,
-                        SimulationOptions {
-                            end,
-                            steps,
-                            ..Default::default()
-                        },
-                    )?;
+                    let run = simulate_loaded(loaded, options)?;
                     Ok((run.results, run.summary, run.drive_note))
                 },
             )
@@ -99,13 +85,25 @@ pub fn simulate<'py>(
         .map_err(pickarm_error)?;
     let (res, summary, note) = outcome.map_err(|e| mbd_error(&e))?;
     let dict = report_to_dict(py, &summary)?;
-    let n = res.times.len();
-    let flat3 = |v: &[nalgebra::Vector3<f64>]| -> Vec<f64> {
-        v.iter().flat_map(|x| [x.x, x.y, x.z]).collect()
-    };
     dict.set_item("time", PyArray1::from_vec(py, res.times.clone()))?;
+    dict.set_item("joints", joints_dict(py, &res)?)?;
+    dict.set_item("markers", markers_dict(py, &res)?)?;
+    dict.set_item("parts", parts_dict(py, &res)?)?;
+    dict.set_item("floor", res.floor)?;
+    dict.set_item("note", note)?;
+    Ok(dict)
+}
+
+/// `[x, y, z]` rows of a series, flattened.
+fn flat3(v: &[nalgebra::Vector3<f64>]) -> Vec<f64> {
+    v.iter().flat_map(|x| [x.x, x.y, x.z]).collect()
+}
+
+/// `simulate()["joints"]`: per joint its type, freedom, limits and series.
+fn joints_dict<'py>(py: Python<'py>, res: &SimulationResults) -> PyResult<Bound<'py, PyDict>> {
+    let n = res.times.len();
     let joints = PyDict::new(py);
-    for j in res.joints {
+    for j in &res.joints {
         let d = PyDict::new(py);
         d.set_item("type", j.kind.name())?;
         d.set_item(
@@ -118,11 +116,11 @@ pub fn simulate<'py>(
         d.set_item("driven", j.driven)?;
         d.set_item("limits", PyArray1::from_slice(py, &j.limits))?;
         let has = j.freedom.is_some() && j.displacement.len() == n;
-        let series = |v: Vec<f64>| has.then(|| PyArray1::from_vec(py, v));
-        d.set_item("displacement", series(j.displacement))?;
-        d.set_item("velocity", series(j.velocity))?;
-        d.set_item("acceleration", series(j.acceleration))?;
-        d.set_item("torque", series(j.torque))?;
+        let series = |v: &[f64]| has.then(|| PyArray1::from_slice(py, v));
+        d.set_item("displacement", series(&j.displacement))?;
+        d.set_item("velocity", series(&j.velocity))?;
+        d.set_item("acceleration", series(&j.acceleration))?;
+        d.set_item("torque", series(&j.torque))?;
         d.set_item(
             "reaction_force",
             array_from(py, flat3(&j.reaction_force), &[j.reaction_force.len(), 3])?,
@@ -133,7 +131,11 @@ pub fn simulate<'py>(
         )?;
         joints.set_item(&j.name, d)?;
     }
-    dict.set_item("joints", joints)?;
+    Ok(joints)
+}
+
+/// `simulate()["markers"]`: per output marker its part and series, rotation and rpy.
+fn markers_dict<'py>(py: Python<'py>, res: &SimulationResults) -> PyResult<Bound<'py, PyDict>> {
     let markers = PyDict::new(py);
     for m in &res.markers {
         let d = PyDict::new(py);
@@ -161,7 +163,11 @@ pub fn simulate<'py>(
         d.set_item("rpy", array_from(py, rpy, &[k, 3])?)?;
         markers.set_item(&m.name, d)?;
     }
-    dict.set_item("markers", markers)?;
+    Ok(markers)
+}
+
+/// `simulate()["parts"]`: per part its 4x4 poses over the run.
+fn parts_dict<'py>(py: Python<'py>, res: &SimulationResults) -> PyResult<Bound<'py, PyDict>> {
     let parts = PyDict::new(py);
     for (p, name) in res.part_names.iter().enumerate() {
         let poses: Vec<f64> = res
@@ -173,10 +179,7 @@ pub fn simulate<'py>(
         let k = poses.len() / 16;
         parts.set_item(name, array_from(py, poses, &[k, 4, 4])?)?;
     }
-    dict.set_item("parts", parts)?;
-    dict.set_item("floor", res.floor)?;
-    dict.set_item("note", note)?;
-    Ok(dict)
+    Ok(parts)
 }
 
 /// expr(expression, times, lint_as="revolute", tables=None) -> (value, d1, d2)

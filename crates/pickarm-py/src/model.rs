@@ -3,11 +3,11 @@
 use std::path::PathBuf;
 
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
+use pickarm_core::info::model_info;
 use pickarm_core::kinematics::{
     JacobianFrame, KinematicsData, compute_forward_kinematics, compute_jacobian, fk_batch,
     fk_report, get_frame, get_jacobian, gripper_pose,
 };
-use pickarm_core::info::model_info;
 use pickarm_core::model::{Model, UrdfOptions, load_model_str, load_model_with};
 use pickarm_core::workspace::{
     Approach, ApproachRequirement, CoverageSummary, WorkspaceError, WorkspaceOptions,

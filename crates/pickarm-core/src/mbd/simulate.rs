@@ -64,6 +64,14 @@ impl SimulationOptions {
         }
     }
 
+    /// Checks the time grid against [`limits`](crate::limits): the end time positive and
+    /// at most `MAX_END_TIME`, the steps 1 to `MAX_STEPS` (the defaults where `None`).
+    /// [`simulate`] checks it too; a front end calls it to refuse bad values before
+    /// loading anything.
+    pub fn validate(&self) -> Result<(), MbdError> {
+        grid(self).map(|_| ())
+    }
+
     /// The per-instant part of these options, for [`forward`].
     pub fn forward_options(&self) -> ForwardOptions {
         ForwardOptions {
@@ -191,7 +199,7 @@ pub(crate) fn grid(options: &SimulationOptions) -> Result<(f64, usize), MbdError
     let steps = options.steps.unwrap_or(DEFAULT_STEPS);
     if !(end.is_finite() && end > 0.0) {
         return Err(MbdError::Options(format!(
-            "end time must be a positive number of seconds, got {end}"
+            "end: must be positive (seconds), got {end}"
         )));
     }
     if end > crate::limits::MAX_END_TIME {
@@ -203,7 +211,7 @@ pub(crate) fn grid(options: &SimulationOptions) -> Result<(f64, usize), MbdError
     }
     if steps == 0 || steps > crate::limits::MAX_STEPS {
         return Err(MbdError::Options(format!(
-            "steps must be 1 to {}, got {steps}",
+            "steps: must be 1 to {}, got {steps}",
             crate::limits::MAX_STEPS
         )));
     }
