@@ -70,8 +70,6 @@ pub(crate) fn write_results(dir: &Path, res: &SimulationResults) -> Result<PathB
 /// The text report: warnings (the loader's `load_warnings`, then the run's),
 /// violations, then the marker readings at the start and end, in the model's units.
 pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -> String {
-    let d = res.display;
-    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
     let mut s = String::new();
     let end = res.times.last().copied().unwrap_or(0.0);
     let _ = writeln!(
@@ -85,15 +83,21 @@ pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -
     for w in load_warnings.iter().chain(&res.warnings) {
         let _ = writeln!(s, "warning: {w}");
     }
+    write_limit_violations(&mut s, res);
+    write_speed_violations(&mut s, res);
+    write_floor_violations(&mut s, res);
+    write_readings(&mut s, res);
+    write_peak_drivers(&mut s, res);
+    s
+}
+
+/// The joint-limit verdict and every crossing, in the model's units.
+fn write_limit_violations(s: &mut String, res: &SimulationResults) {
+    let d = res.display;
     let limits: Vec<&Violation> = res
         .violations
         .iter()
         .filter(|v| matches!(v, Violation::JointLimit { .. }))
-        .collect();
-    let floors: Vec<&Violation> = res
-        .violations
-        .iter()
-        .filter(|v| matches!(v, Violation::Floor { .. }))
         .collect();
     let _ = writeln!(s);
     if limits.is_empty() {
@@ -123,6 +127,11 @@ pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -
             );
         }
     }
+}
+
+/// Every speed-limit crossing (nothing when there is none).
+fn write_speed_violations(s: &mut String, res: &SimulationResults) {
+    let d = res.display;
     let speeds: Vec<&Violation> = res
         .violations
         .iter()
@@ -153,6 +162,17 @@ pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -
             );
         }
     }
+}
+
+/// The floor-clearance verdict (when the model has a floor) and every crossing.
+fn write_floor_violations(s: &mut String, res: &SimulationResults) {
+    let d = res.display;
+    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
+    let floors: Vec<&Violation> = res
+        .violations
+        .iter()
+        .filter(|v| matches!(v, Violation::Floor { .. }))
+        .collect();
     match res.floor {
         None => {}
         Some(_) if floors.is_empty() => {
@@ -188,6 +208,12 @@ pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -
             );
         }
     }
+}
+
+/// Each output marker's position and velocity at the start and the end.
+fn write_readings(s: &mut String, res: &SimulationResults) {
+    let d = res.display;
+    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
     let _ = writeln!(s);
     for (label, k) in [("start", 0), ("end", res.steps())] {
         for m in &res.markers {
@@ -210,6 +236,10 @@ pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -
             );
         }
     }
+}
+
+/// The peak torque (or force) of each driven joint.
+fn write_peak_drivers(s: &mut String, res: &SimulationResults) {
     for j in res.joints.iter().filter(|j| j.driven) {
         let (k, tq) = j.torque.iter().enumerate().fold((0, 0.0f64), |b, (k, t)| {
             if t.abs() > b.1.abs() { (k, *t) } else { b }
@@ -227,5 +257,4 @@ pub fn describe(res: &SimulationResults, csv: &Path, load_warnings: &[String]) -
             trim_num(res.times[k])
         );
     }
-    s
 }
