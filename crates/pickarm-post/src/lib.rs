@@ -48,3 +48,4 @@ pub mod study_options;
 pub mod study_picking;
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_sections;
+mod study_simulation;

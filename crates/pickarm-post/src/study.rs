@@ -9,29 +9,23 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{PostError, Result};
 use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::mbd::{self, LoadedMechanism, Mechanism, SimulationResults, VerifyReport};
 use pickarm_core::model::{JointKind, Model};
-use pickarm_core::study::STUDY_STAGES;
 pub use pickarm_core::study::is_paper_model;
+use pickarm_core::study::{STUDY_STAGES, StudyResults};
 
-use super::animation::{AnimationOptions, render_gif};
-use super::gltf::scene_to_glb;
 use super::report::{Block, Report};
-use super::scene::{Scene, scene_from_simulation};
-use super::sim_plots::{SimFigureOptions, simulation_figures};
 use super::study_blocks::{ang, fmt, joint_number, len, point};
 pub use super::study_mass::AddedMass;
-use super::study_mass::{AddedMasses, mass_blocks};
+use super::study_mass::mass_blocks;
 pub use super::study_options::StudyOptions;
 use super::study_picking::{picking_blocks, write_pick_outputs};
-use super::study_sections::{
-    design_section, ik_section, paper_differences, violation_row, workspace_section,
+use super::study_sections::{design_section, ik_section, workspace_section};
+pub use super::study_simulation::{
+    AnimationFiles, simulate_model, write_animation, write_animation_files,
+    write_simulation_figures, write_simulation_figures_with,
 };
-use super::viewer::{
-    FruitOutcome, FruitView, PickingView, ViewerInputs, WorkspaceView, base64, scene_script_text,
-    viewer_scene,
-};
-use super::{save_figure, write_atomic};
+use super::study_simulation::{SimulationContext, simulation_sections, torque_note};
+use super::write_atomic;
 
 /// What a study wrote and found.
 #[derive(Debug, Clone)]
@@ -42,93 +36,6 @@ pub struct StudyOutput {
     pub report_html: PathBuf,
     /// Short summary lines for the terminal.
     pub summary: Vec<String>,
-}
-
-/// Simulates the model's mechanism (as [`mbd::simulate`] with the file's settings).
-pub fn simulate_model(
-    model: &str,
-    urdf: &pickarm_core::model::UrdfOptions,
-) -> Result<(Mechanism, SimulationResults)> {
-    let (loaded, _) = LoadedMechanism::load(model, urdf)?.with_default_drive();
-    let results = mbd::simulate(&loaded.mechanism, &loaded.simulation_options())?;
-    Ok((loaded.mechanism, results))
-}
-
-/// Writes the animation (`animation.gif`) and glTF (`mechanism.glb`) of a run.
-pub fn write_animation(
-    dir: &Path,
-    mech: &Mechanism,
-    results: &SimulationResults,
-    options: &AnimationOptions,
-) -> Result<Vec<PathBuf>> {
-    Ok(write_animation_files(dir, mech, results, options)?.files)
-}
-
-/// What [`write_animation_files`] wrote, with the bytes for the report.
-pub struct AnimationFiles {
-    /// `animation.gif` and `mechanism.glb`.
-    pub files: Vec<PathBuf>,
-    /// The animated scene.
-    pub scene: Scene,
-    /// The GIF's bytes.
-    pub gif: Vec<u8>,
-    /// The glTF's bytes (Y-up).
-    pub glb: Vec<u8>,
-}
-
-/// [`write_animation`], returning the scene and the bytes written.
-pub fn write_animation_files(
-    dir: &Path,
-    mech: &Mechanism,
-    results: &SimulationResults,
-    options: &AnimationOptions,
-) -> Result<AnimationFiles> {
-    let scene = scene_from_simulation(mech, results);
-    let mut gif = Vec::new();
-    render_gif(&scene, options, &mut gif)?;
-    let gif_path = dir.join("animation.gif");
-    write_atomic(&gif_path, &gif)?;
-    let glb = scene_to_glb(&scene);
-    let glb_path = dir.join("mechanism.glb");
-    write_atomic(&glb_path, &glb)?;
-    Ok(AnimationFiles {
-        files: vec![gif_path, glb_path],
-        scene,
-        gif,
-        glb,
-    })
-}
-
-/// Saves every simulation figure into `dir/figures`; returns the report blocks
-/// (figures inlined) and the files.
-pub fn write_simulation_figures(
-    dir: &Path,
-    results: &SimulationResults,
-) -> Result<(Vec<Block>, Vec<PathBuf>)> {
-    write_simulation_figures_with(dir, results, &SimFigureOptions::default())
-}
-
-/// [`write_simulation_figures`] with figure options (the torque caveat).
-pub fn write_simulation_figures_with(
-    dir: &Path,
-    results: &SimulationResults,
-    options: &SimFigureOptions,
-) -> Result<(Vec<Block>, Vec<PathBuf>)> {
-    let fig_dir = dir.join("figures");
-    let mut blocks = Vec::new();
-    let mut files = Vec::new();
-    for f in simulation_figures(results, options) {
-        let written = save_figure(&f.figure, &fig_dir, &f.name, f.figure.size(900))?;
-        let svg =
-            std::fs::read_to_string(&written[0]).map_err(|e| PostError::io(&written[0], e))?;
-        blocks.push(Block::Figure {
-            caption: f.caption,
-            svg,
-            file: format!("figures/{}.svg", f.name),
-        });
-        files.extend(written);
-    }
-    Ok((blocks, files))
 }
 
 fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
@@ -148,17 +55,106 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     let results = pickarm_core::study::run(&options.request(), progress)?;
     let dir = &options.out;
     let model = &results.model;
-    let (ls, lsym) = (
-        model.display_units().length.from_si(),
-        model.display_units().length.symbol(),
-    );
     // The paper's own arm (by structure, not by name): captions and the differences
     // from the paper only then.
     let paper = results.paper;
     std::fs::create_dir_all(dir).map_err(|e| PostError::io(dir, format!("cannot create: {e}")))?;
     let mut files = Vec::new();
     let mut summary = Vec::new();
-    let mut report = Report {
+    let mut report = report_title(&results, options);
+
+    structure_sections(&mut report, &results);
+    zero_pose_section(&mut report, &results, &mut summary);
+
+    // 3. Inverse kinematics of sample targets from the arm's own workspace.
+    report
+        .sections
+        .push(ik_section(model, options, &results.ik_samples));
+
+    // 4. Workspace and design.
+    // Zone points drawn in the crop's colour when a scenario names one.
+    let fruit_color = results
+        .pick
+        .as_ref()
+        .map(|(task, _)| task.scenario.fruit_color);
+    let workspace = workspace_section(
+        model,
+        options,
+        &results.workspace,
+        paper,
+        fruit_color,
+        &mut files,
+        &mut summary,
+    )?;
+    report.sections.push(workspace.section);
+    report.sections.push(design_section(
+        model,
+        options,
+        paper,
+        results.design.as_ref(),
+        &mut files,
+        &mut summary,
+    )?);
+
+    mass_and_verify_sections(&mut report, &results, &mut summary);
+    let added = results.added.as_ref();
+    let default_masses = results.default_masses;
+    let verify = &results.verify;
+    let mech = &results.simulated().mechanism;
+
+    // 6. Simulation (a mechanism with free coordinates cannot run kinematically: the
+    // report then says why and skips the simulation parts).
+    if let Some(note) = &results.drive_note {
+        report
+            .section("Simulation")
+            .push(Block::Paragraph(format!("Note: {note}.")));
+    }
+    let context = SimulationContext {
+        model,
+        verify,
+        paper,
+        default_masses,
+        torque_note: torque_note(default_masses, added),
+        workspace: workspace.map.as_ref(),
+        zone_points: &workspace.zone_points,
+        fruit_color,
+    };
+    match &results.simulation {
+        Ok(simulation) => simulation_sections(
+            &mut report,
+            &context,
+            mech,
+            simulation,
+            options,
+            &mut files,
+            &mut summary,
+            progress,
+        )?,
+        Err(e) => {
+            let s = report.section("Simulation");
+            s.push(Block::Paragraph(format!("Not run: {e}.")));
+            summary.push(format!("simulation not run: {e}"));
+        }
+    }
+
+    progress("picking", 8, STAGES);
+    picking_section(&mut report, &results, dir, &mut files, &mut summary)?;
+
+    let html_path = write_report(dir, &report, &mut files)?;
+    progress("done", STAGES, STAGES);
+    Ok(StudyOutput {
+        files,
+        report_html: html_path,
+        summary,
+    })
+}
+
+/// The report's title and opening summary: the arm, what the study covers, the units.
+fn report_title(results: &StudyResults, options: &StudyOptions) -> Report {
+    let model = &results.model;
+    let paper = results.paper;
+    let lsym = model.display_units().length.symbol();
+    Report {
         title: format!("pickarm study: {}", model.name()),
         summary: format!(
             "Kinematic design and virtual prototype of the `{}` arm ({} DOF: {}), computed by pickarm {} in one run: \
@@ -191,9 +187,14 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             model.display_units().angle.symbol(),
         ),
         sections: Vec::new(),
-    };
+    }
+}
 
-    // 1. Structure and D-H parameters.
+/// Structure parameters and the D-H table, with how the table was found and which
+/// inverse kinematics the arm gets.
+fn structure_sections(report: &mut Report, results: &StudyResults) {
+    let model = &results.model;
+    let paper = results.paper;
     let joints = model.joints();
     let table = &results.dh;
     let units = model.display_units();
@@ -270,8 +271,14 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             None => format!(" Inverse kinematics is numeric ({}).", model.analytic_reason()),
         }
     )));
+}
 
-    // 2. Forward kinematics at zero.
+/// `world_from_gripper` at the zero configuration.
+fn zero_pose_section(report: &mut Report, results: &StudyResults, summary: &mut Vec<String>) {
+    let model = &results.model;
+    let paper = results.paper;
+    let units = model.display_units();
+    let (ls, lsym) = (units.length.from_si(), units.length.symbol());
     let zero = gripper_pose(model, &model.zero_configuration());
     let rows = zero.to_rows(ls);
     let s = report.section("Forward kinematics at the zero configuration");
@@ -299,37 +306,16 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         "gripper at zero: {} {lsym}",
         point(units, &zero.translation)
     ));
+}
 
-    // 3. Inverse kinematics of sample targets from the arm's own workspace.
-    report
-        .sections
-        .push(ik_section(model, options, &results.ik_samples));
-
-    // 4. Workspace and design.
-    // Zone points drawn in the crop's colour when a scenario names one.
-    let fruit_color = results
-        .pick
-        .as_ref()
-        .map(|(task, _)| task.scenario.fruit_color);
-    let workspace = workspace_section(
-        model,
-        options,
-        &results.workspace,
-        paper,
-        fruit_color,
-        &mut files,
-        &mut summary,
-    )?;
-    report.sections.push(workspace.section);
-    report.sections.push(design_section(
-        model,
-        options,
-        paper,
-        results.design.as_ref(),
-        &mut files,
-        &mut summary,
-    )?);
-
+/// Mass properties (with the payload and gripper of the request) and model verify.
+fn mass_and_verify_sections(
+    report: &mut Report,
+    results: &StudyResults,
+    summary: &mut Vec<String>,
+) {
+    let units = results.model.display_units();
+    let (ls, lsym) = (units.length.from_si(), units.length.symbol());
     // Mass properties, with the payload and gripper of the options.
     let added = results.added.as_ref();
     let default_masses = results.default_masses;
@@ -341,9 +327,8 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         );
     }
 
-    // 5. Verify.
+    // Verify.
     let verify = &results.verify;
-    let mech = &results.simulated().mechanism;
     let s = report.section("Model verify");
     s.push(Block::Pre(verify.to_text()));
     summary.push(format!(
@@ -356,45 +341,20 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             "NOT verified"
         }
     ));
+}
 
-    // 6. Simulation (a mechanism with free coordinates cannot run kinematically: the
-    // report then says why and skips the simulation parts).
-    if let Some(note) = &results.drive_note {
-        report
-            .section("Simulation")
-            .push(Block::Paragraph(format!("Note: {note}.")));
-    }
-    let context = SimulationContext {
-        model,
-        verify,
-        paper,
-        default_masses,
-        torque_note: torque_note(default_masses, added),
-        workspace: workspace.map.as_ref(),
-        zone_points: &workspace.zone_points,
-        fruit_color,
-    };
-    match &results.simulation {
-        Ok(simulation) => simulation_sections(
-            &mut report,
-            &context,
-            mech,
-            simulation,
-            options,
-            &mut files,
-            &mut summary,
-            progress,
-        )?,
-        Err(e) => {
-            let s = report.section("Simulation");
-            s.push(Block::Paragraph(format!("Not run: {e}.")));
-            summary.push(format!("simulation not run: {e}"));
-        }
-    }
-
+/// The picking task (the scenario given, or the built-in eggplant row for the paper's
+/// arm), placed before the differences from the paper; its files under `picking/`.
+fn picking_section(
+    report: &mut Report,
+    results: &StudyResults,
+    dir: &Path,
+    files: &mut Vec<PathBuf>,
+    summary: &mut Vec<String>,
+) -> Result<()> {
+    let model = &results.model;
     // 7. The picking task (the scenario given, or the built-in eggplant row for the
     // paper's arm), before the differences from the paper.
-    progress("picking", 8, STAGES);
     let at = report
         .sections
         .iter()
@@ -444,19 +404,18 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
             blocks,
         },
     );
+    Ok(())
+}
 
+/// Writes `report.html` and `report.md` (each atomically) and lists them.
+fn write_report(dir: &Path, report: &Report, files: &mut Vec<PathBuf>) -> Result<PathBuf> {
     let html_path = dir.join("report.html");
     write_atomic(&html_path, report.to_html().as_bytes())?;
     let md_path = dir.join("report.md");
     write_atomic(&md_path, report.to_markdown().as_bytes())?;
     files.push(md_path);
     files.push(html_path.clone());
-    progress("done", STAGES, STAGES);
-    Ok(StudyOutput {
-        files,
-        report_html: html_path,
-        summary,
-    })
+    Ok(html_path)
 }
 
 fn range_text(
@@ -474,245 +433,6 @@ fn range_text(
             joint_number(units, j.kind(), hi)
         )
     }
-}
-
-/// The caveat on torque figures: made-up masses, added masses.
-fn torque_note(default_masses: bool, added: Option<&AddedMasses>) -> Option<String> {
-    let mut notes = Vec::new();
-    if default_masses {
-        notes.push(
-            "Estimates: some masses are made-up defaults (aluminium cylinders), see Mass properties"
-                .to_string(),
-        );
-    }
-    if let Some(a) = added {
-        notes.push(format!(
-            "with {} on {}",
-            a.rows
-                .iter()
-                .map(|(w, m, _)| format!("{w} {} kg", fmt(*m, 3)))
-                .collect::<Vec<_>>()
-                .join(" and "),
-            a.part
-        ));
-    }
-    (!notes.is_empty()).then(|| notes.join("; "))
-}
-
-/// What the simulation sections need from the rest of the study.
-struct SimulationContext<'a> {
-    model: &'a Model,
-    verify: &'a VerifyReport,
-    paper: bool,
-    default_masses: bool,
-    torque_note: Option<String>,
-    workspace: Option<&'a pickarm_core::workspace::WorkspaceMap>,
-    zone_points: &'a [(nalgebra::Vector3<f64>, bool)],
-    /// The scenario's fruit colour, when a scenario runs.
-    fruit_color: Option<[u8; 3]>,
-}
-
-#[allow(clippy::too_many_arguments)]
-fn simulation_sections(
-    report: &mut Report,
-    context: &SimulationContext,
-    mech: &Mechanism,
-    results: &SimulationResults,
-    options: &StudyOptions,
-    files: &mut Vec<PathBuf>,
-    summary: &mut Vec<String>,
-    progress: &dyn Fn(&str, u64, u64),
-) -> Result<()> {
-    const STAGES: u64 = 9;
-    let dir = &options.out;
-    let lsym = results.display.length.symbol();
-    let csv_path = dir.join("results.csv");
-    write_atomic(&csv_path, mbd_csv(results).as_bytes())?;
-    files.push(csv_path);
-    progress("figures", 5, STAGES);
-    let figure_options = SimFigureOptions {
-        torque_note: context.torque_note.clone(),
-    };
-    let (figure_blocks, figure_files) =
-        write_simulation_figures_with(dir, results, &figure_options)?;
-    files.extend(figure_files);
-    let s = report.section("Simulation: curves and readings");
-    s.push(Block::Paragraph(format!(
-        "Kinematic run from 0 to {} s in {} steps (positions by Newton-Raphson, velocities and accelerations by linear solves with the drives' exact derivatives, torques by inverse dynamics).",
-        fmt(*results.times.last().unwrap_or(&0.0), 2),
-        results.steps()
-    )));
-    if context.default_masses {
-        s.push(Block::Paragraph(
-            "Torques and reactions are estimates: some masses are made-up defaults (see Mass properties)."
-                .into(),
-        ));
-    }
-    for m in &results.markers {
-        let k_end = results.times.len() - 1;
-        let u = results.display;
-        let row = |k: usize, label: &str| {
-            let (p, v) = (m.position[k], m.velocity[k]);
-            vec![
-                label.to_string(),
-                fmt(results.times[k], 3),
-                len(u, p.x),
-                len(u, p.y),
-                len(u, p.z),
-                len(u, v.x),
-                len(u, v.y),
-                len(u, v.z),
-            ]
-        };
-        s.push(Block::Paragraph(format!(
-            "Marker {} on {}{}:",
-            m.name,
-            m.part,
-            if context.paper {
-                " (the paper's post-processor readings)"
-            } else {
-                ""
-            }
-        )));
-        s.push(Block::Table {
-            header: [
-                "reading",
-                "t [s]",
-                &format!("x [{lsym}]"),
-                &format!("y [{lsym}]"),
-                &format!("z [{lsym}]"),
-                &format!("vx [{lsym}/s]"),
-                &format!("vy [{lsym}/s]"),
-                &format!("vz [{lsym}/s]"),
-            ]
-            .map(String::from)
-            .to_vec(),
-            rows: vec![row(0, "start"), row(k_end, "end")],
-        });
-        summary.push(format!(
-            "{}: start {} {lsym}, end {} {lsym}",
-            m.name,
-            point(u, &m.position[0]),
-            point(u, &m.position[k_end])
-        ));
-    }
-    s.extend(figure_blocks);
-    let s = report.section("Joint-limit and floor violations");
-    if results.violations.is_empty() {
-        s.push(Block::Paragraph(
-            "None: every joint stays in its range and nothing goes below the floor.".into(),
-        ));
-    } else {
-        s.push(Block::Table {
-            header: ["kind", "joint / part / marker", "first time [s]", "detail"]
-                .map(String::from)
-                .to_vec(),
-            rows: results
-                .violations
-                .iter()
-                .map(|v| violation_row(v, results))
-                .collect(),
-        });
-    }
-    summary.push(format!(
-        "{} violation(s) of joint limits or floor clearance",
-        results.violations.len()
-    ));
-
-    progress("animation", 6, STAGES);
-    let animation = write_animation_files(dir, mech, results, &options.animation)?;
-    files.extend(animation.files.iter().cloned());
-    let s = report.section("Animation and 3-D view");
-    let workspace = context.workspace.map(|w| WorkspaceView {
-        frame: &w.frame,
-        section: &w.section,
-    });
-    // The viewer plays the simulation; the zone's listed fruit are shown with it (in the
-    // fruit colour: reached with the required approach; dark grey: not reached). The
-    // picking run has its own section, GIF and glTF (picking/pick.glb).
-    let zone_fruit = (!context.zone_points.is_empty()).then(|| PickingView {
-        fruits: context
-            .zone_points
-            .iter()
-            .enumerate()
-            .map(|(k, (p, reached))| FruitView {
-                id: format!("zone point {}", k + 1),
-                position: *p,
-                radius: 0.035,
-                picked_at: None,
-                outcome: if *reached {
-                    FruitOutcome::Reachable
-                } else {
-                    FruitOutcome::Unreachable
-                },
-            })
-            .collect(),
-        fruit_color: context.fruit_color,
-        ..PickingView::default()
-    });
-    let scene = viewer_scene(
-        mech,
-        results,
-        &animation.scene,
-        &animation.glb,
-        &ViewerInputs {
-            workspace,
-            picking: zone_fruit.as_ref(),
-        },
-    );
-    s.push(Block::Paragraph(
-        "Interactive view of the run (mechanism.glb, glTF 2.0, Y-up): drag to orbit, right-drag or two fingers \
-         to pan, scroll or pinch to zoom. The timeline plays, pauses and scrubs the simulation; the joint \
-         sliders pose the arm by forward kinematics; the marker trace and the workspace section (translucent; \
-         \"Revolve\" sweeps it about the waist axis) can be shown or hidden."
-            .into(),
-    ));
-    if zone_fruit.is_some() {
-        s.push(Block::Paragraph(
-            "The required zone's fruit are shown as spheres (the viewer's \"Zone points\" layer; the picking run \
-             itself is in the section \"Picking task\" and picking/pick.glb): in the fruit colour where the arm reaches them \
-             with the required approach, dark grey where it does not (as in the section figure: a disc where reached, a \
-             cross where not); hover or tap one for its position."
-                .into(),
-        ));
-    }
-    s.push(Block::Viewer {
-        scene: scene_script_text(&scene),
-        note: "Interactive 3-D view: open report.html in a browser (it needs WebGL 2), or load mechanism.glb in \
-               any glTF viewer."
-            .into(),
-    });
-    s.push(Block::Image {
-        caption: format!(
-            "animation.gif: the arm through the whole run ({} s; perspective, floor grid, joint centres, fading trace of the first output marker)",
-            fmt(*results.times.last().unwrap_or(&0.0), 2)
-        ),
-        mime: "image/gif".into(),
-        base64: base64(&animation.gif),
-        file: "animation.gif".into(),
-        size: (
-            options.animation.width as u32,
-            options.animation.height as u32,
-        ),
-    });
-    s.push(Block::Paragraph(
-        "mechanism.glb: glTF 2.0 (Y-up, metres) with one node per part and one translation and one rotation \
-         channel per moving part, for Blender, three.js and desktop viewers."
-            .into(),
-    ));
-
-    progress("report", 7, STAGES);
-    if context.paper {
-        let diffs = paper_differences(context.model, context.verify, results);
-        let s = report.section("Differences from the paper");
-        s.push(Block::List(diffs));
-    }
-    Ok(())
-}
-
-/// The CSV the `simulate` command writes.
-fn mbd_csv(results: &SimulationResults) -> String {
-    super::csv::results_csv(results)
 }
 
 #[cfg(test)]
