@@ -419,6 +419,9 @@ impl CompiledExpr {
 
     /// Runs the program. `top` caches the top of the stack; `stack[..sp]` holds the
     /// values below it (the first slot is a dummy).
+    // The interpreter kernel kept whole: one `match` over the opcodes with the stack pointer,
+    // program counter and cached top in locals, so each drive function evaluated every
+    // simulation step runs without calls, allocation or indirection per instruction.
     fn run<const CHECK: bool>(&self, time: f64, stack: &mut [f64]) -> Result<f64, ExprError> {
         let ops = &self.ops[..];
         let mut top: f64 = 0.0;

@@ -68,85 +68,68 @@ pub(crate) fn tokenize(src: &str) -> Result<Vec<Token<'_>>, ParseError> {
     let mut i = 0;
     while i < bytes.len() {
         let b = bytes[i];
-        let start = i;
-        let single = |tok| Token {
-            tok,
-            span: Span::new(start, start + 1),
-        };
-        match b {
-            b' ' | b'\t' | b'\n' | b'\r' => {
-                i += 1;
-            }
-            b'+' => {
-                toks.push(single(Tok::Plus));
-                i += 1;
-            }
-            b'-' => {
-                toks.push(single(Tok::Minus));
-                i += 1;
-            }
-            b'*' if bytes.get(i + 1) == Some(&b'*') => {
-                toks.push(Token {
-                    tok: Tok::Pow,
-                    span: Span::new(i, i + 2),
-                });
-                i += 2;
-            }
-            b'*' => {
-                toks.push(single(Tok::Star));
-                i += 1;
-            }
-            b'/' => {
-                toks.push(single(Tok::Slash));
-                i += 1;
-            }
-            b'(' => {
-                toks.push(single(Tok::LParen));
-                i += 1;
-            }
-            b')' => {
-                toks.push(single(Tok::RParen));
-                i += 1;
-            }
-            b',' => {
-                toks.push(single(Tok::Comma));
-                i += 1;
-            }
-            b':' => {
-                toks.push(single(Tok::Colon));
-                i += 1;
-            }
-            b'0'..=b'9' | b'.' => {
-                let (tok, end) = number(src, i)?;
-                toks.push(Token {
-                    tok,
-                    span: Span::new(start, end),
-                });
-                i = end;
-            }
-            _ if is_ident_start(b) => {
-                while i < bytes.len() && is_ident_continue(bytes[i]) {
-                    i += 1;
-                }
-                toks.push(Token {
-                    tok: Tok::Ident(&src[start..i]),
-                    span: Span::new(start, i),
-                });
-            }
-            _ => {
-                let ch = src[i..].chars().next().unwrap_or('?');
-                return Err(ParseError::UnexpectedChar {
-                    ch,
-                    span: Span::new(i, i + ch.len_utf8()),
-                });
-            }
+        if matches!(b, b' ' | b'\t' | b'\n' | b'\r') {
+            i += 1;
+            continue;
         }
+        let start = i;
+        let (tok, end) = if let Some((tok, len)) = operator(bytes, i) {
+            (tok, i + len)
+        } else if matches!(b, b'0'..=b'9' | b'.') {
+            number(src, i)?
+        } else if is_ident_start(b) {
+            let end = identifier_end(bytes, i);
+            (Tok::Ident(&src[start..end]), end)
+        } else {
+            return Err(unexpected_char(src, i));
+        };
+        toks.push(Token {
+            tok,
+            span: Span::new(start, end),
+        });
+        i = end;
     }
     toks.push(Token {
         tok: Tok::Eof,
         span: Span::new(src.len(), src.len()),
     });
     Ok(toks)
+}
+
+/// The operator or punctuation token at `i` with its length in bytes (`**` is one token).
+fn operator(bytes: &[u8], i: usize) -> Option<(Tok<'static>, usize)> {
+    let tok = match bytes[i] {
+        b'+' => Tok::Plus,
+        b'-' => Tok::Minus,
+        b'*' if bytes.get(i + 1) == Some(&b'*') => return Some((Tok::Pow, 2)),
+        b'*' => Tok::Star,
+        b'/' => Tok::Slash,
+        b'(' => Tok::LParen,
+        b')' => Tok::RParen,
+        b',' => Tok::Comma,
+        b':' => Tok::Colon,
+        _ => return None,
+    };
+    Some((tok, 1))
+}
+
+/// The end of the name starting at `start`.
+fn identifier_end(bytes: &[u8], start: usize) -> usize {
+    let mut i = start;
+    while i < bytes.len() && is_ident_continue(bytes[i]) {
+        i += 1;
+    }
+    i
+}
+
+/// The error for the character at `i`, which starts no token; the span covers the whole
+/// UTF-8 character.
+fn unexpected_char(src: &str, i: usize) -> ParseError {
+    let ch = src[i..].chars().next().unwrap_or('?');
+    ParseError::UnexpectedChar {
+        ch,
+        span: Span::new(i, i + ch.len_utf8()),
+    }
 }
 
 /// Lexes the number starting at `start`: `digits [. digits] [e [+-] digits] [d]`,

@@ -336,79 +336,12 @@ impl<'a> Parser<'a> {
 
     /// Parses `(x, z, table [, order])` after the '(' of CUBSPL or AKISPL.
     fn spline(&mut self, kind: SplineKind, upper: &str, name_span: Span) -> Parsed {
-        let arity_error = |found: usize, end: Span| ParseError::WrongArgCount {
-            function: upper.to_string(),
-            expected: count_words(3, 4),
-            found,
-            span: name_span.to(end),
-        };
-        let mut depth = 0;
-        let mut exprs = Vec::new();
-        for _ in 0..2 {
-            if self.peek().tok == Tok::RParen {
-                return Err(arity_error(exprs.len(), self.peek().span));
-            }
-            let (e, d) = self.expr()?;
-            depth = depth.max(d);
-            exprs.push(e);
-            let sep = self.advance();
-            match sep.tok {
-                Tok::Comma => {}
-                Tok::RParen => return Err(arity_error(exprs.len(), sep.span)),
-                _ => return Err(unexpected("',' or ')'", sep)),
-            }
-        }
-        let table_tok = self.advance();
-        let table = match (table_tok.tok, self.peek().tok) {
-            (Tok::Ident(name), Tok::Comma | Tok::RParen) => name.to_string(),
-            _ => {
-                return Err(ParseError::InvalidSplineArgument {
-                    message: format!("the third argument of {upper} must be a spline table name"),
-                    span: table_tok.span,
-                });
-            }
-        };
-        let mut order = 0;
-        if self.advance().tok == Tok::Comma {
-            let t = self.advance();
-            order = match t.tok {
-                Tok::Num { lit, deg: false }
-                    if lit == lit.trunc() && (0.0..=3.0).contains(&lit) =>
-                {
-                    lit as u8
-                }
-                _ => {
-                    return Err(ParseError::InvalidSplineArgument {
-                        message: format!("the derivative order of {upper} must be 0, 1, 2 or 3"),
-                        span: t.span,
-                    });
-                }
-            };
-            let close = self.advance();
-            match close.tok {
-                Tok::RParen => {}
-                Tok::Comma => {
-                    let mut found = 4;
-                    loop {
-                        self.expr()?;
-                        found += 1;
-                        let sep = self.advance();
-                        match sep.tok {
-                            Tok::Comma => {}
-                            Tok::RParen => return Err(arity_error(found, sep.span)),
-                            _ => return Err(unexpected("',' or ')'", sep)),
-                        }
-                    }
-                }
-                _ => return Err(unexpected("')'", close)),
-            }
-        }
+        let (x, x_depth) = self.spline_input(upper, name_span, 0)?;
+        let (z, z_depth) = self.spline_input(upper, name_span, 1)?;
+        let depth = x_depth.max(z_depth);
+        let table = self.spline_table(upper)?;
+        let order = self.spline_order(upper, name_span)?;
         let span = name_span.to(self.toks[self.pos.saturating_sub(1)].span);
-        let mut exprs = exprs.into_iter();
-        let (x, z) = match (exprs.next(), exprs.next()) {
-            (Some(x), Some(z)) => (x, z),
-            _ => return Err(arity_error(0, span)),
-        };
         check_depth(depth + 1, span)?;
         let node = Kind::Spline {
             kind,
@@ -418,6 +351,90 @@ impl<'a> Parser<'a> {
             order,
         };
         Ok((Node::new(node, span), depth + 1))
+    }
+
+    /// Parses the spline's input expression after `before` others, with the ',' after it.
+    fn spline_input(&mut self, upper: &str, name_span: Span, before: usize) -> Parsed {
+        if self.peek().tok == Tok::RParen {
+            return Err(spline_arity_error(
+                upper,
+                name_span,
+                before,
+                self.peek().span,
+            ));
+        }
+        let parsed = self.expr()?;
+        let sep = self.advance();
+        match sep.tok {
+            Tok::Comma => Ok(parsed),
+            Tok::RParen => Err(spline_arity_error(upper, name_span, before + 1, sep.span)),
+            _ => Err(unexpected("',' or ')'", sep)),
+        }
+    }
+
+    /// Parses the spline table name, the third argument.
+    fn spline_table(&mut self, upper: &str) -> Result<String, ParseError> {
+        let table_tok = self.advance();
+        match (table_tok.tok, self.peek().tok) {
+            (Tok::Ident(name), Tok::Comma | Tok::RParen) => Ok(name.to_string()),
+            _ => Err(ParseError::InvalidSplineArgument {
+                message: format!("the third argument of {upper} must be a spline table name"),
+                span: table_tok.span,
+            }),
+        }
+    }
+
+    /// Parses the optional derivative order (a plain integer 0 to 3, default 0) and the
+    /// closing ')'.
+    fn spline_order(&mut self, upper: &str, name_span: Span) -> Result<u8, ParseError> {
+        if self.advance().tok != Tok::Comma {
+            return Ok(0);
+        }
+        let t = self.advance();
+        let order = match t.tok {
+            Tok::Num { lit, deg: false } if lit == lit.trunc() && (0.0..=3.0).contains(&lit) => {
+                lit as u8
+            }
+            _ => {
+                return Err(ParseError::InvalidSplineArgument {
+                    message: format!("the derivative order of {upper} must be 0, 1, 2 or 3"),
+                    span: t.span,
+                });
+            }
+        };
+        let close = self.advance();
+        match close.tok {
+            Tok::RParen => Ok(order),
+            Tok::Comma => Err(self.excess_spline_args(upper, name_span)),
+            _ => Err(unexpected("')'", close)),
+        }
+    }
+
+    /// Parses the arguments after a fourth to the closing ')', for the error counting them.
+    fn excess_spline_args(&mut self, upper: &str, name_span: Span) -> ParseError {
+        let mut found = 4;
+        loop {
+            if let Err(e) = self.expr() {
+                return e;
+            }
+            found += 1;
+            let sep = self.advance();
+            match sep.tok {
+                Tok::Comma => {}
+                Tok::RParen => return spline_arity_error(upper, name_span, found, sep.span),
+                _ => return unexpected("',' or ')'", sep),
+            }
+        }
+    }
+}
+
+/// The error for a spline call with `found` arguments (it takes 3 or 4).
+fn spline_arity_error(upper: &str, name_span: Span, found: usize, end: Span) -> ParseError {
+    ParseError::WrongArgCount {
+        function: upper.to_string(),
+        expected: count_words(3, 4),
+        found,
+        span: name_span.to(end),
     }
 }
 

@@ -2,7 +2,7 @@
 
 use std::fmt::{self, Write};
 
-use super::ast::{BinOp, Kind, Node, SplineKind};
+use super::ast::{BinOp, Func, Kind, Node, SplineKind};
 
 /// Precedence levels, loosest first.
 const ADD: u8 = 1;
@@ -59,68 +59,84 @@ pub(crate) fn write_node(out: &mut impl Write, node: &Node, min: u8) -> fmt::Res
             out.write_char('-')?;
             write_node(out, x, UNARY)?;
         }
-        Kind::Binary(op, l, r) => {
-            let (text, mut lmin, rmin) = match op {
-                BinOp::Add => (" + ", ADD, MUL),
-                BinOp::Sub => (" - ", ADD, MUL),
-                BinOp::Mul => ("*", MUL, UNARY),
-                BinOp::Div => ("/", MUL, UNARY),
-                BinOp::Pow => ("**", ATOM, UNARY),
-            };
-            // A join of two groups of the same level (a long chain the parser balanced,
-            // or `a + b + (c + d)`) parenthesises both sides, so that the text parses
-            // back to the same tree: `(a + b) + (c + d)`.
-            // A left-to-right run longer than the parser keeps as written
-            // (`CHAIN_RUN`) is written with its left part in parentheses for the same
-            // reason.
-            if lmin < ATOM
-                && precedence(l) == lmin
-                && (precedence(r) == lmin || run_length(node, lmin) > super::parser::CHAIN_RUN)
-            {
-                lmin = rmin;
-            }
-            write_node(out, l, lmin)?;
-            out.write_str(text)?;
-            write_node(out, r, rmin)?;
-        }
-        Kind::Call(func, args) => {
-            out.write_str(&func.name().to_ascii_lowercase())?;
-            out.write_char('(')?;
-            for (i, arg) in args.iter().enumerate() {
-                match i {
-                    0 => {}
-                    1 if *func == super::ast::Func::If => out.write_str(": ")?,
-                    _ => out.write_str(", ")?,
-                }
-                write_node(out, arg, 0)?;
-            }
-            out.write_char(')')?;
-        }
+        Kind::Binary(op, l, r) => write_binary(out, node, *op, l, r)?,
+        Kind::Call(func, args) => write_call(out, *func, args)?,
         Kind::Spline {
             kind,
             x,
             z,
             table,
             order,
-        } => {
-            out.write_str(match kind {
-                SplineKind::Cubic => "cubspl(",
-                SplineKind::Akima => "akispl(",
-            })?;
-            write_node(out, x, 0)?;
-            out.write_str(", ")?;
-            write_node(out, z, 0)?;
-            write!(out, ", {table}")?;
-            if *order != 0 {
-                write!(out, ", {order}")?;
-            }
-            out.write_char(')')?;
-        }
+        } => write_spline(out, *kind, x, z, table, *order)?,
     }
     if paren {
         out.write_char(')')?;
     }
     Ok(())
+}
+
+/// Writes the binary `node` (`l op r`), each side in parentheses where needed.
+fn write_binary(out: &mut impl Write, node: &Node, op: BinOp, l: &Node, r: &Node) -> fmt::Result {
+    let (text, mut lmin, rmin) = match op {
+        BinOp::Add => (" + ", ADD, MUL),
+        BinOp::Sub => (" - ", ADD, MUL),
+        BinOp::Mul => ("*", MUL, UNARY),
+        BinOp::Div => ("/", MUL, UNARY),
+        BinOp::Pow => ("**", ATOM, UNARY),
+    };
+    // A join of two groups of the same level (a long chain the parser balanced,
+    // or `a + b + (c + d)`) parenthesises both sides, so that the text parses
+    // back to the same tree: `(a + b) + (c + d)`.
+    // A left-to-right run longer than the parser keeps as written
+    // (`CHAIN_RUN`) is written with its left part in parentheses for the same
+    // reason.
+    if lmin < ATOM
+        && precedence(l) == lmin
+        && (precedence(r) == lmin || run_length(node, lmin) > super::parser::CHAIN_RUN)
+    {
+        lmin = rmin;
+    }
+    write_node(out, l, lmin)?;
+    out.write_str(text)?;
+    write_node(out, r, rmin)
+}
+
+/// Writes a call `name(a, b, ...)`; IF separates its condition with ':'.
+fn write_call(out: &mut impl Write, func: Func, args: &[Node]) -> fmt::Result {
+    out.write_str(&func.name().to_ascii_lowercase())?;
+    out.write_char('(')?;
+    for (i, arg) in args.iter().enumerate() {
+        match i {
+            0 => {}
+            1 if func == Func::If => out.write_str(": ")?,
+            _ => out.write_str(", ")?,
+        }
+        write_node(out, arg, 0)?;
+    }
+    out.write_char(')')
+}
+
+/// Writes `cubspl(x, z, table[, order])` or its AKISPL twin; order 0 is left out.
+fn write_spline(
+    out: &mut impl Write,
+    kind: SplineKind,
+    x: &Node,
+    z: &Node,
+    table: &str,
+    order: u8,
+) -> fmt::Result {
+    out.write_str(match kind {
+        SplineKind::Cubic => "cubspl(",
+        SplineKind::Akima => "akispl(",
+    })?;
+    write_node(out, x, 0)?;
+    out.write_str(", ")?;
+    write_node(out, z, 0)?;
+    write!(out, ", {table}")?;
+    if order != 0 {
+        write!(out, ", {order}")?;
+    }
+    out.write_char(')')
 }
 
 /// The operands of the left-to-right run of level `level` (sums or products) that ends

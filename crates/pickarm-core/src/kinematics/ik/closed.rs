@@ -15,7 +15,7 @@
 //! kinematics, polish, limits); a candidate never counts unverified.
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
-use super::analytic::{GripperTarget, TargetOrientation, arm_planes, solve_arm};
+use super::analytic::{ArmSolutions, GripperTarget, TargetOrientation, arm_planes, solve_arm};
 use super::answer::SolutionBranch;
 use super::error::IkError;
 use super::goal::{Aim, Goal, outward};
@@ -305,34 +305,9 @@ fn planar(
     sink: &mut dyn Sink,
     sampled: bool,
 ) -> Coverage {
-    let Some((_, first)) = geos.first() else {
-        return Coverage::None("no value of the held joint is within its range".into());
-    };
-    let groups: Vec<Planar> = match goal.aim {
-        Aim::Approach {
-            elevation: Some((psi, _)),
-            cone,
-            ..
-        } if cone <= 0.0 => vec![Planar::Pitch(psi)],
-        Aim::Approach {
-            axis,
-            cone,
-            elevation: None,
-        } if cone <= 0.0 => vec![Planar::Direction(axis)],
-        Aim::Approach { .. } => {
-            let (groups, least) = plane_scan(model, first, goal);
-            if groups.is_empty() && (!sampled || same_planes(geos, &goal.position)) {
-                // No arm plane through the target comes within the cone (at any value
-                // of a held joint that leaves the planes where they are: a lift along
-                // the waist axis, a roll): proved.
-                return Coverage::Complete(Some(IkError::ApproachOutOfPlane { deviation: least }));
-            }
-            groups
-        }
-        // Every in-plane direction, pitched away from the waist axis in each branch's
-        // plane: 0, +1, -1, +2, ... deg.
-        Aim::Free => pitch_sequence(0.0, std::f64::consts::PI, ANY_PITCH_STEP),
-        Aim::Rotation(_) => unreachable!("refused by the caller"),
+    let groups = match planar_groups(model, geos, goal, sampled) {
+        Ok(groups) => groups,
+        Err(coverage) => return coverage,
     };
     let exact_goal =
         groups.len() == 1 && goal.cone() <= 0.0 && matches!(goal.aim, Aim::Approach { .. });
@@ -350,22 +325,9 @@ fn planar(
             };
             match solve_arm(geo, &target) {
                 Ok(sols) => {
-                    for s in sols.as_slice() {
-                        let mut joints = s.joints.to_vec();
-                        if let Some((k, v)) = *locked {
-                            joints.insert(k, v);
-                        }
-                        any = true;
-                        let raw = Raw {
-                            joints,
-                            branch: Some(SolutionBranch::Arm4(s.branch)),
-                            singular: None,
-                            redundant: None,
-                            exact: geo.is_exact(),
-                        };
-                        if sink.push(raw) {
-                            break 'groups;
-                        }
+                    any |= !sols.as_slice().is_empty();
+                    if push_arm_solutions(&sols, *locked, geo, sink) {
+                        break 'groups;
                     }
                 }
                 Err(e) => {
@@ -384,6 +346,77 @@ fn planar(
     } else {
         Coverage::Sampled
     }
+}
+
+/// The direction groups a planar scan of `goal` tries, in order; or, when no arm plane
+/// comes within the approach cone, the coverage proving it.
+fn planar_groups(
+    model: &Model,
+    geos: &[(Option<(usize, f64)>, ArmGeometry)],
+    goal: &Goal,
+    sampled: bool,
+) -> Result<Vec<Planar>, Coverage> {
+    let Some((_, first)) = geos.first() else {
+        return Err(Coverage::None(
+            "no value of the held joint is within its range".into(),
+        ));
+    };
+    Ok(match goal.aim {
+        Aim::Approach {
+            elevation: Some((psi, _)),
+            cone,
+            ..
+        } if cone <= 0.0 => vec![Planar::Pitch(psi)],
+        Aim::Approach {
+            axis,
+            cone,
+            elevation: None,
+        } if cone <= 0.0 => vec![Planar::Direction(axis)],
+        Aim::Approach { .. } => {
+            let (groups, least) = plane_scan(model, first, goal);
+            if groups.is_empty() && (!sampled || same_planes(geos, &goal.position)) {
+                // No arm plane through the target comes within the cone (at any value
+                // of a held joint that leaves the planes where they are: a lift along
+                // the waist axis, a roll): proved.
+                return Err(Coverage::Complete(Some(IkError::ApproachOutOfPlane {
+                    deviation: least,
+                })));
+            }
+            groups
+        }
+        // Every in-plane direction, pitched away from the waist axis in each branch's
+        // plane: 0, +1, -1, +2, ... deg.
+        Aim::Free => pitch_sequence(0.0, std::f64::consts::PI, ANY_PITCH_STEP),
+        Aim::Rotation(_) => unreachable!("refused by the caller"),
+    })
+}
+
+/// Hands every arm solution to `sink`, with the held joint's value put back in its place;
+/// true when the sink wants no more.
+#[inline]
+fn push_arm_solutions(
+    sols: &ArmSolutions,
+    locked: Option<(usize, f64)>,
+    geo: &ArmGeometry,
+    sink: &mut dyn Sink,
+) -> bool {
+    for s in sols.as_slice() {
+        let mut joints = s.joints.to_vec();
+        if let Some((k, v)) = locked {
+            joints.insert(k, v);
+        }
+        let raw = Raw {
+            joints,
+            branch: Some(SolutionBranch::Arm4(s.branch)),
+            singular: None,
+            redundant: None,
+            exact: geo.is_exact(),
+        };
+        if sink.push(raw) {
+            return true;
+        }
+    }
+    false
 }
 
 /// Whether the arm planes through `p` are the same at every held value of `geos`.
