@@ -7,15 +7,16 @@ use toml::Spanned;
 use super::build::{Draft, STANDARD_GRAVITY, Settings, draft_from_model};
 use super::compile_parts;
 use super::compile_values::{Loc, Units, finite3, suggest};
-use super::element::{Freedom, JointId, JointType, Motion, MotionType};
+use super::element::{Freedom, JointId, JointType, MarkerId, Motion, MotionType};
 use super::function::MotionFunction;
 use super::mechanism::{
     DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,
 };
 use crate::expr::{DriveFunction, Expr, LintMode, SplineTables};
 use crate::model::{
-    DisplayUnits, MechanismSpec, Model, ModelError, ModelSpec, SourcePos, UrdfOptions,
-    check_toml_options, compile, compile_units, load_urdf_str, parse_spec, resolve_model_source,
+    DisplayUnits, MechanismSpec, Model, ModelError, ModelSpec, MotionSpec, SimulationSpec,
+    SourcePos, UrdfOptions, check_toml_options, compile, compile_units, load_urdf_str, parse_spec,
+    resolve_model_source,
 };
 
 type V3 = Vector3<f64>;
@@ -101,106 +102,22 @@ pub fn compile_mechanism(
     };
     let mspec = spec.mechanism.as_ref().map_or(&empty, |m| m.get_ref());
     let generated = mspec.parts.is_empty();
-    let mut load_warnings = Vec::new();
-    let mut draft = if generated {
-        let Some(robot) = robot.as_ref() else {
-            let span = spec.mechanism.as_ref().map_or(0..0, |m| m.span());
-            return Err(loc.at(
-                span,
-                "no [[mechanism.parts]] and no [robot] to generate them from",
-            ));
-        };
-        if let Some(m) = mspec
-            .markers
-            .first()
-            .map(|m| m.span())
-            .or(mspec.joints.first().map(|j| j.span()))
-        {
-            return Err(loc.at(m, "markers and joints need [[mechanism.parts]] (without parts the mechanism is generated from the robot)"));
-        }
-        let (d, w) = draft_from_model(robot);
-        load_warnings = w;
-        d
+    let (mut draft, mut warnings) = if generated {
+        generate_draft(&loc, spec, mspec, robot.as_ref())?
     } else {
-        let mut d = Draft::with_ground();
-        compile_parts::compile_parts(&loc, mspec, u, &mut d)?;
-        compile_parts::compile_markers(&loc, mspec, u, &mut d)?;
-        compile_parts::compile_joints(&loc, mspec, u, robot.as_ref(), &mut d)?;
-        d
+        (
+            compile_declared_draft(&loc, mspec, u, robot.as_ref())?,
+            Vec::new(),
+        )
     };
-    let mut warnings = load_warnings;
     warnings.extend(compile_motions(&loc, mspec, u, &mut draft)?);
 
-    let gravity = match &mspec.gravity {
-        None => V3::from(STANDARD_GRAVITY),
-        Some(g) => V3::from(finite3(&loc, g, "gravity")?),
-    };
-    let floor = match &mspec.floor {
-        None => None,
-        Some(f) if f.get_ref().is_finite() => Some(f.get_ref() * u.ls),
-        Some(f) => return Err(loc.at(f.span(), "floor must be a finite number")),
-    };
+    let gravity = compile_gravity(&loc, mspec)?;
+    let floor = compile_floor(&loc, mspec, u)?;
     let sim = spec.simulation.as_ref().map(|s| s.get_ref());
-    let end = match sim.and_then(|s| s.end.as_ref()) {
-        None => DEFAULT_END_TIME,
-        Some(e) if e.get_ref().is_finite() && *e.get_ref() > crate::limits::MAX_END_TIME => {
-            return Err(loc.at(
-                e.span(),
-                crate::limits::exceeded(
-                    "the end time",
-                    format!("{:e} s", e.get_ref()),
-                    format!("{:e} s", crate::limits::MAX_END_TIME),
-                ),
-            ));
-        }
-        Some(e) if e.get_ref().is_finite() && *e.get_ref() > 0.0 => *e.get_ref(),
-        Some(e) => {
-            return Err(loc.at(
-                e.span(),
-                format!(
-                    "end must be a positive number of seconds, got {}",
-                    e.get_ref()
-                ),
-            ));
-        }
-    };
-    let steps = match sim.and_then(|s| s.steps.as_ref()) {
-        None => DEFAULT_STEPS,
-        // `numbers::opt_steps` has held the value to 1..=MAX_STEPS already.
-        Some(n) if (1..=crate::limits::MAX_STEPS as i64).contains(n.get_ref()) => {
-            *n.get_ref() as usize
-        }
-        Some(n) => {
-            return Err(loc.at(
-                n.span(),
-                format!(
-                    "steps must be 1 to {}, got {}",
-                    crate::limits::MAX_STEPS,
-                    n.get_ref()
-                ),
-            ));
-        }
-    };
-    let outputs = match sim.and_then(|s| s.outputs.as_ref()) {
-        None => None,
-        Some(list) => {
-            let mut ids = Vec::new();
-            for name in list.get_ref() {
-                let id = draft.marker_id(name.get_ref()).ok_or_else(|| {
-                    loc.at(
-                        name.span(),
-                        format!(
-                            "unknown output marker `{}`{}",
-                            name.get_ref(),
-                            suggest(name.get_ref(), draft.markers.iter().map(|m| m.0.as_str()))
-                        ),
-                    )
-                })?;
-                ids.push(id);
-            }
-            Some(ids)
-        }
-    };
+    let end = compile_end_time(&loc, sim)?;
+    let steps = compile_steps(&loc, sim)?;
+    let outputs = compile_outputs(&loc, sim, &draft)?;
     let mechanism = draft.finish(Settings {
         name: spec.name.get_ref().clone(),
         gravity,
@@ -222,6 +139,140 @@ pub fn compile_mechanism(
     })
 }
 
+/// A `[mechanism]` without parts is generated from the robot chain, so it needs a
+/// `[robot]` and may declare no markers or joints (they would have no parts to sit on).
+/// Returns the draft with the generation warnings.
+fn generate_draft(
+    loc: &Loc,
+    spec: &ModelSpec,
+    mspec: &MechanismSpec,
+    robot: Option<&Model>,
+) -> Result<(Draft, Vec<String>), ModelError> {
+    let Some(robot) = robot else {
+        let span = spec.mechanism.as_ref().map_or(0..0, |m| m.span());
+        return Err(loc.at(
+            span,
+            "no [[mechanism.parts]] and no [robot] to generate them from",
+        ));
+    };
+    if let Some(m) = mspec
+        .markers
+        .first()
+        .map(|m| m.span())
+        .or(mspec.joints.first().map(|j| j.span()))
+    {
+        return Err(loc.at(m, "markers and joints need [[mechanism.parts]] (without parts the mechanism is generated from the robot)"));
+    }
+    Ok(draft_from_model(robot))
+}
+
+/// The declared parts, then markers (which name parts), then joints (which name markers).
+fn compile_declared_draft(
+    loc: &Loc,
+    mspec: &MechanismSpec,
+    u: Units,
+    robot: Option<&Model>,
+) -> Result<Draft, ModelError> {
+    let mut d = Draft::with_ground();
+    compile_parts::compile_parts(loc, mspec, u, &mut d)?;
+    compile_parts::compile_markers(loc, mspec, u, &mut d)?;
+    compile_parts::compile_joints(loc, mspec, u, robot, &mut d)?;
+    Ok(d)
+}
+
+/// `gravity`, taken as SI (not scaled by the file's length unit); standard gravity when
+/// absent.
+fn compile_gravity(loc: &Loc, mspec: &MechanismSpec) -> Result<V3, ModelError> {
+    Ok(match &mspec.gravity {
+        None => V3::from(STANDARD_GRAVITY),
+        Some(g) => V3::from(finite3(loc, g, "gravity")?),
+    })
+}
+
+/// `floor`, a height in the file's length unit; none when absent.
+fn compile_floor(loc: &Loc, mspec: &MechanismSpec, u: Units) -> Result<Option<f64>, ModelError> {
+    Ok(match &mspec.floor {
+        None => None,
+        Some(f) if f.get_ref().is_finite() => Some(f.get_ref() * u.ls),
+        Some(f) => return Err(loc.at(f.span(), "floor must be a finite number")),
+    })
+}
+
+/// `[simulation] end`: positive seconds, at most the end-time limit.
+fn compile_end_time(loc: &Loc, sim: Option<&SimulationSpec>) -> Result<f64, ModelError> {
+    Ok(match sim.and_then(|s| s.end.as_ref()) {
+        None => DEFAULT_END_TIME,
+        Some(e) if e.get_ref().is_finite() && *e.get_ref() > crate::limits::MAX_END_TIME => {
+            return Err(loc.at(
+                e.span(),
+                crate::limits::exceeded(
+                    "the end time",
+                    format!("{:e} s", e.get_ref()),
+                    format!("{:e} s", crate::limits::MAX_END_TIME),
+                ),
+            ));
+        }
+        Some(e) if e.get_ref().is_finite() && *e.get_ref() > 0.0 => *e.get_ref(),
+        Some(e) => {
+            return Err(loc.at(
+                e.span(),
+                format!(
+                    "end must be a positive number of seconds, got {}",
+                    e.get_ref()
+                ),
+            ));
+        }
+    })
+}
+
+/// `[simulation] steps`: 1 to the step limit.
+fn compile_steps(loc: &Loc, sim: Option<&SimulationSpec>) -> Result<usize, ModelError> {
+    Ok(match sim.and_then(|s| s.steps.as_ref()) {
+        None => DEFAULT_STEPS,
+        // `numbers::opt_steps` has held the value to 1..=MAX_STEPS already.
+        Some(n) if (1..=crate::limits::MAX_STEPS as i64).contains(n.get_ref()) => {
+            *n.get_ref() as usize
+        }
+        Some(n) => {
+            return Err(loc.at(
+                n.span(),
+                format!(
+                    "steps must be 1 to {}, got {}",
+                    crate::limits::MAX_STEPS,
+                    n.get_ref()
+                ),
+            ));
+        }
+    })
+}
+
+/// `[simulation] outputs`: marker names resolved to ids; none when absent (the
+/// mechanism's default outputs are taken once it is finished).
+fn compile_outputs(
+    loc: &Loc,
+    sim: Option<&SimulationSpec>,
+    draft: &Draft,
+) -> Result<Option<Vec<MarkerId>>, ModelError> {
+    let Some(list) = sim.and_then(|s| s.outputs.as_ref()) else {
+        return Ok(None);
+    };
+    let mut ids = Vec::new();
+    for name in list.get_ref() {
+        let id = draft.marker_id(name.get_ref()).ok_or_else(|| {
+            loc.at(
+                name.span(),
+                format!(
+                    "unknown output marker `{}`{}",
+                    name.get_ref(),
+                    suggest(name.get_ref(), draft.markers.iter().map(|m| m.0.as_str()))
+                ),
+            )
+        })?;
+        ids.push(id);
+    }
+    Ok(Some(ids))
+}
+
 /// Byte offset in the file of byte `inner` of a TOML string value at `span`, when the
 /// string is written without escapes (else the start of the value).
 fn string_offset(text: &str, span: &Range<usize>, value: &str, inner: usize) -> usize {
@@ -237,6 +288,8 @@ fn string_offset(text: &str, span: &Range<usize>, value: &str, inner: usize) -> 
     span.start
 }
 
+/// Each `[[mechanism.motions]]` entry, in file order: its joint, name, type and freedom,
+/// then its function and initial values. Returns the function lint warnings.
 fn compile_motions(
     loc: &Loc,
     m: &MechanismSpec,
@@ -247,20 +300,7 @@ fn compile_motions(
     for ms in &m.motions {
         let mo = ms.get_ref();
         let jname = mo.joint.get_ref();
-        let joint = d
-            .joints
-            .iter()
-            .position(|j| &j.name == jname)
-            .map(JointId)
-            .ok_or_else(|| {
-                loc.at(
-                    mo.joint.span(),
-                    format!(
-                        "motion: unknown joint `{jname}`{}",
-                        suggest(jname, d.joints.iter().map(|j| j.name.as_str()))
-                    ),
-                )
-            })?;
+        let joint = motion_joint(loc, mo, d)?;
         let name = mo.name.as_ref().map_or_else(
             || format!("{jname}_motion"),
             |n| n.get_ref().trim().to_string(),
@@ -273,59 +313,11 @@ fn compile_motions(
                 ),
             ));
         }
-        let kind = match mo.kind.as_ref().map(|k| k.get_ref().as_str()) {
-            None | Some("displacement") => MotionType::Displacement,
-            Some("velocity") => MotionType::Velocity,
-            Some("acceleration") => MotionType::Acceleration,
-            Some(other) => {
-                return Err(loc.at(mo.kind.as_ref().map_or(0..0, |k| k.span()), format!("motion `{name}`: unknown type `{other}` (expected displacement, velocity or acceleration)")));
-            }
-        };
-        let jt = d.joints[joint.0].kind;
-        let freedom = match (
-            jt,
-            mo.freedom
-                .as_ref()
-                .map(|f| (f.get_ref().as_str(), f.span())),
-        ) {
-            (JointType::Revolute, None | Some(("rotational", _))) => Freedom::Rotational,
-            (JointType::Translational, None | Some(("translational", _))) => Freedom::Translational,
-            (JointType::Cylindrical, None | Some(("rotational", _))) => Freedom::Rotational,
-            (JointType::Cylindrical, Some(("translational", _))) => Freedom::Translational,
-            (_, Some((f, span))) if f != "rotational" && f != "translational" => {
-                return Err(loc.at(span, format!("motion `{name}`: freedom must be \"rotational\" or \"translational\", got `{f}`")));
-            }
-            _ => {
-                return Err(loc.at(ms.span(), format!("motion `{name}`: a {} joint cannot take this motion (motions drive the rotation of revolute and cylindrical joints or the translation of translational and cylindrical joints)", jt.name())));
-            }
-        };
+        let kind = motion_type(loc, mo, &name)?;
+        let freedom = motion_freedom(loc, ms, &name, d.joints[joint.0].kind)?;
         d.joints[joint.0].freedom = Some(freedom);
         let src = mo.function.get_ref();
-        let span = mo.function.span();
-        let expr = Expr::parse(src).map_err(|e| {
-            loc.at_offset(
-                string_offset(loc.text, &span, src, e.span().start),
-                format!("motion `{name}`: {e}"),
-            )
-        })?;
-        let lint = match freedom {
-            Freedom::Rotational if kind == MotionType::Displacement => LintMode::Revolute,
-            _ => LintMode::Translational,
-        };
-        for w in expr.lint(lint) {
-            let at =
-                SourcePos::from_offset(loc.text, string_offset(loc.text, &span, src, w.span.start));
-            warnings.push(format!(
-                "{}:{}:{}: motion `{name}`: {}",
-                loc.file, at.line, at.column, w.message
-            ));
-        }
-        let compiled = DriveFunction::new(&expr, SplineTables::empty()).map_err(|e| {
-            loc.at_offset(
-                string_offset(loc.text, &span, src, e.span().map_or(0, |s| s.start)),
-                format!("motion `{name}`: {e}"),
-            )
-        })?;
+        let compiled = compile_motion_function(loc, mo, &name, kind, freedom, &mut warnings)?;
         let scale = match freedom {
             Freedom::Rotational => 1.0,
             Freedom::Translational => u.ls,
@@ -356,6 +348,101 @@ fn compile_motions(
         });
     }
     Ok(warnings)
+}
+
+/// The joint a motion drives, by name among the joints compiled so far.
+fn motion_joint(loc: &Loc, mo: &MotionSpec, d: &Draft) -> Result<JointId, ModelError> {
+    let jname = mo.joint.get_ref();
+    d.joints
+        .iter()
+        .position(|j| &j.name == jname)
+        .map(JointId)
+        .ok_or_else(|| {
+            loc.at(
+                mo.joint.span(),
+                format!(
+                    "motion: unknown joint `{jname}`{}",
+                    suggest(jname, d.joints.iter().map(|j| j.name.as_str()))
+                ),
+            )
+        })
+}
+
+/// The motion's `type`: displacement when absent.
+fn motion_type(loc: &Loc, mo: &MotionSpec, name: &str) -> Result<MotionType, ModelError> {
+    match mo.kind.as_ref().map(|k| k.get_ref().as_str()) {
+        None | Some("displacement") => Ok(MotionType::Displacement),
+        Some("velocity") => Ok(MotionType::Velocity),
+        Some("acceleration") => Ok(MotionType::Acceleration),
+        Some(other) => Err(loc.at(mo.kind.as_ref().map_or(0..0, |k| k.span()), format!("motion `{name}`: unknown type `{other}` (expected displacement, velocity or acceleration)"))),
+    }
+}
+
+/// Which freedom of the joint the motion drives: the joint's own one, or the one named
+/// by `freedom` on a cylindrical joint (which has both).
+fn motion_freedom(
+    loc: &Loc,
+    ms: &Spanned<MotionSpec>,
+    name: &str,
+    jt: JointType,
+) -> Result<Freedom, ModelError> {
+    let mo = ms.get_ref();
+    match (
+        jt,
+        mo.freedom
+            .as_ref()
+            .map(|f| (f.get_ref().as_str(), f.span())),
+    ) {
+        (JointType::Revolute, None | Some(("rotational", _))) => Ok(Freedom::Rotational),
+        (JointType::Translational, None | Some(("translational", _))) => {
+            Ok(Freedom::Translational)
+        }
+        (JointType::Cylindrical, None | Some(("rotational", _))) => Ok(Freedom::Rotational),
+        (JointType::Cylindrical, Some(("translational", _))) => Ok(Freedom::Translational),
+        (_, Some((f, span))) if f != "rotational" && f != "translational" => {
+            Err(loc.at(span, format!("motion `{name}`: freedom must be \"rotational\" or \"translational\", got `{f}`")))
+        }
+        _ => Err(loc.at(ms.span(), format!("motion `{name}`: a {} joint cannot take this motion (motions drive the rotation of revolute and cylindrical joints or the translation of translational and cylindrical joints)", jt.name()))),
+    }
+}
+
+/// Parses, lints and compiles the motion's function of `time`; errors and lint
+/// warnings point into the string value (see [`string_offset`]). The lint mode follows
+/// what the function gives: an angle for a rotational displacement, else a plain value.
+fn compile_motion_function(
+    loc: &Loc,
+    mo: &MotionSpec,
+    name: &str,
+    kind: MotionType,
+    freedom: Freedom,
+    warnings: &mut Vec<String>,
+) -> Result<DriveFunction, ModelError> {
+    let src = mo.function.get_ref();
+    let span = mo.function.span();
+    let expr = Expr::parse(src).map_err(|e| {
+        loc.at_offset(
+            string_offset(loc.text, &span, src, e.span().start),
+            format!("motion `{name}`: {e}"),
+        )
+    })?;
+    let lint = match freedom {
+        Freedom::Rotational if kind == MotionType::Displacement => LintMode::Revolute,
+        _ => LintMode::Translational,
+    };
+    for w in expr.lint(lint) {
+        let at =
+            SourcePos::from_offset(loc.text, string_offset(loc.text, &span, src, w.span.start));
+        warnings.push(format!(
+            "{}:{}:{}: motion `{name}`: {}",
+            loc.file, at.line, at.column, w.message
+        ));
+    }
+    DriveFunction::new(&expr, SplineTables::empty()).map_err(|e| {
+        loc.at_offset(
+            string_offset(loc.text, &span, src, e.span().map_or(0, |s| s.start)),
+            format!("motion `{name}`: {e}"),
+        )
+    })
 }
 
 fn finite(
