@@ -16,6 +16,9 @@ pub(super) struct Units {
     pub(super) as_: f64,
 }
 
+/// The " (known: ...)" tail of an unknown-name error: the names that contain or are
+/// contained in `name` (likely typos), else all of them, at most 8 so the message stays
+/// one line; empty when there are none to offer.
 pub(super) fn suggest<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> String {
     let all: Vec<&str> = candidates.collect();
     if all.is_empty() {
@@ -31,6 +34,8 @@ pub(super) fn suggest<'a>(name: &str, candidates: impl Iterator<Item = &'a str>)
     format!(" (known: {})", list.join(", "))
 }
 
+/// A 3-vector as written, rejected when any part is NaN or infinite (it would poison
+/// every pose computed from it).
 pub(super) fn finite3(
     loc: &Loc,
     v: &Spanned<[f64; 3]>,
@@ -43,6 +48,7 @@ pub(super) fn finite3(
     }
 }
 
+/// A position in the file's length unit, checked by [`finite3`] and scaled to metres.
 pub(super) fn point(
     loc: &Loc,
     v: &Spanned<[f64; 3]>,
@@ -52,6 +58,8 @@ pub(super) fn point(
     Ok(V3::from(finite3(loc, v, what)?) * u.ls)
 }
 
+/// A finite scalar above zero, or at zero too with `allow_zero` where zero is meaningful
+/// (a massless part, a solid cylinder's inner radius), times `scale` to SI.
 pub(super) fn positive(
     loc: &Loc,
     v: &Spanned<f64>,
