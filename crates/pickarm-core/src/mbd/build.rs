@@ -12,7 +12,9 @@ use super::function::MotionFunction;
 use super::mechanism::DEFAULT_END_TIME;
 use super::mechanism::{LoadedMechanism, Mechanism};
 use crate::kinematics::gripper_pose;
-use crate::model::{DisplayUnits, JointKind, Model, Shape, Visual, rotation_z_to};
+use crate::model::{
+    Body, DisplayUnits, Joint as RobotJoint, JointKind, Model, Shape, Visual, rotation_z_to,
+};
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
@@ -206,68 +208,96 @@ pub(crate) fn draft_from_model(model: &Model) -> (Draft, Vec<String>) {
         } else {
             gripper.translation
         };
-        let (from, to) = if (next - at.translation).norm() > 1e-9 {
-            (at.translation, next)
-        } else {
-            let z = at.rotation.column(2).into_owned();
-            (at.translation - z * radius, at.translation + z * radius)
-        };
-        let cylinder = Geometry::Cylinder {
-            from,
-            to,
-            radius,
-            inner_radius: 0.0,
-        };
+        let cylinder = link_cylinder(&at, next, radius);
         let body = &model.bodies()[i + 1];
-        let (mass, cm, inertia, mass_origin) = match &body.inertial {
-            Some(inertial) => {
-                let w = inertial.transformed(&jf);
-                (w.mass, w.cm, w.inertia, MassOrigin::Declared)
-            }
-            None => {
-                let mp = cylinder.mass_properties(ALUMINIUM_DENSITY);
-                (mp.mass, mp.cm, mp.inertia, MassOrigin::Default)
-            }
-        };
-        let geometry = visuals_geometry(&body.visuals, &jf, Some(&cylinder), &mut stand_ins)
-            .or(Some(cylinder));
-        draft.parts.push(Part {
-            name: if model.bodies()[i + 1].name.is_empty() {
-                format!("{}_link", joint.name())
-            } else {
-                body.name.clone()
-            },
-            mass: Some(mass),
-            cm,
-            inertia,
-            geometry,
-            mass_origin,
-        });
-        let (part, parent) = (PartId(i + 1), PartId(i));
-        let mi = MarkerId(draft.markers.len());
-        draft
-            .markers
-            .push((format!("{}_i", joint.name()), part, at));
-        draft
-            .markers
-            .push((format!("{}_j", joint.name()), parent, at));
-        let (kind, freedom) = match joint.kind() {
-            JointKind::Revolute => (JointType::Revolute, Freedom::Rotational),
-            JointKind::Prismatic => (JointType::Translational, Freedom::Translational),
-        };
-        draft.joints.push(Joint {
-            name: joint.name().to_string(),
-            kind,
-            i: mi,
-            j: MarkerId(mi.0 + 1),
-            freedom: Some(freedom),
-            limits: joint.limits(),
-        });
+        let part = body_part(body, joint.name(), &jf, cylinder, &mut stand_ins);
+        draft.parts.push(part);
+        push_chain_joint(&mut draft, joint, i, at);
     }
     draft.markers.push(("gripper".into(), PartId(n), gripper));
     // The loader already warned about the meshes it could not load.
     let warnings = Vec::new();
     (draft, warnings)
+}
+
+/// The stand-in shape of a link: a solid cylinder from its joint origin to the next
+/// one, or a short one along the joint axis when the two coincide (a zero-length
+/// cylinder has no mass).
+fn link_cylinder(at: &Pose, next: V3, radius: f64) -> Geometry {
+    let (from, to) = if (next - at.translation).norm() > 1e-9 {
+        (at.translation, next)
+    } else {
+        let z = at.rotation.column(2).into_owned();
+        (at.translation - z * radius, at.translation + z * radius)
+    };
+    Geometry::Cylinder {
+        from,
+        to,
+        radius,
+        inner_radius: 0.0,
+    }
+}
+
+/// The part of a moving body: its `<inertial>` in world coordinates at `jf` when it has
+/// one, else aluminium filling `cylinder`; shaped by its visuals, else the cylinder;
+/// named after the body, else `<joint>_link`.
+fn body_part(
+    body: &Body,
+    joint_name: &str,
+    jf: &Pose,
+    cylinder: Geometry,
+    stand_ins: &mut usize,
+) -> Part {
+    let (mass, cm, inertia, mass_origin) = match &body.inertial {
+        Some(inertial) => {
+            let w = inertial.transformed(jf);
+            (w.mass, w.cm, w.inertia, MassOrigin::Declared)
+        }
+        None => {
+            let mp = cylinder.mass_properties(ALUMINIUM_DENSITY);
+            (mp.mass, mp.cm, mp.inertia, MassOrigin::Default)
+        }
+    };
+    let geometry =
+        visuals_geometry(&body.visuals, jf, Some(&cylinder), stand_ins).or(Some(cylinder));
+    Part {
+        name: if body.name.is_empty() {
+            format!("{joint_name}_link")
+        } else {
+            body.name.clone()
+        },
+        mass: Some(mass),
+        cm,
+        inertia,
+        geometry,
+        mass_origin,
+    }
+}
+
+/// Robot joint `i` between parts `i + 1` and `i`: markers `<joint>_i` on the child and
+/// `<joint>_j` on the parent, both at `at` (so the joint starts closed), and a
+/// revolute or translational joint with the robot's limits.
+fn push_chain_joint(draft: &mut Draft, joint: &RobotJoint, i: usize, at: Pose) {
+    let (part, parent) = (PartId(i + 1), PartId(i));
+    let mi = MarkerId(draft.markers.len());
+    draft
+        .markers
+        .push((format!("{}_i", joint.name()), part, at));
+    draft
+        .markers
+        .push((format!("{}_j", joint.name()), parent, at));
+    let (kind, freedom) = match joint.kind() {
+        JointKind::Revolute => (JointType::Revolute, Freedom::Rotational),
+        JointKind::Prismatic => (JointType::Translational, Freedom::Translational),
+    };
+    draft.joints.push(Joint {
+        name: joint.name().to_string(),
+        kind,
+        i: mi,
+        j: MarkerId(mi.0 + 1),
+        freedom: Some(freedom),
+        limits: joint.limits(),
+    });
 }
 
 /// The world-coordinate shape of a body's visuals at the declared positions
