@@ -1,6 +1,8 @@
 //! Model verify, as in ADAMS: Gruebler count, true degrees of freedom from the rank of
 //! the constraint Jacobian, redundant equations, unconnected and massless parts, and
 //! whether the mechanism assembles.
+use std::fmt::Write;
+
 use super::data::{MechanismData, SolverOptions};
 use super::element::JointType;
 use super::equations::Source;
@@ -83,18 +85,8 @@ fn joints_by_name<S: serde::Serializer>(
 /// Verifies a mechanism (assembles a fresh [`MechanismData`] at t = 0).
 pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
     let moving = mech.moving_parts();
-    let removed: usize = mech
-        .joints
-        .iter()
-        .map(|j| j.kind.constraint_count())
-        .sum::<usize>()
-        + mech.motions.len();
-    let gruebler = 6 * moving as i64 - removed as i64;
-    let joints = JointType::ALL
-        .iter()
-        .map(|&t| (t, mech.joints.iter().filter(|j| j.kind == t).count()))
-        .filter(|&(_, n)| n > 0)
-        .collect();
+    let gruebler = gruebler_count(mech);
+    let joints = joints_by_type(mech);
 
     let mut data = MechanismData::new(mech);
     let assembly = assemble(mech, &mut data, &options.solver);
@@ -103,8 +95,73 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
         Err(e) => (false, Some(e.to_string())),
     };
     let dof = data.dof();
-    let redundant = data
-        .redundant_equations()
+    let redundant = redundant_equations(mech, &data);
+
+    let massless_parts: Vec<String> = mech.parts[1..]
+        .iter()
+        .filter(|p| !p.mass.is_some_and(|m| m > 0.0))
+        .map(|p| p.name.clone())
+        .collect();
+    let unconnected_parts = unconnected(mech);
+
+    let failures = verify_failures(
+        mech,
+        options,
+        assembly_error.as_deref(),
+        &unconnected_parts,
+        dof,
+        &massless_parts,
+    );
+    let mass_properties = super::mass_properties_table(mech);
+    let default_masses = mass_properties
+        .iter()
+        .any(|p| p.origin == super::MassOrigin::Default);
+    VerifyReport {
+        gravity: [mech.gravity.x, mech.gravity.y, mech.gravity.z],
+        mass_properties,
+        default_masses,
+        model: mech.name.clone(),
+        gruebler,
+        dof,
+        moving_parts: moving,
+        joints,
+        motions: mech.motions.len(),
+        redundant,
+        massless_parts,
+        unconnected_parts,
+        assembled,
+        assembly_error,
+        verified: failures.is_empty(),
+        failures,
+        warnings: Vec::new(),
+    }
+}
+
+/// Gruebler count: 6 x moving parts - joint equations - motions (Gruebler-Kutzbach in
+/// space; negative when over-constrained, which the rank-based `dof` corrects).
+fn gruebler_count(mech: &Mechanism) -> i64 {
+    let removed: usize = mech
+        .joints
+        .iter()
+        .map(|j| j.kind.constraint_count())
+        .sum::<usize>()
+        + mech.motions.len();
+    6 * mech.moving_parts() as i64 - removed as i64
+}
+
+/// Joint counts by type, in [`JointType::ALL`] order, types present only.
+fn joints_by_type(mech: &Mechanism) -> Vec<(JointType, usize)> {
+    JointType::ALL
+        .iter()
+        .map(|&t| (t, mech.joints.iter().filter(|j| j.kind == t).count()))
+        .filter(|&(_, n)| n > 0)
+        .collect()
+}
+
+/// The equations the solver dropped as redundant, named by their joint (a motion's by
+/// the joint it drives).
+fn redundant_equations(mech: &Mechanism, data: &MechanismData) -> Vec<RedundantEquation> {
+    data.redundant_equations()
         .iter()
         .map(|&k| {
             let eq = &mech.equations[k];
@@ -119,17 +176,21 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
                 },
             }
         })
-        .collect();
+        .collect()
+}
 
-    let massless_parts: Vec<String> = mech.parts[1..]
-        .iter()
-        .filter(|p| !p.mass.is_some_and(|m| m > 0.0))
-        .map(|p| p.name.clone())
-        .collect();
-    let unconnected_parts = unconnected(mech);
-
+/// What fails the verify, in report order: no assembly, parts not connected to
+/// ground, degrees of freedom left, and parts without mass when dynamics is asked for.
+fn verify_failures(
+    mech: &Mechanism,
+    options: &VerifyOptions,
+    assembly_error: Option<&str>,
+    unconnected_parts: &[String],
+    dof: usize,
+    massless_parts: &[String],
+) -> Vec<String> {
     let mut failures = Vec::new();
-    if let Some(e) = &assembly_error {
+    if let Some(e) = assembly_error {
         failures.push(format!("the model does not assemble: {e}"));
     }
     if !unconnected_parts.is_empty() {
@@ -158,29 +219,7 @@ pub fn verify(mech: &Mechanism, options: &VerifyOptions) -> VerifyReport {
             massless_parts.join(", ")
         ));
     }
-    let mass_properties = super::mass_properties_table(mech);
-    let default_masses = mass_properties
-        .iter()
-        .any(|p| p.origin == super::MassOrigin::Default);
-    VerifyReport {
-        gravity: [mech.gravity.x, mech.gravity.y, mech.gravity.z],
-        mass_properties,
-        default_masses,
-        model: mech.name.clone(),
-        gruebler,
-        dof,
-        moving_parts: moving,
-        joints,
-        motions: mech.motions.len(),
-        redundant,
-        massless_parts,
-        unconnected_parts,
-        assembled,
-        assembly_error,
-        verified: failures.is_empty(),
-        failures,
-        warnings: Vec::new(),
-    }
+    failures
 }
 
 /// Names of the moving parts with no chain of joints to ground.
@@ -210,16 +249,18 @@ impl VerifyReport {
     /// The report as text, ending with the verdict: what `pickarm verify` prints and the
     /// study report shows.
     pub fn to_text(&self) -> String {
-        let r = self;
-        use std::fmt::Write;
         let mut s = String::new();
-        let none = |v: &[String]| {
-            if v.is_empty() {
-                "none".to_string()
-            } else {
-                v.join(", ")
-            }
-        };
+        self.write_counts(&mut s);
+        self.write_redundant(&mut s);
+        self.write_checks(&mut s);
+        self.write_verdict(&mut s);
+        s
+    }
+
+    /// Parts, joints, motions, the Gruebler count worked out, and the true degrees of
+    /// freedom.
+    fn write_counts(&self, s: &mut String) {
+        let r = self;
         let joints: Vec<String> = r
             .joints
             .iter()
@@ -251,18 +292,34 @@ impl VerifyReport {
             "degrees of freedom:  {} (from the rank of the constraint Jacobian)",
             r.dof
         );
-        if r.redundant.is_empty() {
+    }
+
+    /// The redundant equations, one a line, or `none`.
+    fn write_redundant(&self, s: &mut String) {
+        if self.redundant.is_empty() {
             let _ = writeln!(s, "redundant equations: none");
         } else {
             let _ = writeln!(
                 s,
                 "redundant equations: {} (dropped, as ADAMS does):",
-                r.redundant.len()
+                self.redundant.len()
             );
-            for e in &r.redundant {
+            for e in &self.redundant {
                 let _ = writeln!(s, "  joint {}: {}", e.joint, e.equation);
             }
         }
+    }
+
+    /// Massless and unconnected parts, the assembly result and gravity.
+    fn write_checks(&self, s: &mut String) {
+        let r = self;
+        let none = |v: &[String]| {
+            if v.is_empty() {
+                "none".to_string()
+            } else {
+                v.join(", ")
+            }
+        };
         let _ = writeln!(s, "parts without mass:  {}", none(&r.massless_parts));
         let _ = writeln!(
             s,
@@ -287,18 +344,21 @@ impl VerifyReport {
                 ""
             }
         );
-        for w in &r.warnings {
+    }
+
+    /// The load warnings, then the verdict with the failures.
+    fn write_verdict(&self, s: &mut String) {
+        for w in &self.warnings {
             let _ = writeln!(s, "{w}");
         }
-        if r.verified {
+        if self.verified {
             let _ = writeln!(s, "Model verified successfully");
         } else {
             let _ = writeln!(s, "Model verification failed:");
-            for f in &r.failures {
+            for f in &self.failures {
                 let _ = writeln!(s, "  - {f}");
             }
         }
-        s
     }
 }
 
