@@ -1,14 +1,14 @@
 //! The seed paper's central claim, automated: the multibody solution of a D-H robot's
 //! mechanism against the robot's D-H forward kinematics at every step.
-use super::data::{MechanismData, get_marker_pose};
-use super::element::{Freedom, MarkerId, PartId};
+use super::data::{MechanismData, SolverOptions, get_marker_pose};
+use super::element::{Freedom, JointId, MarkerId, MotionId, PartId};
 use super::error::MbdError;
 use super::mechanism::Mechanism;
 use super::simulate::{SimulationOptions, grid};
 use super::solve::{assemble, solve_position};
 use super::stages::{solve_acceleration, solve_velocity};
 use crate::kinematics::{KinematicsData, compute_forward_kinematics, get_frame};
-use crate::model::JointKind;
+use crate::model::{JointKind, Model};
 use crate::spatial::{Pose, rotation_log};
 
 /// What [`crosscheck`] found. Lengths in m, angles in rad. Serializes as the JSON of
@@ -105,38 +105,8 @@ pub fn crosscheck(
         ));
     };
     let n = model.dof();
-    let mut links = Vec::with_capacity(n);
-    for dh in model.joints() {
-        let Some(jid) = mech.joint_id(dh.name()) else {
-            return Err(MbdError::Crosscheck(format!(
-                "the mechanism has no joint named `{}` (D-H joint)",
-                dh.name()
-            )));
-        };
-        let joint = mech.joint(jid);
-        let want = match dh.kind() {
-            JointKind::Revolute => Freedom::Rotational,
-            JointKind::Prismatic => Freedom::Translational,
-        };
-        if joint.freedom != Some(want) {
-            return Err(MbdError::Crosscheck(format!(
-                "joint `{}` is {} in the mechanism but {} in the D-H rows",
-                dh.name(),
-                joint.kind.name(),
-                dh.kind().name()
-            )));
-        }
-        links.push((jid, mech.marker(joint.i).part, mech.motion_of(jid)));
-    }
-    let link_of = |p: PartId| links.iter().position(|l| l.1 == p);
-    let markers: Vec<(MarkerId, usize)> = (0..mech.markers.len())
-        .filter_map(|k| link_of(mech.markers[k].part).map(|l| (MarkerId(k), l)))
-        .collect();
-    if markers.is_empty() {
-        return Err(MbdError::Crosscheck(
-            "no marker is fixed on a part moved by a D-H joint".into(),
-        ));
-    }
+    let links = dh_links(mech, model)?;
+    let markers = compared_markers(mech, &links)?;
 
     let (end, steps) = grid(options)?;
     let opts = &options.solver;
@@ -147,39 +117,12 @@ pub fn crosscheck(
     }
     let mut kd = KinematicsData::new(model);
     let mut q = vec![0.0; n];
-    let joint_values = |data: &MechanismData, q: &mut [f64]| {
-        for (k, &(jid, _, motion)) in links.iter().enumerate() {
-            q[k] = motion.map_or(data.disp[jid.0], |m| data.drive[m.0][0]);
-        }
-    };
-    let link_frame = |kd: &KinematicsData, l: usize| *get_frame(kd, l + 1);
 
     // Offsets at t = 0, and the axis check.
-    joint_values(&data, &mut q);
+    dh_joint_values(&links, &data, &mut q);
     compute_forward_kinematics(model, &mut kd, &q);
-    let offsets: Vec<Pose> = markers
-        .iter()
-        .map(|&(m, l)| {
-            if mech.markers[m.0].name == "gripper" && l == n - 1 {
-                // The kernel's own tool frame (exact, not re-derived from marker poses).
-                model
-                    .dh()
-                    .map_or(*model.last_from_gripper(), |t| *t.last_from_gripper())
-            } else {
-                link_frame(&kd, l)
-                    .inverse()
-                    .compose(&get_marker_pose(mech, &data, m))
-            }
-        })
-        .collect();
-    let (mut axis_offset, mut axis_angle) = (0.0f64, 0.0f64);
-    for (k, &(jid, _, _)) in links.iter().enumerate() {
-        let (z_dh, p_dh) = crate::kinematics::joint_axis(model, &kd, k);
-        let mj = get_marker_pose(mech, &data, mech.joint(jid).j);
-        let z = mj.rotation.column(2).into_owned();
-        axis_angle = axis_angle.max(z.cross(&z_dh).norm().atan2(z.dot(&z_dh)));
-        axis_offset = axis_offset.max((mj.translation - p_dh).cross(&z_dh).norm());
-    }
+    let offsets = marker_offsets(mech, model, &kd, &data, &markers);
+    let (axis_offset, axis_angle) = axis_errors(mech, model, &kd, &data, &links);
 
     let mut report = CrosscheckReport {
         model: mech.name.clone(),
@@ -204,39 +147,170 @@ pub fn crosscheck(
             end * k as f64 / steps as f64
         };
         if k > 0 {
-            // Over a coarse step the drives are followed in pieces (as the run's
-            // violation check does), so Newton stays on the branch it started on.
-            let pieces = super::violations::substeps(mech, last, t);
-            for j in 1..pieces {
-                let tj = last + (t - last) * j as f64 / pieces as f64;
-                solve_position(mech, &mut data, tj, opts)?;
-                solve_velocity(mech, &mut data)?;
-                solve_acceleration(mech, &mut data)?;
-            }
-            solve_position(mech, &mut data, t, opts)?;
+            step_to(mech, &mut data, last, t, opts)?;
         }
         last = t;
         // Velocities and accelerations only feed the next step's predictor.
         solve_velocity(mech, &mut data)?;
         solve_acceleration(mech, &mut data)?;
-        joint_values(&data, &mut q);
+        dh_joint_values(&links, &data, &mut q);
         compute_forward_kinematics(model, &mut kd, &q);
-        for (&(m, l), off) in markers.iter().zip(&offsets) {
-            let dh = link_frame(&kd, l).compose(off);
-            let mb = get_marker_pose(mech, &data, m);
-            let dp = (dh.translation - mb.translation).norm();
-            let dr = rotation_log(&(dh.rotation.transpose() * mb.rotation)).norm();
-            if dp > report.max_position_error {
-                report.max_position_error = dp;
-                report.max_position_at = (t, mech.markers[m.0].name.clone());
-            }
-            if dr > report.max_orientation_error {
-                report.max_orientation_error = dr;
-                report.max_orientation_at = (t, mech.markers[m.0].name.clone());
-            }
-        }
+        compare_markers(&mut report, mech, &kd, &data, &markers, &offsets, t);
     }
     Ok(report)
+}
+
+/// A D-H joint's mechanism joint, the part it moves (the D-H link) and its motion.
+type Link = (JointId, PartId, Option<MotionId>);
+
+/// The mechanism joint of each D-H joint, by name, which must move the same freedom
+/// (else the two models are not the same robot and comparing them means nothing).
+fn dh_links(mech: &Mechanism, model: &Model) -> Result<Vec<Link>, MbdError> {
+    let mut links = Vec::with_capacity(model.dof());
+    for dh in model.joints() {
+        let Some(jid) = mech.joint_id(dh.name()) else {
+            return Err(MbdError::Crosscheck(format!(
+                "the mechanism has no joint named `{}` (D-H joint)",
+                dh.name()
+            )));
+        };
+        let joint = mech.joint(jid);
+        let want = match dh.kind() {
+            JointKind::Revolute => Freedom::Rotational,
+            JointKind::Prismatic => Freedom::Translational,
+        };
+        if joint.freedom != Some(want) {
+            return Err(MbdError::Crosscheck(format!(
+                "joint `{}` is {} in the mechanism but {} in the D-H rows",
+                dh.name(),
+                joint.kind.name(),
+                dh.kind().name()
+            )));
+        }
+        links.push((jid, mech.marker(joint.i).part, mech.motion_of(jid)));
+    }
+    Ok(links)
+}
+
+/// Every marker on a part moved by a D-H joint, with the index of its link.
+fn compared_markers(mech: &Mechanism, links: &[Link]) -> Result<Vec<(MarkerId, usize)>, MbdError> {
+    let link_of = |p: PartId| links.iter().position(|l| l.1 == p);
+    let markers: Vec<(MarkerId, usize)> = (0..mech.markers.len())
+        .filter_map(|k| link_of(mech.markers[k].part).map(|l| (MarkerId(k), l)))
+        .collect();
+    if markers.is_empty() {
+        return Err(MbdError::Crosscheck(
+            "no marker is fixed on a part moved by a D-H joint".into(),
+        ));
+    }
+    Ok(markers)
+}
+
+/// The D-H joint values of the mechanism state: a driven joint's prescribed
+/// displacement, else its measured one.
+fn dh_joint_values(links: &[Link], data: &MechanismData, q: &mut [f64]) {
+    for (k, &(jid, _, motion)) in links.iter().enumerate() {
+        q[k] = motion.map_or(data.disp[jid.0], |m| data.drive[m.0][0]);
+    }
+}
+
+/// D-H frame of link `l` (frame 0 is the base).
+fn link_frame(kd: &KinematicsData, l: usize) -> Pose {
+    *get_frame(kd, l + 1)
+}
+
+/// Each compared marker's pose in its D-H link frame at t = 0, held fixed over the run.
+fn marker_offsets(
+    mech: &Mechanism,
+    model: &Model,
+    kd: &KinematicsData,
+    data: &MechanismData,
+    markers: &[(MarkerId, usize)],
+) -> Vec<Pose> {
+    let n = model.dof();
+    markers
+        .iter()
+        .map(|&(m, l)| {
+            if mech.markers[m.0].name == "gripper" && l == n - 1 {
+                // The kernel's own tool frame (exact, not re-derived from marker poses).
+                model
+                    .dh()
+                    .map_or(*model.last_from_gripper(), |t| *t.last_from_gripper())
+            } else {
+                link_frame(kd, l)
+                    .inverse()
+                    .compose(&get_marker_pose(mech, data, m))
+            }
+        })
+        .collect()
+}
+
+/// Largest distance of a joint's marker j origin from the D-H axis and largest angle
+/// between its z_j and the axis, at assembly.
+fn axis_errors(
+    mech: &Mechanism,
+    model: &Model,
+    kd: &KinematicsData,
+    data: &MechanismData,
+    links: &[Link],
+) -> (f64, f64) {
+    let (mut axis_offset, mut axis_angle) = (0.0f64, 0.0f64);
+    for (k, &(jid, _, _)) in links.iter().enumerate() {
+        let (z_dh, p_dh) = crate::kinematics::joint_axis(model, kd, k);
+        let mj = get_marker_pose(mech, data, mech.joint(jid).j);
+        let z = mj.rotation.column(2).into_owned();
+        axis_angle = axis_angle.max(z.cross(&z_dh).norm().atan2(z.dot(&z_dh)));
+        axis_offset = axis_offset.max((mj.translation - p_dh).cross(&z_dh).norm());
+    }
+    (axis_offset, axis_angle)
+}
+
+/// Moves the solution from `last` to `t`. Over a coarse step the drives are followed in
+/// pieces (as the run's violation check does), so Newton stays on the branch it
+/// started on.
+fn step_to(
+    mech: &Mechanism,
+    data: &mut MechanismData,
+    last: f64,
+    t: f64,
+    opts: &SolverOptions,
+) -> Result<(), MbdError> {
+    let pieces = super::violations::substeps(mech, last, t);
+    for j in 1..pieces {
+        let tj = last + (t - last) * j as f64 / pieces as f64;
+        solve_position(mech, data, tj, opts)?;
+        solve_velocity(mech, data)?;
+        solve_acceleration(mech, data)?;
+    }
+    solve_position(mech, data, t, opts)?;
+    Ok(())
+}
+
+/// Each compared marker's multibody pose against its D-H pose at `t`, keeping the
+/// largest position and orientation differences (the first marker reaching them).
+fn compare_markers(
+    report: &mut CrosscheckReport,
+    mech: &Mechanism,
+    kd: &KinematicsData,
+    data: &MechanismData,
+    markers: &[(MarkerId, usize)],
+    offsets: &[Pose],
+    t: f64,
+) {
+    for (&(m, l), off) in markers.iter().zip(offsets) {
+        let dh = link_frame(kd, l).compose(off);
+        let mb = get_marker_pose(mech, data, m);
+        let dp = (dh.translation - mb.translation).norm();
+        let dr = rotation_log(&(dh.rotation.transpose() * mb.rotation)).norm();
+        if dp > report.max_position_error {
+            report.max_position_error = dp;
+            report.max_position_at = (t, mech.markers[m.0].name.clone());
+        }
+        if dr > report.max_orientation_error {
+            report.max_orientation_error = dr;
+            report.max_orientation_at = (t, mech.markers[m.0].name.clone());
+        }
+    }
 }
 
 #[cfg(test)]
