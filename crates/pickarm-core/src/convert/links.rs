@@ -54,37 +54,8 @@ pub(crate) fn export_links(
     let parts = chain_parts(model, mech).expect("a generated mechanism follows the chain");
     let zero = model.zero_configuration();
     let frames = model.joint_frames(&zero);
-    let mut warnings = Vec::new();
-    // The tip link keeps its name (it is what `--tip` names); a body of the same name
-    // (a URDF tip link with its own inertial, merged into the last body) is suffixed.
-    let mut used = std::collections::HashSet::from([model.tip_link().to_string()]);
-    let mut unique = |name: &str| {
-        let mut n = name.to_string();
-        let mut k = 2;
-        while !used.insert(n.clone()) {
-            n = format!("{name}_{k}");
-            k += 1;
-        }
-        n
-    };
-    let mut links = vec![ExportLink {
-        name: unique(model.base_link()),
-        parent: None,
-        attachment: Attachment::Root,
-        frame: Pose::IDENTITY,
-        inertial: None,
-        visuals: model.bodies()[0].visuals.clone(),
-        collisions: model.bodies()[0].collisions.clone(),
-        part: Some(PartId::GROUND),
-        mass_origin: None,
-    }];
-    if let Some(g) = mech
-        .part(PartId::GROUND)
-        .geometry()
-        .filter(|_| links[0].visuals.is_empty())
-    {
-        links[0].visuals = shapes_in(g, &Pose::IDENTITY);
-    }
+    let mut names = LinkNames::new(model);
+    let mut links = vec![root_link(model, mech, &mut names)];
     for (k, &p) in parts.iter().enumerate() {
         let frame = frames[k];
         let body = &model.bodies()[k + 1];
@@ -93,13 +64,78 @@ pub(crate) fn export_links(
             p,
             frame,
             k,
-            unique(&part_name(mech, p, body)),
+            names.unique(&part_name(mech, p, body)),
             Some(body),
         ));
     }
-    // Parts not moved by a chain joint: on fixed joints to ground or to a chain part.
+    let placed = add_fixed_part_links(mech, &parts, &mut links, &mut names);
+    let warnings = unplaced_part_warnings(mech, &placed);
+    let last = hang_chain_links(&mut links);
+    links.push(gripper_link(model, &zero, last));
+    (links, warnings)
+}
+
+/// Link names made unique in the order links are added. The tip link keeps its name
+/// (it is what `--tip` names); a body of the same name (a URDF tip link with its own
+/// inertial, merged into the last body) is suffixed.
+struct LinkNames {
+    used: std::collections::HashSet<String>,
+}
+
+impl LinkNames {
+    fn new(model: &Model) -> Self {
+        Self {
+            used: std::collections::HashSet::from([model.tip_link().to_string()]),
+        }
+    }
+
+    /// `name`, or `name_2`, `name_3`, ... when it is taken.
+    fn unique(&mut self, name: &str) -> String {
+        let mut n = name.to_string();
+        let mut k = 2;
+        while !self.used.insert(n.clone()) {
+            n = format!("{name}_{k}");
+            k += 1;
+        }
+        n
+    }
+}
+
+/// The root link: the base link's shapes, or the ground part's geometry when the base
+/// has none.
+fn root_link(model: &Model, mech: &Mechanism, names: &mut LinkNames) -> ExportLink {
+    let mut root = ExportLink {
+        name: names.unique(model.base_link()),
+        parent: None,
+        attachment: Attachment::Root,
+        frame: Pose::IDENTITY,
+        inertial: None,
+        visuals: model.bodies()[0].visuals.clone(),
+        collisions: model.bodies()[0].collisions.clone(),
+        part: Some(PartId::GROUND),
+        mass_origin: None,
+    };
+    if let Some(g) = mech
+        .part(PartId::GROUND)
+        .geometry()
+        .filter(|_| root.visuals.is_empty())
+    {
+        root.visuals = shapes_in(g, &Pose::IDENTITY);
+    }
+    root
+}
+
+/// Parts not moved by a chain joint: on fixed joints to ground or to a chain part,
+/// added until no more can be placed. Returns the placed parts (ground and `chain`
+/// included).
+fn add_fixed_part_links(
+    mech: &Mechanism,
+    chain: &[PartId],
+    links: &mut Vec<ExportLink>,
+    names: &mut LinkNames,
+) -> Vec<PartId> {
     let mut placed: Vec<PartId> = std::iter::once(PartId::GROUND)
-        .chain(parts.iter().copied())
+        .chain(chain.iter().copied())
         .collect();
     let mut progress = true;
     while progress {
@@ -120,7 +156,7 @@ pub(crate) fn export_links(
                 .position(|l| l.part == Some(onto))
                 .expect("placed part has a link");
             let frame = links[parent].frame;
-            let name = unique(mech.part(new).name());
+            let name = names.unique(mech.part(new).name());
             let mut link = part_link(mech, new, frame, 0, name, None);
             link.parent = Some(parent);
             link.attachment = Attachment::Fixed;
@@ -129,6 +165,12 @@ pub(crate) fn export_links(
             progress = true;
         }
     }
+    placed
+}
+
+/// A warning per part of `mech` (ground aside) that is not in `placed`.
+fn unplaced_part_warnings(mech: &Mechanism, placed: &[PartId]) -> Vec<String> {
+    let mut warnings = Vec::new();
     for (k, p) in mech.parts().iter().enumerate().skip(1) {
         if !placed.contains(&PartId(k)) {
             warnings.push(format!(
@@ -137,27 +179,35 @@ pub(crate) fn export_links(
             ));
         }
     }
-    // Chain links hang from the previous chain link (the first from the root).
+    warnings
+}
+
+/// Hangs each chain link from the previous chain link (the first from the root).
+/// Returns the index of the last chain link.
+fn hang_chain_links(links: &mut [ExportLink]) -> usize {
     let chain_index: Vec<usize> = (0..links.len())
         .filter(|&i| matches!(links[i].attachment, Attachment::Chain(_)))
         .collect();
     for (k, &i) in chain_index.iter().enumerate() {
         links[i].parent = Some(if k == 0 { 0 } else { chain_index[k - 1] });
     }
-    let gripper = crate::kinematics::gripper_pose(model, &zero);
-    let last = *chain_index.last().expect("a model has a joint");
-    links.push(ExportLink {
+    *chain_index.last().expect("a model has a joint")
+}
+
+/// The gripper frame at configuration `zero` as a massless, shapeless link fixed to
+/// chain link `last`, under the tip link's name.
+fn gripper_link(model: &Model, zero: &[f64], last: usize) -> ExportLink {
+    ExportLink {
         name: model.tip_link().to_string(),
         parent: Some(last),
         attachment: Attachment::Fixed,
-        frame: gripper,
+        frame: crate::kinematics::gripper_pose(model, zero),
         inertial: None,
         visuals: Vec::new(),
         collisions: Vec::new(),
         part: None,
         mass_origin: None,
-    });
-    (links, warnings)
+    }
 }
 
 fn part_name(mech: &Mechanism, p: PartId, body: &crate::model::Body) -> String {

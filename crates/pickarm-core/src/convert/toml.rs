@@ -4,12 +4,12 @@
 //! table in the paper's form.
 use std::fmt::Write;
 
-use super::links::{Attachment, axis_frame, export_links};
+use super::links::{Attachment, ExportLink, axis_frame, export_links};
 use super::urdf::shortest_within;
 use crate::mbd::{MassOrigin, Mechanism};
 use crate::model::{
-    AngleUnit, Convention, DhConversionError, JointKind, LengthUnit, Model, ModelFormat,
-    dh_from_chain,
+    AngleUnit, Convention, DhConversionError, DhRow, DhTable, Joint, JointKind, LengthUnit, Model,
+    ModelFormat, dh_from_chain,
 };
 use crate::spatial::{Pose, rpy_from_rotation};
 
@@ -93,6 +93,18 @@ fn comment(s: &str) -> String {
         .collect()
 }
 
+/// The file's units: `ls` length units and `asc` angle units per SI unit, `lsym` the
+/// length unit's symbol.
+#[derive(Clone, Copy)]
+struct FileUnits {
+    ls: f64,
+    asc: f64,
+    lsym: &'static str,
+}
+
+/// The angle unit's symbol in the comment table (angles are always written in degrees).
+const ANGLE_SYMBOL: &str = "°";
+
 /// The model file text (D-H rows of `convention`) of `model`. Lengths are written in the
 /// model's length unit (metres for URDF), angles in degrees. `mech` supplies the parts
 /// as for [`model_to_urdf`](super::model_to_urdf). Errors when the chain has no accurate
@@ -114,9 +126,32 @@ pub fn model_to_toml(
         ModelFormat::Toml => model.display_units().length,
     };
     let angle = AngleUnit::Degree;
-    let (ls, asc) = (length.from_si(), angle.from_si());
-    let (lsym, asym) = (length.symbol(), "°");
+    let units = FileUnits {
+        ls: length.from_si(),
+        asc: angle.from_si(),
+        lsym: length.symbol(),
+    };
     let mut out = String::new();
+    write_header_comment(&mut out, model, &c.table, convention, units);
+    write_robot_table(&mut out, model, &c.table, convention, units);
+    for (j, r) in model.joints().iter().zip(c.table.rows()) {
+        write_robot_link(&mut out, j, r, units);
+    }
+    let warnings = write_mechanism(&mut out, model, mech, units.ls, units.asc);
+    Ok((out, warnings))
+}
+
+/// The comment block at the top: where the rows came from, the table in the paper's
+/// form (joint variables and ranges in the table's units) and the common-normal choice.
+fn write_header_comment(
+    out: &mut String,
+    model: &Model,
+    table: &DhTable,
+    convention: Convention,
+    units: FileUnits,
+) {
+    let FileUnits { ls, asc, lsym } = units;
+    let asym = ANGLE_SYMBOL;
     let source = match model.format() {
         ModelFormat::Urdf => format!(
             "the URDF chain {} -> {} of `{}`",
@@ -138,7 +173,7 @@ pub fn model_to_toml(
         "# | i | joint | theta | alpha | a [{lsym}] | d [{lsym}] | range |"
     );
     let _ = writeln!(out, "# |---|---|---|---|---|---|---|");
-    for (i, (j, r)) in model.joints().iter().zip(c.table.rows()).enumerate() {
+    for (i, (j, r)) in model.joints().iter().zip(table.rows()).enumerate() {
         let range = if j.is_unlimited() {
             "unlimited".to_string()
         } else {
@@ -178,6 +213,18 @@ pub fn model_to_toml(
          # frame 0 on the first axis under the base origin with x_0 = x_1; the last frame is the last\n\
          # joint's own, the tool transform carries the rest. FK of these rows equals the source's."
     );
+}
+
+/// The name, `[units]` and the `[robot]` table's own keys (convention, base and tool
+/// frames, and the chain's end links where they are not the defaults).
+fn write_robot_table(
+    out: &mut String,
+    model: &Model,
+    table: &DhTable,
+    convention: Convention,
+    units: FileUnits,
+) {
+    let FileUnits { ls, asc, lsym } = units;
     let _ = writeln!(out, "name = {}", quote(model.name()));
     let _ = writeln!(out);
     let _ = writeln!(out, "[units]");
@@ -186,59 +233,57 @@ pub fn model_to_toml(
     let _ = writeln!(out);
     let _ = writeln!(out, "[robot]");
     let _ = writeln!(out, "convention = {}", quote(convention.name()));
-    let _ = writeln!(out, "base = {}", frame(c.table.world_from_base(), ls, asc));
-    let _ = writeln!(
-        out,
-        "tool = {}",
-        frame(c.table.last_from_gripper(), ls, asc)
-    );
+    let _ = writeln!(out, "base = {}", frame(table.world_from_base(), ls, asc));
+    let _ = writeln!(out, "tool = {}", frame(table.last_from_gripper(), ls, asc));
     if model.base_link() != "base" {
         let _ = writeln!(out, "base_link = {}", quote(model.base_link()));
     }
     if model.tip_link() != "gripper" {
         let _ = writeln!(out, "tip_link = {}", quote(model.tip_link()));
     }
-    for (j, r) in model.joints().iter().zip(c.table.rows()) {
-        let vs = match j.kind() {
-            JointKind::Revolute => asc,
-            JointKind::Prismatic => ls,
-        };
-        let _ = writeln!(out);
-        let _ = writeln!(out, "[[robot.links]]");
-        let _ = writeln!(out, "name = {}", quote(j.name()));
-        let _ = writeln!(out, "type = {}", quote(j.kind().name()));
-        let _ = writeln!(out, "a = {}", num_in(r.a(), ls));
-        let _ = writeln!(out, "alpha = {}", num_in(r.alpha(), asc));
-        let _ = writeln!(out, "d = {}", num_in(r.d(), ls));
-        let _ = writeln!(out, "theta = {}", num_in(r.theta(), asc));
-        let [lo, hi] = j.limits();
-        if lo.is_finite() || hi.is_finite() {
-            let f = |x: f64| {
-                if x.is_finite() {
-                    num_copied(x, vs)
-                } else if x > 0.0 {
-                    "inf".into()
-                } else {
-                    "-inf".into()
-                }
-            };
-            let _ = writeln!(out, "limits = [{}, {}]", f(lo), f(hi));
-        }
-        for (key, v) in [
-            ("max_velocity", j.max_velocity()),
-            ("max_acceleration", j.max_acceleration()),
-            ("max_jerk", j.max_jerk()),
-        ] {
-            if let Some(v) = v {
-                let _ = writeln!(out, "{key} = {}", num_copied(v, vs));
+}
+
+/// One `[[robot.links]]` entry: joint `j`'s row `r`, its limits (infinite ends as
+/// `inf`) and rate limits in the joint's unit, and its effort limit as it is.
+fn write_robot_link(out: &mut String, j: &Joint, r: &DhRow, units: FileUnits) {
+    let FileUnits { ls, asc, .. } = units;
+    let vs = match j.kind() {
+        JointKind::Revolute => asc,
+        JointKind::Prismatic => ls,
+    };
+    let _ = writeln!(out);
+    let _ = writeln!(out, "[[robot.links]]");
+    let _ = writeln!(out, "name = {}", quote(j.name()));
+    let _ = writeln!(out, "type = {}", quote(j.kind().name()));
+    let _ = writeln!(out, "a = {}", num_in(r.a(), ls));
+    let _ = writeln!(out, "alpha = {}", num_in(r.alpha(), asc));
+    let _ = writeln!(out, "d = {}", num_in(r.d(), ls));
+    let _ = writeln!(out, "theta = {}", num_in(r.theta(), asc));
+    let [lo, hi] = j.limits();
+    if lo.is_finite() || hi.is_finite() {
+        let f = |x: f64| {
+            if x.is_finite() {
+                num_copied(x, vs)
+            } else if x > 0.0 {
+                "inf".into()
+            } else {
+                "-inf".into()
             }
-        }
-        if let Some(e) = j.max_effort() {
-            let _ = writeln!(out, "max_effort = {}", num(e));
+        };
+        let _ = writeln!(out, "limits = [{}, {}]", f(lo), f(hi));
+    }
+    for (key, v) in [
+        ("max_velocity", j.max_velocity()),
+        ("max_acceleration", j.max_acceleration()),
+        ("max_jerk", j.max_jerk()),
+    ] {
+        if let Some(v) = v {
+            let _ = writeln!(out, "{key} = {}", num_copied(v, vs));
         }
     }
-    let warnings = write_mechanism(&mut out, model, mech, ls, asc);
-    Ok((out, warnings))
+    if let Some(e) = j.max_effort() {
+        let _ = writeln!(out, "max_effort = {}", num(e));
+    }
 }
 
 /// `[mechanism]`: the parts (declared mass properties), the joint markers (z along the
@@ -266,14 +311,36 @@ fn write_mechanism(
         if ls > 1.0 { "mm" } else { "m" }
     );
     let _ = writeln!(out, "[mechanism]");
-    let point = |v: nalgebra::Vector3<f64>| {
-        format!(
-            "[{}, {}, {}]",
-            num_in(v.x, ls),
-            num_in(v.y, ls),
-            num_in(v.z, ls)
-        )
-    };
+    write_parts(out, &links, ls);
+    let (markers, joints) = joint_markers_and_joints(model, &links, ls, asc);
+    out.push_str(&markers);
+    let last = links.len() - 1;
+    let tip_parent = links[last].parent.expect("the gripper link has a parent");
+    out.push_str(&marker(
+        "gripper",
+        &part_of(&links, tip_parent),
+        &links[last].frame,
+        ls,
+        asc,
+    ));
+    out.push_str(&joints);
+    let _ = writeln!(out, "\n[simulation]\noutputs = [\"gripper\"]");
+    warnings
+}
+
+/// A point in the file's length unit (`ls` per metre).
+fn point(v: nalgebra::Vector3<f64>, ls: f64) -> String {
+    format!(
+        "[{}, {}, {}]",
+        num_in(v.x, ls),
+        num_in(v.y, ls),
+        num_in(v.z, ls)
+    )
+}
+
+/// A `[[mechanism.parts]]` entry per link with a part (the root aside): its mass,
+/// centre of mass and inertia in world axes at the zero configuration.
+fn write_parts(out: &mut String, links: &[ExportLink], ls: f64) {
     for l in links.iter().skip(1).filter(|l| l.part.is_some()) {
         let _ = writeln!(out);
         let _ = writeln!(out, "[[mechanism.parts]]");
@@ -288,7 +355,7 @@ fn write_mechanism(
         let w = i.transformed(&l.frame);
         let t = w.inertia * (ls * ls);
         let _ = writeln!(out, "mass = {}", num(w.mass));
-        let _ = writeln!(out, "cm = {}", point(w.cm));
+        let _ = writeln!(out, "cm = {}", point(w.cm, ls));
         let _ = writeln!(
             out,
             "inertia = [{}, {}, {}, {}, {}, {}]",
@@ -300,65 +367,71 @@ fn write_mechanism(
             num(t[(1, 2)])
         );
     }
-    let part_of = |k: usize| -> String {
-        if k == 0 || links[k].part.is_none() {
-            "ground".into()
-        } else {
-            links[k].name.clone()
-        }
-    };
-    let marker = |name: &str, part: &str, pose: &Pose| {
-        let r = rpy_from_rotation(&pose.rotation);
-        format!(
-            "\n[[mechanism.markers]]\nname = {}\npart = {}\nposition = {}\nrpy = [{}, {}, {}]\n",
-            quote(name),
-            quote(part),
-            point(pose.translation),
-            num_in(r[0], asc),
-            num_in(r[1], asc),
-            num_in(r[2], asc)
-        )
-    };
+}
+
+/// The part link `k` stands for: `ground` for the root and for links without a part.
+fn part_of(links: &[ExportLink], k: usize) -> String {
+    if k == 0 || links[k].part.is_none() {
+        "ground".into()
+    } else {
+        links[k].name.clone()
+    }
+}
+
+/// A `[[mechanism.markers]]` entry.
+fn marker(name: &str, part: &str, pose: &Pose, ls: f64, asc: f64) -> String {
+    let r = rpy_from_rotation(&pose.rotation);
+    format!(
+        "\n[[mechanism.markers]]\nname = {}\npart = {}\nposition = {}\nrpy = [{}, {}, {}]\n",
+        quote(name),
+        quote(part),
+        point(pose.translation, ls),
+        num_in(r[0], asc),
+        num_in(r[1], asc),
+        num_in(r[2], asc)
+    )
+}
+
+/// A `[[mechanism.joints]]` entry of type `kind` between markers `{name}_i` and
+/// `{name}_j`.
+fn joint_entry(name: &str, kind: &str) -> String {
+    format!(
+        "\n[[mechanism.joints]]\nname = {}\ntype = \"{kind}\"\ni = {}\nj = {}\n",
+        quote(name),
+        quote(&format!("{name}_i")),
+        quote(&format!("{name}_j"))
+    )
+}
+
+/// The markers (`_i` on the link's part, `_j` on its parent's) and the joints of the
+/// chain joints and of the parts on fixed joints, as two texts: markers first in the
+/// file, joints after the gripper marker.
+fn joint_markers_and_joints(
+    model: &Model,
+    links: &[ExportLink],
+    ls: f64,
+    asc: f64,
+) -> (String, String) {
+    let mut markers = String::new();
     let mut joints = String::new();
     for (idx, l) in links.iter().enumerate() {
         let Some(parent) = l.parent else { continue };
-        match l.attachment {
+        let (name, kind, frame) = match l.attachment {
             Attachment::Chain(k) => {
-                let f = axis_frame(model, k);
                 let j = &model.joints()[k];
-                out.push_str(&marker(&format!("{}_i", j.name()), &part_of(idx), &f));
-                out.push_str(&marker(&format!("{}_j", j.name()), &part_of(parent), &f));
                 let kind = match j.kind() {
                     JointKind::Revolute => "revolute",
                     JointKind::Prismatic => "translational",
                 };
-                let _ = write!(
-                    joints,
-                    "\n[[mechanism.joints]]\nname = {}\ntype = \"{kind}\"\ni = {}\nj = {}\n",
-                    quote(j.name()),
-                    quote(&format!("{}_i", j.name())),
-                    quote(&format!("{}_j", j.name()))
-                );
+                (j.name().to_string(), kind, axis_frame(model, k))
             }
-            Attachment::Fixed if l.part.is_some() => {
-                let name = format!("{}_fix", l.name);
-                out.push_str(&marker(&format!("{name}_i"), &part_of(idx), &l.frame));
-                out.push_str(&marker(&format!("{name}_j"), &part_of(parent), &l.frame));
-                let _ = write!(
-                    joints,
-                    "\n[[mechanism.joints]]\nname = {}\ntype = \"fixed\"\ni = {}\nj = {}\n",
-                    quote(&name),
-                    quote(&format!("{name}_i")),
-                    quote(&format!("{name}_j"))
-                );
-            }
-            _ => {}
-        }
+            Attachment::Fixed if l.part.is_some() => (format!("{}_fix", l.name), "fixed", l.frame),
+            _ => continue,
+        };
+        let (on_link, on_parent) = (part_of(links, idx), part_of(links, parent));
+        markers.push_str(&marker(&format!("{name}_i"), &on_link, &frame, ls, asc));
+        markers.push_str(&marker(&format!("{name}_j"), &on_parent, &frame, ls, asc));
+        joints.push_str(&joint_entry(&name, kind));
     }
-    let last = links.len() - 1;
-    let tip_parent = links[last].parent.expect("the gripper link has a parent");
-    out.push_str(&marker("gripper", &part_of(tip_parent), &links[last].frame));
-    out.push_str(&joints);
-    let _ = writeln!(out, "\n[simulation]\noutputs = [\"gripper\"]");
-    warnings
+    (markers, joints)
 }

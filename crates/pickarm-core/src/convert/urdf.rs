@@ -156,79 +156,9 @@ pub fn model_to_urdf(model: &Model, mech: Option<&Mechanism>) -> UrdfExport {
     for l in &links {
         let Some(parent) = l.parent else { continue };
         let p = &links[parent];
-        let placement = p.frame.inverse().compose(&l.frame);
         match l.attachment {
-            Attachment::Chain(k) => {
-                let j = &model.joints()[k];
-                if l.mass_origin == Some(crate::mbd::MassOrigin::Default) {
-                    let _ = writeln!(
-                        out,
-                        "  <!-- `{}`: made-up mass properties (aluminium cylinder) -->",
-                        xml_escape(&l.name)
-                    );
-                }
-                let unlimited = j.is_unlimited();
-                let kind = match (j.kind(), unlimited) {
-                    (JointKind::Revolute, true) => "continuous",
-                    (JointKind::Revolute, false) => "revolute",
-                    (JointKind::Prismatic, _) => "prismatic",
-                };
-                let a = j.axis();
-                let _ = writeln!(
-                    out,
-                    r#"  <joint name="{}" type="{kind}">"#,
-                    xml_escape(j.name())
-                );
-                let _ = writeln!(out, r#"    <parent link="{}"/>"#, xml_escape(&p.name));
-                let _ = writeln!(out, r#"    <child link="{}"/>"#, xml_escape(&l.name));
-                // The link frame is the joint frame; the joint axis is in it.
-                let _ = writeln!(out, "    {}", origin(&placement));
-                let _ = writeln!(out, r#"    <axis xyz="{}"/>"#, v3([a.x, a.y, a.z]));
-                let [lo, hi] = j.limits();
-                let (lo, hi) = if j.kind() == JointKind::Prismatic {
-                    (lo.max(-UNLIMITED_PRISMATIC), hi.min(UNLIMITED_PRISMATIC))
-                } else {
-                    (lo, hi)
-                };
-                let effort = num_copied(j.max_effort().unwrap_or(0.0));
-                let velocity = num_copied(j.max_velocity().unwrap_or(0.0));
-                if kind == "continuous" {
-                    let _ = writeln!(
-                        out,
-                        r#"    <limit effort="{effort}" velocity="{velocity}"/>"#
-                    );
-                } else {
-                    let _ = writeln!(
-                        out,
-                        r#"    <limit lower="{}" upper="{}" effort="{effort}" velocity="{velocity}"/>"#,
-                        num_copied(lo),
-                        num_copied(hi)
-                    );
-                }
-                let _ = writeln!(out, "  </joint>");
-            }
-            Attachment::Fixed => {
-                if l.mass_origin == Some(crate::mbd::MassOrigin::Default) {
-                    let _ = writeln!(
-                        out,
-                        "  <!-- `{}`: made-up mass properties (aluminium cylinder) -->",
-                        xml_escape(&l.name)
-                    );
-                }
-                let mut name = format!("{}_fixed", l.name);
-                while !joint_names.insert(name.clone()) {
-                    name.push('_');
-                }
-                let _ = writeln!(
-                    out,
-                    r#"  <joint name="{}" type="fixed">"#,
-                    xml_escape(&name)
-                );
-                let _ = writeln!(out, r#"    <parent link="{}"/>"#, xml_escape(&p.name));
-                let _ = writeln!(out, r#"    <child link="{}"/>"#, xml_escape(&l.name));
-                let _ = writeln!(out, "    {}", origin(&placement));
-                let _ = writeln!(out, "  </joint>");
-            }
+            Attachment::Chain(k) => write_chain_joint(&mut out, model, k, p, l),
+            Attachment::Fixed => write_fixed_joint(&mut out, &mut joint_names, p, l),
             Attachment::Root => {}
         }
     }
@@ -238,6 +168,90 @@ pub fn model_to_urdf(model: &Model, mech: Option<&Mechanism>) -> UrdfExport {
         tip_link: links.last().expect("the gripper link").name.clone(),
         warnings,
     }
+}
+
+/// A comment before the joint of a link whose mass properties pickarm made up.
+fn write_made_up_mass_note(out: &mut String, l: &ExportLink) {
+    if l.mass_origin == Some(crate::mbd::MassOrigin::Default) {
+        let _ = writeln!(
+            out,
+            "  <!-- `{}`: made-up mass properties (aluminium cylinder) -->",
+            xml_escape(&l.name)
+        );
+    }
+}
+
+/// The `<joint>` of chain joint `k` between link `l` and its parent `p`: `continuous`
+/// for an unlimited revolute joint, prismatic limits clamped to
+/// [`UNLIMITED_PRISMATIC`], missing effort and velocity limits written as 0.
+fn write_chain_joint(out: &mut String, model: &Model, k: usize, p: &ExportLink, l: &ExportLink) {
+    let placement = p.frame.inverse().compose(&l.frame);
+    let j = &model.joints()[k];
+    write_made_up_mass_note(out, l);
+    let unlimited = j.is_unlimited();
+    let kind = match (j.kind(), unlimited) {
+        (JointKind::Revolute, true) => "continuous",
+        (JointKind::Revolute, false) => "revolute",
+        (JointKind::Prismatic, _) => "prismatic",
+    };
+    let a = j.axis();
+    let _ = writeln!(
+        out,
+        r#"  <joint name="{}" type="{kind}">"#,
+        xml_escape(j.name())
+    );
+    let _ = writeln!(out, r#"    <parent link="{}"/>"#, xml_escape(&p.name));
+    let _ = writeln!(out, r#"    <child link="{}"/>"#, xml_escape(&l.name));
+    // The link frame is the joint frame; the joint axis is in it.
+    let _ = writeln!(out, "    {}", origin(&placement));
+    let _ = writeln!(out, r#"    <axis xyz="{}"/>"#, v3([a.x, a.y, a.z]));
+    let [lo, hi] = j.limits();
+    let (lo, hi) = if j.kind() == JointKind::Prismatic {
+        (lo.max(-UNLIMITED_PRISMATIC), hi.min(UNLIMITED_PRISMATIC))
+    } else {
+        (lo, hi)
+    };
+    let effort = num_copied(j.max_effort().unwrap_or(0.0));
+    let velocity = num_copied(j.max_velocity().unwrap_or(0.0));
+    if kind == "continuous" {
+        let _ = writeln!(
+            out,
+            r#"    <limit effort="{effort}" velocity="{velocity}"/>"#
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            r#"    <limit lower="{}" upper="{}" effort="{effort}" velocity="{velocity}"/>"#,
+            num_copied(lo),
+            num_copied(hi)
+        );
+    }
+    let _ = writeln!(out, "  </joint>");
+}
+
+/// The fixed `<joint>` between link `l` and its parent `p`, named `{link}_fixed` with
+/// `_` appended until the name is not in `joint_names` (which then holds it).
+fn write_fixed_joint(
+    out: &mut String,
+    joint_names: &mut std::collections::HashSet<String>,
+    p: &ExportLink,
+    l: &ExportLink,
+) {
+    let placement = p.frame.inverse().compose(&l.frame);
+    write_made_up_mass_note(out, l);
+    let mut name = format!("{}_fixed", l.name);
+    while !joint_names.insert(name.clone()) {
+        name.push('_');
+    }
+    let _ = writeln!(
+        out,
+        r#"  <joint name="{}" type="fixed">"#,
+        xml_escape(&name)
+    );
+    let _ = writeln!(out, r#"    <parent link="{}"/>"#, xml_escape(&p.name));
+    let _ = writeln!(out, r#"    <child link="{}"/>"#, xml_escape(&l.name));
+    let _ = writeln!(out, "    {}", origin(&placement));
+    let _ = writeln!(out, "  </joint>");
 }
 
 /// A model written as URDF.
