@@ -212,69 +212,11 @@ pub fn dh_from_chain(
     if n == 0 {
         return Err(DhConversionError::Empty);
     }
-    // Joint frames at q = 0 in base coordinates, and their axis lines.
-    let mut frames = Vec::with_capacity(n);
-    let mut f = Pose::IDENTITY;
-    for j in joints {
-        f = f.compose(&j.parent_from_joint);
-        frames.push(f);
-    }
-    let gripper = f.compose(last_from_gripper);
-    let mut signs = vec![1.0; n];
-    let mut lines: Vec<AxisLine> = frames
-        .iter()
-        .zip(joints)
-        .map(|(f, j)| AxisLine {
-            point: f.translation,
-            dir: (f.rotation * j.axis).normalize(),
-        })
-        .collect();
-    if align_parallel {
-        for k in 1..n {
-            let (prev, cur) = (lines[k - 1].dir, lines[k].dir);
-            if prev.cross(&cur).norm() < PARALLEL_SINE && prev.dot(&cur) < 0.0 {
-                lines[k].dir = -cur;
-                signs[k] = -1.0;
-            }
-        }
-    }
-
-    // Frame 0's origin: the foot of the perpendicular from the base origin on axis 1.
-    let l0 = lines[0];
-    let origin0 = l0.point - l0.dir * l0.point.dot(&l0.dir);
-    let mut normals = Vec::with_capacity(n.saturating_sub(1));
-    let mut reference = origin0;
-    let mut previous_x = perpendicular(l0.dir, frames[0].rotation.column(0).into_owned());
-    for k in 0..n - 1 {
-        let nk = common_normal(&lines[k], &lines[k + 1], reference, previous_x);
-        reference = nk.on_second;
-        previous_x = nk.x;
-        normals.push(nk);
-    }
-    let first_x = normals.first().map_or(previous_x, |nk| nk.x);
-
-    // D-H frames in base coordinates.
-    let dh_frames: Vec<Pose> = match convention {
-        Convention::Standard => {
-            let mut fs = vec![frame(origin0, l0.dir, first_x)];
-            for (k, nk) in normals.iter().enumerate() {
-                fs.push(frame(nk.on_second, lines[k + 1].dir, nk.x));
-            }
-            let last = *fs.last().expect("frame 0");
-            fs.push(last);
-            fs
-        }
-        Convention::Modified => {
-            let mut fs = Vec::with_capacity(n + 1);
-            for (k, nk) in normals.iter().enumerate() {
-                fs.push(frame(nk.on_first, lines[k].dir, nk.x));
-            }
-            fs.push(frame(reference, lines[n - 1].dir, previous_x));
-            let first = fs[0];
-            fs.insert(0, first);
-            fs
-        }
-    };
+    let frames = joint_frames_at_zero(joints);
+    let gripper = frames[n - 1].compose(last_from_gripper);
+    let (lines, signs) = axis_lines(&frames, joints, align_parallel);
+    let normals = NormalChain::along(&lines, &frames[0]);
+    let dh_frames = dh_frames(convention, &lines, &normals);
     let rows: Vec<DhRow> = (0..n)
         .map(|k| {
             let t = dh_frames[k].inverse().compose(&dh_frames[k + 1]);
@@ -295,11 +237,142 @@ pub fn dh_from_chain(
             .map(|f| f.translation.norm())
             .fold(gripper.translation.norm(), f64::max),
     );
+    let chain = Chain {
+        world_from_base,
+        joints,
+        last_from_gripper,
+    };
+    let max_error = max_fk_error(&chain, &table, &signs, scale);
+    if max_error.is_nan() || max_error > DH_TOLERANCE * scale {
+        return Err(inaccurate(&normals.normals, &lines, joints, max_error));
+    }
+    Ok(ConvertedDh {
+        table,
+        signs,
+        max_error,
+    })
+}
+
+/// Joint frames at q = 0 in base coordinates.
+fn joint_frames_at_zero(joints: &[Joint]) -> Vec<Pose> {
+    let mut frames = Vec::with_capacity(joints.len());
+    let mut f = Pose::IDENTITY;
+    for j in joints {
+        f = f.compose(&j.parent_from_joint);
+        frames.push(f);
+    }
+    frames
+}
+
+/// The joints' axis lines at q = 0 and the joint-value signs: all `+1`, unless
+/// `align_parallel` turns an axis anti-parallel to its predecessor around (`-1`).
+fn axis_lines(
+    frames: &[Pose],
+    joints: &[Joint],
+    align_parallel: bool,
+) -> (Vec<AxisLine>, Vec<f64>) {
+    let n = joints.len();
+    let mut signs = vec![1.0; n];
+    let mut lines: Vec<AxisLine> = frames
+        .iter()
+        .zip(joints)
+        .map(|(f, j)| AxisLine {
+            point: f.translation,
+            dir: (f.rotation * j.axis).normalize(),
+        })
+        .collect();
+    if align_parallel {
+        for k in 1..n {
+            let (prev, cur) = (lines[k - 1].dir, lines[k].dir);
+            if prev.cross(&cur).norm() < PARALLEL_SINE && prev.dot(&cur) < 0.0 {
+                lines[k].dir = -cur;
+                signs[k] = -1.0;
+            }
+        }
+    }
+    (lines, signs)
+}
+
+/// The common normals between consecutive axes, chosen in order from frame 0's origin.
+struct NormalChain {
+    /// Frame 0's origin: the foot of the perpendicular from the base origin on axis 1.
+    origin0: V3,
+    /// Between axes k and k+1.
+    normals: Vec<Normal>,
+    /// Where the last normal meets the last axis (frame 0's origin without normals).
+    last_foot: V3,
+    /// The last normal's direction (a perpendicular to axis 1 without normals).
+    last_x: V3,
+}
+
+impl NormalChain {
+    /// The normals along `lines`, the first joint's frame `first_frame` supplying the
+    /// x direction kept for coincident axes.
+    fn along(lines: &[AxisLine], first_frame: &Pose) -> Self {
+        let n = lines.len();
+        let l0 = lines[0];
+        let origin0 = l0.point - l0.dir * l0.point.dot(&l0.dir);
+        let mut normals = Vec::with_capacity(n.saturating_sub(1));
+        let mut reference = origin0;
+        let mut previous_x = perpendicular(l0.dir, first_frame.rotation.column(0).into_owned());
+        for k in 0..n - 1 {
+            let nk = common_normal(&lines[k], &lines[k + 1], reference, previous_x);
+            reference = nk.on_second;
+            previous_x = nk.x;
+            normals.push(nk);
+        }
+        Self {
+            origin0,
+            normals,
+            last_foot: reference,
+            last_x: previous_x,
+        }
+    }
+}
+
+/// The D-H frames in base coordinates (n + 1 of them for n axes).
+fn dh_frames(convention: Convention, lines: &[AxisLine], chain: &NormalChain) -> Vec<Pose> {
+    let n = lines.len();
+    let normals = &chain.normals;
+    match convention {
+        Convention::Standard => {
+            let first_x = normals.first().map_or(chain.last_x, |nk| nk.x);
+            let mut fs = vec![frame(chain.origin0, lines[0].dir, first_x)];
+            for (k, nk) in normals.iter().enumerate() {
+                fs.push(frame(nk.on_second, lines[k + 1].dir, nk.x));
+            }
+            let last = *fs.last().expect("frame 0");
+            fs.push(last);
+            fs
+        }
+        Convention::Modified => {
+            let mut fs = Vec::with_capacity(n + 1);
+            for (k, nk) in normals.iter().enumerate() {
+                fs.push(frame(nk.on_first, lines[k].dir, nk.x));
+            }
+            fs.push(frame(chain.last_foot, lines[n - 1].dir, chain.last_x));
+            let first = fs[0];
+            fs.insert(0, first);
+            fs
+        }
+    }
+}
+
+/// The chain a table was converted from.
+struct Chain<'a> {
+    world_from_base: &'a Pose,
+    joints: &'a [Joint],
+    last_from_gripper: &'a Pose,
+}
+
+/// The largest gripper-pose difference (position plus rotation entries times `scale`)
+/// between `table` and `chain`, at the zero configuration and seven seeded random ones.
+fn max_fk_error(chain: &Chain, table: &DhTable, signs: &[f64], scale: f64) -> f64 {
     let mut rng = SplitMix64::new(0xD4_7AB1E);
-    let mut q = vec![0.0; n];
+    let mut q = vec![0.0; chain.joints.len()];
     let mut max_error = 0.0f64;
     for trial in 0..8 {
-        for (qi, j) in q.iter_mut().zip(joints) {
+        for (qi, j) in q.iter_mut().zip(chain.joints) {
             *qi = if trial == 0 {
                 0.0
             } else {
@@ -309,37 +382,47 @@ pub fn dh_from_chain(
                 }
             };
         }
-        let chain = chain_gripper_pose(world_from_base, joints, last_from_gripper, &q);
-        let dh = table.gripper_pose_plain(&q, &signs);
-        let e = (chain.translation - dh.translation).norm()
-            + (chain.rotation - dh.rotation).abs().max() * scale;
+        let fk = chain_gripper_pose(
+            chain.world_from_base,
+            chain.joints,
+            chain.last_from_gripper,
+            &q,
+        );
+        let dh = table.gripper_pose_plain(&q, signs);
+        let e = (fk.translation - dh.translation).norm()
+            + (fk.rotation - dh.rotation).abs().max() * scale;
         max_error = max_error.max(e);
     }
-    if max_error.is_nan() || max_error > DH_TOLERANCE * scale {
-        let (k, worst) = normals
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.reach.total_cmp(&b.1.reach))
-            .map(|(k, nk)| (k, nk.reach))
-            .unwrap_or((0, 0.0));
-        let angle = if n > 1 {
-            lines[k].dir.cross(&lines[k + 1].dir).norm().asin()
-        } else {
-            0.0
-        };
-        return Err(DhConversionError::Inaccurate {
-            error: max_error,
-            first: joints[k].name.clone(),
-            second: joints[(k + 1).min(n - 1)].name.clone(),
-            angle,
-            distance: worst,
-        });
+    max_error
+}
+
+/// The refusal of a table off by `max_error`, naming the joint pair whose common normal
+/// lies farthest away (the worst-conditioned one).
+fn inaccurate(
+    normals: &[Normal],
+    lines: &[AxisLine],
+    joints: &[Joint],
+    max_error: f64,
+) -> DhConversionError {
+    let n = joints.len();
+    let (k, worst) = normals
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.reach.total_cmp(&b.1.reach))
+        .map(|(k, nk)| (k, nk.reach))
+        .unwrap_or((0, 0.0));
+    let angle = if n > 1 {
+        lines[k].dir.cross(&lines[k + 1].dir).norm().asin()
+    } else {
+        0.0
+    };
+    DhConversionError::Inaccurate {
+        error: max_error,
+        first: joints[k].name.clone(),
+        second: joints[(k + 1).min(n - 1)].name.clone(),
+        angle,
+        distance: worst,
     }
-    Ok(ConvertedDh {
-        table,
-        signs,
-        max_error,
-    })
 }
 
 #[cfg(test)]
