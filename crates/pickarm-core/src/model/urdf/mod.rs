@@ -18,6 +18,7 @@ pub(crate) mod load;
 mod mesh;
 pub(crate) mod options;
 mod parse;
+mod reader;
 
 pub use load::{load_urdf_file, load_urdf_str};
 pub use mesh::{MAX_MESH_BYTES, parse_stl, read_stl, resolve_mesh};

@@ -10,12 +10,11 @@ use std::collections::HashMap;
 use nalgebra::{Matrix3, Vector3};
 use roxmltree::{Document, Node};
 
+use super::reader::{Reader, child};
 use crate::model::error::{Locator, ModelError, SourcePos};
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
-
-use crate::limits::MAX_URDF_NUMBER as MAX_NUMBER;
 
 /// A URDF `<geometry>` as written.
 #[derive(Debug, Clone, PartialEq)]
@@ -117,56 +116,9 @@ pub(crate) fn parse_urdf(loc: &Locator) -> Result<UrdfRobot, ModelError> {
         None => "robot".to_string(),
         Some(_) => r.name(root, "robot")?,
     };
-    let mut materials = HashMap::new();
-    for m in root.children().filter(|n| n.has_tag_name("material")) {
-        if let (Some(name), Some(c)) = (m.attribute("name"), r.color(m)?) {
-            materials.insert(name.to_string(), c);
-        }
-    }
-    let mut links: Vec<UrdfLink> = Vec::new();
-    let mut link_index: HashMap<String, usize> = HashMap::new();
-    for l in root.children().filter(|n| n.has_tag_name("link")) {
-        let link = r.link(l, &materials)?;
-        if link_index.insert(link.name.clone(), links.len()).is_some() {
-            return Err(loc.at_offset(
-                l.range().start,
-                format!("duplicate link name `{}`", link.name),
-            ));
-        }
-        links.push(link);
-    }
-    let mut joints = Vec::new();
-    let mut joint_names = HashMap::new();
-    for j in root.children().filter(|n| n.has_tag_name("joint")) {
-        let joint = r.joint(j)?;
-        if joint.parent == joint.child {
-            return Err(loc.at_offset(
-                j.range().start,
-                format!(
-                    "joint `{}`: parent and child are the same link `{}` (a joint connects two links)",
-                    joint.name, joint.parent
-                ),
-            ));
-        }
-        if joint_names.insert(joint.name.clone(), ()).is_some() {
-            return Err(loc.at_offset(
-                j.range().start,
-                format!("duplicate joint name `{}`", joint.name),
-            ));
-        }
-        for (role, link) in [("parent", &joint.parent), ("child", &joint.child)] {
-            if !link_index.contains_key(link) {
-                return Err(loc.at_offset(
-                    j.range().start,
-                    format!(
-                        "joint `{}`: {role} link `{link}` is not defined",
-                        joint.name
-                    ),
-                ));
-            }
-        }
-        joints.push(joint);
-    }
+    let materials = read_materials(&r, root)?;
+    let (links, link_index) = read_links(&r, root, &materials)?;
+    let joints = read_joints(&r, root, &link_index)?;
     if links.is_empty() {
         return Err(loc.at_offset(root.range().start, "the robot has no <link>"));
     }
@@ -177,168 +129,81 @@ pub(crate) fn parse_urdf(loc: &Locator) -> Result<UrdfRobot, ModelError> {
     })
 }
 
-struct Reader<'a> {
-    loc: &'a Locator<'a>,
+/// The robot-level `<material>`s with a colour, by name (visuals refer to them).
+fn read_materials(r: &Reader, root: Node) -> Result<HashMap<String, [f32; 4]>, ModelError> {
+    let mut materials = HashMap::new();
+    for m in root.children().filter(|n| n.has_tag_name("material")) {
+        if let (Some(name), Some(c)) = (m.attribute("name"), r.color(m)?) {
+            materials.insert(name.to_string(), c);
+        }
+    }
+    Ok(materials)
+}
+
+/// The `<link>`s in file order and each name's index; errors on a duplicate name.
+fn read_links(
+    r: &Reader,
+    root: Node,
+    materials: &HashMap<String, [f32; 4]>,
+) -> Result<(Vec<UrdfLink>, HashMap<String, usize>), ModelError> {
+    let mut links: Vec<UrdfLink> = Vec::new();
+    let mut link_index: HashMap<String, usize> = HashMap::new();
+    for l in root.children().filter(|n| n.has_tag_name("link")) {
+        let link = r.link(l, materials)?;
+        if link_index.insert(link.name.clone(), links.len()).is_some() {
+            return Err(r.loc.at_offset(
+                l.range().start,
+                format!("duplicate link name `{}`", link.name),
+            ));
+        }
+        links.push(link);
+    }
+    Ok((links, link_index))
+}
+
+/// The `<joint>`s in file order, each checked to connect two different defined links
+/// and to have a name of its own.
+fn read_joints(
+    r: &Reader,
+    root: Node,
+    link_index: &HashMap<String, usize>,
+) -> Result<Vec<UrdfJoint>, ModelError> {
+    let mut joints = Vec::new();
+    let mut joint_names = HashMap::new();
+    for j in root.children().filter(|n| n.has_tag_name("joint")) {
+        let joint = r.joint(j)?;
+        if joint.parent == joint.child {
+            return Err(r.loc.at_offset(
+                j.range().start,
+                format!(
+                    "joint `{}`: parent and child are the same link `{}` (a joint connects two links)",
+                    joint.name, joint.parent
+                ),
+            ));
+        }
+        if joint_names.insert(joint.name.clone(), ()).is_some() {
+            return Err(r.loc.at_offset(
+                j.range().start,
+                format!("duplicate joint name `{}`", joint.name),
+            ));
+        }
+        for (role, link) in [("parent", &joint.parent), ("child", &joint.child)] {
+            if !link_index.contains_key(link) {
+                return Err(r.loc.at_offset(
+                    j.range().start,
+                    format!(
+                        "joint `{}`: {role} link `{link}` is not defined",
+                        joint.name
+                    ),
+                ));
+            }
+        }
+        joints.push(joint);
+    }
+    Ok(joints)
 }
 
 impl Reader<'_> {
-    fn err(&self, node: Node, message: impl std::fmt::Display) -> ModelError {
-        self.loc.at_offset(node.range().start, message)
-    }
-
-    fn attr_err(&self, node: Node, attr: &str, message: impl std::fmt::Display) -> ModelError {
-        let offset = node
-            .attributes()
-            .find(|a| a.name() == attr)
-            .map_or(node.range().start, |a| a.range_value().start);
-        self.loc.at_offset(offset, message)
-    }
-
-    /// The `name` of a `<link>`, `<joint>` or `<robot>`: not empty and without leading or
-    /// trailing whitespace (model files trim names, so such a name would not survive a
-    /// conversion).
-    fn name(&self, node: Node, what: &str) -> Result<String, ModelError> {
-        let name = self.required(node, "name")?;
-        if name.trim().is_empty() {
-            return Err(self.attr_err(node, "name", format!("{what} name is empty")));
-        }
-        if name.trim() != name {
-            return Err(self.attr_err(
-                node,
-                "name",
-                format!(
-                    "{what} name `{}` begins or ends with whitespace",
-                    crate::text::excerpt(name)
-                ),
-            ));
-        }
-        if let Some(p) = crate::text::name_problem(name) {
-            return Err(self.attr_err(node, "name", format!("{what} name {p}")));
-        }
-        Ok(name.to_string())
-    }
-
-    fn required<'n>(&self, node: Node<'n, 'n>, attr: &str) -> Result<&'n str, ModelError> {
-        node.attribute(attr).ok_or_else(|| {
-            self.err(
-                node,
-                format!("<{}> needs a `{attr}` attribute", node.tag_name().name()),
-            )
-        })
-    }
-
-    /// Whitespace-separated finite numbers, exactly `n` of them.
-    fn numbers(&self, node: Node, attr: &str, n: usize) -> Result<Option<Vec<f64>>, ModelError> {
-        let Some(text) = node.attribute(attr) else {
-            return Ok(None);
-        };
-        let mut out = Vec::with_capacity(n);
-        for item in text.split_whitespace() {
-            match item.parse::<f64>() {
-                Ok(v) if v.is_finite() && v.abs() > MAX_NUMBER => {
-                    return Err(self.attr_err(
-                        node,
-                        attr,
-                        format!(
-                            "<{} {attr}>: {}",
-                            node.tag_name().name(),
-                            crate::limits::exceeded("a number", item, format!("{MAX_NUMBER:e}"))
-                        ),
-                    ));
-                }
-                Ok(v) if v.is_finite() => out.push(v),
-                _ => {
-                    return Err(self.attr_err(
-                        node,
-                        attr,
-                        format!(
-                            "<{} {attr}>: `{item}` is not a finite number",
-                            node.tag_name().name()
-                        ),
-                    ));
-                }
-            }
-        }
-        if out.len() != n {
-            return Err(self.attr_err(
-                node,
-                attr,
-                format!(
-                    "<{} {attr}> needs {n} numbers, got {} (`{text}`)",
-                    node.tag_name().name(),
-                    out.len()
-                ),
-            ));
-        }
-        Ok(Some(out))
-    }
-
-    fn number(&self, node: Node, attr: &str) -> Result<Option<f64>, ModelError> {
-        Ok(self.numbers(node, attr, 1)?.map(|v| v[0]))
-    }
-
-    fn required_number(&self, node: Node, attr: &str) -> Result<f64, ModelError> {
-        self.required(node, attr)?;
-        Ok(self.number(node, attr)?.expect("present"))
-    }
-
-    fn vec3(&self, node: Node, attr: &str, default: V3) -> Result<V3, ModelError> {
-        Ok(self
-            .numbers(node, attr, 3)?
-            .map_or(default, |v| V3::new(v[0], v[1], v[2])))
-    }
-
-    /// `<origin xyz rpy>` of `parent`, identity when absent.
-    fn origin(&self, parent: Node) -> Result<Pose, ModelError> {
-        let Some(o) = child(parent, "origin") else {
-            return Ok(Pose::IDENTITY);
-        };
-        let xyz = self.vec3(o, "xyz", V3::zeros())?;
-        if xyz.amax() > crate::limits::MAX_LENGTH {
-            return Err(self.attr_err(
-                o,
-                "xyz",
-                format!(
-                    "<origin xyz>: {}",
-                    crate::limits::exceeded(
-                        "a coordinate",
-                        format!("{:e} m", xyz.amax()),
-                        format!("{:e} m (1000 km)", crate::limits::MAX_LENGTH)
-                    )
-                ),
-            ));
-        }
-        let rpy = self.vec3(o, "rpy", V3::zeros())?;
-        Ok(Pose::from_xyz_rpy(
-            [xyz.x, xyz.y, xyz.z],
-            [rpy.x, rpy.y, rpy.z],
-        ))
-    }
-
-    fn color(&self, material: Node) -> Result<Option<[f32; 4]>, ModelError> {
-        let Some(c) = child(material, "color") else {
-            return Ok(None);
-        };
-        Ok(self
-            .numbers(c, "rgba", 4)?
-            .map(|v| [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]))
-    }
-
-    fn positive(&self, node: Node, attr: &str) -> Result<f64, ModelError> {
-        let v = self.required_number(node, attr)?;
-        if v <= 0.0 {
-            return Err(self.attr_err(
-                node,
-                attr,
-                format!(
-                    "<{} {attr}> must be positive, got {v}",
-                    node.tag_name().name()
-                ),
-            ));
-        }
-        Ok(v)
-    }
-
     fn geometry(&self, parent: Node) -> Result<UrdfGeometry, ModelError> {
         let g = child(parent, "geometry").ok_or_else(|| {
             self.err(
@@ -453,7 +318,31 @@ impl Reader<'_> {
 
     fn joint(&self, j: Node) -> Result<UrdfJoint, ModelError> {
         let name = self.name(j, "joint")?;
-        let kind = match self.required(j, "type")? {
+        let kind = self.joint_type(j, &name)?;
+        let link_of = |role: &str| -> Result<String, ModelError> {
+            let n = child(j, role)
+                .ok_or_else(|| self.err(j, format!("joint `{name}` needs a <{role}>")))?;
+            Ok(self.required(n, "link")?.to_string())
+        };
+        let parent = link_of("parent")?;
+        let child_link = link_of("child")?;
+        let axis = self.joint_axis(j, &name, kind)?;
+        let limit = self.joint_limit(j, &name, kind)?;
+        Ok(UrdfJoint {
+            origin: self.origin(j)?,
+            name,
+            offset: j.range().start,
+            kind,
+            parent,
+            child: child_link,
+            axis,
+            limit,
+            mimic: child(j, "mimic").is_some(),
+        })
+    }
+
+    fn joint_type(&self, j: Node, name: &str) -> Result<UrdfJointType, ModelError> {
+        Ok(match self.required(j, "type")? {
             "revolute" => UrdfJointType::Revolute,
             "continuous" => UrdfJointType::Continuous,
             "prismatic" => UrdfJointType::Prismatic,
@@ -469,15 +358,12 @@ impl Reader<'_> {
                     ),
                 ));
             }
-        };
-        let link_of = |role: &str| -> Result<String, ModelError> {
-            let n = child(j, role)
-                .ok_or_else(|| self.err(j, format!("joint `{name}` needs a <{role}>")))?;
-            Ok(self.required(n, "link")?.to_string())
-        };
-        let parent = link_of("parent")?;
-        let child_link = link_of("child")?;
-        let axis = match child(j, "axis") {
+        })
+    }
+
+    /// The unit axis of joint `j` (x when absent); a fixed joint's axis is not read.
+    fn joint_axis(&self, j: Node, name: &str, kind: UrdfJointType) -> Result<V3, ModelError> {
+        Ok(match child(j, "axis") {
             None => V3::x(),
             Some(a) => {
                 let v = self.vec3(a, "xyz", V3::x())?;
@@ -495,8 +381,19 @@ impl Reader<'_> {
                     v / v.norm()
                 }
             }
-        };
-        let limit = match child(j, "limit") {
+        })
+    }
+
+    /// The `<limit>` of joint `j`: required on revolute and prismatic joints, bounded,
+    /// not reversed (continuous joints aside), with velocity and effort not negative and
+    /// a velocity, when given, not below [`crate::limits::MIN_URDF_VELOCITY`].
+    fn joint_limit(
+        &self,
+        j: Node,
+        name: &str,
+        kind: UrdfJointType,
+    ) -> Result<Option<UrdfLimit>, ModelError> {
+        Ok(match child(j, "limit") {
             None => {
                 if matches!(kind, UrdfJointType::Revolute | UrdfJointType::Prismatic) {
                     return Err(self.err(
@@ -564,21 +461,6 @@ impl Reader<'_> {
                     effort,
                 })
             }
-        };
-        Ok(UrdfJoint {
-            origin: self.origin(j)?,
-            name,
-            offset: j.range().start,
-            kind,
-            parent,
-            child: child_link,
-            axis,
-            limit,
-            mimic: child(j, "mimic").is_some(),
         })
     }
-}
-
-fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
-    node.children().find(|n| n.has_tag_name(tag))
 }
