@@ -58,8 +58,12 @@ pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 pub mod study;
 mod study_blocks;
 #[cfg(all(feature = "plots", feature = "gif"))]
+mod study_ik;
+#[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_mass;
 pub mod study_options;
+#[cfg(all(feature = "plots", feature = "gif"))]
+mod study_paper;
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_picking;
 #[cfg(all(feature = "plots", feature = "gif"))]

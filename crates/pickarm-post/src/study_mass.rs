@@ -1,7 +1,7 @@
 //! Mass properties in a study: the table of every part, with the payload (the fruit)
 //! and the gripper that [`pickarm_core::study::with_added_masses`] added to the arm's
 //! last part.
-use pickarm_core::mbd::{MassOrigin, Mechanism, mass_properties_table};
+use pickarm_core::mbd::{MassOrigin, Mechanism, PartMassProperties, mass_properties_table};
 pub use pickarm_core::study::{AddedMass, AddedMasses, gripper_part, with_added_masses};
 
 use crate::report::Block;
@@ -16,68 +16,12 @@ pub fn mass_blocks(
     added: Option<&AddedMasses>,
 ) -> Vec<Block> {
     let table = mass_properties_table(mech);
-    let origin = |o: MassOrigin| match o {
-        MassOrigin::Declared => "declared",
-        MassOrigin::Density => "from geometry and density",
-        MassOrigin::Default => "default (made up)",
-    };
-    let i2 = ls * ls;
-    // Lengths to 0.1 mm: 1 decimal in mm, 4 in m.
-    let ld = if ls >= 1000.0 { 1 } else { 4 };
-    let mut rows: Vec<Vec<String>> = table
-        .iter()
-        .map(|p| {
-            let i = p.inertia;
-            // Entries below 1e-9 of the tensor's largest are rounding from the rotation
-            // into world axes: 0.
-            let big = i.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-            let entry = |x: f64| sci(if x.abs() <= 1e-9 * big { 0.0 } else { x * i2 });
-            vec![
-                p.name.clone(),
-                p.mass.map_or("-".into(), |m| fmt(m, 3)),
-                fmt(p.cm[0] * ls, ld),
-                fmt(p.cm[1] * ls, ld),
-                fmt(p.cm[2] * ls, ld),
-                entry(i[0][0]),
-                entry(i[1][1]),
-                entry(i[2][2]),
-                entry(i[0][1]),
-                entry(i[0][2]),
-                entry(i[1][2]),
-                origin(p.origin).into(),
-            ]
-        })
-        .collect();
+    let mut rows: Vec<Vec<String>> = table.iter().map(|p| part_row(p, ls)).collect();
     if let Some(a) = added {
-        for (what, m, cm) in &a.rows {
-            let mut row = vec![
-                format!("+ {what} (on {})", a.part),
-                fmt(*m, 3),
-                fmt(cm.x * ls, ld),
-                fmt(cm.y * ls, ld),
-                fmt(cm.z * ls, ld),
-            ];
-            row.extend(std::iter::repeat_n(String::new(), 6));
-            row.push("study option".into());
-            rows.push(row);
-        }
+        rows.extend(added_rows(a, ls));
     }
     let mut blocks = vec![Block::Table {
-        header: [
-            "part".to_string(),
-            "mass [kg]".into(),
-            format!("cm x [{lsym}]"),
-            format!("cm y [{lsym}]"),
-            format!("cm z [{lsym}]"),
-            format!("Ixx [kg·{lsym}²]"),
-            format!("Iyy [kg·{lsym}²]"),
-            format!("Izz [kg·{lsym}²]"),
-            format!("Ixy [kg·{lsym}²]"),
-            format!("Ixz [kg·{lsym}²]"),
-            format!("Iyz [kg·{lsym}²]"),
-            "source".into(),
-        ]
-        .to_vec(),
+        header: mass_header(lsym),
         rows,
     }];
     blocks.push(Block::Paragraph(
@@ -92,6 +36,80 @@ pub fn mass_blocks(
         blocks.push(Block::Paragraph(a.note.clone()));
     }
     blocks
+}
+
+/// Decimals of a length scaled by `ls`, to 0.1 mm: 1 in mm, 4 in m.
+fn length_decimals(ls: f64) -> usize {
+    if ls >= 1000.0 { 1 } else { 4 }
+}
+
+/// The table's columns: part, mass, centre of mass, the six tensor entries, source.
+fn mass_header(lsym: &str) -> Vec<String> {
+    [
+        "part".to_string(),
+        "mass [kg]".into(),
+        format!("cm x [{lsym}]"),
+        format!("cm y [{lsym}]"),
+        format!("cm z [{lsym}]"),
+        format!("Ixx [kg·{lsym}²]"),
+        format!("Iyy [kg·{lsym}²]"),
+        format!("Izz [kg·{lsym}²]"),
+        format!("Ixy [kg·{lsym}²]"),
+        format!("Ixz [kg·{lsym}²]"),
+        format!("Iyz [kg·{lsym}²]"),
+        "source".into(),
+    ]
+    .to_vec()
+}
+
+/// One part's row: mass, centre of mass, inertia tensor entries and where they came from.
+fn part_row(p: &PartMassProperties, ls: f64) -> Vec<String> {
+    let origin = match p.origin {
+        MassOrigin::Declared => "declared",
+        MassOrigin::Density => "from geometry and density",
+        MassOrigin::Default => "default (made up)",
+    };
+    let i2 = ls * ls;
+    let ld = length_decimals(ls);
+    let i = p.inertia;
+    // Entries below 1e-9 of the tensor's largest are rounding from the rotation
+    // into world axes: 0.
+    let big = i.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let entry = |x: f64| sci(if x.abs() <= 1e-9 * big { 0.0 } else { x * i2 });
+    vec![
+        p.name.clone(),
+        p.mass.map_or("-".into(), |m| fmt(m, 3)),
+        fmt(p.cm[0] * ls, ld),
+        fmt(p.cm[1] * ls, ld),
+        fmt(p.cm[2] * ls, ld),
+        entry(i[0][0]),
+        entry(i[1][1]),
+        entry(i[2][2]),
+        entry(i[0][1]),
+        entry(i[0][2]),
+        entry(i[1][2]),
+        origin.into(),
+    ]
+}
+
+/// The added masses as rows: mass and centre of mass, no tensor entries.
+fn added_rows(a: &AddedMasses, ls: f64) -> Vec<Vec<String>> {
+    let ld = length_decimals(ls);
+    a.rows
+        .iter()
+        .map(|(what, m, cm)| {
+            let mut row = vec![
+                format!("+ {what} (on {})", a.part),
+                fmt(*m, 3),
+                fmt(cm.x * ls, ld),
+                fmt(cm.y * ls, ld),
+                fmt(cm.z * ls, ld),
+            ];
+            row.extend(std::iter::repeat_n(String::new(), 6));
+            row.push("study option".into());
+            row
+        })
+        .collect()
 }
 
 /// The caveat for made-up masses.

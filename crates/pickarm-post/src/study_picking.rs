@@ -3,7 +3,7 @@
 //! Times in s; positions in the scenario's length unit.
 use std::path::{Path, PathBuf};
 
-use pickarm_core::pick::{PickPlan, PickTask};
+use pickarm_core::pick::{PickPlan, PickReport, PickTask};
 
 use crate::error::{PostError, Result};
 use crate::pick_plots::pick_figures;
@@ -102,11 +102,20 @@ pub fn picking_blocks(
     rel: &str,
 ) -> Result<Vec<Block>> {
     let r = &plan.report;
-    let s = &task.scenario;
-    let unit = s.length_unit.symbol();
-    let mut blocks = Vec::new();
-    let stops = s.platform_stops.len().max(1);
-    blocks.push(Block::Paragraph(format!(
+    let mut blocks = vec![scenario_paragraph(task, r), summary_table(r)];
+    if r.total_time > 0.0 {
+        blocks.push(breakdown_table(r));
+    }
+    blocks.extend(unpicked_blocks(task, r));
+    blocks.extend(figure_blocks(files_dir, rel)?);
+    blocks.extend(run_view_blocks(outputs, rel));
+    Ok(blocks)
+}
+
+/// What the run is: scenario, arm, fruit, stops and order, and how a fruit is picked.
+fn scenario_paragraph(task: &PickTask, r: &PickReport) -> Block {
+    let stops = task.scenario.platform_stops.len().max(1);
+    Block::Paragraph(format!(
         "Scenario `{}`: the arm `{}` ({} joints), {} fruit, {} platform stop{}, order `{}`. Every fruit is \
          checked for an in-limit, collision-free grasp with its approach; picked fruit are reached by \
          time-optimal jerk-limited joint moves (Ruckig), a straight approach and retreat along the approach \
@@ -118,7 +127,12 @@ pub fn picking_blocks(
         stops,
         if stops == 1 { "" } else { "s" },
         order_name(r)
-    )));
+    ))
+}
+
+/// The run's totals: fruit picked, total time, cycle time and throughput (with a
+/// pick), and the run time under each order rule.
+fn summary_table(r: &PickReport) -> Block {
     let mut rows = vec![
         vec![
             "fruit picked".to_string(),
@@ -149,26 +163,33 @@ pub fn picking_blocks(
             o.given, o.nearest, o.optimized
         ),
     ]);
-    blocks.push(Block::Table {
+    Block::Table {
         header: vec!["quantity".into(), "value".into()],
         rows,
-    });
-    if r.total_time > 0.0 {
-        blocks.push(Block::Table {
-            header: vec!["segment".into(), "time (s)".into(), "share".into()],
-            rows: r
-                .breakdown
-                .iter()
-                .map(|(kind, secs)| {
-                    vec![
-                        kind.name().to_string(),
-                        format!("{secs:.2}"),
-                        format!("{:.1} %", 100.0 * secs / r.total_time),
-                    ]
-                })
-                .collect(),
-        });
     }
+}
+
+/// The run's time by segment kind, with each kind's share of the total.
+fn breakdown_table(r: &PickReport) -> Block {
+    Block::Table {
+        header: vec!["segment".into(), "time (s)".into(), "share".into()],
+        rows: r
+            .breakdown
+            .iter()
+            .map(|(kind, secs)| {
+                vec![
+                    kind.name().to_string(),
+                    format!("{secs:.2}"),
+                    format!("{:.1} %", 100.0 * secs / r.total_time),
+                ]
+            })
+            .collect(),
+    }
+}
+
+/// The fruit not picked, each with its position and reason (or that every fruit is).
+fn unpicked_blocks(task: &PickTask, r: &PickReport) -> Vec<Block> {
+    let s = &task.scenario;
     let unpicked: Vec<Vec<String>> = r
         .picks
         .iter()
@@ -187,68 +208,81 @@ pub fn picking_blocks(
         })
         .collect();
     if unpicked.is_empty() {
-        blocks.push(Block::Paragraph("Every fruit is picked.".into()));
-    } else {
-        blocks.push(Block::Paragraph(format!(
+        return vec![Block::Paragraph("Every fruit is picked.".into())];
+    }
+    vec![
+        Block::Paragraph(format!(
             "Fruit not picked ({}), each with its reason:",
             unpicked.len()
-        )));
-        blocks.push(Block::Table {
+        )),
+        Block::Table {
             header: vec![
                 "fruit".into(),
-                format!("position ({unit})"),
+                format!("position ({})", s.length_unit.symbol()),
                 "reason".into(),
                 "detail".into(),
             ],
             rows: unpicked,
-        });
-    }
-    for (name, caption) in FIGURES {
-        let svg_path = files_dir.join(format!("{name}.svg"));
-        let svg = std::fs::read_to_string(&svg_path)
-            .map_err(|e| PostError::Other(format!("cannot read {}: {e}", svg_path.display())))?;
-        blocks.push(Block::Figure {
-            caption: caption.to_string(),
-            svg,
-            file: format!("{rel}/{name}.svg"),
-        });
-    }
-    blocks.push(Block::Paragraph(
-        "The whole run in real time (picking/pick.glb): the arm as its collision capsules on the platform, \
-         the stems, and the fruit, which leave their plant when detached, ride in the gripper and land in the \
-         bin; the line is the gripper centre's path. Drag to orbit, scroll to zoom; the timeline plays, pauses \
-         and scrubs the run (speed up to 2x)."
-            .into(),
-    ));
-    blocks.push(Block::Viewer {
-        scene: scene_script_text(&outputs.viewer_scene),
-        note: "Interactive 3-D view of the picking run: open report.html in a browser (WebGL 2), or load \
-               picking/pick.glb in any glTF viewer."
-            .into(),
-    });
-    blocks.push(Block::Image {
-        caption: "pick.gif: a time lapse of the first platform stops (fruit leave their plant when detached, \
-                  ride in the gripper and land in the bin); pick.glb holds the whole run in real time"
-            .into(),
-        mime: "image/gif".into(),
-        base64: base64(&outputs.gif),
-        file: format!("{rel}/pick.gif"),
-        size: (
-            crate::animation::AnimationOptions::default().width as u32,
-            crate::animation::AnimationOptions::default().height as u32,
-        ),
-    });
-    blocks.push(Block::Paragraph(format!(
-        "Files in `{rel}/`: picks.csv (one row per fruit: outcome, reason, stop, branch, joints, cycle time), \
-         summary.json (what `pickarm pick --json` prints, SI), trajectory.csv (the whole run sampled: time, \
-         joints, joint speeds, gripper position), the figures, pick.gif and pick.glb. Not modelled: \
-         self-collision of the arm, the gripper's own shape beyond its clearance, and paths other than the \
-         direct, folded, through-home and through-bin moves."
-    )));
-    Ok(blocks)
+        },
+    ]
 }
 
-fn order_name(r: &pickarm_core::pick::PickReport) -> String {
+/// The [`FIGURES`] as written in `files_dir`, inlined, linked under `rel`.
+fn figure_blocks(files_dir: &Path, rel: &str) -> Result<Vec<Block>> {
+    FIGURES
+        .iter()
+        .map(|(name, caption)| {
+            let svg_path = files_dir.join(format!("{name}.svg"));
+            let svg = std::fs::read_to_string(&svg_path).map_err(|e| {
+                PostError::Other(format!("cannot read {}: {e}", svg_path.display()))
+            })?;
+            Ok(Block::Figure {
+                caption: caption.to_string(),
+                svg,
+                file: format!("{rel}/{name}.svg"),
+            })
+        })
+        .collect()
+}
+
+/// The whole run to watch: the 3-D viewer, the time-lapse GIF, and what the files hold
+/// and what is not modelled.
+fn run_view_blocks(outputs: &PickOutputs, rel: &str) -> Vec<Block> {
+    let gif_options = crate::animation::AnimationOptions::default();
+    vec![
+        Block::Paragraph(
+            "The whole run in real time (picking/pick.glb): the arm as its collision capsules on the platform, \
+             the stems, and the fruit, which leave their plant when detached, ride in the gripper and land in the \
+             bin; the line is the gripper centre's path. Drag to orbit, scroll to zoom; the timeline plays, pauses \
+             and scrubs the run (speed up to 2x)."
+                .into(),
+        ),
+        Block::Viewer {
+            scene: scene_script_text(&outputs.viewer_scene),
+            note: "Interactive 3-D view of the picking run: open report.html in a browser (WebGL 2), or load \
+                   picking/pick.glb in any glTF viewer."
+                .into(),
+        },
+        Block::Image {
+            caption: "pick.gif: a time lapse of the first platform stops (fruit leave their plant when detached, \
+                      ride in the gripper and land in the bin); pick.glb holds the whole run in real time"
+                .into(),
+            mime: "image/gif".into(),
+            base64: base64(&outputs.gif),
+            file: format!("{rel}/pick.gif"),
+            size: (gif_options.width as u32, gif_options.height as u32),
+        },
+        Block::Paragraph(format!(
+            "Files in `{rel}/`: picks.csv (one row per fruit: outcome, reason, stop, branch, joints, cycle time), \
+             summary.json (what `pickarm pick --json` prints, SI), trajectory.csv (the whole run sampled: time, \
+             joints, joint speeds, gripper position), the figures, pick.gif and pick.glb. Not modelled: \
+             self-collision of the arm, the gripper's own shape beyond its clearance, and paths other than the \
+             direct, folded, through-home and through-bin moves."
+        )),
+    ]
+}
+
+fn order_name(r: &PickReport) -> String {
     serde_json::to_value(r.order_rule)
         .ok()
         .and_then(|v| v.as_str().map(str::to_string))
