@@ -275,7 +275,7 @@ fn step_to(
     t: f64,
     opts: &SolverOptions,
 ) -> Result<(), MbdError> {
-    let pieces = super::violations::substeps(mech, last, t);
+    let pieces = super::tracker::substeps(mech, last, t);
     for j in 1..pieces {
         let tj = last + (t - last) * j as f64 / pieces as f64;
         solve_position(mech, data, tj, opts)?;

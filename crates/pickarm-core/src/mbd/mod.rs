@@ -66,6 +66,7 @@ mod stages;
 mod summary;
 #[cfg(test)]
 mod tests;
+mod tracker;
 mod trajectory_drive;
 mod tree;
 mod verify;

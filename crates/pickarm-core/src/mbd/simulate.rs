@@ -14,7 +14,8 @@ use super::mechanism::{
 };
 use super::solve::{Assembly, assemble};
 use super::stages::get_joint_rates;
-use super::violations::{Tracker, Violation};
+use super::tracker::Tracker;
+use super::violations::Violation;
 use crate::model::DisplayUnits;
 use crate::spatial::Pose;
 
