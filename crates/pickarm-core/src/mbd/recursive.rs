@@ -102,6 +102,10 @@ impl Tree {
 /// Positions, velocities, accelerations and forces at `time` by the tree (see the module
 /// docs), into `data` as the Cartesian stages would leave it (level 3). Drive functions
 /// failing at `time` are errors naming the motion.
+// A math kernel kept whole: the outward pass (positions, velocities, accelerations,
+// part by part from ground) and the inward pass (wrenches from the tips) share the
+// per-link frames and axes computed in the first, and run at every step of a
+// simulation; split into functions they would pass a dozen locals each.
 pub(crate) fn solve_tree(
     mech: &Mechanism,
     tree: &Tree,
