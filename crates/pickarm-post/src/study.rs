@@ -52,7 +52,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     const STAGES: u64 = STUDY_STAGES;
     // Every analysis runs before anything is written: a bad zone, study or scenario, or
     // a plan that fails, is an error with nothing left behind.
-    let results = pickarm_core::study::run(&options.request(), progress)?;
+    let results = pickarm_core::study::run(&options.request, progress)?;
     let dir = &options.out;
     let model = &results.model;
     // The paper's own arm (by structure, not by name): captions and the differences
@@ -169,12 +169,12 @@ fn report_title(results: &StudyResults, options: &StudyOptions) -> Report {
                 .collect::<Vec<_>>()
                 .join(", "),
             env!("CARGO_PKG_VERSION"),
-            if options.zone.is_some() || paper {
+            if options.request.zone.is_some() || paper {
                 " and zone coverage"
             } else {
                 ""
             },
-            if options.study.is_some() || paper {
+            if options.request.study.is_some() || paper {
                 ", link-length design"
             } else {
                 ""
@@ -505,7 +505,10 @@ mod tests {
         let out = temp_dir("viewer");
         let options = StudyOptions {
             out: out.clone(),
-            workspace_samples: 100_000,
+            request: pickarm_core::study::StudyRequest {
+                workspace_samples: 100_000,
+                ..Default::default()
+            },
             ..StudyOptions::default()
         };
         let study = run_study(&options, &|_, _, _| {}).unwrap();

@@ -41,13 +41,13 @@ pub(super) fn ik_section(model: &Model, options: &StudyOptions, samples: &[IkSam
         "{} sample targets from the arm's own workspace: the gripper {} of random configurations inside \
          the joint limits (seed {}), above the floor. Each is solved back by inverse kinematics; every \
          distinct configuration is listed once, with whether it respects the joint ranges.",
-        options.ik_samples,
+        options.request.ik_samples,
         if full_pose {
             "pose (position and orientation)"
         } else {
             "position and approach direction"
         },
-        options.seed
+        options.request.seed
     ))];
     for (k, sample) in samples.iter().enumerate() {
         blocks.push(ik_target_paragraph(model, k + 1, sample, full_pose));

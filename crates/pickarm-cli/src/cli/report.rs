@@ -8,6 +8,7 @@ use nalgebra::Vector3;
 use super::common::{ModelArg, parse_number, parse_position};
 use super::progress::{advance, progress_bar};
 use crate::post::study::{AddedMass, StudyOptions, run_study};
+use pickarm_core::study::StudyRequest;
 
 /// What a study covers beyond the model: zone, design study, scenario, added masses.
 #[derive(clap::Args, Debug, Clone)]
@@ -42,17 +43,16 @@ impl StudyArgs {
     /// The study options of these arguments for `model`, other options at their
     /// defaults.
     pub fn options(&self, model: &ModelArg, out: PathBuf) -> Result<StudyOptions> {
-        let mut options = StudyOptions {
+        let mut request = StudyRequest {
             model: model.model.clone(),
             urdf: model.urdf_options()?,
-            out,
             zone: self.zone.clone(),
             study: self.study.clone(),
             scenario: self.scenario.clone(),
-            ..StudyOptions::default()
+            ..StudyRequest::default()
         };
         if let Some(n) = self.samples {
-            options.workspace_samples = n;
+            request.workspace_samples = n;
         }
         if let Some(s) = &self.scenario {
             if pickarm_core::pick::builtin_scenario_source(s).is_none()
@@ -70,18 +70,22 @@ impl StudyArgs {
         }
         if self.payload.is_some() || self.gripper.is_some() {
             let m = model.load()?;
-            options.payload = self
+            request.payload = self
                 .payload
                 .as_deref()
                 .map(|t| added_mass(&m, t, "--payload"))
                 .transpose()?;
-            options.gripper = self
+            request.gripper = self
                 .gripper
                 .as_deref()
                 .map(|t| added_mass(&m, t, "--gripper"))
                 .transpose()?;
         }
-        Ok(options)
+        Ok(StudyOptions {
+            request,
+            out,
+            ..StudyOptions::default()
+        })
     }
 }
 
