@@ -8,10 +8,12 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::{PostError, Result};
+use nalgebra::Vector3;
 use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::model::{JointKind, Model};
 pub use pickarm_core::study::is_paper_model;
 use pickarm_core::study::{STUDY_STAGES, StudyResults};
+use pickarm_core::workspace::WorkspaceMap;
 
 use super::report::{Block, Report};
 use super::study_blocks::{ang, fmt, joint_number, len, point};
@@ -97,45 +99,16 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
     )?);
 
     mass_and_verify_sections(&mut report, &results, &mut summary);
-    let added = results.added.as_ref();
-    let default_masses = results.default_masses;
-    let verify = &results.verify;
-    let mech = &results.simulated().mechanism;
-
-    // 6. Simulation (a mechanism with free coordinates cannot run kinematically: the
-    // report then says why and skips the simulation parts).
-    if let Some(note) = &results.drive_note {
-        report
-            .section("Simulation")
-            .push(Block::Paragraph(format!("Note: {note}.")));
-    }
-    let context = SimulationContext {
-        model,
-        verify,
-        paper,
-        default_masses,
-        torque_note: torque_note(default_masses, added),
-        workspace: workspace.map.as_ref(),
-        zone_points: &workspace.zone_points,
+    simulation_part(
+        &mut report,
+        &results,
+        (workspace.map.as_ref(), &workspace.zone_points),
         fruit_color,
-    };
-    match &results.simulation {
-        Ok(simulation) => simulation_sections(
-            &mut report,
-            &context,
-            mech,
-            simulation,
-            options,
-            &mut files,
-            &mut summary,
-            progress,
-        )?,
-        Err(e) => {
-            let s = report.section("Simulation");
-            s.push(Block::Paragraph(format!("Not run: {e}.")));
-            summary.push(format!("simulation not run: {e}"));
-        }
-    }
+        options,
+        &mut files,
+        &mut summary,
+        progress,
+    )?;
 
     progress("picking", 8, STAGES);
     picking_section(&mut report, &results, dir, &mut files, &mut summary)?;
@@ -147,6 +120,54 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         report_html: html_path,
         summary,
     })
+}
+
+/// The simulation part of the report (a mechanism with free coordinates cannot run
+/// kinematically: the report then says why and skips the simulation parts).
+#[allow(clippy::too_many_arguments)]
+fn simulation_part(
+    report: &mut Report,
+    results: &StudyResults,
+    (workspace_map, zone_points): (Option<&WorkspaceMap>, &[(Vector3<f64>, bool)]),
+    fruit_color: Option<[u8; 3]>,
+    options: &StudyOptions,
+    files: &mut Vec<PathBuf>,
+    summary: &mut Vec<String>,
+    progress: &dyn Fn(&str, u64, u64),
+) -> Result<()> {
+    let model = &results.model;
+    let paper = results.paper;
+    let added = results.added.as_ref();
+    let default_masses = results.default_masses;
+    let verify = &results.verify;
+    let mech = &results.simulated().mechanism;
+
+    if let Some(note) = &results.drive_note {
+        report
+            .section("Simulation")
+            .push(Block::Paragraph(format!("Note: {note}.")));
+    }
+    let context = SimulationContext {
+        model,
+        verify,
+        paper,
+        default_masses,
+        torque_note: torque_note(default_masses, added),
+        workspace: workspace_map,
+        zone_points,
+        fruit_color,
+    };
+    match &results.simulation {
+        Ok(simulation) => simulation_sections(
+            report, &context, mech, simulation, options, files, summary, progress,
+        )?,
+        Err(e) => {
+            let s = report.section("Simulation");
+            s.push(Block::Paragraph(format!("Not run: {e}.")));
+            summary.push(format!("simulation not run: {e}"));
+        }
+    }
+    Ok(())
 }
 
 /// The report's title and opening summary: the arm, what the study covers, the units.

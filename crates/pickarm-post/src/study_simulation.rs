@@ -4,7 +4,9 @@ use std::path::PathBuf;
 
 use std::path::Path;
 
-use pickarm_core::mbd::{self, LoadedMechanism, Mechanism, SimulationResults, VerifyReport};
+use pickarm_core::mbd::{
+    self, LoadedMechanism, MarkerSeries, Mechanism, SimulationResults, VerifyReport,
+};
 use pickarm_core::model::Model;
 
 use crate::animation::{AnimationOptions, render_gif};
@@ -159,7 +161,6 @@ pub(crate) fn simulation_sections(
 ) -> Result<()> {
     const STAGES: u64 = 9;
     let dir = &options.out;
-    let lsym = results.display.length.symbol();
     let csv_path = dir.join("results.csv");
     write_atomic(&csv_path, mbd_csv(results).as_bytes())?;
     files.push(csv_path);
@@ -183,54 +184,86 @@ pub(crate) fn simulation_sections(
         ));
     }
     for m in &results.markers {
-        let k_end = results.times.len() - 1;
-        let u = results.display;
-        let row = |k: usize, label: &str| {
-            let (p, v) = (m.position[k], m.velocity[k]);
-            vec![
-                label.to_string(),
-                fmt(results.times[k], 3),
-                len(u, p.x),
-                len(u, p.y),
-                len(u, p.z),
-                len(u, v.x),
-                len(u, v.y),
-                len(u, v.z),
-            ]
-        };
-        s.push(Block::Paragraph(format!(
-            "Marker {} on {}{}:",
-            m.name,
-            m.part,
-            if context.paper {
-                " (the paper's post-processor readings)"
-            } else {
-                ""
-            }
-        )));
-        s.push(Block::Table {
-            header: [
-                "reading",
-                "t [s]",
-                &format!("x [{lsym}]"),
-                &format!("y [{lsym}]"),
-                &format!("z [{lsym}]"),
-                &format!("vx [{lsym}/s]"),
-                &format!("vy [{lsym}/s]"),
-                &format!("vz [{lsym}/s]"),
-            ]
-            .map(String::from)
-            .to_vec(),
-            rows: vec![row(0, "start"), row(k_end, "end")],
-        });
-        summary.push(format!(
-            "{}: start {} {lsym}, end {} {lsym}",
-            m.name,
-            point(u, &m.position[0]),
-            point(u, &m.position[k_end])
-        ));
+        s.extend(marker_readings(context, m, results, summary));
     }
     s.extend(figure_blocks);
+    violations_section(report, results, summary);
+
+    progress("animation", 6, STAGES);
+    let animation = write_animation_files(dir, mech, results, &options.animation)?;
+    files.extend(animation.files.iter().cloned());
+    animation_section(report, context, mech, results, options, &animation);
+
+    progress("report", 7, STAGES);
+    if context.paper {
+        let diffs = paper_differences(context.model, context.verify, results);
+        let s = report.section("Differences from the paper");
+        s.push(Block::List(diffs));
+    }
+    Ok(())
+}
+
+/// An output marker's position and velocity at the start and the end of the run, as a
+/// paragraph and a table, and its line of the terminal summary.
+fn marker_readings(
+    context: &SimulationContext,
+    m: &MarkerSeries,
+    results: &SimulationResults,
+    summary: &mut Vec<String>,
+) -> Vec<Block> {
+    let lsym = results.display.length.symbol();
+    let mut s = Vec::new();
+    let k_end = results.times.len() - 1;
+    let u = results.display;
+    let row = |k: usize, label: &str| {
+        let (p, v) = (m.position[k], m.velocity[k]);
+        vec![
+            label.to_string(),
+            fmt(results.times[k], 3),
+            len(u, p.x),
+            len(u, p.y),
+            len(u, p.z),
+            len(u, v.x),
+            len(u, v.y),
+            len(u, v.z),
+        ]
+    };
+    s.push(Block::Paragraph(format!(
+        "Marker {} on {}{}:",
+        m.name,
+        m.part,
+        if context.paper {
+            " (the paper's post-processor readings)"
+        } else {
+            ""
+        }
+    )));
+    s.push(Block::Table {
+        header: [
+            "reading",
+            "t [s]",
+            &format!("x [{lsym}]"),
+            &format!("y [{lsym}]"),
+            &format!("z [{lsym}]"),
+            &format!("vx [{lsym}/s]"),
+            &format!("vy [{lsym}/s]"),
+            &format!("vz [{lsym}/s]"),
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: vec![row(0, "start"), row(k_end, "end")],
+    });
+    summary.push(format!(
+        "{}: start {} {lsym}, end {} {lsym}",
+        m.name,
+        point(u, &m.position[0]),
+        point(u, &m.position[k_end])
+    ));
+    s
+}
+
+/// Joint-limit and floor violations: a table, or the sentence that there are none.
+fn violations_section(report: &mut Report, results: &SimulationResults, summary: &mut Vec<String>) {
     let s = report.section("Joint-limit and floor violations");
     if results.violations.is_empty() {
         s.push(Block::Paragraph(
@@ -252,38 +285,23 @@ pub(crate) fn simulation_sections(
         "{} violation(s) of joint limits or floor clearance",
         results.violations.len()
     ));
+}
 
-    progress("animation", 6, STAGES);
-    let animation = write_animation_files(dir, mech, results, &options.animation)?;
-    files.extend(animation.files.iter().cloned());
+/// The animation and the interactive 3-D view of the run, with the zone's fruit.
+fn animation_section(
+    report: &mut Report,
+    context: &SimulationContext,
+    mech: &Mechanism,
+    results: &SimulationResults,
+    options: &StudyOptions,
+    animation: &AnimationFiles,
+) {
     let s = report.section("Animation and 3-D view");
     let workspace = context.workspace.map(|w| WorkspaceView {
         frame: &w.frame,
         section: &w.section,
     });
-    // The viewer plays the simulation; the zone's listed fruit are shown with it (in the
-    // fruit colour: reached with the required approach; dark grey: not reached). The
-    // picking run has its own section, GIF and glTF (picking/pick.glb).
-    let zone_fruit = (!context.zone_points.is_empty()).then(|| PickingView {
-        fruits: context
-            .zone_points
-            .iter()
-            .enumerate()
-            .map(|(k, (p, reached))| FruitView {
-                id: format!("zone point {}", k + 1),
-                position: *p,
-                radius: 0.035,
-                picked_at: None,
-                outcome: if *reached {
-                    FruitOutcome::Reachable
-                } else {
-                    FruitOutcome::Unreachable
-                },
-            })
-            .collect(),
-        fruit_color: context.fruit_color,
-        ..PickingView::default()
-    });
+    let zone_fruit = zone_fruit_view(context);
     let scene = viewer_scene(
         mech,
         results,
@@ -334,14 +352,32 @@ pub(crate) fn simulation_sections(
          channel per moving part, for Blender, three.js and desktop viewers."
             .into(),
     ));
+}
 
-    progress("report", 7, STAGES);
-    if context.paper {
-        let diffs = paper_differences(context.model, context.verify, results);
-        let s = report.section("Differences from the paper");
-        s.push(Block::List(diffs));
-    }
-    Ok(())
+/// The viewer plays the simulation; the zone's listed fruit are shown with it (in the
+/// fruit colour: reached with the required approach; dark grey: not reached). The
+/// picking run has its own section, GIF and glTF (picking/pick.glb).
+fn zone_fruit_view(context: &SimulationContext) -> Option<PickingView> {
+    (!context.zone_points.is_empty()).then(|| PickingView {
+        fruits: context
+            .zone_points
+            .iter()
+            .enumerate()
+            .map(|(k, (p, reached))| FruitView {
+                id: format!("zone point {}", k + 1),
+                position: *p,
+                radius: 0.035,
+                picked_at: None,
+                outcome: if *reached {
+                    FruitOutcome::Reachable
+                } else {
+                    FruitOutcome::Unreachable
+                },
+            })
+            .collect(),
+        fruit_color: context.fruit_color,
+        ..PickingView::default()
+    })
 }
 
 /// The CSV the `simulate` command writes.
