@@ -53,3 +53,4 @@ pub mod study_picking;
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_sections;
 mod study_simulation;
+mod study_structure;

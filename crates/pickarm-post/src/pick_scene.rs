@@ -64,112 +64,14 @@ pub fn pick_scene(
     let home_pts = arm_points(task, &mut data, &task.home);
     let r = task.link_radius;
     let floor = s.floor.unwrap_or(0.0);
-    let base = task.model.world_from_base().translation;
-    let reach = task.model.reach_bound();
-    let mut bodies: Vec<Body> = home_pts
-        .windows(2)
-        .enumerate()
-        .map(|(k, p)| Body {
-            name: format!("link {}", k + 1),
-            shapes: vec![
-                Shape::Cylinder {
-                    from: Vector3::zeros(),
-                    to: Vector3::new(0.0, 0.0, (p[1] - p[0]).norm()),
-                    radius: r,
-                },
-                Shape::Sphere {
-                    center: Vector3::zeros(),
-                    radius: r * 1.15,
-                },
-            ],
-            color: ARM[k % 2],
-            moving: true,
-        })
-        .collect();
+    let mut bodies = link_bodies(&home_pts, r);
     let links = bodies.len();
-    // Only what the animated stops can reach is drawn (a long row would be too small to
-    // see and too slow to render).
-    let visited: Vec<f64> = plan
-        .segments
-        .iter()
-        .filter(|seg| seg.start <= until)
-        .map(|seg| plan.stops[seg.stop].x)
-        .chain(std::iter::once(plan.stops[0].x))
-        .collect();
-    let near = |p: &Vector3<f64>| {
-        let x = w.transform_point(p).x;
-        visited.iter().any(|v| (x - v).abs() <= reach + 0.3)
-    };
-    // The platform: a slab on the floor and the pedestal up to the base frame.
-    bodies.push(Body {
-        name: "platform".into(),
-        shapes: vec![
-            Shape::Cuboid {
-                center: Vector3::new(base.x, base.y, floor + 0.03),
-                size: Vector3::new(0.6 * reach, 0.5 * reach, 0.06),
-                rotation: Matrix3::identity(),
-            },
-            Shape::Cylinder {
-                from: Vector3::new(base.x, base.y, floor + 0.06),
-                to: base,
-                radius: 1.6 * r,
-            },
-        ],
-        color: PLATFORM,
-        moving: !s.platform_stops.is_empty(),
-    });
-    bodies.push(Body {
-        name: "stems".into(),
-        shapes: s
-            .stems
-            .iter()
-            .filter(|st| near(&st.base))
-            .map(|st| Shape::Cylinder {
-                from: st.base,
-                to: st.base + Vector3::new(0.0, 0.0, st.height),
-                radius: st.radius,
-            })
-            .collect(),
-        color: STEM,
-        moving: false,
-    });
+    let shown = shown_fruit(task, plan, until);
+    bodies.push(platform_body(task, r));
+    bodies.push(stems_body(task, plan, until));
     let fruit0 = bodies.len();
-    let shown: Vec<usize> = (0..s.fruits.len())
-        .filter(|&i| near(&s.fruits[i].position))
-        .collect();
-    // A fruit the run picks in its crop's colour, one it does not in dark grey.
-    for &i in &shown {
-        let f = &s.fruits[i];
-        let picked = plan.report.picks.get(i).is_some_and(|p| p.picked);
-        bodies.push(Body {
-            name: format!("fruit {}", f.id),
-            shapes: vec![Shape::Sphere {
-                center: Vector3::zeros(),
-                radius: s.fruit_radius,
-            }],
-            color: rgb(if picked {
-                s.fruit_color
-            } else {
-                pickarm_core::pick::NOT_REACHED_COLOR
-            }),
-            moving: true,
-        });
-    }
-    // When each picked fruit leaves its plant (end of detach) and where it lands (end
-    // of its release, or of its retreat with on-board storage).
-    let mut taken = vec![f64::INFINITY; s.fruits.len()];
-    let mut landed = vec![f64::INFINITY; s.fruits.len()];
-    for seg in &plan.segments {
-        let end = seg.start + seg.duration;
-        match seg.kind {
-            SegmentKind::Detach => taken[seg.fruit] = taken[seg.fruit].min(end),
-            SegmentKind::Release => landed[seg.fruit] = landed[seg.fruit].min(end),
-            SegmentKind::Retreat if s.drop_every == 0 => {
-                landed[seg.fruit] = landed[seg.fruit].min(end)
-            }
-            _ => {}
-        }
-    }
+    bodies.extend(shown.iter().map(|&i| fruit_body(task, plan, i)));
+    let (taken, landed) = fruit_times(task, plan);
     let drop_at = {
         let d = arm_points(task, &mut data, &task.drop);
         *d.last().expect("gripper")
@@ -193,35 +95,20 @@ pub fn pick_scene(
             .map(|p| world.transform_point(p))
             .collect();
         let mut frame = Vec::with_capacity(bodies.len());
-        for l in 0..links {
-            let (a, b) = (pts[l], pts.get(l + 1).copied().unwrap_or(pts[l]));
-            let d = b - a;
-            let rot = if d.norm() > 1e-12 {
-                z_to(&d.normalize())
-            } else {
-                Matrix3::identity()
-            };
-            frame.push(Pose::new(rot, a));
-        }
+        frame.extend(link_poses(&pts, links));
         let shift = Pose::new(Matrix3::identity(), world.translation - w.translation);
         frame.push(shift.compose(&w));
         frame.push(w);
         let gripper = *pts.last().expect("gripper");
-        let mut stored = 0usize;
-        for &i in &shown {
-            let f = &s.fruits[i];
-            let at = if t >= landed[i] {
-                // A pile in the bin (or the store), a fruit diameter apart.
-                stored += 1;
-                let bin = world.transform_point(&drop_at);
-                bin + Vector3::new(0.0, 0.0, -2.0 * s.fruit_radius * (1 + stored % 3) as f64)
-            } else if t >= taken[i] {
-                gripper
-            } else {
-                w.transform_point(&f.position)
-            };
-            frame.push(Pose::new(Matrix3::identity(), at));
-        }
+        let bin = world.transform_point(&drop_at);
+        frame.extend(fruit_poses(
+            task,
+            &shown,
+            (&taken, &landed),
+            t,
+            gripper,
+            bin,
+        ));
         debug_assert_eq!(frame.len(), fruit0 + shown.len());
         times.push(playback * k as f64 / (frames - 1) as f64);
         poses.push(frame);
@@ -237,6 +124,192 @@ pub fn pick_scene(
         trace,
         floor,
     }
+}
+
+/// Where each shown fruit is at time `t`: on its plant (world), in the gripper once
+/// taken, and once landed in a pile at the bin (or the store), a fruit diameter apart.
+fn fruit_poses(
+    task: &PickTask,
+    shown: &[usize],
+    (taken, landed): (&[f64], &[f64]),
+    t: f64,
+    gripper: Vector3<f64>,
+    bin: Vector3<f64>,
+) -> Vec<Pose> {
+    let s = &task.scenario;
+    let w = s.world_from_robot;
+    let mut stored = 0usize;
+    shown
+        .iter()
+        .map(|&i| {
+            let at = if t >= landed[i] {
+                stored += 1;
+                bin + Vector3::new(0.0, 0.0, -2.0 * s.fruit_radius * (1 + stored % 3) as f64)
+            } else if t >= taken[i] {
+                gripper
+            } else {
+                w.transform_point(&s.fruits[i].position)
+            };
+            Pose::new(Matrix3::identity(), at)
+        })
+        .collect()
+}
+
+/// One moving body per link: a cylinder along its local z of the link's length at
+/// home, and a sphere at its joint.
+fn link_bodies(home_pts: &[Vector3<f64>], r: f64) -> Vec<Body> {
+    home_pts
+        .windows(2)
+        .enumerate()
+        .map(|(k, p)| Body {
+            name: format!("link {}", k + 1),
+            shapes: vec![
+                Shape::Cylinder {
+                    from: Vector3::zeros(),
+                    to: Vector3::new(0.0, 0.0, (p[1] - p[0]).norm()),
+                    radius: r,
+                },
+                Shape::Sphere {
+                    center: Vector3::zeros(),
+                    radius: r * 1.15,
+                },
+            ],
+            color: ARM[k % 2],
+            moving: true,
+        })
+        .collect()
+}
+
+/// The platform stops (their x along the row) the animated part of the run visits.
+fn visited_stops(plan: &PickPlan, until: f64) -> Vec<f64> {
+    plan.segments
+        .iter()
+        .filter(|seg| seg.start <= until)
+        .map(|seg| plan.stops[seg.stop].x)
+        .chain(std::iter::once(plan.stops[0].x))
+        .collect()
+}
+
+/// Whether a point (robot frame) is within reach of a stop the animated part of the run
+/// visits: only that is drawn (a long row would be too small to see and too slow to
+/// render).
+fn near_visited(task: &PickTask, plan: &PickPlan, until: f64) -> impl Fn(&Vector3<f64>) -> bool {
+    let w = task.scenario.world_from_robot;
+    let reach = task.model.reach_bound();
+    let visited = visited_stops(plan, until);
+    move |p: &Vector3<f64>| {
+        let x = w.transform_point(p).x;
+        visited.iter().any(|v| (x - v).abs() <= reach + 0.3)
+    }
+}
+
+/// The fruit drawn: those near the visited stops.
+fn shown_fruit(task: &PickTask, plan: &PickPlan, until: f64) -> Vec<usize> {
+    let near = near_visited(task, plan, until);
+    let fruits = &task.scenario.fruits;
+    (0..fruits.len())
+        .filter(|&i| near(&fruits[i].position))
+        .collect()
+}
+
+/// The platform: a slab on the floor and the pedestal up to the base frame.
+fn platform_body(task: &PickTask, r: f64) -> Body {
+    let s = &task.scenario;
+    let floor = s.floor.unwrap_or(0.0);
+    let base = task.model.world_from_base().translation;
+    let reach = task.model.reach_bound();
+    Body {
+        name: "platform".into(),
+        shapes: vec![
+            Shape::Cuboid {
+                center: Vector3::new(base.x, base.y, floor + 0.03),
+                size: Vector3::new(0.6 * reach, 0.5 * reach, 0.06),
+                rotation: Matrix3::identity(),
+            },
+            Shape::Cylinder {
+                from: Vector3::new(base.x, base.y, floor + 0.06),
+                to: base,
+                radius: 1.6 * r,
+            },
+        ],
+        color: PLATFORM,
+        moving: !s.platform_stops.is_empty(),
+    }
+}
+
+/// The plants' stems near the visited stops.
+fn stems_body(task: &PickTask, plan: &PickPlan, until: f64) -> Body {
+    let near = near_visited(task, plan, until);
+    Body {
+        name: "stems".into(),
+        shapes: task
+            .scenario
+            .stems
+            .iter()
+            .filter(|st| near(&st.base))
+            .map(|st| Shape::Cylinder {
+                from: st.base,
+                to: st.base + Vector3::new(0.0, 0.0, st.height),
+                radius: st.radius,
+            })
+            .collect(),
+        color: STEM,
+        moving: false,
+    }
+}
+
+/// Fruit `i`: in its crop's colour when the run picks it, in dark grey when not.
+fn fruit_body(task: &PickTask, plan: &PickPlan, i: usize) -> Body {
+    let s = &task.scenario;
+    let f = &s.fruits[i];
+    let picked = plan.report.picks.get(i).is_some_and(|p| p.picked);
+    Body {
+        name: format!("fruit {}", f.id),
+        shapes: vec![Shape::Sphere {
+            center: Vector3::zeros(),
+            radius: s.fruit_radius,
+        }],
+        color: rgb(if picked {
+            s.fruit_color
+        } else {
+            pickarm_core::pick::NOT_REACHED_COLOR
+        }),
+        moving: true,
+    }
+}
+
+/// When each picked fruit leaves its plant (end of detach) and when it lands (end of
+/// its release, or of its retreat with on-board storage); infinite for the others.
+fn fruit_times(task: &PickTask, plan: &PickPlan) -> (Vec<f64>, Vec<f64>) {
+    let s = &task.scenario;
+    let mut taken = vec![f64::INFINITY; s.fruits.len()];
+    let mut landed = vec![f64::INFINITY; s.fruits.len()];
+    for seg in &plan.segments {
+        let end = seg.start + seg.duration;
+        match seg.kind {
+            SegmentKind::Detach => taken[seg.fruit] = taken[seg.fruit].min(end),
+            SegmentKind::Release => landed[seg.fruit] = landed[seg.fruit].min(end),
+            SegmentKind::Retreat if s.drop_every == 0 => {
+                landed[seg.fruit] = landed[seg.fruit].min(end)
+            }
+            _ => {}
+        }
+    }
+    (taken, landed)
+}
+
+/// Each link's pose in a frame: at its joint point, its z along the link.
+fn link_poses(pts: &[Vector3<f64>], links: usize) -> impl Iterator<Item = Pose> + '_ {
+    (0..links).map(move |l| {
+        let (a, b) = (pts[l], pts.get(l + 1).copied().unwrap_or(pts[l]));
+        let d = b - a;
+        let rot = if d.norm() > 1e-12 {
+            z_to(&d.normalize())
+        } else {
+            Matrix3::identity()
+        };
+        Pose::new(rot, a)
+    })
 }
 
 /// What [`write_pick_animation`] wrote.

@@ -9,14 +9,11 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{PostError, Result};
 use nalgebra::Vector3;
-use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::model::{JointKind, Model};
 pub use pickarm_core::study::is_paper_model;
 use pickarm_core::study::{STUDY_STAGES, StudyResults};
 use pickarm_core::workspace::WorkspaceMap;
 
 use super::report::{Block, Report};
-use super::study_blocks::{ang, fmt, joint_number, len, point};
 pub use super::study_mass::AddedMass;
 use super::study_mass::mass_blocks;
 pub use super::study_options::StudyOptions;
@@ -27,6 +24,7 @@ pub use super::study_simulation::{
     write_simulation_figures, write_simulation_figures_with,
 };
 use super::study_simulation::{SimulationContext, simulation_sections, torque_note};
+use super::study_structure::{structure_sections, zero_pose_section};
 use super::write_atomic;
 
 /// What a study wrote and found.
@@ -38,14 +36,6 @@ pub struct StudyOutput {
     pub report_html: PathBuf,
     /// Short summary lines for the terminal.
     pub summary: Vec<String>,
-}
-
-fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
-    let u = model.display_units();
-    match model.joints()[i].kind() {
-        JointKind::Revolute => (u.angle.from_si(), u.angle.symbol()),
-        JointKind::Prismatic => (u.length.from_si(), u.length.symbol()),
-    }
 }
 
 /// Runs the whole study, reporting each stage through `progress` (stage name, stages
@@ -211,124 +201,6 @@ fn report_title(results: &StudyResults, options: &StudyOptions) -> Report {
     }
 }
 
-/// Structure parameters and the D-H table, with how the table was found and which
-/// inverse kinematics the arm gets.
-fn structure_sections(report: &mut Report, results: &StudyResults) {
-    let model = &results.model;
-    let paper = results.paper;
-    let joints = model.joints();
-    let table = &results.dh;
-    let units = model.display_units();
-    let base = table.world_from_base().translation;
-    let s = report.section("Structure parameters");
-    s.push(Block::Table {
-        header: vec!["quantity".into(), "value".into()],
-        rows: std::iter::once(vec![
-            "base height (world z of frame 0)".to_string(),
-            units.length(base.z),
-        ])
-        .chain(joints.iter().enumerate().map(|(i, j)| {
-            let (_, u) = joint_unit(model, i);
-            vec![format!("{} range", j.name()), range_text(j, units, u)]
-        }))
-        .chain(
-            joints
-                .iter()
-                .zip(table.rows())
-                .filter(|(_, r)| r.a() != 0.0)
-                .map(|(j, r)| vec![format!("{} link length a", j.name()), units.length(r.a())]),
-        )
-        .chain(std::iter::once(vec![
-            "reach bound (sum of the link offsets)".to_string(),
-            units.length(model.reach_bound()),
-        ]))
-        .collect(),
-    });
-    let s = report.section(if paper {
-        "Denavit-Hartenberg parameters (Table 1)"
-    } else {
-        "Denavit-Hartenberg parameters"
-    });
-    let (asym, lsym) = (units.angle.symbol(), units.length.symbol());
-    s.push(Block::Table {
-        header: [
-            "i".to_string(),
-            "joint".into(),
-            "type".into(),
-            format!("theta offset [{asym}]"),
-            format!("alpha [{asym}]"),
-            format!("a [{lsym}]"),
-            format!("d [{lsym}]"),
-            "range".into(),
-        ]
-        .to_vec(),
-        rows: joints
-            .iter()
-            .zip(table.rows())
-            .enumerate()
-            .map(|(i, (j, r))| {
-                let (_, u) = joint_unit(model, i);
-                vec![
-                    (i + 1).to_string(),
-                    j.name().into(),
-                    j.kind().name().into(),
-                    ang(units, r.theta()),
-                    ang(units, r.alpha()),
-                    len(units, r.a()),
-                    len(units, r.d()),
-                    range_text(j, units, u),
-                ]
-            })
-            .collect(),
-    });
-    s.push(Block::Paragraph(format!(
-        "{} convention{}; angles in {}, lengths in {lsym}. Base (world -> frame 0) translation {} {lsym}.{}",
-        table.convention().name(),
-        if model.dh_given().is_some() { " (as given in the model file)" } else { " (converted from the joint axes)" },
-        units.angle.symbol(),
-        point(units, &base),
-        match model.analytic_family() {
-            Some(f) => format!(" Closed-form inverse kinematics: {f}."),
-            None => format!(" Inverse kinematics is numeric ({}).", model.analytic_reason()),
-        }
-    )));
-}
-
-/// `world_from_gripper` at the zero configuration.
-fn zero_pose_section(report: &mut Report, results: &StudyResults, summary: &mut Vec<String>) {
-    let model = &results.model;
-    let paper = results.paper;
-    let units = model.display_units();
-    let (ls, lsym) = (units.length.from_si(), units.length.symbol());
-    let zero = gripper_pose(model, &model.zero_configuration());
-    let rows = zero.to_rows(ls);
-    let s = report.section("Forward kinematics at the zero configuration");
-    s.push(Block::Paragraph(format!(
-        "world_from_gripper at q = 0 (translation in {lsym}; columns n, o, a, p){}:",
-        if paper {
-            ", the paper's eq. 4 with the corrected a_y sign"
-        } else {
-            ""
-        }
-    )));
-    s.push(Block::Table {
-        header: vec!["".into(), "n".into(), "o".into(), "a".into(), "p".into()],
-        rows: ["x", "y", "z", ""]
-            .iter()
-            .zip(rows.iter())
-            .map(|(axis, r)| {
-                std::iter::once(axis.to_string())
-                    .chain(r.iter().map(|v| fmt(*v, 4)))
-                    .collect()
-            })
-            .collect(),
-    });
-    summary.push(format!(
-        "gripper at zero: {} {lsym}",
-        point(units, &zero.translation)
-    ));
-}
-
 /// Mass properties (with the payload and gripper of the request) and model verify.
 fn mass_and_verify_sections(
     report: &mut Report,
@@ -437,23 +309,6 @@ fn write_report(dir: &Path, report: &Report, files: &mut Vec<PathBuf>) -> Result
     files.push(md_path);
     files.push(html_path.clone());
     Ok(html_path)
-}
-
-fn range_text(
-    j: &pickarm_core::model::Joint,
-    units: pickarm_core::model::DisplayUnits,
-    u: &str,
-) -> String {
-    if j.is_unlimited() {
-        "unlimited".into()
-    } else {
-        let [lo, hi] = j.limits();
-        format!(
-            "{} .. {} {u}",
-            joint_number(units, j.kind(), lo),
-            joint_number(units, j.kind(), hi)
-        )
-    }
 }
 
 #[cfg(test)]

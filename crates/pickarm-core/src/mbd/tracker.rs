@@ -171,6 +171,31 @@ fn lowest(mech: &Mechanism, data: &MechanismData, s: Subject) -> f64 {
     }
 }
 
+/// The drive's peak speed near the highest sample `(peak, peak_time)`, by golden-section
+/// search within one step of it (never below the sample).
+fn drive_peak(mech: &Mechanism, m: usize, sample: (f64, f64), step: f64, t_end: f64) -> (f64, f64) {
+    let (peak, peak_time) = sample;
+    let lo = (peak_time - step).max(0.0);
+    let hi = (peak_time + step).min(t_end);
+    let f = |t: f64| drive_speed(mech, m, t).unwrap_or(0.0);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (lo, hi);
+    for _ in 0..80 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if f(c) > f(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let t = 0.5 * (a + b);
+    if f(t) > peak {
+        (f(t), t)
+    } else {
+        (peak, peak_time)
+    }
+}
+
 impl Tracker {
     /// Starts watching a run whose data has just been assembled.
     pub(crate) fn new(mech: &Mechanism, data: &MechanismData) -> Self {
@@ -515,24 +540,7 @@ impl Tracker {
             let Some(time) = sp.first else { continue };
             let (mut peak, mut peak_time) = sp.peak;
             if let (Some(m), Some((t_end, _))) = (sp.motion, sp.last) {
-                // The drive's peak speed near the highest sample (golden-section search).
-                let lo = (peak_time - self.step).max(0.0);
-                let hi = (peak_time + self.step).min(t_end);
-                let f = |t: f64| drive_speed(mech, m, t).unwrap_or(0.0);
-                let g = 0.5 * (5f64.sqrt() - 1.0);
-                let (mut a, mut b) = (lo, hi);
-                for _ in 0..80 {
-                    let (c, d) = (b - g * (b - a), a + g * (b - a));
-                    if f(c) > f(d) {
-                        b = d;
-                    } else {
-                        a = c;
-                    }
-                }
-                let t = 0.5 * (a + b);
-                if f(t) > peak {
-                    (peak, peak_time) = (f(t), t);
-                }
+                (peak, peak_time) = drive_peak(mech, m, (peak, peak_time), self.step, t_end);
             }
             out.push(Violation::Speed {
                 joint: mech.joints[sp.joint.0].name.clone(),
