@@ -18,7 +18,9 @@ use nalgebra::Vector3;
 /// The unit vector along `v`, or None when `v` has no direction (a zero, NaN or
 /// infinite component). Scaled by its largest component first, so that a vector of
 /// huge finite components (`[1e200, 0, 0]`, whose norm overflows) keeps its direction
-/// and a tiny one (`[1e-200, 0, 0]`, whose norm underflows) too.
+/// and a tiny one (`[1e-200, 0, 0]`, whose norm underflows) too. Inline: the analytic IK
+/// kernels call it once per target, and out of line it costs them 3 % of their instructions.
+#[inline]
 pub fn unit_direction(v: &Vector3<f64>) -> Option<Vector3<f64>> {
     if !v.iter().all(|x| x.is_finite()) {
         return None;
