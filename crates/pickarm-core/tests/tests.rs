@@ -9,6 +9,7 @@ mod mbd;
 mod model_files;
 mod pick;
 mod reach;
+mod study_report;
 mod traj;
 mod urdf;
 mod workspace;

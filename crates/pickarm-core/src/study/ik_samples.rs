@@ -14,6 +14,8 @@ pub struct IkSample {
     pub q: Vec<f64>,
     /// `world_from_gripper` at `q`: the target.
     pub pose: Pose,
+    /// The request solved (the target's position and its approach or full rotation).
+    pub request: IkRequest,
     /// The answer of [`solve_ik`] (every distinct configuration, the chosen one).
     pub answer: Result<IkAnswer, IkError>,
 }
@@ -59,7 +61,12 @@ pub fn ik_samples(model: &Model, count: usize, seed: u64, floor: Option<f64>) ->
         };
         let request = IkRequest::new(model, pose.translation, orientation);
         let answer = solve_ik(model, &request);
-        samples.push(IkSample { q, pose, answer });
+        samples.push(IkSample {
+            q,
+            pose,
+            request,
+            answer,
+        });
     }
     samples
 }

@@ -8,6 +8,7 @@ mod error;
 mod ik_samples;
 mod masses;
 mod paper;
+mod report;
 mod request;
 mod run;
 
@@ -15,5 +16,6 @@ pub use error::StudyError;
 pub use ik_samples::{IkSample, full_pose_targets, ik_samples};
 pub use masses::{AddedMass, AddedMasses, gripper_part, with_added_masses};
 pub use paper::is_paper_model;
+pub use report::{IkSampleReport, StudyReport, StudyWorkspaceReport};
 pub use request::StudyRequest;
 pub use run::{STUDY_STAGES, StudyDesign, StudyResults, StudyWorkspace, run};
