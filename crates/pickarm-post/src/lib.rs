@@ -37,6 +37,7 @@ pub use files::write_atomic;
 mod data_range;
 #[cfg(any(feature = "plots", feature = "gif"))]
 mod figure;
+mod grid_runs;
 
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study;

@@ -322,25 +322,10 @@ mod tests {
     }
 
     fn base64_decode(s: &str) -> Vec<u8> {
-        let val = |c: u8| match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' => 62,
-            _ => 63,
-        } as u32;
-        let bytes: Vec<u8> = s.bytes().filter(|c| !c.is_ascii_whitespace()).collect();
-        let mut out = Vec::new();
-        for chunk in bytes.chunks(4) {
-            let pad = chunk.iter().filter(|&&c| c == b'=').count();
-            let n = chunk
-                .iter()
-                .map(|&c| if c == b'=' { 0 } else { val(c) })
-                .fold(0u32, |n, v| n << 6 | v);
-            let three = [(n >> 16) as u8, (n >> 8) as u8, n as u8];
-            out.extend_from_slice(&three[..3 - pad]);
-        }
-        out
+        use base64::Engine;
+        base64::engine::general_purpose::STANDARD
+            .decode(s)
+            .expect("standard base64")
     }
 
     /// The scene JSON embedded in a report.html.

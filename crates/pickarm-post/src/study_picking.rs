@@ -9,7 +9,7 @@ use crate::error::{PostError, Result};
 use crate::pick_plots::pick_figures;
 use crate::pick_scene::write_pick_animation;
 use crate::report::Block;
-use crate::viewer::{animated_scene_json, base64, scene_script_text};
+use crate::viewer::{ViewerScene, animated_viewer_scene, base64, scene_script_text};
 use crate::write_atomic;
 
 /// What [`write_pick_outputs`] wrote.
@@ -19,8 +19,8 @@ pub struct PickOutputs {
     pub files: Vec<PathBuf>,
     /// The time-lapse GIF's bytes (for the report).
     pub gif: Vec<u8>,
-    /// The viewer's scene JSON of the whole run (real time; `pick.glb` embedded).
-    pub viewer_scene: serde_json::Value,
+    /// The viewer's scene of the whole run (real time; `pick.glb` embedded).
+    pub viewer_scene: ViewerScene,
 }
 
 /// Writes the tables, figures and animations of a picking run into `dir` (created):
@@ -59,7 +59,7 @@ pub fn write_pick_outputs(
     files.extend(pick_figures(dir, task, plan)?);
     let animation = write_pick_animation(dir, task, plan)?;
     files.extend(animation.files);
-    let viewer_scene = animated_scene_json(
+    let viewer_scene = animated_viewer_scene(
         &animation.realtime,
         &animation.glb,
         task.scenario.length_unit,

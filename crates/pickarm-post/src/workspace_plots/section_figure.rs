@@ -14,38 +14,7 @@ use crate::figure::colorbar::draw_colorbar;
 use crate::figure::legend::{LegendEntry, LegendKey, draw_legend, legend_height};
 use crate::figure::lines::{LineStyle, draw_styled_line};
 use crate::figure::render::{Plot, SVG_UNITS_PER_PIXEL, plot_err, px, upx};
-
-/// Horizontal runs of equal cells `(r0, r1, z0, z1, value)` of a grid, in display units.
-fn runs(
-    grid: &OccupancyGrid,
-    scale: f64,
-    value: impl Fn(usize, usize) -> Option<f64>,
-) -> Vec<(f64, f64, f64, f64, f64)> {
-    let mut out = Vec::new();
-    for iz in 0..grid.z.cells {
-        let (z0, z1) = (
-            grid.z.min + grid.z.cell * iz as f64,
-            grid.z.min + grid.z.cell * (iz + 1) as f64,
-        );
-        let mut ir = 0;
-        while ir < grid.r.cells {
-            match value(ir, iz) {
-                None => ir += 1,
-                Some(v) => {
-                    let start = ir;
-                    while ir + 1 < grid.r.cells && value(ir + 1, iz) == Some(v) {
-                        ir += 1;
-                    }
-                    let r0 = grid.r.min + grid.r.cell * start as f64;
-                    let r1 = grid.r.min + grid.r.cell * (ir + 1) as f64;
-                    out.push((r0 * scale, r1 * scale, z0 * scale, z1 * scale, v));
-                    ir += 1;
-                }
-            }
-        }
-    }
-    out
-}
+use crate::grid_runs::runs;
 
 /// The two workspace figures of a model: the reachable cross-section with the required
 /// zone, and the manipulability map with its colour bar.
