@@ -1,6 +1,7 @@
-//! Pieces shared by the plain CSV readers of pickarm-core (a zone's points file, a
-//! scenario's fruit file): a leading byte-order mark, the cells of a line with where
-//! each starts, and the checks of a header that names its columns.
+//! Pieces shared by the CSV readers of pickarm-core (a zone's points file, a scenario's
+//! fruit file): a leading byte-order mark, the records read by the `csv` crate with
+//! where each cell starts (their errors name the line and column), and the checks of a
+//! header that names its columns.
 
 /// `text` without a leading UTF-8 byte-order mark (some editors write one; it is not
 /// part of the first column, and columns are counted without it).
@@ -8,35 +9,117 @@ pub(crate) fn strip_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
-/// One comma-separated cell of a line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) struct Cell<'a> {
-    /// The cell's text, trimmed.
-    pub text: &'a str,
-    /// Byte offset in the line where `text` starts (where the cell starts when it is
-    /// empty or blank).
+/// One cell of a CSV record.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Cell {
+    /// The cell's text, trimmed (without its quotes when quoted).
+    pub text: String,
+    /// Byte offset in the file's text where the cell starts (its opening quote when
+    /// quoted).
+    pub start: usize,
+    /// Byte offset in the file's text where `text` starts (where the cell's content
+    /// starts when it is empty or blank).
     pub offset: usize,
 }
 
-/// The comma-separated cells of `line` (no quoting: these files hold numbers and plain
-/// names).
-pub(crate) fn cells(line: &str) -> Vec<Cell<'_>> {
-    let mut out = Vec::new();
-    let mut start = 0;
-    for raw in line.split(',') {
-        let text = raw.trim();
+/// One record of a CSV file: where it starts and ends in the text, and its cells.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Row {
+    /// Byte offset of the record's first cell.
+    pub start: usize,
+    /// Byte offset just past its last cell (before a comment or the line's end).
+    pub end: usize,
+    /// The cells, up to a comment.
+    pub cells: Vec<Cell>,
+}
+
+impl Row {
+    /// The record as written (quotes included, comment and line end left out).
+    pub fn raw<'t>(&self, text: &'t str) -> &'t str {
+        text.get(self.start..self.end).unwrap_or_default()
+    }
+}
+
+/// The records of a CSV text (without a byte-order mark: see [`strip_bom`]), read by the
+/// `csv` crate: RFC 4180 quoting, any number of cells per record. Empty lines, blank
+/// lines and `#` comments are skipped: a `#` outside a quoted cell starts a comment to
+/// the end of its line. The csv reader's own error (none is expected of text: every
+/// record length is accepted) comes with its byte offset.
+pub(crate) fn rows(text: &str) -> impl Iterator<Item = Result<Row, (usize, String)>> + '_ {
+    let records = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .comment(Some(b'#'))
+        .from_reader(text.as_bytes())
+        .into_records();
+    records.filter_map(move |record| match record {
+        Ok(record) => {
+            let row = located_row(text, &record);
+            let blank = row.cells.len() == 1 && row.cells[0].text.is_empty();
+            (!blank).then_some(Ok(row))
+        }
+        Err(e) => Some(Err((
+            e.position().map_or(0, |p| p.byte() as usize),
+            e.to_string(),
+        ))),
+    })
+}
+
+/// Where `record`'s cells start in `text`. The csv reader reads the cells' contents;
+/// their places follow from them: a quoted cell is its content, two quotes and one more
+/// quote for each doubled one, and one comma separates two cells.
+fn located_row(text: &str, record: &csv::StringRecord) -> Row {
+    let bytes = text.as_bytes();
+    let start = record_start(bytes, record.position().map_or(0, |p| p.byte() as usize));
+    let mut at = start;
+    let mut end = start;
+    let mut cells = Vec::with_capacity(record.len());
+    for field in record.iter() {
+        let quoted = bytes.get(at) == Some(&b'"');
+        let comment = if quoted { None } else { field.find('#') };
+        let content = &field[..comment.unwrap_or(field.len())];
+        let text = content.trim();
         let lead = if text.is_empty() {
             0
         } else {
-            raw.len() - raw.trim_start().len()
+            content.len() - content.trim_start().len()
         };
-        out.push(Cell {
-            text,
-            offset: start + lead,
+        cells.push(Cell {
+            text: text.to_string(),
+            start: at,
+            offset: at + usize::from(quoted) + lead,
         });
-        start += raw.len() + 1;
+        at += if quoted {
+            content.len() + 2 + content.matches('"').count()
+        } else {
+            content.len()
+        };
+        end = at;
+        if comment.is_some() {
+            break;
+        }
+        at += 1;
     }
-    out
+    Row { start, end, cells }
+}
+
+/// Where the record read from byte `at` on starts: the csv reader's position of a record
+/// is where the one before it ended, and the line ends and `#` comment lines the reader
+/// skips come first.
+fn record_start(bytes: &[u8], mut at: usize) -> usize {
+    while let Some(&b) = bytes.get(at) {
+        match b {
+            b'\r' | b'\n' => at += 1,
+            b'#' => {
+                at = bytes[at..]
+                    .iter()
+                    .position(|&c| c == b'\n')
+                    .map_or(bytes.len(), |k| at + k + 1);
+            }
+            _ => break,
+        }
+    }
+    at
 }
 
 /// The columns a header may name.
@@ -53,12 +136,13 @@ pub(crate) struct Columns<'a> {
 
 /// Checks a header's cells against `columns` (names compared case-insensitively):
 /// no empty name, no unknown name, none twice, every required one, each group whole.
-/// Returns the lower-case names, or the byte offset in the line of the cell at fault
-/// (0 for a missing column) and what is wrong.
+/// Returns the lower-case names, or the byte offset of the cell at fault (the row's
+/// start for a missing column) and what is wrong.
 pub(crate) fn check_header(
-    cells: &[Cell<'_>],
+    row: &Row,
     columns: &Columns<'_>,
 ) -> Result<Vec<String>, (usize, String)> {
+    let cells = &row.cells;
     let names: Vec<String> = cells.iter().map(|c| c.text.to_ascii_lowercase()).collect();
     for (k, (cell, name)) in cells.iter().zip(&names).enumerate() {
         if name.is_empty() {
@@ -75,7 +159,7 @@ pub(crate) fn check_header(
                 cell.offset,
                 format!(
                     "unknown column `{}` (expected {})",
-                    crate::text::excerpt(cell.text),
+                    crate::text::excerpt(&cell.text),
                     columns.expected
                 ),
             ));
@@ -85,7 +169,7 @@ pub(crate) fn check_header(
                 cell.offset,
                 format!(
                     "column `{}` appears twice in the header (fields {} and {})",
-                    crate::text::excerpt(cell.text),
+                    crate::text::excerpt(&cell.text),
                     first + 1,
                     k + 1
                 ),
@@ -94,7 +178,7 @@ pub(crate) fn check_header(
     }
     let has = |n: &str| names.iter().any(|m| m == n);
     if let Some(need) = columns.required.iter().find(|n| !has(n)) {
-        return Err((0, format!("header has no `{need}` column")));
+        return Err((row.start, format!("header has no `{need}` column")));
     }
     for (what, group) in columns.groups {
         let Some(k) = names.iter().position(|n| group.contains(&n.as_str())) else {
@@ -121,13 +205,34 @@ mod tests {
 
     #[test]
     fn cells_start_at_their_text_or_at_the_empty_cell() {
-        let c = cells(" a ,,b,  ,é,c\n");
-        let got: Vec<(&str, usize)> = c.iter().map(|c| (c.text, c.offset)).collect();
+        let c = rows(" a ,,b,  ,é,c\n").next().unwrap().unwrap().cells;
+        let got: Vec<(&str, usize)> = c.iter().map(|c| (c.text.as_str(), c.offset)).collect();
         assert_eq!(
             got,
             [("a", 1), ("", 4), ("b", 5), ("", 7), ("é", 10), ("c", 13)]
         );
         assert_eq!(strip_bom("\u{feff}x,y"), "x,y");
         assert_eq!(strip_bom("x,\u{feff}y"), "x,\u{feff}y");
+    }
+
+    /// A quoted cell starts at its quote, its text after it; a row starts after the empty
+    /// lines, comment lines and line ends before it; a `#` outside quotes ends the row.
+    #[test]
+    fn rows_start_after_skipped_lines_and_quoted_cells_at_their_quote() {
+        let text = "# note\r\n\r\n\"a,\"\"b\"\"\", 2 ,x # c, d\r\n  # indented\n\n\"#\",5\n";
+        let rows: Vec<Row> = rows(text).map(Result::unwrap).collect();
+        assert_eq!(rows.len(), 2);
+        let cells: Vec<(&str, usize, usize)> = rows[0]
+            .cells
+            .iter()
+            .map(|c| (c.text.as_str(), c.start, c.offset))
+            .collect();
+        assert_eq!(cells, [("a,\"b\"", 10, 11), ("2", 20, 21), ("x", 24, 24)]);
+        assert_eq!(rows[0].start, 10);
+        assert_eq!(rows[0].raw(text), "\"a,\"\"b\"\"\", 2 ,x ");
+        let second = &rows[1];
+        assert_eq!(second.cells[0].text, "#");
+        assert_eq!(second.cells[1].offset, second.start + 4);
+        assert_eq!(&text[second.start..second.start + 3], "\"#\"");
     }
 }

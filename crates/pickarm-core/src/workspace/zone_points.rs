@@ -3,7 +3,7 @@ use nalgebra::Vector3;
 
 use super::error::{WorkspaceError, located};
 use super::zone::ZonePoint;
-use crate::csv_header::Cell;
+use crate::csv_header::Row;
 
 /// The columns a points file's header may name.
 const POINT_COLUMNS: crate::csv_header::Columns<'static> = crate::csv_header::Columns {
@@ -13,42 +13,35 @@ const POINT_COLUMNS: crate::csv_header::Columns<'static> = crate::csv_header::Co
     expected: "x, y, z and optionally id, ax, ay, az",
 };
 
-/// Parses `x,y,z[,ax,ay,az]` lines (optional header naming the columns, in any order;
-/// `#` comments; a leading byte-order mark is skipped). An `id` column (a picking
-/// scenario's fruit file is a zone file too) names the points in the coverage report.
+/// Parses `x,y,z[,ax,ay,az]` rows (optional header naming the columns, in any order;
+/// `#` comments; RFC 4180 quoting; a leading byte-order mark is skipped). An `id` column
+/// (a picking scenario's fruit file is a zone file too) names the points in the coverage
+/// report.
 pub(super) fn parse_points_csv(
     text: &str,
     file: &str,
     ls: f64,
 ) -> Result<Vec<ZonePoint>, WorkspaceError> {
-    use crate::csv_header::{cells, check_header, strip_bom};
+    use crate::csv_header::{check_header, rows, strip_bom};
     let text = strip_bom(text);
     let mut columns: Option<Vec<String>> = None;
     let mut out = Vec::new();
-    let mut offset = 0;
-    for line in text.split_inclusive('\n') {
-        let start = offset;
-        offset += line.len();
-        let body = line.split('#').next().unwrap_or("");
-        if body.trim().is_empty() {
-            continue;
-        }
-        let fields = cells(body);
-        // The first line is a header when none of its cells is a number.
+    for row in rows(text) {
+        let row = row.map_err(|(at, message)| located(file, text, at, message))?;
+        // The first row is a header when none of its cells is a number.
         if out.is_empty()
             && columns.is_none()
-            && !fields.iter().any(|f| f.text.parse::<f64>().is_ok())
+            && !row.cells.iter().any(|f| f.text.parse::<f64>().is_ok())
         {
-            let names = check_header(&fields, &POINT_COLUMNS)
-                .map_err(|(at, message)| located(file, text, start + at, message))?;
+            let names = check_header(&row, &POINT_COLUMNS)
+                .map_err(|(at, message)| located(file, text, at, message))?;
             columns = Some(names);
             continue;
         }
         let row = PointRow {
             file,
             text,
-            start,
-            fields: &fields,
+            row: &row,
         };
         let names = row.column_names(columns.as_deref())?;
         let point = row.parse_point(&names, ls, out.len() + 1)?;
@@ -60,12 +53,11 @@ pub(super) fn parse_points_csv(
     Ok(out)
 }
 
-/// One data row of a points file: its cells, and where it starts in the text.
+/// One data row of a points file, and the text it is in.
 struct PointRow<'a> {
     file: &'a str,
     text: &'a str,
-    start: usize,
-    fields: &'a [Cell<'a>],
+    row: &'a Row,
 }
 
 impl PointRow<'_> {
@@ -75,7 +67,7 @@ impl PointRow<'_> {
         &self,
         columns: Option<&'n [String]>,
     ) -> Result<Vec<&'n str>, WorkspaceError> {
-        let (file, text, start, fields) = (self.file, self.text, self.start, self.fields);
+        let (file, text, start, fields) = (self.file, self.text, self.row.start, &self.row.cells);
         let all = ["x", "y", "z", "ax", "ay", "az"];
         match columns {
             Some(names) if names.len() == fields.len() => {
@@ -112,15 +104,15 @@ impl PointRow<'_> {
         ls: f64,
         index: usize,
     ) -> Result<ZonePoint, WorkspaceError> {
-        let (file, text, start) = (self.file, self.text, self.start);
+        let (file, text, start) = (self.file, self.text, self.row.start);
         let mut v = std::collections::HashMap::new();
         let mut id = None;
-        for (name, f) in names.iter().zip(self.fields) {
+        for (name, f) in names.iter().zip(&self.row.cells) {
             if *name == "id" {
-                id = Some(f.text.to_string());
+                id = Some(f.text.clone());
                 continue;
             }
-            let at = start + f.offset;
+            let at = f.offset;
             if f.text.is_empty() {
                 return Err(located(
                     file,
@@ -139,7 +131,7 @@ impl PointRow<'_> {
                         file,
                         text,
                         at,
-                        format!("`{}` is not a finite number", crate::text::excerpt(f.text)),
+                        format!("`{}` is not a finite number", crate::text::excerpt(&f.text)),
                     )
                 })?;
             v.insert(*name, x);

@@ -4,53 +4,45 @@ use std::collections::HashSet;
 use nalgebra::Vector3;
 
 use super::objects::Fruit;
-use crate::model::{ModelError, SourcePos};
+use crate::csv_header::{Row, rows, strip_bom};
+use crate::model::{Locator, ModelError};
 
 type V3 = Vector3<f64>;
 
 /// Reads a fruit CSV: header `[id,]x,y,z` and optionally `ax,ay,az`; lengths in the
 /// scenario's unit (`scale` to metres). Without an `id` column a fruit's id is its data
-/// row's number (`1`, `2`, ...), so a zone file of points is a fruit file. Errors name the
-/// CSV's line and column. A leading byte-order mark is skipped.
+/// row's number (`1`, `2`, ...), so a zone file of points is a fruit file, and the rows
+/// are read as a zone's points file reads them (RFC 4180 quoting, `#` comments). Errors
+/// name the CSV's line and column. A leading byte-order mark is skipped.
 pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>, ModelError> {
-    let text = crate::csv_header::strip_bom(text);
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let Some((hl, header)) = lines.next() else {
-        return Err(csv_error(
-            file,
-            1,
-            1,
-            "empty fruit file: expected a header `[id,]x,y,z[,ax,ay,az]`".into(),
-        ));
+    let text = strip_bom(text);
+    let loc = Locator { file, text };
+    let csv_error = |(at, message): (usize, String)| loc.at_offset(at, message);
+    let mut rows = rows(text);
+    let header = match rows.next() {
+        None => {
+            return Err(loc.at_offset(
+                0,
+                "empty fruit file: expected a header `[id,]x,y,z[,ax,ay,az]`",
+            ));
+        }
+        Some(header) => header.map_err(csv_error)?,
     };
-    let columns = parse_header(file, hl, header)?;
+    let columns = parse_header(&loc, &header)?;
     let mut out = Vec::new();
     let mut ids = HashSet::new();
-    for (i, line) in lines {
-        let fruit = parse_row(file, i, line, &columns, scale, out.len(), &mut ids)?;
+    for row in rows {
+        let row = row.map_err(csv_error)?;
+        let fruit = parse_row(&loc, &row, &columns, scale, out.len(), &mut ids)?;
         out.push(fruit);
     }
     if out.is_empty() {
-        return Err(csv_error(
-            file,
-            hl + 1,
-            1,
-            "the fruit file has a header but no fruit rows".into(),
+        return Err(loc.at_offset(
+            header.start,
+            "the fruit file has a header but no fruit rows",
         ));
     }
     Ok(out)
-}
-
-/// An error at a line and column (1-based) of the fruit file.
-fn csv_error(file: &str, line: usize, column: usize, message: String) -> ModelError {
-    ModelError::Invalid {
-        file: file.to_string(),
-        pos: SourcePos { line, column },
-        message,
-    }
 }
 
 /// What the header says the rows hold.
@@ -63,9 +55,10 @@ struct Columns {
     with_approach: bool,
 }
 
-/// The header (line `hl`, 0-based): `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, any case.
-fn parse_header(file: &str, hl: usize, header: &str) -> Result<Columns, ModelError> {
-    let cols: Vec<String> = crate::csv_header::cells(header)
+/// The header: `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, any case.
+fn parse_header(loc: &Locator<'_>, header: &Row) -> Result<Columns, ModelError> {
+    let cols: Vec<String> = header
+        .cells
         .iter()
         .map(|c| c.text.to_ascii_lowercase())
         .collect();
@@ -78,13 +71,11 @@ fn parse_header(file: &str, hl: usize, header: &str) -> Result<Columns, ModelErr
         ["x", "y", "z"] => false,
         ["x", "y", "z", "ax", "ay", "az"] => true,
         _ => {
-            return Err(csv_error(
-                file,
-                hl + 1,
-                1,
+            return Err(loc.at_offset(
+                header.start,
                 format!(
                     "header must be `[id,]x,y,z` or `[id,]x,y,z,ax,ay,az`, got `{}`",
-                    crate::text::excerpt(header.trim())
+                    crate::text::excerpt(header.raw(loc.text).trim())
                 ),
             ));
         }
@@ -96,55 +87,49 @@ fn parse_header(file: &str, hl: usize, header: &str) -> Result<Columns, ModelErr
     })
 }
 
-/// One data row (line `i`, 0-based) as a fruit; `index` is the number of fruit before
-/// it, which names a fruit of a file without ids, and `ids` the ids taken so far.
+/// One data row as a fruit; `index` is the number of fruit before it, which names a
+/// fruit of a file without ids, and `ids` the ids taken so far.
 fn parse_row(
-    file: &str,
-    i: usize,
-    line: &str,
+    loc: &Locator<'_>,
+    row: &Row,
     columns: &Columns,
     scale: f64,
     index: usize,
     ids: &mut HashSet<String>,
 ) -> Result<Fruit, ModelError> {
-    let cells: Vec<&str> = line.split(',').collect();
+    let at_row = |message: String| loc.at_offset(row.start, message);
+    let cells = &row.cells;
     if cells.len() != columns.count {
-        return Err(csv_error(
-            file,
-            i + 1,
-            1,
-            format!("expected {} values, got {}", columns.count, cells.len()),
-        ));
+        return Err(at_row(format!(
+            "expected {} values, got {}",
+            columns.count,
+            cells.len()
+        )));
     }
-    let v = parse_row_numbers(file, i, &cells, columns.has_id, scale)?;
+    let v = parse_row_numbers(loc, row, columns.has_id, scale)?;
     let id = if columns.has_id {
-        cells[0].trim().to_string()
+        cells[0].text.clone()
     } else {
         (index + 1).to_string()
     };
     if id.is_empty() {
-        return Err(csv_error(file, i + 1, 1, "empty fruit id".into()));
+        return Err(at_row("empty fruit id".into()));
     }
     if let Some(p) = crate::text::name_problem(&id) {
-        return Err(csv_error(file, i + 1, 1, format!("the fruit id {p}")));
+        return Err(at_row(format!("the fruit id {p}")));
     }
     if !ids.insert(id.clone()) {
-        return Err(csv_error(
-            file,
-            i + 1,
-            1,
-            format!("duplicate fruit id `{}`", crate::text::excerpt(&id)),
-        ));
+        return Err(at_row(format!(
+            "duplicate fruit id `{}`",
+            crate::text::excerpt(&id)
+        )));
     }
     let approach = if columns.with_approach {
         let a = V3::new(v[3], v[4], v[5]);
         if a.norm() < 1e-12 {
-            return Err(csv_error(
-                file,
-                i + 1,
-                1,
-                format!("fruit `{id}`: approach direction has zero length"),
-            ));
+            return Err(at_row(format!(
+                "fruit `{id}`: approach direction has zero length"
+            )));
         }
         Some(a.normalize())
     } else {
@@ -159,55 +144,35 @@ fn parse_row(
 }
 
 /// The numbers of a row (every cell but the id), finite and within the length limit;
-/// an error names the cell's column.
+/// an error names the column where the cell starts.
 fn parse_row_numbers(
-    file: &str,
-    i: usize,
-    cells: &[&str],
+    loc: &Locator<'_>,
+    row: &Row,
     has_id: bool,
     scale: f64,
 ) -> Result<Vec<f64>, ModelError> {
-    let mut col = 1;
-    let mut v = Vec::with_capacity(cells.len());
-    for (k, c) in cells.iter().enumerate() {
-        if k > 0 || !has_id {
-            let x: f64 = c.trim().parse().map_err(|_| {
-                csv_error(
-                    file,
-                    i + 1,
-                    col,
-                    format!("`{}` is not a number", crate::text::excerpt(c.trim())),
-                )
-            })?;
-            if !x.is_finite() {
-                return Err(csv_error(
-                    file,
-                    i + 1,
-                    col,
-                    format!(
-                        "`{}` is not a finite number",
-                        crate::text::excerpt(c.trim())
-                    ),
-                ));
-            }
-            if x.abs() * scale > crate::limits::MAX_LENGTH {
-                return Err(csv_error(
-                    file,
-                    i + 1,
-                    col,
-                    crate::limits::exceeded(
-                        "a coordinate",
-                        format!("{x:e}"),
-                        format!(
-                            "{:e} (1000 km in the scenario's length unit)",
-                            crate::limits::MAX_LENGTH / scale
-                        ),
-                    ),
-                ));
-            }
-            v.push(x);
+    let mut v = Vec::with_capacity(row.cells.len());
+    for cell in &row.cells[usize::from(has_id)..] {
+        let at = |message: String| loc.at_offset(cell.start, message);
+        let shown = || crate::text::excerpt(&cell.text);
+        let x: f64 = cell
+            .text
+            .parse()
+            .map_err(|_| at(format!("`{}` is not a number", shown())))?;
+        if !x.is_finite() {
+            return Err(at(format!("`{}` is not a finite number", shown())));
         }
-        col += c.chars().count() + 1;
+        if x.abs() * scale > crate::limits::MAX_LENGTH {
+            return Err(at(crate::limits::exceeded(
+                "a coordinate",
+                format!("{x:e}"),
+                format!(
+                    "{:e} (1000 km in the scenario's length unit)",
+                    crate::limits::MAX_LENGTH / scale
+                ),
+            )));
+        }
+        v.push(x);
     }
     Ok(v)
 }
