@@ -25,14 +25,15 @@ use crate::viewer::{
 };
 use crate::{save_figure, write_atomic};
 
-/// Simulates the model's mechanism (as [`mbd::simulate`] with the file's settings).
+/// Simulates the model's mechanism as `pickarm simulate` does with the file's settings
+/// ([`mbd::simulate_loaded`]): the mechanism that ran, and its results.
 pub fn simulate_model(
     model: &str,
     urdf: &pickarm_core::model::UrdfOptions,
 ) -> Result<(Mechanism, SimulationResults)> {
-    let (loaded, _) = LoadedMechanism::load(model, urdf)?.with_default_drive();
-    let results = mbd::simulate(&loaded.mechanism, &loaded.simulation_options())?;
-    Ok((loaded.mechanism, results))
+    let loaded = LoadedMechanism::load(model, urdf)?;
+    let run = mbd::simulate_loaded(loaded, mbd::SimulationOptions::default())?;
+    Ok((run.mechanism, run.results))
 }
 
 /// Writes the animation (`animation.gif`) and glTF (`mechanism.glb`) of a run.

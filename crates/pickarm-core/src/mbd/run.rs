@@ -2,13 +2,16 @@
 //! file's settings and the default drive): what `pickarm simulate` and Python's
 //! `simulate` run, so both give the same run of the same file.
 use super::{
-    LoadedMechanism, MbdError, SimulationOptions, SimulationResults, SimulationSummary, simulate,
-    with_default_drive_over,
+    LoadedMechanism, MbdError, Mechanism, SimulationOptions, SimulationResults, SimulationSummary,
+    simulate, with_default_drive_over,
 };
 
 /// The results of [`simulate_loaded`].
 #[derive(Debug, Clone)]
 pub struct SimulationRun {
+    /// The mechanism that ran (swept by the default drive when it had no motions): what
+    /// a figure or animation of the run draws.
+    pub mechanism: Mechanism,
     /// Every time series of the run.
     pub results: SimulationResults,
     /// The serializable summary (`simulate --json`), with the load warnings.
@@ -30,6 +33,7 @@ pub fn simulate_loaded(
     let results = simulate(&mechanism, &options)?;
     let summary = SimulationSummary::new(&results, &loaded.warnings);
     Ok(SimulationRun {
+        mechanism,
         results,
         summary,
         drive_note,
