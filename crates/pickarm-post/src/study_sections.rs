@@ -391,7 +391,7 @@ fn design_paragraph(
     Block::Paragraph(format!(
         "Study `{}`{other_model}: objective {}, coverage of the required zone >= {:.0} %, derivative-free search ({} evaluations).{}",
         study.file,
-        objective_formula(study),
+        study.objective.formula(),
         study.min_coverage * 100.0,
         report.search.evaluations,
         if paper {
@@ -400,23 +400,6 @@ fn design_paragraph(
             ""
         }
     ))
-}
-
-/// The objective as its weighted terms, `w*term + ...` (weight 1 left out).
-fn objective_formula(study: &Study) -> String {
-    study
-        .objective
-        .terms
-        .iter()
-        .map(|(t, w)| {
-            if *w == 1.0 {
-                t.name().to_string()
-            } else {
-                format!("{w}*{}", t.name())
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(" + ")
 }
 
 /// The as-built, optimum and (with a rounding step) rounded designs: variables,

@@ -62,4 +62,20 @@ impl Objective {
         let first = *dims.first()?;
         dims.iter().all(|d| *d == first).then_some(first)
     }
+
+    /// The objective as its weighted terms, `w*term + ...` (a weight of 1 left out): how
+    /// the JSON summary and the report name it.
+    pub fn formula(&self) -> String {
+        self.terms
+            .iter()
+            .map(|(t, w)| {
+                if *w == 1.0 {
+                    t.name().to_string()
+                } else {
+                    format!("{w}*{}", t.name())
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(" + ")
+    }
 }

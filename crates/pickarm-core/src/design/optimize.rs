@@ -417,19 +417,7 @@ impl OptimizationSummary {
             coverage: e.coverage,
             feasible: e.feasible,
         };
-        let objective_kind = study
-            .objective
-            .terms
-            .iter()
-            .map(|(t, w)| {
-                if *w == 1.0 {
-                    t.name().to_string()
-                } else {
-                    format!("{w}*{}", t.name())
-                }
-            })
-            .collect::<Vec<_>>()
-            .join(" + ");
+        let objective_kind = study.objective.formula();
         Self {
             study: study.file.clone(),
             model: study.base.name().to_string(),
