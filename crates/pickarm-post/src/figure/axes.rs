@@ -1,4 +1,11 @@
-//! Tick labels without spurious decimals, and equal aspect.
+//! Tick labels without spurious decimals, the figures' grid and axes, and equal aspect.
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::{
+    BLACK, Cartesian2d, ChartContext, Color, DrawingBackend, RGBColor, TRANSPARENT,
+};
+
+use super::render::{font, plot_err, px, upx};
+use crate::error::Result;
 /// The fewest decimals that write every tick plotters draws for `lo..hi` with `hint`
 /// labels exactly.
 pub fn tick_decimals(lo: f64, hi: f64, hint: usize) -> usize {
@@ -33,6 +40,36 @@ pub fn tick_label(v: f64, decimals: usize) -> String {
     } else {
         s
     }
+}
+
+/// Draws the grid and axes every chart of the figures has: `nx` and `ny` tick labels of
+/// [`tick_label`] with the decimals the ranges `xs` and `ys` need, a light grid, thin
+/// black axes, the figures' fonts, and the axis descriptions (the x one optional).
+pub fn draw_mesh<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    (xs, ys): ((f64, f64), (f64, f64)),
+    (nx, ny): (usize, usize),
+    (x_desc, y_desc): (Option<&str>, &str),
+) -> Result<()> {
+    let (xd, yd) = (tick_decimals(xs.0, xs.1, nx), tick_decimals(ys.0, ys.1, ny));
+    let xf = move |v: &f64| tick_label(*v, xd);
+    let yf = move |v: &f64| tick_label(*v, yd);
+    let mut mesh = chart.configure_mesh();
+    mesh.x_labels(nx)
+        .y_labels(ny)
+        .x_label_formatter(&xf)
+        .y_label_formatter(&yf)
+        .light_line_style(TRANSPARENT)
+        .bold_line_style(RGBColor(226, 226, 226).stroke_width(upx(1.0)))
+        .axis_style(BLACK.stroke_width(upx(1.0)))
+        .set_all_tick_mark_size(px(5.0))
+        .axis_desc_style(font(14.0))
+        .label_style(font(13.0))
+        .y_desc(y_desc);
+    if let Some(x) = x_desc {
+        mesh.x_desc(x);
+    }
+    mesh.draw().map_err(plot_err)
 }
 
 /// A power of ten that brings values up to `max` (in magnitude) to readable tick labels

@@ -5,7 +5,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::Result;
-use crate::figure::axes::{tick_decimals, tick_label};
+use crate::figure::axes::draw_mesh;
 use crate::figure::render::{font, plot_err, px, scale, upx};
 
 const TITLE_FONT: f64 = 19.0;
@@ -45,8 +45,8 @@ pub(super) type Chart2d<'a, DB> = ChartContext<
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
-/// A chart on `cell` with ranges `xs`, `ys`, light grid, the tick labels of
-/// [`tick_label`], axis descriptions and an optional caption.
+/// A chart on `cell` with ranges `xs`, `ys`, the figures' grid, tick labels and axis
+/// descriptions ([`draw_mesh`]) and an optional caption.
 pub(super) fn chart_on<'a, DB: DrawingBackend + 'a>(
     cell: &DrawingArea<DB, Shift>,
     caption: Option<&str>,
@@ -71,25 +71,7 @@ pub(super) fn chart_on<'a, DB: DrawingBackend + 'a>(
     // About one y label per 34 pixels of plot height, at most 9.
     let (_, h) = cell.dim_in_pixel();
     let ny = ((h as f64 / scale() - 70.0) / 34.0).clamp(3.0, 9.0) as usize;
-    let (xd, yd) = (tick_decimals(xs.0, xs.1, 10), tick_decimals(ys.0, ys.1, ny));
-    let xf = move |v: &f64| tick_label(*v, xd);
-    let yf = move |v: &f64| tick_label(*v, yd);
-    let mut mesh = chart.configure_mesh();
-    mesh.x_labels(10)
-        .y_labels(ny)
-        .x_label_formatter(&xf)
-        .y_label_formatter(&yf)
-        .light_line_style(TRANSPARENT)
-        .bold_line_style(RGBColor(226, 226, 226).stroke_width(upx(1.0)))
-        .axis_style(BLACK.stroke_width(upx(1.0)))
-        .set_all_tick_mark_size(px(5.0))
-        .axis_desc_style(font(14.0))
-        .label_style(font(13.0))
-        .y_desc(y_desc);
-    if let Some(x) = x_desc {
-        mesh.x_desc(x);
-    }
-    mesh.draw().map_err(plot_err)?;
+    draw_mesh(&mut chart, (xs, ys), (10, ny), (x_desc, y_desc))?;
     Ok(chart)
 }
 

@@ -5,7 +5,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use crate::error::Result;
-use crate::figure::axes::{equal_aspect_anchored, tick_decimals, tick_label};
+use crate::figure::axes::{draw_mesh, equal_aspect_anchored};
 use crate::figure::render::{font, plot_err, px, upx};
 
 /// A colour ramp from dark blue through green to yellow (viridis-like), `t` in [0, 1].
@@ -90,24 +90,6 @@ pub(super) fn map_chart<'a, DB: DrawingBackend + 'a>(
         9usize,
         ((9.0 * ph as f64 / pw.max(1) as f64).round() as usize).clamp(3, 24),
     );
-    let (xd, yd) = (tick_decimals(xs.0, xs.1, nx), tick_decimals(ys.0, ys.1, ny));
-    let xf = move |v: &f64| tick_label(*v, xd);
-    let yf = move |v: &f64| tick_label(*v, yd);
-    chart
-        .configure_mesh()
-        .x_labels(nx)
-        .y_labels(ny)
-        .x_label_formatter(&xf)
-        .y_label_formatter(&yf)
-        .light_line_style(TRANSPARENT)
-        .bold_line_style(RGBColor(226, 226, 226).stroke_width(upx(1.0)))
-        .axis_style(BLACK.stroke_width(upx(1.0)))
-        .set_all_tick_mark_size(px(5.0))
-        .axis_desc_style(font(14.0))
-        .label_style(font(13.0))
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .draw()
-        .map_err(plot_err)?;
+    draw_mesh(&mut chart, (xs, ys), (nx, ny), (Some(x_desc), y_desc))?;
     Ok(chart)
 }
