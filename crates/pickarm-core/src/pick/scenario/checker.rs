@@ -74,10 +74,7 @@ impl Checker<'_> {
         default: f64,
         scale: f64,
     ) -> Result<f64, ModelError> {
-        match v {
-            None => Ok(default),
-            Some(x) => Ok(self.non_negative(x, what)? * scale),
-        }
+        scaled_or(v, default, scale, |x| self.non_negative(x, what))
     }
     /// A [`rate`](Self::rate) times `scale`; `default` when not given.
     pub fn rate_or(
@@ -87,10 +84,7 @@ impl Checker<'_> {
         default: f64,
         scale: f64,
     ) -> Result<f64, ModelError> {
-        match v {
-            None => Ok(default),
-            Some(x) => self.rate(x, what).map(|r| r * scale),
-        }
+        scaled_or(v, default, scale, |x| self.rate(x, what))
     }
     pub fn finite_list(&self, v: &Spanned<Vec<f64>>, what: &str) -> Result<Vec<f64>, ModelError> {
         if let Some(x) = v.get_ref().iter().find(|x| !x.is_finite()) {
@@ -138,4 +132,15 @@ impl Checker<'_> {
         }
         Ok([l[0], l[1]])
     }
+}
+
+/// `default` when `v` is not given, else `v` as `check` reads it, times `scale`: the
+/// optional values of a scenario.
+fn scaled_or(
+    v: Option<&Spanned<f64>>,
+    default: f64,
+    scale: f64,
+    check: impl FnOnce(&Spanned<f64>) -> Result<f64, ModelError>,
+) -> Result<f64, ModelError> {
+    v.map_or(Ok(default), |x| check(x).map(|c| c * scale))
 }
