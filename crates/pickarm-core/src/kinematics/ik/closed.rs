@@ -240,6 +240,17 @@ pub(crate) fn rotation_along(a: &V3, roll: f64) -> Matrix3<f64> {
     Matrix3::from_columns(&[x, a.cross(&x), *a])
 }
 
+/// A solution's joints with the held joint's value (`locked`: its index and value) put
+/// back in its place.
+#[inline(always)]
+fn with_locked(joints: &[f64], locked: Option<(usize, f64)>) -> Vec<f64> {
+    let mut joints = joints.to_vec();
+    if let Some((k, v)) = locked {
+        joints.insert(k, v);
+    }
+    joints
+}
+
 /// Pushes the 6R solutions of `pose`; returns how many, or `usize::MAX` when the sink
 /// asked to stop.
 fn push_six(
@@ -250,10 +261,7 @@ fn push_six(
 ) -> usize {
     let sols = solve_six(geo, pose);
     for s in sols.as_slice() {
-        let mut joints = s.joints.to_vec();
-        if let Some((k, v)) = locked {
-            joints.insert(k, v);
-        }
+        let joints = with_locked(&s.joints, locked);
         let raw = Raw {
             joints,
             branch: Some(SolutionBranch::Arm6(s.branch)),
@@ -401,10 +409,7 @@ fn push_arm_solutions(
     sink: &mut dyn Sink,
 ) -> bool {
     for s in sols.as_slice() {
-        let mut joints = s.joints.to_vec();
-        if let Some((k, v)) = locked {
-            joints.insert(k, v);
-        }
+        let joints = with_locked(&s.joints, locked);
         let raw = Raw {
             joints,
             branch: Some(SolutionBranch::Arm4(s.branch)),

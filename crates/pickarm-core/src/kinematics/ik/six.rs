@@ -206,6 +206,33 @@ fn elbow_side(h1: &V3, shoulder: &V3, elbow: &V3, wrist: &V3) -> ElbowSide {
     }
 }
 
+/// A solution of either 6R solver: its joints, its shoulder and elbow branches, the
+/// wrist's read from q5, and the singularity it is at (the wrist's named before the
+/// shoulder's). Inlined into the solvers' loops, as the code it replaces was.
+#[inline(always)]
+fn six_solution(
+    joints: [f64; 6],
+    (shoulder, elbow): (ShoulderBranch, ElbowSide),
+    wrist_singular: bool,
+    shoulder_singular: bool,
+) -> SixSolution {
+    SixSolution {
+        joints,
+        branch: Branch6 {
+            shoulder,
+            elbow,
+            wrist: wrist_branch(joints[4]),
+        },
+        singular: if wrist_singular {
+            Some(Singularity::Wrist)
+        } else if shoulder_singular {
+            Some(Singularity::Shoulder)
+        } else {
+            None
+        },
+    }
+}
+
 fn wrist_branch(q5: f64) -> WristBranch {
     if crate::kinematics::angles::wrap_angle(q5) >= 0.0 {
         WristBranch::NoFlip
@@ -246,29 +273,19 @@ fn wrist(
         let Some(q6) = sp1(&h[5], &geo.v6, &w) else {
             continue;
         };
-        let q5r = q5.radians();
-        out.push(SixSolution {
-            joints: [
+        out.push(six_solution(
+            [
                 q123[0].radians(),
                 q123[1].radians(),
                 q123[2].radians(),
                 q4.radians(),
-                q5r,
+                q5.radians(),
                 q6.radians(),
             ],
-            branch: Branch6 {
-                shoulder,
-                elbow,
-                wrist: wrist_branch(q5r),
-            },
-            singular: if wrist_singular {
-                Some(Singularity::Wrist)
-            } else if shoulder_singular {
-                Some(Singularity::Shoulder)
-            } else {
-                None
-            },
-        });
+            (shoulder, elbow),
+            wrist_singular,
+            shoulder_singular,
+        ));
     }
 }
 
@@ -422,29 +439,19 @@ fn three_parallel(geo: &SixGeometry, t: &Pose, out: &mut SixSolutions) {
                 let sh = turn(geo, 0, q1, &p[1]);
                 let el = turn(geo, 0, q1, &turn(geo, 1, q2, &p[2]));
                 let wr = turn(geo, 0, q1, &p4t);
-                let q5r = q5.radians();
-                out.push(SixSolution {
-                    joints: [
+                out.push(six_solution(
+                    [
                         q1.radians(),
                         q2.radians(),
                         q3.radians(),
                         q4.radians(),
-                        q5r,
+                        q5.radians(),
                         q6.radians(),
                     ],
-                    branch: Branch6 {
-                        shoulder,
-                        elbow: elbow_side(&h[0], &sh, &el, &wr),
-                        wrist: wrist_branch(q5r),
-                    },
-                    singular: if wrist_singular {
-                        Some(Singularity::Wrist)
-                    } else if shoulder_singular {
-                        Some(Singularity::Shoulder)
-                    } else {
-                        None
-                    },
-                });
+                    (shoulder, elbow_side(&h[0], &sh, &el, &wr)),
+                    wrist_singular,
+                    shoulder_singular,
+                ));
             }
         }
     }
