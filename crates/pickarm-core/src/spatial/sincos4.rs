@@ -2,26 +2,15 @@
 //! it, two SSE2 halves otherwise): the same reduction and minimax kernels as the scalar
 //! [`sin_cos`](super::sin_cos), lane for lane, so the results are bit-identical to it.
 //! Lanes beyond 1e5 rad or non-finite go to the scalar path.
-#![allow(clippy::excessive_precision)] // fdlibm constants, verbatim.
+//!
+//! The polynomials are the scalar version's generic [`kernels`]; the reduction and the
+//! quadrant fix-up are written again on `f64x4`, because there they differ in kind (a
+//! lane mask and a select where the scalar version takes bits of one number), and
+//! calling the scalar function per lane would give up the speed this file exists for.
 
 use wide::{f64x4, u64x4};
 
-const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
-const TOINT: f64 = 1.5 / f64::EPSILON;
-const PIO2_1: f64 = 1.570_796_326_734_125_614_17e+00;
-const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
-const S1: f64 = -1.666_666_666_666_663_243_48e-01;
-const S2: f64 = 8.333_333_333_322_489_461_24e-03;
-const S3: f64 = -1.984_126_982_985_794_931_34e-04;
-const S4: f64 = 2.755_731_370_707_006_767_89e-06;
-const S5: f64 = -2.505_076_025_340_686_341_95e-08;
-const S6: f64 = 1.589_690_995_211_550_102_21e-10;
-const C1: f64 = 4.166_666_666_666_660_190_37e-02;
-const C2: f64 = -1.388_888_888_887_410_957_49e-03;
-const C3: f64 = 2.480_158_728_947_672_941_78e-05;
-const C4: f64 = -2.755_731_435_139_066_330_35e-07;
-const C5: f64 = 2.087_572_321_298_174_827_90e-09;
-const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+use super::sincos::{FRAC_2_PI, PIO2_1, PIO2_1T, TOINT, kernels};
 
 /// `(sin x, cos x)` of four angles; bit-identical to four scalar
 /// [`sin_cos`](super::sin_cos) calls.
@@ -48,21 +37,7 @@ pub fn sin_cos_x4(x: f64x4) -> (f64x4, f64x4) {
     let quadrant: u64x4 = bytemuck::cast(shifted);
     let n = shifted - toint;
     let r = (x - n * f64x4::splat(PIO2_1)) - n * f64x4::splat(PIO2_1T);
-    let z = r * r;
-    let z2 = z * z;
-    let z4 = z2 * z2;
-    let sp = (f64x4::splat(S1) + z * f64x4::splat(S2))
-        + z2 * (f64x4::splat(S3) + z * f64x4::splat(S4))
-        + z4 * (f64x4::splat(S5) + z * f64x4::splat(S6));
-    let s = r + r * z * sp;
-    let half = f64x4::splat(0.5);
-    let one = f64x4::splat(1.0);
-    let hz = half * z;
-    let w = one - hz;
-    let cp = (f64x4::splat(C1) + z * f64x4::splat(C2))
-        + z2 * (f64x4::splat(C3) + z * f64x4::splat(C4))
-        + z4 * (f64x4::splat(C5) + z * f64x4::splat(C6));
-    let c = w + (((one - w) - hz) + z2 * cp);
+    let (s, c) = kernels(r, f64x4::splat);
     // Odd quadrants swap sin and cos; sin is negated in quadrants 2, 3, cos in 1, 2.
     let one_u = u64x4::splat(1);
     let two_u = u64x4::splat(2);
