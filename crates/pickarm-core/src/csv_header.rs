@@ -45,24 +45,65 @@ impl Row {
 /// lines and `#` comments are skipped: a `#` outside a quoted cell starts a comment to
 /// the end of its line. The csv reader's own error (none is expected of text: every
 /// record length is accepted) comes with its byte offset.
-pub(crate) fn rows(text: &str) -> impl Iterator<Item = Result<Row, (usize, String)>> + '_ {
-    let records = csv::ReaderBuilder::new()
+pub(crate) fn rows(text: &str) -> Vec<Result<Row, (usize, String)>> {
+    // The reader sees the text with its comments blanked out byte for byte, so every
+    // offset it gives is one in `text`, and a quote inside a comment opens no cell.
+    let blanked = blank_comments(text);
+    csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
-        .comment(Some(b'#'))
-        .from_reader(text.as_bytes())
-        .into_records();
-    records.filter_map(move |record| match record {
-        Ok(record) => {
-            let row = located_row(text, &record);
-            let blank = row.cells.len() == 1 && row.cells[0].text.is_empty();
-            (!blank).then_some(Ok(row))
-        }
-        Err(e) => Some(Err((
-            e.position().map_or(0, |p| p.byte() as usize),
-            e.to_string(),
-        ))),
-    })
+        .from_reader(blanked.as_bytes())
+        .into_records()
+        .filter_map(|record| match record {
+            Ok(record) => {
+                let row = located_row(&blanked, &record);
+                let blank = row.cells.len() == 1 && row.cells[0].text.is_empty();
+                (!blank).then_some(Ok(row))
+            }
+            Err(e) => Some(Err((
+                e.position().map_or(0, |p| p.byte() as usize),
+                e.to_string(),
+            ))),
+        })
+        .collect()
+}
+
+/// `text` with every `#` comment (from a `#` outside quotes to the end of its line)
+/// replaced by spaces: the same length, so byte offsets stay those of `text`. A quote
+/// opens a quoted cell only as the cell's first byte, as in RFC 4180 and the `csv` crate.
+fn blank_comments(text: &str) -> String {
+    #[derive(Clone, Copy, PartialEq)]
+    enum State {
+        CellStart,
+        Unquoted,
+        Quoted,
+        QuoteInQuoted,
+        Comment,
+    }
+    use State::*;
+    let mut out = String::with_capacity(text.len());
+    let mut state = CellStart;
+    for c in text.chars() {
+        state = match (state, c) {
+            (Comment, '\n' | '\r') => CellStart,
+            (Comment, _) => {
+                out.extend(std::iter::repeat_n(' ', c.len_utf8()));
+                continue;
+            }
+            (Quoted, '"') => QuoteInQuoted,
+            (Quoted, _) => Quoted,
+            (QuoteInQuoted, '"') | (CellStart, '"') => Quoted,
+            (_, '#') => {
+                state = Comment;
+                out.push(' ');
+                continue;
+            }
+            (_, ',' | '\n' | '\r') => CellStart,
+            _ => Unquoted,
+        };
+        out.push(c);
+    }
+    out
 }
 
 /// Where `record`'s cells start in `text`. The csv reader reads the cells' contents;
@@ -76,50 +117,46 @@ fn located_row(text: &str, record: &csv::StringRecord) -> Row {
     let mut cells = Vec::with_capacity(record.len());
     for field in record.iter() {
         let quoted = bytes.get(at) == Some(&b'"');
-        let comment = if quoted { None } else { field.find('#') };
-        let content = &field[..comment.unwrap_or(field.len())];
-        let text = content.trim();
-        let lead = if text.is_empty() {
+        let content = field.trim();
+        let lead = if content.is_empty() {
             0
         } else {
-            content.len() - content.trim_start().len()
+            field.len() - field.trim_start().len()
         };
         cells.push(Cell {
-            text: text.to_string(),
+            text: content.to_string(),
             start: at,
             offset: at + usize::from(quoted) + lead,
         });
-        at += if quoted {
-            content.len() + 2 + content.matches('"').count()
+        let width = if quoted {
+            field.len() + 2 + field.matches('"').count()
         } else {
-            content.len()
+            field.len()
         };
-        end = at;
-        if comment.is_some() {
-            break;
-        }
-        at += 1;
+        // The record as written ends at its last text, before a blanked comment.
+        let blank_tail = if quoted {
+            0
+        } else {
+            field.len() - field.trim_end().len()
+        };
+        end = at + width - blank_tail;
+        at += width + 1;
     }
     Row { start, end, cells }
 }
 
 /// Where the record read from byte `at` on starts: the csv reader's position of a record
-/// is where the one before it ended, and the line ends and `#` comment lines the reader
-/// skips come first.
+/// is where the one before it ended, and the empty and blank lines before it (blanked
+/// comments among them) come first.
 fn record_start(bytes: &[u8], mut at: usize) -> usize {
-    while let Some(&b) = bytes.get(at) {
-        match b {
-            b'\r' | b'\n' => at += 1,
-            b'#' => {
-                at = bytes[at..]
-                    .iter()
-                    .position(|&c| c == b'\n')
-                    .map_or(bytes.len(), |k| at + k + 1);
-            }
-            _ => break,
+    loop {
+        let rest = &bytes[at.min(bytes.len())..];
+        let line = rest.iter().position(|&b| b == b'\n').map(|k| &rest[..=k]);
+        match line {
+            Some(line) if line.iter().all(u8::is_ascii_whitespace) => at += line.len(),
+            _ => return at,
         }
     }
-    at
 }
 
 /// The columns a header may name.
@@ -205,7 +242,7 @@ mod tests {
 
     #[test]
     fn cells_start_at_their_text_or_at_the_empty_cell() {
-        let c = rows(" a ,,b,  ,é,c\n").next().unwrap().unwrap().cells;
+        let c = rows(" a ,,b,  ,é,c\n").remove(0).unwrap().cells;
         let got: Vec<(&str, usize)> = c.iter().map(|c| (c.text.as_str(), c.offset)).collect();
         assert_eq!(
             got,
@@ -220,7 +257,7 @@ mod tests {
     #[test]
     fn rows_start_after_skipped_lines_and_quoted_cells_at_their_quote() {
         let text = "# note\r\n\r\n\"a,\"\"b\"\"\", 2 ,x # c, d\r\n  # indented\n\n\"#\",5\n";
-        let rows: Vec<Row> = rows(text).map(Result::unwrap).collect();
+        let rows: Vec<Row> = rows(text).into_iter().map(Result::unwrap).collect();
         assert_eq!(rows.len(), 2);
         let cells: Vec<(&str, usize, usize)> = rows[0]
             .cells
@@ -229,10 +266,37 @@ mod tests {
             .collect();
         assert_eq!(cells, [("a,\"b\"", 10, 11), ("2", 20, 21), ("x", 24, 24)]);
         assert_eq!(rows[0].start, 10);
-        assert_eq!(rows[0].raw(text), "\"a,\"\"b\"\"\", 2 ,x ");
+        assert_eq!(rows[0].raw(text).trim_end(), "\"a,\"\"b\"\"\", 2 ,x");
         let second = &rows[1];
         assert_eq!(second.cells[0].text, "#");
         assert_eq!(second.cells[1].offset, second.start + 4);
         assert_eq!(&text[second.start..second.start + 3], "\"#\"");
+    }
+
+    /// A quote in a comment opens no cell (the lines after it are read), a `#` inside a
+    /// quoted cell or after a quote in the middle of a cell is text or a comment as in
+    /// RFC 4180, and blanking keeps every offset.
+    #[test]
+    fn comments_are_blanked_in_place_and_quotes_in_them_open_nothing() {
+        let text = "x,y # a \"quoted, note\n1,2\nab\"c,3 # é\n\"p#q\",4\n";
+        let blanked = blank_comments(text);
+        assert_eq!(blanked.len(), text.len());
+        let lines: Vec<&str> = blanked.lines().map(str::trim_end).collect();
+        assert_eq!(lines, ["x,y", "1,2", "ab\"c,3", "\"p#q\",4"]);
+        let rows: Vec<Row> = rows(text).into_iter().map(Result::unwrap).collect();
+        let cells: Vec<Vec<&str>> = rows
+            .iter()
+            .map(|r| r.cells.iter().map(|c| c.text.as_str()).collect())
+            .collect();
+        assert_eq!(
+            cells,
+            [
+                vec!["x", "y"],
+                vec!["1", "2"],
+                vec!["ab\"c", "3"],
+                vec!["p#q", "4"]
+            ]
+        );
+        assert_eq!(rows[3].cells[1].offset, text.find(",4").unwrap() + 1);
     }
 }

@@ -30,7 +30,10 @@ fn the_study_report_equals_each_analysis_run_alone() {
     let ws = &results.workspace;
     let alone = analyze_workspace(&model, &ws.request, &|_| true).unwrap();
     assert_eq!(report.workspace.report, alone.report(&model, &ws.request));
-    assert!(report.workspace.report.coverage.is_some(), "the paper's zone is covered");
+    assert!(
+        report.workspace.report.coverage.is_some(),
+        "the paper's zone is covered"
+    );
 
     let task = load_pick_task_named("eggplant-row").unwrap();
     let plan = plan_picks(&task).unwrap();
@@ -54,7 +57,14 @@ fn the_study_report_equals_each_analysis_run_alone() {
     );
 
     let json = serde_json::to_value(&report).unwrap();
-    for key in ["model", "ik_samples", "workspace", "verify", "simulation", "pick"] {
+    for key in [
+        "model",
+        "ik_samples",
+        "workspace",
+        "verify",
+        "simulation",
+        "pick",
+    ] {
         assert!(!json[key].is_null(), "{key} is in the JSON");
     }
     assert_eq!(json["workspace"]["samples"], 20_000);

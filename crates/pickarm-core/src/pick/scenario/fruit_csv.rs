@@ -18,7 +18,7 @@ pub fn parse_fruit_csv(text: &str, file: &str, scale: f64) -> Result<Vec<Fruit>,
     let text = strip_bom(text);
     let loc = Locator { file, text };
     let csv_error = |(at, message): (usize, String)| loc.at_offset(at, message);
-    let mut rows = rows(text);
+    let mut rows = rows(text).into_iter();
     let header = match rows.next() {
         None => {
             return Err(loc.at_offset(
