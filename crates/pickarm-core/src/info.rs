@@ -110,6 +110,9 @@ pub struct ModelInfo {
     pub length_unit: &'static str,
     /// The unit angles are displayed in (`deg` or `rad`).
     pub angle_unit: &'static str,
+    /// Both display units, for rendering ([`ModelInfo::to_text`]).
+    #[serde(skip)]
+    pub units: crate::model::DisplayUnits,
     /// Degrees of freedom.
     pub dof: usize,
     /// Base frame (URDF base link; `base`).
@@ -147,6 +150,7 @@ pub fn model_info(model: &Model, mechanism: Option<&Mechanism>) -> ModelInfo {
         format: model.format().clone(),
         length_unit: units.length.symbol(),
         angle_unit: units.angle.symbol(),
+        units,
         dof: model.dof(),
         base: model.base_link().to_string(),
         tip: model.tip_link().to_string(),

@@ -27,6 +27,7 @@ mod csv_header;
 pub mod design;
 pub mod expr;
 pub mod info;
+mod info_text;
 pub mod kinematics;
 pub mod limits;
 pub mod mbd;

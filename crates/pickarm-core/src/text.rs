@@ -95,6 +95,41 @@ pub fn terminal(s: &str) -> String {
         .collect()
 }
 
+/// A plain-text table with columns padded to their widest cell: the first `left`
+/// columns (names) left-aligned, the rest (numbers) right-aligned, each line's trailing
+/// spaces dropped.
+pub fn table(header: &[String], rows: &[Vec<String>], left: usize) -> String {
+    let n = header.len();
+    let mut w = vec![0; n];
+    for r in std::iter::once(header).chain(rows.iter().map(Vec::as_slice)) {
+        for (k, c) in r.iter().enumerate() {
+            w[k] = w[k].max(c.chars().count());
+        }
+    }
+    let line = |r: &[String]| {
+        let cells: Vec<String> = r
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                // Padded by hand: `{:width$}` panics for widths beyond u16::MAX (a
+                // 65,536-character link name).
+                let pad = " ".repeat(w[k] - c.chars().count());
+                if k < left {
+                    format!("{c}{pad}")
+                } else {
+                    format!("{pad}{c}")
+                }
+            })
+            .collect();
+        format!("{}\n", cells.join("  ").trim_end())
+    };
+    let mut s = line(header);
+    for r in rows {
+        s.push_str(&line(r));
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

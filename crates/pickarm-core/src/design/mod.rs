@@ -18,6 +18,7 @@
 mod error;
 mod objective;
 mod optimize;
+mod optimize_text;
 mod search;
 mod study;
 mod study_file;
@@ -29,6 +30,7 @@ pub use optimize::{
     EvaluationReport, ObjectiveMap, OptimizationReport, OptimizationSummary, evaluate_design,
     objective_value, optimize_study, paper_objective,
 };
+pub use optimize_text::{design_values, objective_text};
 pub use search::{
     Evaluation, SearchOptions, SearchResult, StopReason, coarse_grid_points, minimize,
 };

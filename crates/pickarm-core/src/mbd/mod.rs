@@ -48,6 +48,7 @@ mod compile;
 mod compile_parts;
 mod compile_values;
 mod crosscheck;
+mod crosscheck_text;
 mod data;
 mod element;
 mod equations;
@@ -57,8 +58,10 @@ mod function;
 mod geometry;
 mod linalg;
 mod mass;
+mod mass_text;
 mod mechanism;
 mod recursive;
+mod results_text;
 mod run;
 mod simulate;
 mod solve;
@@ -71,6 +74,7 @@ mod trajectory_drive;
 mod tree;
 mod verify;
 mod violations;
+mod violations_text;
 
 pub use build::{
     ALUMINIUM_DENSITY, STANDARD_GRAVITY, hold_still, mechanism_from_model, sweep_motions,
@@ -92,6 +96,7 @@ pub use forward::{Formulation, ForwardOptions, forward};
 pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
 pub use geometry::MassProperties;
 pub use mass::{PartMassProperties, has_default_masses, mass_properties_table};
+pub use mass_text::mass_properties_text;
 pub use mechanism::{
     DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,
 };

@@ -49,5 +49,5 @@ pub(crate) use robot::Kernel;
 pub use robot::{Joint, JointKind, Model, ModelFormat, rotation_z_to};
 pub use spec::{FrameSpec, LinkSpec, ModelSpec, RobotSpec, UnitsSpec};
 pub use text_file::{MAX_MODEL_FILE_BYTES, read_model_text};
-pub use units::{AngleUnit, DisplayUnits, LengthUnit, fixed, fixed_trimmed};
+pub use units::{AngleUnit, DisplayUnits, LengthUnit, fixed, fixed_trimmed, trimmed};
 pub use urdf::{UrdfOptions, load_urdf_file, load_urdf_str};

@@ -1,5 +1,7 @@
 use serde::{Deserialize, Serialize};
 
+use super::joint::JointKind;
+
 /// A length unit a model file may declare.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum LengthUnit {
@@ -62,6 +64,12 @@ impl LengthUnit {
     /// The length `v` (m) in this unit to 0.1 mm, without the symbol.
     pub fn number(self, v: f64) -> String {
         fixed(v * self.from_si(), self.decimals())
+    }
+
+    /// The length `v` (m) in this unit with `decimals` decimals as Rust prints it (a
+    /// tiny negative value keeps its `-`), without the symbol: the CLI's columns.
+    pub fn number_to(self, v: f64, decimals: usize) -> String {
+        format!("{:.decimals$}", v * self.from_si())
     }
 }
 
@@ -162,6 +170,8 @@ pub struct DisplayUnits {
     pub angle: AngleUnit,
 }
 
+/// Every unit-bearing number the front ends and the report print goes through these
+/// methods, so the CLI text, `report.md` and the HTML say a value the same way.
 impl DisplayUnits {
     /// A length (m) in the display unit: [`LengthUnit::format`].
     pub fn length(&self, v: f64) -> String {
@@ -172,12 +182,84 @@ impl DisplayUnits {
         self.angle.format(v)
     }
     /// A joint value (rad for revolute, m for prismatic) in the display unit.
-    pub fn joint(&self, kind: super::joint::JointKind, v: f64) -> String {
+    pub fn joint(&self, kind: JointKind, v: f64) -> String {
         match kind {
-            super::joint::JointKind::Revolute => self.angle(v),
-            super::joint::JointKind::Prismatic => self.length(v),
+            JointKind::Revolute => self.angle(v),
+            JointKind::Prismatic => self.length(v),
         }
     }
+    /// Display units per SI unit of a joint kind's values, and the symbol.
+    pub fn joint_unit(&self, kind: JointKind) -> (f64, &'static str) {
+        match kind {
+            JointKind::Revolute => (self.angle.from_si(), self.angle.symbol()),
+            JointKind::Prismatic => (self.length.from_si(), self.length.symbol()),
+        }
+    }
+    /// A length (m) to 0.1 mm, number only: [`LengthUnit::number`].
+    pub fn length_number(&self, v: f64) -> String {
+        self.length.number(v)
+    }
+    /// An angle (rad) to 0.01 deg, number only: [`AngleUnit::number`].
+    pub fn angle_number(&self, v: f64) -> String {
+        self.angle.number(v)
+    }
+    /// A joint value (rad or m) to 0.01 deg or 0.1 mm, number only.
+    pub fn joint_number(&self, kind: JointKind, v: f64) -> String {
+        match kind {
+            JointKind::Revolute => self.angle_number(v),
+            JointKind::Prismatic => self.length_number(v),
+        }
+    }
+    /// `[x, y, z]` of a point (m) to 0.1 mm, numbers only.
+    pub fn point(&self, p: [f64; 3]) -> String {
+        let [x, y, z] = p.map(|c| self.length_number(c));
+        format!("[{x}, {y}, {z}]")
+    }
+    /// A length (m) with `decimals` decimals: [`LengthUnit::number_to`].
+    pub fn length_to(&self, v: f64, decimals: usize) -> String {
+        self.length.number_to(v, decimals)
+    }
+    /// `[x, y, z]` of a point (m) with `decimals` decimals ([`Self::length_to`]).
+    pub fn point_to(&self, p: [f64; 3], decimals: usize) -> String {
+        let [x, y, z] = p.map(|c| self.length_to(c, decimals));
+        format!("[{x}, {y}, {z}]")
+    }
+    /// A length (m) in the display unit, trailing zeros dropped ([`trimmed`]).
+    pub fn length_trimmed(&self, v: f64) -> String {
+        trimmed(v * self.length.from_si())
+    }
+    /// An angle (rad) in the display unit, trailing zeros dropped ([`trimmed`]).
+    pub fn angle_trimmed(&self, v: f64) -> String {
+        trimmed(v * self.angle.from_si())
+    }
+    /// A joint value with its symbol at fixed decimals: `30.0000 deg`, `12.000 mm` (4
+    /// for angles, 3 for lengths, whatever the unit), as the CLI lists joints.
+    pub fn joint_fixed(&self, kind: JointKind, v: f64) -> String {
+        let (scale, symbol) = self.joint_unit(kind);
+        match kind {
+            JointKind::Revolute => format!("{:.4} {symbol}", v * scale),
+            JointKind::Prismatic => format!("{:.3} {symbol}", v * scale),
+        }
+    }
+    /// A joint range `[lo, hi] unit` with trimmed numbers, or `unlimited` when both ends
+    /// are infinite.
+    pub fn joint_range(&self, kind: JointKind, [lo, hi]: [f64; 2]) -> String {
+        if lo.is_infinite() && hi.is_infinite() {
+            return "unlimited".into();
+        }
+        let (scale, symbol) = self.joint_unit(kind);
+        format!(
+            "[{}, {}] {symbol}",
+            trimmed(lo * scale),
+            trimmed(hi * scale)
+        )
+    }
+}
+
+/// `x` with at most 6 decimals, trailing zeros dropped (`180`, `-0.5`, `12.35`): a
+/// number read back exactly as written in a model file.
+pub fn trimmed(x: f64) -> String {
+    fixed_trimmed(x, 6)
 }
 
 impl Default for DisplayUnits {

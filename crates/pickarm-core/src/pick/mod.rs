@@ -22,6 +22,7 @@ mod moves;
 pub mod order;
 pub mod plan;
 pub mod report;
+mod report_text;
 mod run;
 pub mod scenario;
 mod sequence;

@@ -31,6 +31,7 @@
 mod error;
 mod limits;
 mod plan;
+mod text;
 mod trajectory;
 
 pub use error::TrajError;

@@ -25,8 +25,10 @@
 //! assert!(map.reach > 0.87 && map.reach <= 0.88 + 1e-9);
 //! ```
 
+mod analysis_text;
 mod analyze;
 mod coverage;
+mod coverage_text;
 mod dexterity;
 mod error;
 mod grid;
@@ -45,6 +47,7 @@ pub use coverage::{
     CheckPoint, CoverageReport, UncoveredPart, UnreachedPoint, compute_coverage, coverage_fraction,
     zone_check_points, zone_requirement,
 };
+pub use coverage_text::{uncovered_lines, uncovered_text};
 pub use dexterity::{DexterityMap, DexterityOptions, compute_dexterity};
 pub use error::WorkspaceError;
 pub use grid::{Estimate, GridAxis, OccupancyGrid, VoxelGrid};
