@@ -6,31 +6,16 @@ use crate::error::{PostError, Result};
 use crate::report::Block;
 use crate::{Plot, save_figure};
 
-/// A length (m) in the display unit to 0.1 mm (mm: 1 decimal, m: 4), number only.
+/// A length (m) in the display unit to 0.1 mm, number only:
+/// [`DisplayUnits::length_number`](pickarm_core::model::DisplayUnits::length_number).
 pub(super) fn len(u: pickarm_core::model::DisplayUnits, v: f64) -> String {
-    u.length.number(v)
+    u.length_number(v)
 }
 
-/// An angle (rad) in the display unit to 0.01 deg (deg: 2 decimals, rad: 4), number only.
-pub(super) fn ang(u: pickarm_core::model::DisplayUnits, v: f64) -> String {
-    u.angle.number(v)
-}
-
-/// A joint value (rad or m) in the display unit, number only.
-pub(super) fn joint_number(
-    u: pickarm_core::model::DisplayUnits,
-    kind: pickarm_core::model::JointKind,
-    v: f64,
-) -> String {
-    match kind {
-        pickarm_core::model::JointKind::Revolute => ang(u, v),
-        pickarm_core::model::JointKind::Prismatic => len(u, v),
-    }
-}
-
-/// `[x, y, z]` of a point (m) in the display unit.
+/// `[x, y, z]` of a point (m) in the display unit:
+/// [`DisplayUnits::point`](pickarm_core::model::DisplayUnits::point).
 pub(super) fn point(u: pickarm_core::model::DisplayUnits, p: &nalgebra::Vector3<f64>) -> String {
-    format!("[{}, {}, {}]", len(u, p.x), len(u, p.y), len(u, p.z))
+    u.point((*p).into())
 }
 
 /// `x` with `digits` decimals (no `-0`), for quantities without a display unit.

@@ -1,11 +1,11 @@
 //! The report's inverse-kinematics section: sample targets from the arm's own
 //! workspace, each solved back, every distinct solution with its branch and limits.
 use pickarm_core::kinematics::ik::{IkAnswer, IkCandidate};
-use pickarm_core::model::{JointKind, Model};
+use pickarm_core::model::Model;
 use pickarm_core::study::{IkSample, full_pose_targets};
 
 use super::report::{Block, Section};
-use super::study_blocks::{ang, fmt, joint_number, point};
+use super::study_blocks::fmt;
 use super::study_options::StudyOptions;
 
 /// A position error (m) in the model's unit, for a table whose header carries the unit:
@@ -20,16 +20,14 @@ fn error_cell(e: f64, unit: pickarm_core::model::LengthUnit) -> String {
 
 /// The display unit symbol of joint `i`'s values.
 fn joint_unit(model: &Model, i: usize) -> &'static str {
-    let units = model.display_units();
-    match model.joints()[i].kind() {
-        JointKind::Revolute => units.angle.symbol(),
-        JointKind::Prismatic => units.length.symbol(),
-    }
+    model.display_units().joint_unit(model.joints()[i].kind()).1
 }
 
 /// Joint `i`'s value (rad or m) in the display unit, number only.
 fn joint_value(model: &Model, i: usize, v: f64) -> String {
-    joint_number(model.display_units(), model.joints()[i].kind(), v)
+    model
+        .display_units()
+        .joint_number(model.joints()[i].kind(), v)
 }
 
 /// Inverse kinematics of sample targets: gripper poses of seeded random configurations
@@ -80,9 +78,9 @@ fn ik_target_paragraph(model: &Model, found: usize, sample: &IkSample, full_pose
         let rpy = pickarm_core::spatial::rpy_from_rotation(&pose.rotation);
         format!(
             "roll-pitch-yaw [{}, {}, {}] {}",
-            ang(units, rpy[0]),
-            ang(units, rpy[1]),
-            ang(units, rpy[2]),
+            units.angle_number(rpy[0]),
+            units.angle_number(rpy[1]),
+            units.angle_number(rpy[2]),
             units.angle.symbol()
         )
     } else {
@@ -96,7 +94,7 @@ fn ik_target_paragraph(model: &Model, found: usize, sample: &IkSample, full_pose
     };
     Block::Paragraph(format!(
         "Target {found} at {} {}, {orientation} (from q = [{}]):",
-        point(units, &pose.translation),
+        units.point(pose.translation.into()),
         units.length.symbol(),
         q.iter()
             .enumerate()

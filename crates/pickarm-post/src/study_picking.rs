@@ -126,7 +126,7 @@ fn scenario_paragraph(task: &PickTask, r: &PickReport) -> Block {
         r.fruits,
         stops,
         if stops == 1 { "" } else { "s" },
-        order_name(r)
+        r.order_name()
     ))
 }
 
@@ -280,11 +280,4 @@ fn run_view_blocks(outputs: &PickOutputs, rel: &str) -> Vec<Block> {
              direct, folded, through-home and through-bin moves."
         )),
     ]
-}
-
-fn order_name(r: &PickReport) -> String {
-    serde_json::to_value(r.order_rule)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default()
 }

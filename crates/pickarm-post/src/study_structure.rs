@@ -1,18 +1,14 @@
 //! The structure sections of the study report: the structure parameters, the D-H table
 //! and the gripper pose at the zero configuration.
 use pickarm_core::kinematics::gripper_pose;
-use pickarm_core::model::{JointKind, Model};
+use pickarm_core::model::Model;
 use pickarm_core::study::StudyResults;
 
 use crate::report::{Block, Report};
-use crate::study_blocks::{ang, fmt, joint_number, len, point};
+use crate::study_blocks::fmt;
 
 fn joint_unit(model: &Model, i: usize) -> (f64, &'static str) {
-    let u = model.display_units();
-    match model.joints()[i].kind() {
-        JointKind::Revolute => (u.angle.from_si(), u.angle.symbol()),
-        JointKind::Prismatic => (u.length.from_si(), u.length.symbol()),
-    }
+    model.display_units().joint_unit(model.joints()[i].kind())
 }
 
 /// Structure parameters and the D-H table, with how the table was found and which
@@ -76,10 +72,10 @@ pub(crate) fn structure_sections(report: &mut Report, results: &StudyResults) {
                     (i + 1).to_string(),
                     j.name().into(),
                     j.kind().name().into(),
-                    ang(units, r.theta()),
-                    ang(units, r.alpha()),
-                    len(units, r.a()),
-                    len(units, r.d()),
+                    units.angle_number(r.theta()),
+                    units.angle_number(r.alpha()),
+                    units.length_number(r.a()),
+                    units.length_number(r.d()),
                     range_text(j, units, u),
                 ]
             })
@@ -90,7 +86,7 @@ pub(crate) fn structure_sections(report: &mut Report, results: &StudyResults) {
         table.convention().name(),
         if model.dh_given().is_some() { " (as given in the model file)" } else { " (converted from the joint axes)" },
         units.angle.symbol(),
-        point(units, &base),
+        units.point(base.into()),
         match model.analytic_family() {
             Some(f) => format!(" Closed-form inverse kinematics: {f}."),
             None => format!(" Inverse kinematics is numeric ({}).", model.analytic_reason()),
@@ -133,7 +129,7 @@ pub(crate) fn zero_pose_section(
     });
     summary.push(format!(
         "gripper at zero: {} {lsym}",
-        point(units, &zero.translation)
+        units.point(zero.translation.into())
     ));
 }
 
@@ -148,8 +144,8 @@ fn range_text(
         let [lo, hi] = j.limits();
         format!(
             "{} .. {} {u}",
-            joint_number(units, j.kind(), lo),
-            joint_number(units, j.kind(), hi)
+            units.joint_number(j.kind(), lo),
+            units.joint_number(j.kind(), hi)
         )
     }
 }

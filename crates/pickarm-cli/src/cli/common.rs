@@ -1,4 +1,4 @@
-//! Helpers shared by the subcommands: model lookup, value parsing, unit formatting.
+//! Helpers shared by the subcommands: model lookup and value parsing.
 use anyhow::{Context, Result, anyhow, bail};
 use nalgebra::Vector3;
 use pickarm_core::model::{JointKind, Model, UrdfOptions, load_model_with};
@@ -314,10 +314,11 @@ pub fn joint_warnings(model: &Model, text: &str, q: &[f64], flag: &str) -> Vec<S
         }
         let [lo, hi] = j.limits();
         if v < lo || v > hi {
+            let units = model.display_units();
             out.push(format!(
                 "{what} = {} is outside its range {}",
-                joint_display(model, i, v),
-                limits_display(model, i)
+                units.joint_fixed(j.kind(), v),
+                units.joint_range(j.kind(), j.limits())
             ));
         }
     }
@@ -351,48 +352,4 @@ pub fn parse_vector(text: &str, flag: &str) -> Result<Vector3<f64>> {
         v[k] = parse_number(s, false, flag).with_context(|| format!("component {}", k + 1))?;
     }
     Ok(Vector3::from(v))
-}
-
-/// Model length unit per metre, and its symbol.
-pub fn length_scale(model: &Model) -> (f64, &'static str) {
-    let u = model.display_units().length;
-    (u.from_si(), u.symbol())
-}
-
-/// A joint value in the model's units, for printing (`30.0000 deg`, `12.000 mm`).
-pub fn joint_display(model: &Model, i: usize, q: f64) -> String {
-    let units = model.display_units();
-    match model.joints()[i].kind() {
-        JointKind::Revolute => format!("{:.4} {}", q * units.angle.from_si(), units.angle.symbol()),
-        JointKind::Prismatic => format!(
-            "{:.3} {}",
-            q * units.length.from_si(),
-            units.length.symbol()
-        ),
-    }
-}
-
-/// Formats a limit pair in the model's units (`unlimited` when infinite).
-pub fn limits_display(model: &Model, i: usize) -> String {
-    let j = &model.joints()[i];
-    let [lo, hi] = j.limits();
-    if lo.is_infinite() && hi.is_infinite() {
-        return "unlimited".into();
-    }
-    let units = model.display_units();
-    let (s, sym) = match j.kind() {
-        JointKind::Revolute => (units.angle.from_si(), units.angle.symbol()),
-        JointKind::Prismatic => (units.length.from_si(), units.length.symbol()),
-    };
-    format!("[{}, {}] {sym}", trim_num(lo * s), trim_num(hi * s))
-}
-
-/// A number without trailing zeros (`180`, `-0.5`, `12.35`), at most 6 decimals.
-pub fn trim_num(x: f64) -> String {
-    if x.is_infinite() {
-        return if x > 0.0 { "inf".into() } else { "-inf".into() };
-    }
-    let s = format!("{:.6}", x);
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.to_string() }
 }

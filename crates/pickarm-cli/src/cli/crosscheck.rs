@@ -4,7 +4,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use pickarm_core::mbd::{SimulationOptions, crosscheck};
 
-use super::common::{ModelArg, TimeGridArg, trim_num};
+use super::common::{ModelArg, TimeGridArg};
 
 /// Arguments of `pickarm crosscheck`.
 #[derive(clap::Args, Debug)]
@@ -31,48 +31,11 @@ pub fn run(args: &CrosscheckArgs) -> Result<ExitCode> {
     };
     let r = crosscheck(&mech, &options)?;
     let verdict = r.judge(args.tolerance);
-    let (relative, pass) = (verdict.max_position_error_relative, verdict.pass);
-    let d = mech.display_units();
-    let (ls, lsym) = (d.length.from_si(), d.length.symbol());
+    let pass = verdict.pass;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&verdict)?);
     } else {
-        println!(
-            "model: {}: multibody mechanism vs D-H forward kinematics, {} steps",
-            mech.name(),
-            r.steps
-        );
-        println!("compared markers: {}", r.compared.join(", "));
-        println!(
-            "joint axes at assembly: largest offset {:.3e} {lsym}, largest angle {:.3e} rad",
-            r.axis_offset * ls,
-            r.axis_angle
-        );
-        println!(
-            "largest position difference:    {:.3e} m ({:.2e} of the reach {} {lsym}) at t = {} s ({})",
-            r.max_position_error,
-            relative,
-            trim_num(r.reach * ls),
-            trim_num(r.max_position_at.0),
-            r.max_position_at.1
-        );
-        println!(
-            "largest orientation difference: {:.3e} rad at t = {} s ({})",
-            r.max_orientation_error,
-            trim_num(r.max_orientation_at.0),
-            r.max_orientation_at.1
-        );
-        println!(
-            "{}",
-            if pass {
-                format!("agree within {:e} of the reach", args.tolerance)
-            } else {
-                format!(
-                    "DISAGREE: more than {:e} of the reach (or rad)",
-                    args.tolerance
-                )
-            }
-        );
+        print!("{}", verdict.to_text(mech.display_units()));
     }
     Ok(if pass {
         ExitCode::SUCCESS

@@ -4,14 +4,10 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use nalgebra::Vector3;
-use pickarm_core::kinematics::gripper_pose;
 use pickarm_core::kinematics::ik::{IkRequest, OrientationGoal, solve_ik};
+use pickarm_core::kinematics::{PoseReport, gripper_pose, ik_report};
 use pickarm_core::model::builtin_model;
 
-use super::common::length_scale;
-use super::fk::print_pose;
-use super::ik::print_answer;
-use super::info::describe;
 use super::progress::{advance, progress_bar};
 use super::report::StudyArgs;
 use crate::post::study::run_study;
@@ -31,27 +27,25 @@ pub struct DemoArgs {
 /// Runs `pickarm demo`.
 pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     let model = builtin_model("eggplant").expect("built-in eggplant model");
-    let (ls, lsym) = length_scale(&model);
+    let units = model.display_units();
     println!("== pickarm demo: the eggplant picking arm of the seed paper ==\n");
     println!("-- Structure and D-H parameters (Table 1) --");
     let mech = pickarm_core::mbd::load_mechanism("eggplant")?;
-    print!(
-        "{}",
-        describe(&model, &pickarm_core::info::model_info(&model, Some(&mech)))
-    );
+    let info = pickarm_core::info::model_info(&model, Some(&mech));
+    print!("{}", info.to_text());
     println!("\n-- Forward kinematics at the zero configuration (eq. 4, corrected a_y sign) --");
     let q0 = model.zero_configuration();
-    print_pose("gripper", &gripper_pose(&model, &q0), ls, lsym);
+    let pose = PoseReport::new(&gripper_pose(&model, &q0));
+    print!("{}", pose.to_text("gripper", units));
 
     // A fruit 600 mm from the waist axis at 30 deg azimuth, 500 mm above the floor,
     // picked with a horizontal approach (the paper's theta4 = -(theta2 + theta3) case).
     let (r, azimuth, z) = (0.600, 30f64.to_radians(), 0.500);
     let position = Vector3::new(r * azimuth.cos(), r * azimuth.sin(), z);
     println!(
-        "\n-- Inverse kinematics: fruit at [{:.1}, {:.1}, {:.1}] {lsym}, horizontal approach --",
-        position.x * ls,
-        position.y * ls,
-        position.z * ls
+        "\n-- Inverse kinematics: fruit at {} {}, horizontal approach --",
+        units.point_to([position.x, position.y, position.z], 1),
+        units.length.symbol()
     );
     let request = IkRequest {
         from: q0,
@@ -59,7 +53,10 @@ pub fn run(args: &DemoArgs) -> Result<ExitCode> {
     };
     match solve_ik(&model, &request) {
         Ok(answer) => {
-            print_answer(&model, &answer, true);
+            print!(
+                "{}",
+                ik_report(&model, &request, &Ok(answer)).to_text(&model, true)
+            );
             println!(
                 "  (the paper claims 8 solution sets; there are at most 4: 2 waist x 2 elbow branches)"
             );

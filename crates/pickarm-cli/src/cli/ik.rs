@@ -3,15 +3,14 @@ use std::process::ExitCode;
 
 use anyhow::{Result, bail};
 use pickarm_core::kinematics::ik::{
-    IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection,
-    SolverUsed, solve_ik,
+    IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection, solve_ik,
 };
 use pickarm_core::kinematics::{describe_ik_error, ik_report};
 use pickarm_core::model::Model;
 use pickarm_core::spatial::rotation_from_rpy;
 
 use super::common::{
-    ModelArg, joint_display, parse_joints, parse_list, parse_number, parse_position, parse_vector,
+    ModelArg, parse_joints, parse_list, parse_number, parse_position, parse_vector,
 };
 
 /// How to pick the solution to print.
@@ -109,14 +108,14 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
             bail!(e.clone());
         }
     }
+    let report = ik_report(&model, &request, &result);
     if args.json {
-        let report = ik_report(&model, &request, &result);
         println!("{}", serde_json::to_string_pretty(&report)?);
     }
     match &result {
         Ok(answer) => {
             if !args.json {
-                print_answer(&model, answer, args.all);
+                print!("{}", report.to_text(&model, args.all));
             }
             if answer.chosen.is_some() {
                 return Ok(ExitCode::SUCCESS);
@@ -192,69 +191,4 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
         turns: args.turns,
         ..IkRequest::new(model, position, orientation)
     })
-}
-
-/// Prints solutions as text.
-pub fn print_answer(model: &Model, answer: &IkAnswer, all: bool) {
-    let solver = match answer.solver {
-        SolverUsed::Analytic => "analytic",
-        SolverUsed::Numeric => "numeric",
-    };
-    let units = model.display_units();
-    println!("{} solution(s) ({solver})", answer.solutions.len());
-    if let Some(n) = &answer.note {
-        println!("  {n}");
-    }
-    for (i, s) in answer.solutions.iter().enumerate() {
-        let chosen = answer.chosen == Some(i);
-        if !all && !chosen {
-            continue;
-        }
-        let mut branch = s.branch.map_or("numeric".to_string(), |b| b.describe());
-        if let Some(sing) = s.singular {
-            branch.push_str(&format!(", {sing:?} singularity").to_lowercase());
-        }
-        if let Some(v) = s.redundant {
-            branch.push_str(&format!(", redundant joint at {v:.4} rad"));
-        }
-        if s.deviation > 0.0 {
-            branch.push_str(&format!(
-                ", approach {} off",
-                units.angle.format(s.deviation)
-            ));
-        }
-        let joints: Vec<String> = (0..s.joints.len())
-            .map(|k| joint_display(model, k, s.joints[k]))
-            .collect();
-        let limits = if s.within_limits {
-            "within limits".to_string()
-        } else {
-            let v: Vec<String> = s
-                .violations
-                .iter()
-                .map(|v| {
-                    format!(
-                        "{} {} beyond its limit",
-                        model.joints()[v.joint].name(),
-                        joint_display(model, v.joint, v.excess.abs())
-                    )
-                })
-                .collect();
-            format!("OUTSIDE limits: {}", v.join(", "))
-        };
-        println!(
-            "  #{i} [{branch}]{}: {}  ({limits})",
-            if chosen { " CHOSEN" } else { "" },
-            joints.join(", ")
-        );
-        for copy in &s.turns {
-            let joints: Vec<String> = (0..copy.len())
-                .map(|k| joint_display(model, k, copy[k]))
-                .collect();
-            println!(
-                "      same configuration by whole turns: {}",
-                joints.join(", ")
-            );
-        }
-    }
 }

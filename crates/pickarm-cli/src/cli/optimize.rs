@@ -53,9 +53,6 @@ pub fn run(args: &OptimizeArgs) -> Result<ExitCode> {
         println!("{}", serde_json::to_string_pretty(&summary)?);
         return Ok(code);
     }
-    println!(
-        "{}",
-        crate::post::text::optimization_text(&study, &report, objective_name)
-    );
+    println!("{}", report.to_text(&study, objective_name));
     Ok(code)
 }

@@ -1,19 +1,16 @@
 //! `pickarm traj`: a time-optimal, jerk-limited joint trajectory through waypoints, and
 //! optionally the mechanism driven by it.
-use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow, bail};
 use pickarm_core::mbd::{SimulationOptions, ViolationSummary, simulate, with_trajectory};
-use pickarm_core::model::{JointKind, Model};
-use pickarm_core::traj::{
-    MotionLimits, TrajError, Trajectory, TrajectoryReport, motion_limits, plan_trajectory,
-};
+use pickarm_core::model::Model;
+use pickarm_core::traj::{TrajError, TrajectoryReport, motion_limits, plan_trajectory};
 use serde::Serialize;
 
-use super::common::{ModelArg, joint_display, limits_display, parse_joints, trim_num};
-use super::simulate::{describe, write_results};
+use super::common::{ModelArg, parse_joints};
+use super::simulate::write_results;
 
 /// `traj --json`: the library's trajectory report, with `--out` the path of the results
 /// table and the violations of the simulated run.
@@ -103,10 +100,10 @@ pub fn run(args: &TrajArgs) -> Result<ExitCode> {
         };
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
-        print!("{}", describe_trajectory(&model, &limits, &traj));
+        print!("{}", report.to_text(&model, &limits));
         if let Some((res, csv)) = &run {
             println!();
-            print!("{}", describe(res, csv, &[]));
+            print!("{}", res.to_text(csv, &[]));
         }
     }
     Ok(ExitCode::SUCCESS)
@@ -130,81 +127,11 @@ fn in_model_units(model: &Model, args: &TrajArgs, e: TrajError) -> anyhow::Error
         _ if args.via.len() == 1 => "--via".to_string(),
         w => format!("--via #{w}"),
     };
+    let (j, units) = (&model.joints()[index], model.display_units());
     anyhow!(
         "{flag}: joint `{}` = {} is outside its range {}",
-        model.joints()[index].name(),
-        joint_display(model, index, value),
-        limits_display(model, index)
+        j.name(),
+        units.joint_fixed(j.kind(), value),
+        units.joint_range(j.kind(), j.limits())
     )
-}
-
-/// `start`, `via k` or `goal`.
-fn waypoint_name(index: usize, count: usize) -> String {
-    match index {
-        0 => "start".into(),
-        i if i + 1 == count => "goal".into(),
-        i => format!("via {i}"),
-    }
-}
-
-/// The text report: the limits used, each segment's duration, the total.
-fn describe_trajectory(model: &Model, limits: &[MotionLimits], traj: &Trajectory) -> String {
-    let units = model.display_units();
-    let mut s = String::new();
-    let segments = traj.segments();
-    let _ = writeln!(
-        s,
-        "model: {}, {} joint(s), {} segment(s){}",
-        model.name(),
-        model.dof(),
-        segments.len(),
-        if segments.len() > 1 {
-            " (rest to rest: the arm stops at every via)"
-        } else {
-            ""
-        }
-    );
-    let _ = writeln!(s, "limits (velocity, acceleration, jerk):");
-    for (j, l) in model.joints().iter().zip(limits) {
-        let (scale, sym) = match j.kind() {
-            JointKind::Revolute => (units.angle.from_si(), units.angle.symbol()),
-            JointKind::Prismatic => (units.length.from_si(), units.length.symbol()),
-        };
-        let defaults: Vec<&str> = [
-            ("velocity", j.max_velocity()),
-            ("acceleration", j.max_acceleration()),
-            ("jerk", j.max_jerk()),
-        ]
-        .iter()
-        .filter(|(_, given)| given.is_none())
-        .map(|(name, _)| *name)
-        .collect();
-        let _ = writeln!(
-            s,
-            "  {}: {} {sym}/s, {} {sym}/s^2, {} {sym}/s^3{}",
-            j.name(),
-            trim_num(l.velocity * scale),
-            trim_num(l.acceleration * scale),
-            trim_num(l.jerk * scale),
-            if defaults.is_empty() {
-                String::new()
-            } else {
-                format!(" (default {})", defaults.join(", "))
-            }
-        );
-    }
-    let count = segments.len() + 1;
-    for (k, seg) in segments.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "segment {}: {} -> {}: {:.6} s (set by {})",
-            k + 1,
-            waypoint_name(k, count),
-            waypoint_name(k + 1, count),
-            seg.duration(),
-            model.joints()[seg.limiting_joint()].name()
-        );
-    }
-    let _ = writeln!(s, "duration: {:.6} s", traj.duration());
-    s
 }

@@ -26,30 +26,10 @@ pub fn run(args: &VerifyArgs) -> Result<ExitCode> {
         dynamics: args.dynamics,
         ..Default::default()
     });
-    let mech = &loaded.mechanism;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!(
-            "model: {}{}",
-            mech.name(),
-            if mech.is_generated() {
-                " (mechanism generated from the D-H rows)"
-            } else {
-                ""
-            }
-        );
-        let length = mech.display_units().length;
-        print!(
-            "{}",
-            super::info::mass_table_text(
-                &report.mass_properties,
-                report.default_masses,
-                length.from_si(),
-                length.symbol()
-            )
-        );
-        print!("{}", report.to_text());
+        print!("{}", report.to_text_with_parts(&loaded.mechanism));
     }
     Ok(if report.verified {
         ExitCode::SUCCESS

@@ -5,11 +5,11 @@ use std::process::ExitCode;
 use anyhow::Result;
 use pickarm_core::model::Model;
 use pickarm_core::workspace::{
-    Approach, ApproachRequirement, CoverageReport, Estimate, WorkspaceAnalysis, WorkspaceMap,
-    WorkspaceOptions, WorkspaceRequest, Zone, ZoneShape, analyze_workspace, load_zone, point_cloud,
+    Approach, ApproachRequirement, WorkspaceAnalysis, WorkspaceOptions, WorkspaceRequest, Zone,
+    analyze_workspace, load_zone, point_cloud,
 };
 
-use super::common::{ModelArg, length_scale};
+use super::common::ModelArg;
 use crate::post::workspace_plots::{cloud_csv, cloud_ply, section_figures};
 use crate::post::{save_figure, write_atomic};
 
@@ -69,7 +69,7 @@ pub fn run(args: &WorkspaceArgs) -> Result<ExitCode> {
         println!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(ExitCode::SUCCESS);
     }
-    print_workspace(args, &model, &analysis, request.zone.as_ref());
+    print!("{}", analysis.to_text(&model, &request));
     Ok(ExitCode::SUCCESS)
 }
 
@@ -140,7 +140,7 @@ fn write_workspace_files(
     zone: Option<&Zone>,
     dir: &Path,
 ) -> Result<()> {
-    let (ls, _) = length_scale(model);
+    let ls = model.display_units().length.from_si();
     let WorkspaceAnalysis { map, dexterity, .. } = analysis;
     let mut written = Vec::new();
     let (fig, heat) = section_figures(model, &map.section, dexterity, zone, None);
@@ -161,149 +161,4 @@ fn write_workspace_files(
         }
     }
     Ok(())
-}
-
-/// Prints the text report: extent, areas and volumes, manipulability, coverage.
-fn print_workspace(
-    args: &WorkspaceArgs,
-    model: &Model,
-    analysis: &WorkspaceAnalysis,
-    zone: Option<&Zone>,
-) {
-    let (ls, lsym) = length_scale(model);
-    let WorkspaceAnalysis { map, coverage, .. } = analysis;
-    print_extent(model, map, args.seed, ls, lsym);
-    print_sizes(analysis, ls, lsym);
-    if let Some(c) = &coverage {
-        print_coverage(
-            c,
-            ls,
-            lsym,
-            matches!(zone.map(|z| &z.shape), Some(ZoneShape::Rectangle { .. })),
-        );
-    }
-}
-
-/// Prints the model and sampling line, the reach and the bounding box.
-fn print_extent(model: &Model, map: &WorkspaceMap, seed: u64, ls: f64, lsym: &str) {
-    // Decimals for lengths: tenths of a millimetre, or tenths of a millimetre in metres.
-    let prec = crate::post::text::length_decimals(ls);
-    println!(
-        "model: {} ({} joint samples, seed {})",
-        model.name(),
-        map.samples,
-        seed
-    );
-    println!(
-        "reach: {:.prec$} {lsym} from the base origin, {:.prec$} {lsym} from the waist axis",
-        map.reach * ls,
-        map.radial_reach * ls
-    );
-    let b = |v: nalgebra::Vector3<f64>| {
-        format!(
-            "[{:.prec$}, {:.prec$}, {:.prec$}]",
-            v.x * ls,
-            v.y * ls,
-            v.z * ls
-        )
-    };
-    println!(
-        "bounding box: {} .. {} {lsym}",
-        b(map.bbox_min),
-        b(map.bbox_max)
-    );
-}
-
-/// Prints the section and approach areas, the volumes and the largest manipulability,
-/// each estimate with its error bound and grid.
-fn print_sizes(analysis: &WorkspaceAnalysis, ls: f64, lsym: &str) {
-    let WorkspaceAnalysis {
-        map,
-        dexterity: dex,
-        ..
-    } = analysis;
-    let section = map.section_area();
-    let approach = dex.approach_area();
-    let volume = map.volume();
-    let a2 = ls * ls;
-    let v3 = ls * ls * ls;
-    let line = |name: &str, e: &Estimate, s: f64, unit: &str, cell: String| {
-        println!(
-            "{name}: {:.6e} +- {:.2e} {unit} ({cell})",
-            e.value * s,
-            e.error_bound * s
-        );
-    };
-    line(
-        "section area",
-        &section,
-        a2,
-        &format!("{lsym}^2"),
-        format!(
-            "{} cells of {:.2} {lsym}",
-            section.occupied,
-            map.section.r.cell * ls
-        ),
-    );
-    line(
-        "approach area",
-        &approach,
-        a2,
-        &format!("{lsym}^2"),
-        format!(
-            "{} cells of {:.2} {lsym}, {}",
-            approach.occupied,
-            dex.approach.r.cell * ls,
-            if dex.analytic {
-                "closed-form IK per cell"
-            } else {
-                "numeric IK per cell"
-            }
-        ),
-    );
-    if let (Some(v), Some(g)) = (volume, map.voxels.as_ref()) {
-        line(
-            "volume",
-            &v,
-            v3,
-            &format!("{lsym}^3"),
-            format!("{} voxels of {:.2} {lsym}", v.occupied, g.axes[0].cell * ls),
-        );
-    }
-    if map.frame.full_turn {
-        let p = map.section.revolved_volume();
-        println!(
-            "volume (section turned a full turn, Pappus): {:.6e} +- {:.2e} {lsym}^3",
-            p.value * v3,
-            p.error_bound * v3
-        );
-    }
-    println!(
-        "max manipulability (position rows): {:.4e} m^3",
-        dex.max_manipulability()
-    );
-}
-
-/// Prints a coverage report.
-pub fn print_coverage(c: &CoverageReport, ls: f64, lsym: &str, rectangle: bool) {
-    // Listed points have no grid: their spacing is 0 and is not printed.
-    let spacing = if c.spacing > 0.0 {
-        format!(", spacing {:.2} {lsym}", c.spacing * ls)
-    } else {
-        String::new()
-    };
-    println!(
-        "coverage: {:.2} % ({} of {} check points{spacing}, {})",
-        c.fraction * 100.0,
-        c.covered,
-        c.points,
-        if c.analytic {
-            "closed-form IK"
-        } else {
-            "numeric IK"
-        }
-    );
-    for line in crate::post::text::uncovered_lines(c, rectangle, ls, lsym) {
-        println!("  {line}");
-    }
 }

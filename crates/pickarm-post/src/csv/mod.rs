@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use pickarm_core::mbd::{Freedom, SimulationResults};
-use pickarm_core::model::DisplayUnits;
+use pickarm_core::model::{DisplayUnits, JointKind};
 use pickarm_core::spatial::rpy_from_rotation;
 
 #[cfg(test)]
@@ -17,10 +17,10 @@ pub use reader::results_from_csv;
 
 /// Display factor (per SI unit) and symbol of a joint freedom in the model's units.
 pub fn units(display: DisplayUnits, freedom: Freedom) -> (f64, &'static str) {
-    match freedom {
-        Freedom::Rotational => (display.angle.from_si(), display.angle.symbol()),
-        Freedom::Translational => (display.length.from_si(), display.length.symbol()),
-    }
+    display.joint_unit(match freedom {
+        Freedom::Rotational => JointKind::Revolute,
+        Freedom::Translational => JointKind::Prismatic,
+    })
 }
 
 /// The CSV table: one row per instant, written with the `csv` crate (RFC 4180: a
