@@ -21,7 +21,6 @@ pub mod report;
 pub mod scene;
 #[cfg(feature = "plots")]
 pub mod sim_plots;
-pub mod text;
 pub mod viewer;
 #[cfg(feature = "plots")]
 pub mod workspace_plots;

@@ -11,97 +11,15 @@ use pickarm_core::study::{StudyDesign, StudyWorkspace};
 use pickarm_core::workspace::WorkspaceAnalysis;
 
 use super::report::{Block, Section};
-use super::study_blocks::{figure_block, fmt};
+use super::study_blocks::figure_block;
 pub(super) use super::study_ik::ik_section;
 use super::study_options::StudyOptions;
 pub use super::study_paper::{PRINTED_DRIVES, paper_differences};
 
-/// The display scale and unit of a joint's values (the length unit for a joint the
-/// results do not know).
-fn joint_scale(results: &SimulationResults, name: &str) -> (f64, &'static str) {
-    let length = results.display.length;
-    results
-        .joint(name)
-        .and_then(|j| j.freedom)
-        .map_or((length.from_si(), length.symbol()), |f| {
-            super::csv::units(results.display, f)
-        })
-}
-
-/// A joint value scaled by `sc`, with the decimals its unit reads to (deg 2, mm 1,
-/// m and rad 4).
-fn scaled_value(v: f64, sc: f64) -> String {
-    let decimals = if sc > 100.0 && sc < 1000.0 {
-        2 // deg
-    } else if sc >= 1000.0 {
-        1 // mm
-    } else {
-        4 // m, rad
-    };
-    fmt(v * sc, decimals)
-}
-
+/// A row of the report's violation table: [`SimulationResults::violation_row`], the
+/// renderer `simulate` prints its lines with.
 pub(super) fn violation_row(v: &Violation, results: &SimulationResults) -> Vec<String> {
-    match v {
-        Violation::JointLimit {
-            joint,
-            time,
-            limit,
-            extreme,
-            extreme_time,
-        } => {
-            let (sc, u) = joint_scale(results, joint);
-            vec![
-                "joint limit".into(),
-                joint.clone(),
-                fmt(*time, 4),
-                format!(
-                    "limit {} {u} crossed; extreme {} {u} at t = {} s",
-                    scaled_value(*limit, sc),
-                    scaled_value(*extreme, sc),
-                    fmt(*extreme_time, 3)
-                ),
-            ]
-        }
-        Violation::Speed {
-            joint,
-            time,
-            limit,
-            peak,
-            peak_time,
-        } => {
-            let (sc, u) = joint_scale(results, joint);
-            vec![
-                "joint speed".into(),
-                joint.clone(),
-                fmt(*time, 4),
-                format!(
-                    "max_velocity {} {u}/s exceeded; peak {} {u}/s at t = {} s",
-                    scaled_value(*limit, sc),
-                    scaled_value(*peak, sc),
-                    fmt(*peak_time, 3)
-                ),
-            ]
-        }
-        Violation::Floor {
-            subject,
-            name,
-            time,
-            depth,
-            deepest_time,
-            ..
-        } => vec![
-            format!("floor ({})", subject.name()),
-            name.clone(),
-            fmt(*time, 4),
-            format!(
-                "{} {} below the floor at t = {} s",
-                results.display.length.number(*depth),
-                results.display.length.symbol(),
-                fmt(*deepest_time, 3)
-            ),
-        ],
-    }
+    results.violation_row(v)
 }
 
 /// The workspace section of a study and the map it computed (for the 3-D view).
@@ -208,10 +126,6 @@ struct ZoneBlocks {
 /// The zone's coverage sentence and uncovered parts, or how to give a zone.
 fn zone_blocks(model: &Model, workspace: &StudyWorkspace, summary: &mut Vec<String>) -> ZoneBlocks {
     use pickarm_core::workspace::ZoneShape;
-    let (ls, lsym) = (
-        model.display_units().length.from_si(),
-        model.display_units().length.symbol(),
-    );
     let mut zone = ZoneBlocks {
         blocks: Vec::new(),
         missed: Vec::new(),
@@ -235,8 +149,10 @@ fn zone_blocks(model: &Model, workspace: &StudyWorkspace, summary: &mut Vec<Stri
             )));
             if !c.uncovered.is_empty() {
                 let rectangle = matches!(z.shape, ZoneShape::Rectangle { .. });
-                zone.blocks.push(Block::List(crate::text::uncovered_lines(
-                    c, rectangle, ls, lsym,
+                zone.blocks.push(Block::List(pickarm_core::workspace::uncovered_lines(
+                    c,
+                    rectangle,
+                    model.display_units().length,
                 )));
             }
             summary.push(format!("zone coverage {:.2} %", c.fraction * 100.0));
@@ -359,7 +275,7 @@ pub(super) fn design_section(
     )?);
     summary.push(format!(
         "design optimum: {}",
-        crate::text::design_values(study, &report.optimum.x)
+        pickarm_core::design::design_values(study, &report.optimum.x)
     ));
     Ok(Section { title, blocks })
 }
@@ -427,8 +343,8 @@ fn design_rows(study: &Study, report: &OptimizationReport) -> Vec<Vec<String>> {
     let row = |name: String, x: &[f64], objective: f64, coverage: f64| {
         vec![
             name,
-            crate::text::design_values(study, x),
-            crate::text::objective_value(study, objective),
+            pickarm_core::design::design_values(study, x),
+            pickarm_core::design::objective_text(study, objective),
             format!("{:.2} %", coverage * 100.0),
         ]
     };
