@@ -1,111 +1,10 @@
-//! Plain-text renderings of core reports that the CLI prints and the report quotes, so
-//! the two say the same thing in the same units and precision.
-use pickarm_core::design::{OptimizationReport, Study};
-use pickarm_core::model::fixed;
+//! An optimization as text: what `pickarm optimize` prints; the report quotes its design
+//! values and objectives.
+use crate::model::fixed;
+use crate::workspace::uncovered_text;
 
-/// Decimals that show lengths to 0.1 mm in a unit of `ls` units per metre (1 for mm,
-/// 4 for m).
-pub fn length_decimals(ls: f64) -> usize {
-    (4.0 - ls.log10()).round().clamp(0.0, 6.0) as usize
-}
-
-/// One line on a part of a zone that is not covered: the reason, the number of check
-/// points and their extent (`r`/`z` for a section rectangle, else `x`/`y`/`z`), in the
-/// model's length unit (`ls` units per metre).
-pub fn uncovered_text(
-    u: &pickarm_core::workspace::UncoveredPart,
-    rectangle: bool,
-    ls: f64,
-    lsym: &str,
-) -> String {
-    uncovered_line(u, "", rectangle, ls, lsym)
-}
-
-/// [`uncovered_text`] with the points' ids (`names`, empty for none) after their count.
-fn uncovered_line(
-    u: &pickarm_core::workspace::UncoveredPart,
-    names: &str,
-    rectangle: bool,
-    ls: f64,
-    lsym: &str,
-) -> String {
-    let prec = length_decimals(ls);
-    let range = if !rectangle && u.count == 1 {
-        format!(
-            "at x {:.prec$}, y {:.prec$}, z {:.prec$} {lsym}",
-            u.min.x * ls,
-            u.min.y * ls,
-            u.min.z * ls
-        )
-    } else if rectangle && u.count == 1 {
-        format!(
-            "at r {:.prec$}, z {:.prec$} {lsym}",
-            u.min.x * ls,
-            u.min.y * ls
-        )
-    } else if rectangle {
-        format!(
-            "r {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
-            u.min.x * ls,
-            u.max.x * ls,
-            u.min.y * ls,
-            u.max.y * ls
-        )
-    } else {
-        format!(
-            "x {:.prec$}..{:.prec$}, y {:.prec$}..{:.prec$}, z {:.prec$}..{:.prec$} {lsym}",
-            u.min.x * ls,
-            u.max.x * ls,
-            u.min.y * ls,
-            u.max.y * ls,
-            u.min.z * ls,
-            u.max.z * ls
-        )
-    };
-    format!(
-        "unreachable ({}): {} point{}{}, {range}",
-        u.reason.name(),
-        u.count,
-        if u.count == 1 { "" } else { "s" },
-        if names.is_empty() {
-            String::new()
-        } else {
-            format!(" ({names})")
-        }
-    )
-}
-
-/// Ids listed by name before the rest is counted: a line stays readable for a zone of
-/// thousands of fruit.
-const LISTED_IDS: usize = 12;
-
-/// The uncovered parts of a coverage, one line per reason ([`uncovered_text`]); for a zone
-/// of listed points (a fruit file) each line names the unreached ids, so a reader can
-/// find them in the file and in `pick`'s list.
-pub fn uncovered_lines(
-    c: &pickarm_core::workspace::CoverageReport,
-    rectangle: bool,
-    ls: f64,
-    lsym: &str,
-) -> Vec<String> {
-    c.uncovered
-        .iter()
-        .map(|u| {
-            let ids: Vec<&str> = c
-                .unreached_points
-                .iter()
-                .filter(|p| p.reason == u.reason)
-                .map(|p| p.id.as_str())
-                .collect();
-            let more = ids.len().saturating_sub(LISTED_IDS);
-            let mut names = ids[..ids.len().min(LISTED_IDS)].join(", ");
-            if more > 0 {
-                names.push_str(&format!(" and {more} more"));
-            }
-            uncovered_line(u, &names, rectangle, ls, lsym)
-        })
-        .collect()
-}
+use super::optimize::OptimizationReport;
+use super::study::Study;
 
 /// Design values by name in the study's length unit to 0.1 mm: `x1 = 464.6 mm, x2 =
 /// 266.5 mm` (study variables are in the model's length unit).
@@ -129,7 +28,7 @@ pub fn design_values(study: &Study, x: &[f64]) -> String {
 
 /// An objective value with its unit, the study's length unit to the objective's power
 /// (none for a weighted sum of terms of different dimensions): `4.9513e5 mm²`.
-pub fn objective_value(study: &Study, v: f64) -> String {
+pub fn objective_text(study: &Study, v: f64) -> String {
     let lsym = study.base.display_units().length.symbol();
     let unit = match study.objective.length_dimension() {
         Some(1) => format!(" {lsym}"),
@@ -144,33 +43,29 @@ pub fn objective_value(study: &Study, v: f64) -> String {
 fn evaluation_text(study: &Study, objective: f64, coverage: f64) -> String {
     format!(
         "objective {}, coverage {:.2} %",
-        objective_value(study, objective),
+        objective_text(study, objective),
         coverage * 100.0
     )
 }
 
-/// What `pickarm optimize` prints: the zone, the design as written, the optimum, the
-/// search, the active constraints with the zone points that bind, the rounded design
-/// and every rounding candidate.
-pub fn optimization_text(
-    study: &Study,
-    report: &OptimizationReport,
-    objective_name: &str,
-) -> String {
-    let mut out = study_lines(study, objective_name);
-    out.extend(evaluated_design_lines(study, report));
-    out.push(search_line(study, report));
-    out.extend(constraint_lines(study, report));
-    out.extend(rounding_lines(study, report));
-    out.join(
-        "
-",
-    )
+impl OptimizationReport {
+    /// What `pickarm optimize` prints: the zone, the design as written, the optimum,
+    /// the search, the active constraints with the zone points that bind, the rounded
+    /// design and every rounding candidate; no final line break. `objective_name` as in
+    /// [`OptimizationSummary::objective_kind`](super::OptimizationSummary).
+    pub fn to_text(&self, study: &Study, objective_name: &str) -> String {
+        let mut out = study_lines(study, objective_name);
+        out.extend(evaluated_design_lines(study, self));
+        out.push(search_line(study, self));
+        out.extend(constraint_lines(study, self));
+        out.extend(rounding_lines(study, self));
+        out.join("\n")
+    }
 }
 
 /// The study, its zone (when a section rectangle) and the required coverage.
 fn study_lines(study: &Study, objective_name: &str) -> Vec<String> {
-    use pickarm_core::workspace::ZoneShape;
+    use crate::workspace::ZoneShape;
     let unit = study.base.display_units().length;
     let lsym = unit.symbol();
     let mut out = vec![format!(
@@ -220,7 +115,7 @@ fn evaluated_design_lines(study: &Study, report: &OptimizationReport) -> [String
 
 /// The search: evaluations, grid, why it stopped and its final mesh.
 fn search_line(study: &Study, report: &OptimizationReport) -> String {
-    use pickarm_core::design::StopReason;
+    use crate::design::StopReason;
     let lsym = study.base.display_units().length.symbol();
     format!(
         "search: {} evaluations ({}^{} grid, then mesh-adaptive polling), stopped: {}, final mesh {} {lsym}",
@@ -243,9 +138,8 @@ fn search_line(study: &Study, report: &OptimizationReport) -> String {
 
 /// The active constraints, then what a neighbouring design loses at each binding one.
 fn constraint_lines(study: &Study, report: &OptimizationReport) -> Vec<String> {
-    use pickarm_core::workspace::ZoneShape;
+    use crate::workspace::ZoneShape;
     let unit = study.base.display_units().length;
-    let (ls, lsym) = (unit.from_si(), unit.symbol());
     let mut out = Vec::new();
     if report.active.is_empty() {
         out.push("active constraints: none".into());
@@ -256,7 +150,7 @@ fn constraint_lines(study: &Study, report: &OptimizationReport) -> Vec<String> {
     for b in &report.binding {
         out.push(format!(
             "  binding, a neighbouring design loses: {}",
-            uncovered_text(b, rectangle, ls, lsym)
+            uncovered_text(b, rectangle, unit)
         ));
     }
     out
@@ -270,7 +164,7 @@ fn rounding_lines(study: &Study, report: &OptimizationReport) -> Vec<String> {
     if let (Some(r), Some(step)) = (&report.rounded, study.rounding_step) {
         out.push(format!(
             "rounded to {} {lsym}: {} -> {}{}",
-            pickarm_core::model::fixed_trimmed(step, unit.decimals()),
+            crate::model::fixed_trimmed(step, unit.decimals()),
             design_values(study, &r.x),
             evaluation_text(study, r.objective, r.coverage),
             if r.feasible {
