@@ -37,4 +37,5 @@ pub mod spatial;
 pub mod study;
 pub mod text;
 pub mod traj;
+pub mod values;
 pub mod workspace;

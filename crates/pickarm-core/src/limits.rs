@@ -132,6 +132,19 @@ pub const MAX_OBSTACLE_BOXES: usize = 1000;
 /// trajectory planner's own bound; 0 or absent means "no limit given".
 pub const MIN_URDF_VELOCITY: f64 = 1e-9;
 
+/// Largest mass of a payload or a gripper added to a study's arm (kg); the smallest is 0.
+pub const MAX_ADDED_MASS: f64 = 1e4;
+
+/// Smallest side of an animation frame (px).
+pub const MIN_FRAME_PIXELS: u16 = 16;
+
+/// Largest side of an animation frame (px).
+pub const MAX_FRAME_PIXELS: u16 = 4096;
+
+/// Highest frame rate of an animation (frames per second; the GIF delay is a whole
+/// number of centiseconds).
+pub const MAX_FPS: f64 = 100.0;
+
 /// One row of [`TABLE`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
@@ -325,6 +338,21 @@ pub const TABLE: &[Limit] = &[
         value: "4096",
         applies_to: "ik --redundant-samples",
     },
+    Limit {
+        what: "added mass (payload, gripper)",
+        value: "0 to 10000 kg",
+        applies_to: "report/demo --payload, --gripper",
+    },
+    Limit {
+        what: "animation frame size",
+        value: "16 to 4096 px",
+        applies_to: "animate --width, --height",
+    },
+    Limit {
+        what: "animation frame rate",
+        value: "100 fps",
+        applies_to: "animate --fps",
+    },
 ];
 
 /// The message for a value beyond a limit: `"{what} is {value}; the limit is {max}"`.
@@ -384,6 +412,12 @@ mod tests {
             find("objective weight"),
             format!("{MAX_OBJECTIVE_WEIGHT:e}")
         );
+        assert_eq!(find("added mass"), format!("0 to {MAX_ADDED_MASS} kg"));
+        assert_eq!(
+            find("animation frame size"),
+            format!("{MIN_FRAME_PIXELS} to {MAX_FRAME_PIXELS} px")
+        );
+        assert_eq!(find("animation frame rate"), format!("{MAX_FPS} fps"));
     }
 
     #[test]

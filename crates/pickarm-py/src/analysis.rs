@@ -6,12 +6,13 @@ use numpy::{PyArray1, PyArrayMethods, PyReadwriteArrayDyn, PyUntypedArrayMethods
 use pickarm_core::design::{OptimizationSummary, load_study, optimize_study};
 use pickarm_core::expr::{
     DriveFunction, Expr, LintMode, SampleError, SampleStage, SplineTable, SplineTables,
+    check_sample_count,
 };
 use pickarm_core::mbd::{
     Freedom, LoadedMechanism, MbdError, SimulationOptions, SimulationResults, SimulationSummary,
     simulate_loaded,
 };
-use pickarm_core::model::{BUILTIN_NAMES, builtin_source as core_builtin_source};
+use pickarm_core::model::builtin_source_named;
 use pickarm_core::pick::{PickReport, load_pick_task_named, plan_picks};
 use pickarm_core::spatial::rpy_from_rotation;
 use pickarm_core::traj::{TrajectoryReport, motion_limits, plan_trajectory};
@@ -218,13 +219,7 @@ pub fn expr_eval<'py>(
     emit_warnings(py, &warnings)?;
 
     let t = arrays::float_array(py, times, "times")?;
-    let max = pickarm_core::limits::MAX_EXPRESSION_SAMPLES;
-    if t.len() > max {
-        return Err(value_error(format!(
-            "times: {}",
-            pickarm_core::limits::exceeded("the number of samples", t.len(), max)
-        )));
-    }
+    check_sample_count(t.len()).map_err(|e| value_error(format!("times: {}", e.counted())))?;
     let ts = t
         .as_slice()
         .map_err(|e| value_error(format!("times: {e}")))?;
@@ -253,11 +248,7 @@ fn spline_tables<'py>(py: Python<'py>, tables: &Bound<'py, PyDict>) -> PyResult<
         let name: String = k
             .extract()
             .map_err(|_| value_error("tables: the keys must be strings"))?;
-        if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-            return Err(value_error(format!(
-                "tables: `{name}` is not a valid table name"
-            )));
-        }
+        SplineTables::check_name(&name).map_err(|e| value_error(format!("tables: {e}")))?;
         let (x, y): (Bound<'py, PyAny>, Bound<'py, PyAny>) = v.extract().map_err(|_| {
             value_error(format!(
                 "tables[{name:?}]: expected a pair (x, y) of arrays"
@@ -378,12 +369,7 @@ pub fn pick<'py>(py: Python<'py>, scenario: PathBuf) -> PyResult<Bound<'py, PyDi
 #[pyfunction]
 #[pyo3(signature = (name = "eggplant"))]
 pub fn builtin_source(name: &str) -> PyResult<&'static str> {
-    core_builtin_source(name).ok_or_else(|| {
-        model_error_message(format!(
-            "no built-in model `{name}` (built-in models: {})",
-            BUILTIN_NAMES.join(", ")
-        ))
-    })
+    builtin_source_named(name).map_err(model_error_message)
 }
 
 /// traj(model, waypoints, dt=0.01) -> dict
@@ -417,11 +403,7 @@ pub fn traj<'py>(
                 .map_err(|e| crate::errors::model_error(&e))?,
         },
     };
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(value_error(format!(
-            "dt: must be positive (seconds), got {dt}"
-        )));
-    }
+    pickarm_core::values::positive_seconds(dt, dt).map_err(|e| value_error(format!("dt: {e}")))?;
     let dof = arm.dof();
     let mut points = Vec::new();
     for (k, w) in waypoints.try_iter()?.enumerate() {

@@ -37,8 +37,5 @@ pub fn approach_arg(py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<Approach> 
         });
     }
     let v = Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?);
-    match pickarm_core::spatial::unit_direction(&v) {
-        Some(u) => Ok(Approach::Vector(u)),
-        None => Err(value_error("approach: the vector is zero")),
-    }
+    Approach::along(&v).ok_or_else(|| value_error("approach: the vector is zero"))
 }

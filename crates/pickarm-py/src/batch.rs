@@ -8,7 +8,7 @@ use crate::arrays::{self, shape_text};
 use crate::errors::value_error;
 
 /// `qs` as a C-contiguous `(n, dof)` float64 array; more rows than one batch takes
-/// ([`pickarm_core::limits::MAX_BATCH`]) are refused before a copy is made.
+/// ([`pickarm_core::values::check_batch`]) are refused before a copy is made.
 pub fn configurations<'py>(
     py: Python<'py>,
     qs: &Bound<'py, PyAny>,
@@ -19,13 +19,7 @@ pub fn configurations<'py>(
         .and_then(|s| s.get_item(0))
         .and_then(|n| n.extract::<usize>())
     {
-        let max = pickarm_core::limits::MAX_BATCH;
-        if rows > max {
-            return Err(value_error(format!(
-                "qs: {}",
-                pickarm_core::limits::exceeded("the number of configurations", rows, max)
-            )));
-        }
+        pickarm_core::values::check_batch(rows).map_err(|e| value_error(format!("qs: {e}")))?;
     }
     let qa = arrays::float_array(py, qs, "qs")?;
     let shape = qa.shape();

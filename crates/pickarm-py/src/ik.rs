@@ -3,8 +3,8 @@
 use nalgebra::Vector3;
 use numpy::PyArray1;
 use pickarm_core::kinematics::ik::{
-    IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection,
-    solve_ik,
+    IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, OrientationKind,
+    Redundancy, Selection, SelectionRule, solve_ik,
 };
 use pickarm_core::kinematics::{IkReport, describe_ik_error, ik_report};
 use pickarm_core::model::Model;
@@ -16,98 +16,102 @@ use crate::arrays;
 use crate::convert::{report_to_dict, report_to_py};
 use crate::errors::{guarded, pickarm_error, unreachable, value_error};
 
-/// The request of `ik` / `ik_report`: the arrays parsed (finite, of their length);
-/// everything else is checked by [`IkRequest::validate`] when it is solved, as for
-/// the CLI.
-#[allow(clippy::too_many_arguments)]
-pub fn ik_request(
-    py: Python<'_>,
-    model: &Model,
-    position: &Bound<'_, PyAny>,
-    approach: Option<&Bound<'_, PyAny>>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    pitch: Option<f64>,
-    start: Option<&Bound<'_, PyAny>>,
-    select: &str,
-    weights: Option<&Bound<'_, PyAny>>,
-    default_speed: f64,
-    method: &str,
-    seed: u64,
-    approach_tolerance: f64,
-    redundant: Option<f64>,
-    redundant_samples: Option<usize>,
-    turns: bool,
-) -> PyResult<IkRequest> {
+/// The arguments `ik` and `ik_report` share, as Python gave them.
+pub struct IkArgs<'a, 'py> {
+    /// Gripper centre (m, world).
+    pub position: &'a Bound<'py, PyAny>,
+    /// Approach direction (gripper z axis, world).
+    pub approach: Option<&'a Bound<'py, PyAny>>,
+    /// Full orientation, roll, pitch, yaw (rad).
+    pub rpy: Option<&'a Bound<'py, PyAny>>,
+    /// Approach pitch above the horizontal (rad).
+    pub pitch: Option<f64>,
+    /// Current configuration (default zeros).
+    pub start: Option<&'a Bound<'py, PyAny>>,
+    /// `"nearest"` or `"shortest"`.
+    pub select: &'a str,
+    /// Joint weights of `nearest`.
+    pub weights: Option<&'a Bound<'py, PyAny>>,
+    /// Speed of the joints without a limit, for `shortest`.
+    pub default_speed: f64,
+    /// `"auto"`, `"analytic"` or `"numeric"`.
+    pub method: &'a str,
+    /// Seed of the numeric solver's restarts.
+    pub seed: u64,
+    /// Half-angle of the approach cone (rad).
+    pub approach_tolerance: f64,
+    /// 7-DOF arms: the redundant joint's value.
+    pub redundant: Option<f64>,
+    /// 7-DOF arms: how many values of the redundant joint to try.
+    pub redundant_samples: Option<usize>,
+    /// List whole-turn copies too.
+    pub turns: bool,
+}
+
+/// The request of `ik` / `ik_report`: the arrays parsed (finite, of their length), the
+/// combinations checked by the core ([`OrientationKind::of`], [`Selection::with_rule`],
+/// [`Redundancy::of`]); everything else is checked by [`IkRequest::validate`] when it
+/// is solved, as for the CLI.
+pub fn ik_request(py: Python<'_>, model: &Model, args: &IkArgs<'_, '_>) -> PyResult<IkRequest> {
     let dof = model.dof();
-    let position = arrays::finite_vector(py, position, 3, "position")?;
-    let orientation = orientation_goal(py, approach, rpy, pitch)?;
-    let from = match start {
+    let position = arrays::finite_vector(py, args.position, 3, "position")?;
+    let orientation = orientation_goal(py, args)?;
+    let from = match args.start {
         Some(s) => arrays::finite_vector(py, s, dof, "start")?,
         None => model.zero_configuration(),
     };
-    let weights = match weights {
+    let weights = match args.weights {
         None => None,
         Some(w) => Some(arrays::finite_vector(py, w, dof, "weights")?),
     };
-    let selection = selection_rule(select, weights, default_speed)?;
-    let method = ik_method(method)?;
-    let redundancy = redundancy(redundant, redundant_samples)?;
+    let rule = selection_rule(args.select)?;
+    let selection = Selection::with_rule(rule, weights, args.default_speed)
+        .map_err(|_| value_error("weights: the weights are for select=\"nearest\""))?;
+    let method = ik_method(args.method)?;
+    let redundancy = Redundancy::of(args.redundant, args.redundant_samples)
+        .map_err(|_| value_error("give at most one of redundant and redundant_samples"))?;
     Ok(IkRequest {
-        tolerance: approach_tolerance,
+        tolerance: args.approach_tolerance,
         from,
         method,
         selection,
         options: IkOptions {
-            seed,
+            seed: args.seed,
             ..IkOptions::default()
         },
         redundancy,
-        turns,
+        turns: args.turns,
         ..IkRequest::new(model, Vector3::from_column_slice(&position), orientation)
     })
 }
 
 /// The orientation goal of at most one of `approach` (gripper z axis), `pitch` and
 /// `rpy`; none is position only.
-fn orientation_goal(
-    py: Python<'_>,
-    approach: Option<&Bound<'_, PyAny>>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    pitch: Option<f64>,
-) -> PyResult<OrientationGoal> {
-    let given = [approach.is_some(), rpy.is_some(), pitch.is_some()];
-    if given.iter().filter(|g| **g).count() > 1 {
-        return Err(value_error(
-            "give at most one of approach, rpy and pitch".to_string(),
-        ));
-    }
-    Ok(if let Some(a) = approach {
-        OrientationGoal::Approach(Vector3::from_column_slice(&arrays::finite_vector(
-            py, a, 3, "approach",
-        )?))
-    } else if let Some(p) = pitch {
-        OrientationGoal::Pitch(p)
-    } else if let Some(r) = rpy {
-        let r = arrays::finite_vector(py, r, 3, "rpy")?;
-        OrientationGoal::Rotation(rotation_from_rpy([r[0], r[1], r[2]]))
-    } else {
-        OrientationGoal::Free
+fn orientation_goal(py: Python<'_>, args: &IkArgs<'_, '_>) -> PyResult<OrientationGoal> {
+    let kind = OrientationKind::of(
+        args.approach.is_some(),
+        args.pitch.is_some(),
+        args.rpy.is_some(),
+    )
+    .map_err(|_| value_error("give at most one of approach, rpy and pitch"))?;
+    Ok(match (kind, args.approach, args.pitch, args.rpy) {
+        (OrientationKind::Approach, Some(a), _, _) => OrientationGoal::Approach(
+            Vector3::from_column_slice(&arrays::finite_vector(py, a, 3, "approach")?),
+        ),
+        (OrientationKind::Pitch, _, Some(p), _) => OrientationGoal::Pitch(p),
+        (OrientationKind::Rotation, _, _, Some(r)) => {
+            let r = arrays::finite_vector(py, r, 3, "rpy")?;
+            OrientationGoal::Rotation(rotation_from_rpy([r[0], r[1], r[2]]))
+        }
+        _ => OrientationGoal::Free,
     })
 }
 
-/// `select="nearest"` (with optional joint `weights`) or `"shortest"` (timed at
-/// `default_speed` for joints without a speed limit).
-fn selection_rule(
-    select: &str,
-    weights: Option<Vec<f64>>,
-    default_speed: f64,
-) -> PyResult<Selection> {
+/// `select="nearest"` or `"shortest"`.
+fn selection_rule(select: &str) -> PyResult<SelectionRule> {
     match select {
-        "nearest" => Ok(Selection::Nearest(weights)),
-        "shortest" if weights.is_some() => Err(value_error(
-            "weights: the weights are for select=\"nearest\"",
-        )),
-        "shortest" => Ok(Selection::Shortest(default_speed)),
+        "nearest" => Ok(SelectionRule::Nearest),
+        "shortest" => Ok(SelectionRule::Shortest),
         other => Err(value_error(format!(
             "select: expected \"nearest\" or \"shortest\", got {other:?}"
         ))),
@@ -126,20 +130,14 @@ fn ik_method(method: &str) -> PyResult<IkMethod> {
     }
 }
 
-/// The redundant joint's handling: fixed at `redundant`, or `redundant_samples` values
-/// tried (at most one of them).
-fn redundancy(
-    redundant: Option<f64>,
-    redundant_samples: Option<usize>,
-) -> PyResult<Option<Redundancy>> {
-    match (redundant, redundant_samples) {
-        (Some(_), Some(_)) => Err(value_error(
-            "give at most one of redundant and redundant_samples",
-        )),
-        (Some(v), None) => Ok(Some(Redundancy::Fixed(v))),
-        (None, Some(n)) => Ok(Some(Redundancy::Sampled(n))),
-        (None, None) => Ok(None),
-    }
+/// The request of `args` solved ([`ik_request`], [`solve`]): what `ik` and `ik_report`
+/// both answer from.
+pub fn solve_args(
+    py: Python<'_>,
+    model: &Model,
+    args: &IkArgs<'_, '_>,
+) -> PyResult<(Result<IkAnswer, IkError>, IkReport)> {
+    solve(py, model, &ik_request(py, model, args)?)
 }
 
 /// Solves, releasing the GIL; a malformed request (wrong joint count, a closed form
@@ -158,10 +156,10 @@ pub fn solve(
             })
         })
         .map_err(pickarm_error)?;
-    if let Err(IkError::ZeroApproach) = &result {
-        return Err(value_error("approach: the vector has zero length"));
-    }
     if let Err(e) = &result {
+        if let Some((argument, problem)) = e.argument_problem() {
+            return Err(value_error(format!("{argument}: {problem}")));
+        }
         if e.is_request_error() {
             return Err(value_error(e.to_string()));
         }

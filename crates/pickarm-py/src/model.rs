@@ -24,7 +24,7 @@ use crate::errors::{
     emit_warnings, guard, guarded, interruptible, model_error, pickarm_error, value_error,
     workspace_error,
 };
-use crate::ik::{ik_request, solution_list, solve};
+use crate::ik::{IkArgs, solution_list, solve_args};
 use crate::source::Source;
 
 /// A compiled serial arm (SI units: m, rad).
@@ -406,9 +406,7 @@ impl PyModel {
         redundant_samples: Option<usize>,
         turns: bool,
     ) -> PyResult<Bound<'py, PyList>> {
-        let request = ik_request(
-            py,
-            &self.model,
+        let args = IkArgs {
             position,
             approach,
             rpy,
@@ -423,8 +421,8 @@ impl PyModel {
             redundant,
             redundant_samples,
             turns,
-        )?;
-        let (result, report) = solve(py, &self.model, &request)?;
+        };
+        let (result, report) = solve_args(py, &self.model, &args)?;
         solution_list(py, &self.model, &result, &report, all)
     }
 
@@ -453,9 +451,7 @@ impl PyModel {
         redundant_samples: Option<usize>,
         turns: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let request = ik_request(
-            py,
-            &self.model,
+        let args = IkArgs {
             position,
             approach,
             rpy,
@@ -470,8 +466,8 @@ impl PyModel {
             redundant,
             redundant_samples,
             turns,
-        )?;
-        let (_, report) = solve(py, &self.model, &request)?;
+        };
+        let (_, report) = solve_args(py, &self.model, &args)?;
         report_to_dict(py, &report)
     }
 

@@ -5,8 +5,9 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 
 use super::common::ModelArg;
-use crate::post::animation::AnimationOptions;
+use crate::post::animation::{AnimationOptionError, AnimationOptions};
 use crate::post::study::{simulate_model, write_animation};
+use pickarm_core::limits::{MAX_FPS, MAX_FRAME_PIXELS, MIN_FRAME_PIXELS};
 
 /// Arguments of `pickarm animate`.
 #[derive(clap::Args, Debug)]
@@ -29,19 +30,20 @@ pub struct AnimateArgs {
 
 /// Runs `pickarm animate`.
 pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
-    if args.width < 16 || args.height < 16 || args.width > 4096 || args.height > 4096 {
-        bail!("--width and --height must be 16 to 4096 pixels");
-    }
-    if !(args.fps > 0.0 && args.fps <= 100.0) {
-        bail!("--fps must be in (0, 100]");
-    }
-    let (mech, results) = simulate_model(&args.model.model, &args.model.urdf_options()?)?;
     let options = AnimationOptions {
         width: args.width,
         height: args.height,
         fps: args.fps,
         ..AnimationOptions::default()
     };
+    match options.validate() {
+        Err(AnimationOptionError::FrameSize) => {
+            bail!("--width and --height must be {MIN_FRAME_PIXELS} to {MAX_FRAME_PIXELS} pixels")
+        }
+        Err(AnimationOptionError::FrameRate) => bail!("--fps must be in (0, {MAX_FPS}]"),
+        Ok(()) => {}
+    }
+    let (mech, results) = simulate_model(&args.model.model, &args.model.urdf_options()?)?;
     for p in write_animation(&args.out, &mech, &results, &options)? {
         println!("wrote {}", p.display());
     }

@@ -96,32 +96,9 @@ pub struct TimeGridArg {
 // take negative numbers as values (`allow_negative_numbers`), so `--steps -1` reaches
 // these instead of "unexpected argument '-1'".
 
-/// A whole number in `[min, max]`; `what` describes the range in the messages.
+/// A whole number in `[min, max]` ([`pickarm_core::values::whole_number`]).
 fn count_in(text: &str, min: u64, max: u64) -> Result<u64, String> {
-    let t = text.trim();
-    let range = if min == 0 {
-        format!("0 to {max}")
-    } else {
-        format!("{min} to {max}")
-    };
-    let need = if min == 0 {
-        "must not be negative"
-    } else {
-        "must be positive"
-    };
-    match t.parse::<i128>() {
-        Ok(n) if n < i128::from(min) => Err(format!("{need} ({range}), got {t}")),
-        Ok(n) if n > i128::from(max) => Err(pickarm_core::limits::exceeded("the value", t, max)),
-        Ok(n) => Ok(n as u64),
-        Err(_) => match t.parse::<f64>() {
-            Ok(x) if x.is_finite() && x < min as f64 => Err(format!("{need} ({range}), got {t}")),
-            Ok(x) if x.is_finite() && x > max as f64 => {
-                Err(pickarm_core::limits::exceeded("the value", t, max))
-            }
-            Ok(_) => Err(format!("must be a whole number ({range}), got `{t}`")),
-            Err(_) => Err(format!("must be a whole number ({range}), got `{t}`")),
-        },
-    }
+    pickarm_core::values::whole_number(text, min, max)
 }
 
 /// `--steps`: 1 to [`MAX_STEPS`](pickarm_core::limits::MAX_STEPS).
@@ -178,53 +155,29 @@ pub fn finite(text: &str) -> Result<f64, String> {
     finite_number(text)
 }
 
-/// Frame size in pixels: 16 to 4096.
+/// Frame size in pixels: 16 to 4096 ([`pickarm_core::values::frame_side`]).
 pub fn pixels(text: &str) -> Result<u16, String> {
-    let n = count_in(text, 1, 4096)?;
-    if n < 16 {
-        return Err(format!("must be 16 to 4096 pixels, got {}", text.trim()));
-    }
-    Ok(n as u16)
+    pickarm_core::values::frame_side(text)
 }
 
 /// A positive finite number of seconds (`--end`, `--dt`).
 pub fn positive_seconds(text: &str) -> Result<f64, String> {
-    let x = finite_number(text)?;
-    if x > 0.0 {
-        Ok(x)
-    } else {
-        Err(format!("must be positive (seconds), got {}", text.trim()))
-    }
+    pickarm_core::values::positive_seconds(finite_number(text)?, text.trim())
 }
 
 /// A positive finite number (`--default-speed`, `--fps`).
 pub fn positive_number(text: &str) -> Result<f64, String> {
-    let x = finite_number(text)?;
-    if x > 0.0 {
-        Ok(x)
-    } else {
-        Err(format!("must be positive, got {}", text.trim()))
-    }
+    pickarm_core::values::positive_number(finite_number(text)?, text.trim())
 }
 
 /// A finite number at least zero (`--tolerance`).
 pub fn non_negative_number(text: &str) -> Result<f64, String> {
-    let x = finite_number(text)?;
-    if x >= 0.0 {
-        Ok(x)
-    } else {
-        Err(format!("must not be negative, got {}", text.trim()))
-    }
+    pickarm_core::values::non_negative_number(finite_number(text)?, text.trim())
 }
 
 /// An angle in degrees from 0 to 180 (`--tolerance`, `--approach-tolerance`).
 pub fn tolerance_degrees(text: &str) -> Result<f64, String> {
-    let x = finite_number(text)?;
-    if (0.0..=180.0).contains(&x) {
-        Ok(x)
-    } else {
-        Err(format!("must be 0 to 180 degrees, got {}", text.trim()))
-    }
+    pickarm_core::values::tolerance_degrees(finite_number(text)?, text.trim())
 }
 
 impl TimeGridArg {
@@ -325,21 +278,13 @@ pub fn joint_warnings(model: &Model, text: &str, q: &[f64], flag: &str) -> Vec<S
 }
 
 /// Parses `x,y,z` lengths in the model's length unit into metres; each coordinate is
-/// at most [`MAX_LENGTH`](pickarm_core::limits::MAX_LENGTH) in magnitude.
+/// at most [`MAX_LENGTH`](pickarm_core::limits::MAX_LENGTH) in magnitude
+/// ([`LengthUnit::check_coordinates`](pickarm_core::model::LengthUnit::check_coordinates)).
 pub fn parse_position(model: &Model, text: &str, flag: &str) -> Result<Vector3<f64>> {
     let unit = model.display_units().length;
     let v = parse_vector(text, flag)?;
-    let max = pickarm_core::limits::MAX_LENGTH;
-    if let Some(x) = v.iter().find(|x| (*x * unit.to_si()).abs() > max) {
-        bail!(
-            "{flag}: {}",
-            pickarm_core::limits::exceeded(
-                "a coordinate",
-                format!("{x:e} {}", unit.symbol()),
-                format!("{:e} {} (1000 km)", max * unit.from_si(), unit.symbol())
-            )
-        );
-    }
+    unit.check_coordinates(v.as_slice())
+        .map_err(|e| anyhow!("{flag}: {e}"))?;
     Ok(v * unit.to_si())
 }
 

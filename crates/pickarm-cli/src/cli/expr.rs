@@ -68,8 +68,6 @@ pub struct ExprArgs {
 
 /// Default grid: the paper's 5 s simulation.
 const DEFAULT_GRID: (f64, f64, f64) = (0.0, 5.0, 0.5);
-/// Most samples a grid may have.
-use pickarm_core::limits::MAX_EXPRESSION_SAMPLES as MAX_SAMPLES;
 
 /// The parsed expression and its report (samples and warnings).
 struct Evaluated {
@@ -83,12 +81,7 @@ fn evaluate(args: &ExprArgs) -> Result<Evaluated> {
     let tables = parse_tables(&args.tables)?;
     let drive = DriveFunction::new(&expr, &tables).map_err(|e| anyhow!("{}", e.render(src)))?;
     let times = match (args.at, &args.time) {
-        (Some(t), _) => {
-            if !t.is_finite() {
-                bail!("--at: {t} is not a finite time");
-            }
-            vec![t]
-        }
+        (Some(t), _) => vec![t],
         (None, Some(grid)) => parse_grid(grid)?,
         (None, None) => grid_times(DEFAULT_GRID.0, DEFAULT_GRID.1, DEFAULT_GRID.2)?,
     };
@@ -151,20 +144,9 @@ fn parse_grid(text: &str) -> Result<Vec<f64>> {
     grid_times(num(t0)?, num(t1)?, num(step)?)
 }
 
-/// `t0, t0 + step, ...` up to `t1` included (within a rounding tolerance).
+/// `t0, t0 + step, ...` up to `t1` included ([`pickarm_core::expr::grid_times`]).
 fn grid_times(t0: f64, t1: f64, step: f64) -> Result<Vec<f64>> {
-    if step <= 0.0 {
-        bail!("--time: the step must be positive, got {step}");
-    }
-    if t1 < t0 {
-        bail!("--time: the end {t1} is before the start {t0}");
-    }
-    let intervals = ((t1 - t0) / step + 1e-9).floor();
-    if intervals >= MAX_SAMPLES as f64 {
-        bail!("--time: more than {MAX_SAMPLES} samples");
-    }
-    let n = intervals as usize + 1;
-    Ok((0..n).map(|i| t0 + i as f64 * step).collect())
+    pickarm_core::expr::grid_times(t0, t1, step).map_err(|e| anyhow!("--time: {e}"))
 }
 
 /// Parses `--table NAME=X:Y,X:Y,...` arguments.
@@ -175,9 +157,7 @@ fn parse_tables(args: &[String]) -> Result<SplineTables> {
             .split_once('=')
             .ok_or_else(|| anyhow!("--table: expected NAME=X:Y,X:Y,..., got `{arg}`"))?;
         let name = name.trim();
-        if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-            bail!("--table: `{name}` is not a valid table name");
-        }
+        SplineTables::check_name(name).map_err(|e| anyhow!("--table: {e}"))?;
         let (mut xs, mut ys) = (Vec::new(), Vec::new());
         for point in points.split(',') {
             let (x, y) = point

@@ -1,10 +1,10 @@
 //! `pickarm ik`: inverse kinematics.
 use std::process::ExitCode;
 
-use anyhow::{Result, bail};
+use anyhow::{Result, anyhow, bail};
 use pickarm_core::kinematics::ik::{
-    IkAnswer, IkError, IkMethod, IkOptions, IkRequest, OrientationGoal, Redundancy, Selection,
-    SolverUsed, solve_ik,
+    IkAnswer, IkMethod, IkOptions, IkRequest, OrientationGoal, OrientationKind, Redundancy,
+    Selection, SelectionRule, SolverUsed, solve_ik,
 };
 use pickarm_core::kinematics::{describe_ik_error, ik_report};
 use pickarm_core::model::Model;
@@ -101,10 +101,10 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
     let model = args.model.load()?;
     let request = build_request(&model, args)?;
     let result = solve_ik(&model, &request);
-    if let Err(IkError::ZeroApproach) = &result {
-        bail!("--approach: the vector has zero length");
-    }
     if let Err(e) = &result {
+        if let Some((argument, problem)) = e.argument_problem() {
+            bail!("--{argument}: {problem}");
+        }
         if e.is_request_error() {
             bail!(e.clone());
         }
@@ -133,19 +133,28 @@ pub fn run(args: &IkArgs) -> Result<ExitCode> {
 
 fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
     let position = parse_position(model, &args.position, "--position")?;
-    let orientation = if let Some(a) = &args.approach {
-        OrientationGoal::Approach(parse_vector(a, "--approach")?)
-    } else if let Some(p) = &args.pitch {
-        OrientationGoal::Pitch(parse_number(p, true, "--pitch")?)
-    } else if let Some(r) = &args.rpy {
-        let items = parse_list(r, 3, "--rpy")?;
-        let mut rpy = [0.0; 3];
-        for (k, s) in items.iter().enumerate() {
-            rpy[k] = parse_number(s, true, "--rpy")?;
+    let kind = OrientationKind::of(
+        args.approach.is_some(),
+        args.pitch.is_some(),
+        args.rpy.is_some(),
+    )
+    .map_err(|e| anyhow!("{e}"))?;
+    let orientation = match (kind, &args.approach, &args.pitch, &args.rpy) {
+        (OrientationKind::Approach, Some(a), _, _) => {
+            OrientationGoal::Approach(parse_vector(a, "--approach")?)
         }
-        OrientationGoal::Rotation(rotation_from_rpy(rpy))
-    } else {
-        OrientationGoal::Free
+        (OrientationKind::Pitch, _, Some(p), _) => {
+            OrientationGoal::Pitch(parse_number(p, true, "--pitch")?)
+        }
+        (OrientationKind::Rotation, _, _, Some(r)) => {
+            let items = parse_list(r, 3, "--rpy")?;
+            let mut rpy = [0.0; 3];
+            for (k, s) in items.iter().enumerate() {
+                rpy[k] = parse_number(s, true, "--rpy")?;
+            }
+            OrientationGoal::Rotation(rotation_from_rpy(rpy))
+        }
+        _ => OrientationGoal::Free,
     };
     let from = match &args.from {
         Some(f) => parse_joints(model, f, "--from")?,
@@ -162,23 +171,23 @@ fn build_request(model: &Model, args: &IkArgs) -> Result<IkRequest> {
             Some(v)
         }
     };
-    let selection = match args.select {
-        SelectArg::Nearest => Selection::Nearest(weights),
-        SelectArg::Shortest if weights.is_some() => {
-            bail!("--weights: the weights are for `--select nearest`")
-        }
-        SelectArg::Shortest => Selection::Shortest(args.default_speed),
+    let rule = match args.select {
+        SelectArg::Nearest => SelectionRule::Nearest,
+        SelectArg::Shortest => SelectionRule::Shortest,
     };
+    let selection = Selection::with_rule(rule, weights, args.default_speed)
+        .map_err(|_| anyhow!("--weights: the weights are for `--select nearest`"))?;
     let method = match args.method {
         MethodArg::Auto => IkMethod::Auto,
         MethodArg::Analytic => IkMethod::Analytic,
         MethodArg::Numeric => IkMethod::Numeric,
     };
-    let redundancy = match (&args.redundant, args.redundant_samples) {
-        (Some(v), _) => Some(Redundancy::Fixed(parse_number(v, true, "--redundant")?)),
-        (None, Some(n)) => Some(Redundancy::Sampled(n)),
-        (None, None) => None,
-    };
+    let fixed = args
+        .redundant
+        .as_deref()
+        .map(|v| parse_number(v, true, "--redundant"))
+        .transpose()?;
+    let redundancy = Redundancy::of(fixed, args.redundant_samples).map_err(|e| anyhow!("{e}"))?;
     Ok(IkRequest {
         tolerance: args.approach_tolerance.to_radians(),
         from,

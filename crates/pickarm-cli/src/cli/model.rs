@@ -1,8 +1,8 @@
 //! `pickarm model`: print a built-in model as a model file.
 use std::process::ExitCode;
 
-use anyhow::{Result, bail};
-use pickarm_core::model::{BUILTIN_NAMES, builtin_source};
+use anyhow::{Result, anyhow};
+use pickarm_core::model::builtin_source_named;
 
 /// Arguments of `pickarm model`.
 #[derive(clap::Args, Debug)]
@@ -14,15 +14,7 @@ pub struct ModelArgs {
 
 /// Runs `pickarm model`.
 pub fn run(args: &ModelArgs) -> Result<ExitCode> {
-    match builtin_source(&args.name) {
-        Some(text) => {
-            print!("{text}");
-            Ok(ExitCode::SUCCESS)
-        }
-        None => bail!(
-            "no built-in model `{}` (built-in models: {})",
-            args.name,
-            BUILTIN_NAMES.join(", ")
-        ),
-    }
+    let text = builtin_source_named(&args.name).map_err(|e| anyhow!(e))?;
+    print!("{text}");
+    Ok(ExitCode::SUCCESS)
 }

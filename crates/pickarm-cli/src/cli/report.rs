@@ -2,7 +2,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result, anyhow};
 use nalgebra::Vector3;
 
 use super::common::{ModelArg, parse_number, parse_position};
@@ -54,20 +54,7 @@ impl StudyArgs {
         if let Some(n) = self.samples {
             request.workspace_samples = n;
         }
-        if let Some(s) = &self.scenario {
-            if pickarm_core::pick::builtin_scenario_source(s).is_none()
-                && !std::path::Path::new(s).is_file()
-            {
-                bail!("--scenario {s}: {}", missing_file(s, "scenario"));
-            }
-        }
-        if let Some(z) = &self.zone {
-            if pickarm_core::workspace::builtin_zone_source(z).is_none()
-                && !std::path::Path::new(z).is_file()
-            {
-                bail!("--zone {z}: {}", missing_file(z, "zone"));
-            }
-        }
+        request.check_sources().map_err(|e| anyhow!("--{e}"))?;
         if self.payload.is_some() || self.gripper.is_some() {
             let m = model.load()?;
             request.payload = self
@@ -89,15 +76,6 @@ impl StudyArgs {
     }
 }
 
-/// Why `path` (not a built-in name) cannot be read: missing, or not a regular file.
-fn missing_file(path: &str, what: &str) -> String {
-    if std::fs::metadata(path).is_ok() {
-        "not a regular file".to_string()
-    } else {
-        format!("no such file (and not a built-in {what})")
-    }
-}
-
 /// `KG` or `KG@X,Y,Z` (model length unit) as a point mass in the gripper frame.
 fn added_mass(model: &pickarm_core::model::Model, text: &str, flag: &str) -> Result<AddedMass> {
     let (mass, at) = match text.split_once('@') {
@@ -105,9 +83,7 @@ fn added_mass(model: &pickarm_core::model::Model, text: &str, flag: &str) -> Res
         None => (text, None),
     };
     let mass = parse_number(mass.trim(), false, flag)?;
-    if !(0.0..=1e4).contains(&mass) {
-        bail!("{flag}: the mass must be 0 to 10000 kg, got {mass}");
-    }
+    let mass = AddedMass::check_mass(mass).map_err(|e| anyhow!("{flag}: {e}"))?;
     let cm = match at {
         Some(p) => {
             parse_position(model, p, flag).with_context(|| format!("{flag}: centre of mass"))?

@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Context, Result, anyhow};
 use pickarm_core::mbd::{SimulationOptions, ViolationSummary, simulate, with_trajectory};
 use pickarm_core::model::{JointKind, Model};
 use pickarm_core::traj::{
@@ -73,11 +73,7 @@ pub fn run(args: &TrajArgs) -> Result<ExitCode> {
     let report = TrajectoryReport::new(&traj, args.dt).context("--dt")?;
     let run = match &args.out {
         Some(dir) => {
-            if traj.duration() == 0.0 {
-                bail!(
-                    "the trajectory has zero duration (every waypoint is the same): nothing to simulate"
-                );
-            }
+            traj.check_moves()?;
             let mech = with_trajectory(&args.model.load_mechanism()?, &traj)?;
             let options = SimulationOptions {
                 end: Some(traj.duration()),

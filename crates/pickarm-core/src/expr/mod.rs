@@ -104,6 +104,7 @@ mod lexer;
 mod lint;
 mod parser;
 mod print;
+mod samples;
 mod simplify;
 mod spline;
 
@@ -115,6 +116,7 @@ use std::fmt;
 pub use self::error::{DomainError, ExprError, ParseError, Span};
 pub use self::eval::{CompiledExpr, EvalContext};
 pub use self::lint::{LintMode, Warning, bare_angle_hint};
+pub use self::samples::{TimeGridError, TooManySamples, check_sample_count, grid_times};
 pub use self::spline::{SplineTable, SplineTables};
 
 /// Deepest nesting the parser accepts: [`crate::limits::MAX_EXPRESSION_DEPTH`].

@@ -209,6 +209,16 @@ impl SplineTables {
         &NO_TABLES
     }
 
+    /// Checks a table's name as a front end was given it: letters, digits and `_`,
+    /// not empty (what `CUBSPL(time, 0, NAME)` can name).
+    pub fn check_name(name: &str) -> Result<(), String> {
+        if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            Err(format!("`{name}` is not a valid table name"))
+        } else {
+            Ok(())
+        }
+    }
+
     /// Adds (or replaces) the table `name`.
     pub fn insert(&mut self, name: &str, table: SplineTable) {
         self.tables
@@ -228,5 +238,25 @@ impl SplineTables {
     /// True when there are no tables.
     pub fn is_empty(&self) -> bool {
         self.tables.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod name_tests {
+    use super::SplineTables;
+
+    #[test]
+    fn table_names_are_letters_digits_and_underscores() {
+        assert_eq!(SplineTables::check_name("cam_2"), Ok(()));
+        assert_eq!(SplineTables::check_name("X"), Ok(()));
+        assert_eq!(
+            SplineTables::check_name("c-m").unwrap_err(),
+            "`c-m` is not a valid table name"
+        );
+        assert_eq!(
+            SplineTables::check_name("").unwrap_err(),
+            "`` is not a valid table name"
+        );
+        assert!(SplineTables::check_name("caf\u{e9}").is_err());
     }
 }

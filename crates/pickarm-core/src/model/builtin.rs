@@ -20,9 +20,34 @@ pub fn builtin_source(name: &str) -> Option<&'static str> {
     }
 }
 
+/// The model-file text of a built-in model, or why there is none: `no built-in model
+/// `NAME` (built-in models: eggplant, puma560, ur5)`.
+pub fn builtin_source_named(name: &str) -> Result<&'static str, String> {
+    builtin_source(name).ok_or_else(|| {
+        format!(
+            "no built-in model `{name}` (built-in models: {})",
+            BUILTIN_NAMES.join(", ")
+        )
+    })
+}
+
 /// A built-in model, compiled.
 pub fn builtin_model(name: &str) -> Option<Model> {
     let text = builtin_source(name)?;
     // The built-in files are tested to compile; a failure here is a build defect.
     Some(load_model_str(text, &format!("<builtin:{name}>")).expect("built-in model compiles"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unknown_built_in_lists_the_names() {
+        assert_eq!(builtin_source_named("ur5"), Ok(UR5));
+        assert_eq!(
+            builtin_source_named("nope").unwrap_err(),
+            "no built-in model `nope` (built-in models: eggplant, puma560, ur5)"
+        );
+    }
 }

@@ -53,6 +53,21 @@ impl LengthUnit {
         }
     }
 
+    /// Checks coordinates given in this unit: each at most
+    /// [`MAX_LENGTH`](crate::limits::MAX_LENGTH) (1000 km) in magnitude; the message
+    /// names the first beyond it in this unit.
+    pub fn check_coordinates(self, coordinates: &[f64]) -> Result<(), String> {
+        let max = crate::limits::MAX_LENGTH;
+        match coordinates.iter().find(|x| (*x * self.to_si()).abs() > max) {
+            Some(x) => Err(crate::limits::exceeded(
+                "a coordinate",
+                format!("{x:e} {}", self.symbol()),
+                format!("{:e} {} (1000 km)", max * self.from_si(), self.symbol()),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// The length `v` (m) in this unit to 0.1 mm, with the symbol: `425.0 mm`,
     /// `0.4250 m`.
     pub fn format(self, v: f64) -> String {
@@ -186,5 +201,26 @@ impl Default for DisplayUnits {
             length: LengthUnit::Metre,
             angle: AngleUnit::Radian,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::LengthUnit;
+
+    #[test]
+    fn coordinates_within_1000_km() {
+        assert_eq!(
+            LengthUnit::Millimetre.check_coordinates(&[1e9, -1e9, 0.0]),
+            Ok(())
+        );
+        assert_eq!(
+            LengthUnit::Millimetre
+                .check_coordinates(&[0.0, 1e10, 0.0])
+                .unwrap_err(),
+            "a coordinate is 1e10 mm, more than the limit of 1e9 mm (1000 km) (see the README's Limits section)"
+        );
+        assert_eq!(LengthUnit::Metre.check_coordinates(&[1e6]), Ok(()));
+        assert!(LengthUnit::Metre.check_coordinates(&[-1.5e6]).is_err());
     }
 }

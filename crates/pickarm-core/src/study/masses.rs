@@ -44,6 +44,18 @@ impl AddedMass {
         }
     }
 
+    /// A mass as a front end was given it (kg): 0 to
+    /// [`MAX_ADDED_MASS`](crate::limits::MAX_ADDED_MASS) (`report --payload`,
+    /// `--gripper`).
+    pub fn check_mass(mass: f64) -> Result<f64, String> {
+        let max = crate::limits::MAX_ADDED_MASS;
+        if (0.0..=max).contains(&mass) {
+            Ok(mass)
+        } else {
+            Err(format!("the mass must be 0 to {max} kg, got {mass}"))
+        }
+    }
+
     /// Finite mass (kg, not negative), centre of mass and inertia: `what` names it.
     pub(super) fn check(&self, what: &str) -> Result<(), StudyError> {
         let ok = self.mass.is_finite()
@@ -147,4 +159,24 @@ pub fn with_added_masses(
         rows,
         note,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_added_mass_is_0_to_10000_kg() {
+        assert_eq!(AddedMass::check_mass(0.0), Ok(0.0));
+        assert_eq!(AddedMass::check_mass(1e4), Ok(1e4));
+        assert_eq!(
+            AddedMass::check_mass(10000.5).unwrap_err(),
+            "the mass must be 0 to 10000 kg, got 10000.5"
+        );
+        assert_eq!(
+            AddedMass::check_mass(-1.0).unwrap_err(),
+            "the mass must be 0 to 10000 kg, got -1"
+        );
+        assert!(AddedMass::check_mass(f64::NAN).is_err());
+    }
 }

@@ -15,5 +15,5 @@ pub use error::StudyError;
 pub use ik_samples::{IkSample, full_pose_targets, ik_samples};
 pub use masses::{AddedMass, AddedMasses, gripper_part, with_added_masses};
 pub use paper::is_paper_model;
-pub use request::StudyRequest;
+pub use request::{MissingSource, StudyRequest};
 pub use run::{STUDY_STAGES, StudyDesign, StudyResults, StudyWorkspace, run};

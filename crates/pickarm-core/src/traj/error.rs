@@ -83,6 +83,9 @@ pub enum TrajError {
         /// Ruckig's message.
         message: String,
     },
+    /// Every waypoint the same: nothing moves, so there is nothing to simulate.
+    #[error("the trajectory has zero duration (every waypoint is the same): nothing to simulate")]
+    ZeroDuration,
     /// A sample step that is not a positive finite number of seconds.
     #[error("sample step must be a positive number of seconds, got {dt}")]
     InvalidStep {

@@ -131,6 +131,16 @@ impl Trajectory {
         &self.segments
     }
 
+    /// The trajectory moves (its duration is above zero): what driving a mechanism
+    /// with it (`traj --out`) needs.
+    pub fn check_moves(&self) -> Result<(), TrajError> {
+        if self.duration == 0.0 {
+            Err(TrajError::ZeroDuration)
+        } else {
+            Ok(())
+        }
+    }
+
     /// The segment running at time `t` and the time into it: a time on a boundary
     /// belongs to the segment that starts there; before 0 the first, after the end the
     /// last.
@@ -274,5 +284,26 @@ impl TrajectoryReport {
             segments: traj.segments.clone(),
             samples: traj.samples(dt)?,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{motion_limits, plan_trajectory};
+    use super::TrajError;
+
+    #[test]
+    fn only_a_moving_trajectory_drives_a_mechanism() {
+        let m = crate::model::builtin_model("eggplant").unwrap();
+        let limits = motion_limits(&m);
+        let q0 = vec![0.0; 4];
+        let still = plan_trajectory(&limits, &[q0.clone(), q0.clone()]).unwrap();
+        assert_eq!(still.check_moves(), Err(TrajError::ZeroDuration));
+        assert_eq!(
+            TrajError::ZeroDuration.to_string(),
+            "the trajectory has zero duration (every waypoint is the same): nothing to simulate"
+        );
+        let moving = plan_trajectory(&limits, &[q0, vec![0.5, 0.2, 0.1, 0.3]]).unwrap();
+        assert_eq!(moving.check_moves(), Ok(()));
     }
 }

@@ -35,6 +35,12 @@ impl Approach {
             _ => None,
         }
     }
+
+    /// The approach along `v` (normalised): `None` when `v` has no direction (zero
+    /// length, or not finite).
+    pub fn along(v: &Vector3<f64>) -> Option<Self> {
+        crate::spatial::unit_direction(v).map(Self::Vector)
+    }
 }
 
 impl std::str::FromStr for Approach {
@@ -49,9 +55,7 @@ impl std::str::FromStr for Approach {
         let values: Result<Vec<f64>, _> = t.split(',').map(|p| p.trim().parse::<f64>()).collect();
         match values {
             Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
-                let v = Vector3::new(v[0], v[1], v[2]);
-                crate::spatial::unit_direction(&v)
-                    .map(Self::Vector)
+                Self::along(&Vector3::new(v[0], v[1], v[2]))
                     .ok_or_else(|| format!("`{t}` has no direction (zero length)"))
             }
             _ => Err(format!(
@@ -229,4 +233,22 @@ pub fn position_manipulability(model: &Model, data: &mut KinematicsData, q: &[f6
     let j = get_jacobian(data);
     let jp = DMatrix::from_fn(3, model.dof(), |r, c| j[(r, c)]);
     crate::kinematics::manipulability(&jp).yoshikawa
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_approach_along_a_vector_needs_a_direction() {
+        assert_eq!(
+            Approach::along(&Vector3::new(0.0, 2.0, 0.0)),
+            Some(Approach::Vector(Vector3::y()))
+        );
+        assert_eq!(Approach::along(&Vector3::zeros()), None);
+        assert_eq!(
+            "0,0,0".parse::<Approach>().unwrap_err(),
+            "`0,0,0` has no direction (zero length)"
+        );
+    }
 }

@@ -15,7 +15,7 @@ mod palette;
 mod raster;
 
 use camera::Camera;
-pub use options::AnimationOptions;
+pub use options::{AnimationOptionError, AnimationOptions};
 use palette::{FIRST_BODY, GRID, JOINT, SHADES, TRACE_LEVELS, TRACE0, palette};
 use raster::{Canvas, text};
 
@@ -94,19 +94,13 @@ pub fn render_gif(
     Ok(())
 }
 
-/// The options and the scene make an animation: a frame of at least 16 x 16 px, a
-/// frame rate in (0, 100], frames, and not more of them than the limit.
+/// The options and the scene make an animation: a frame of 16 to 4096 px each side, a
+/// frame rate in (0, 100] ([`AnimationOptions::validate`]), frames, and not more of
+/// them than the limit.
 fn check_animation(scene: &Scene, options: &AnimationOptions) -> crate::error::Result<()> {
-    if !(options.width >= 16 && options.height >= 16) {
-        return Err(crate::error::PostError::Options(
-            "frame size must be at least 16 x 16 px".into(),
-        ));
-    }
-    if !(options.fps > 0.0 && options.fps <= 100.0) {
-        return Err(crate::error::PostError::Options(
-            "frames per second must be in (0, 100]".into(),
-        ));
-    }
+    options
+        .validate()
+        .map_err(|e| crate::error::PostError::Options(e.to_string()))?;
     if scene.times.is_empty() || scene.poses.len() != scene.times.len() {
         return Err(crate::error::PostError::Options(
             "scene has no frames".into(),

@@ -8,6 +8,7 @@
 
 mod analytic;
 mod answer;
+mod arguments;
 mod closed;
 mod collect;
 mod configurations;
@@ -30,6 +31,7 @@ pub use analytic::{
     TargetOrientation, WaistBranch, arm_planes, solve_arm,
 };
 pub use answer::{IkAnswer, IkCandidate, SolutionBranch, SolverUsed};
+pub use arguments::{IkArgumentError, OrientationKind, SelectionRule};
 pub use closed::{ANY_PITCH_STEP, CONE_RINGS, PITCH_STEP, ROLLS};
 pub use configurations::MAX_TURN_COPIES;
 pub use error::{IkError, UnreachableKind, Unreached, describe_ik_error};
