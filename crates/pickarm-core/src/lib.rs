@@ -13,6 +13,7 @@
 //! * [`expr`]: the ADAMS function-expression language used to drive joints.
 //! * [`mbd`]: multibody mechanisms (parts, markers, joints, motions), model verify, kinematic simulation with driver torques.
 //! * [`spatial`]: rigid transforms, roll-pitch-yaw, a fast `sin_cos`.
+//! * [`shape`]: the solids bodies, parts and scenes are made of (cylinders, boxes, spheres, meshes), their mass properties.
 //! * [`workspace`]: reachable workspace (section area, volume, dexterity) and coverage of a crop's required zone.
 //! * [`pick`]: picking tasks: scenario files, feasibility of every fruit, pick order, time-optimal moves and straight approaches, cycle time.
 //! * [`traj`]: joint motion limits and time-optimal, jerk-limited trajectories through waypoints (Ruckig).
@@ -33,6 +34,7 @@ pub mod mbd;
 pub mod model;
 pub mod pick;
 pub mod rng;
+pub mod shape;
 pub mod spatial;
 pub mod study;
 pub mod text;

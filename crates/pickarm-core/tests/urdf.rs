@@ -145,7 +145,7 @@ fn panda_meshes_load_from_the_package_path_with_one_warning() {
         .filter(|v| {
             matches!(
                 &v.shape,
-                pickarm_core::model::Shape::Mesh { mesh: Some(_), .. }
+                pickarm_core::shape::Shape::Mesh { mesh: Some(_), .. }
             )
         })
         .count();

@@ -6,10 +6,11 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use pickarm_core::kinematics::{
     KinematicsData, compute_forward_kinematics, get_frame, get_gripper_pose,
 };
-use pickarm_core::pick::{PickPlan, PickTask, SegmentKind};
+use pickarm_core::pick::{PickPlan, PickTask, SegmentKind, Stem};
+use pickarm_core::shape::Shape;
 use pickarm_core::spatial::Pose;
 
-use crate::scene::{Body, Scene, Shape};
+use crate::scene::{Body, Scene};
 
 const ARM: [[f32; 3]; 2] = [[0.85, 0.45, 0.20], [0.20, 0.50, 0.80]];
 const PLATFORM: [f32; 3] = [0.55, 0.55, 0.60];
@@ -168,6 +169,7 @@ fn link_bodies(home_pts: &[Vector3<f64>], r: f64) -> Vec<Body> {
                     from: Vector3::zeros(),
                     to: Vector3::new(0.0, 0.0, (p[1] - p[0]).norm()),
                     radius: r,
+                    inner_radius: 0.0,
                 },
                 Shape::Sphere {
                     center: Vector3::zeros(),
@@ -230,6 +232,7 @@ fn platform_body(task: &PickTask, r: f64) -> Body {
                 from: Vector3::new(base.x, base.y, floor + 0.06),
                 to: base,
                 radius: 1.6 * r,
+                inner_radius: 0.0,
             },
         ],
         color: PLATFORM,
@@ -247,11 +250,7 @@ fn stems_body(task: &PickTask, plan: &PickPlan, until: f64) -> Body {
             .stems
             .iter()
             .filter(|st| near(&st.base))
-            .map(|st| Shape::Cylinder {
-                from: st.base,
-                to: st.base + Vector3::new(0.0, 0.0, st.height),
-                radius: st.radius,
-            })
+            .map(Stem::shape)
             .collect(),
         color: STEM,
         moving: false,

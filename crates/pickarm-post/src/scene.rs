@@ -1,46 +1,15 @@
 //! A neutral description of an animated mechanism (shapes, per-frame poses, a marker
 //! trace), shared by the GIF renderer and the glTF writer.
 use nalgebra::{Matrix3, Vector3};
+use pickarm_core::shape::{Shape, mirrors};
 use pickarm_core::spatial::Pose;
-
-/// A body's shape in its own (body) frame, metres.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Shape {
-    /// Cylinder between two end-face centres.
-    Cylinder {
-        /// One end.
-        from: Vector3<f64>,
-        /// Other end.
-        to: Vector3<f64>,
-        /// Radius.
-        radius: f64,
-    },
-    /// Box with centre, edge lengths and axes.
-    Cuboid {
-        /// Centre.
-        center: Vector3<f64>,
-        /// Edge lengths.
-        size: Vector3<f64>,
-        /// Box axes in the body frame.
-        rotation: Matrix3<f64>,
-    },
-    /// Sphere.
-    Sphere {
-        /// Centre.
-        center: Vector3<f64>,
-        /// Radius.
-        radius: f64,
-    },
-    /// Triangles (a loaded mesh), corners counter-clockwise seen from outside.
-    Triangles(Vec<[Vector3<f64>; 3]>),
-}
 
 /// One rigid body of the scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Body {
     /// Name (becomes the glTF node name).
     pub name: String,
-    /// Shapes in the body frame.
+    /// Shapes in the body frame (no compounds: [`push_shapes`] flattens them).
     pub shapes: Vec<Shape>,
     /// RGB colour, 0..1.
     pub color: [f32; 3],
@@ -108,24 +77,39 @@ impl Mesh {
         self.push_triangle(a, c, d, n);
     }
 
-    /// Appends the triangulation of `shape` (cylinders with `segments` sides).
+    /// Appends the triangulation of `shape` (cylinders with `segments` sides; a hollow
+    /// cylinder is drawn by its outside, a mesh that was not loaded not at all).
     pub fn add_shape(&mut self, shape: &Shape, segments: usize) {
         match shape {
-            Shape::Cylinder { from, to, radius } => {
-                self.add_cylinder(from, to, *radius, segments.max(3))
-            }
+            Shape::Cylinder {
+                from, to, radius, ..
+            } => self.add_cylinder(from, to, *radius, segments.max(3)),
             Shape::Cuboid {
                 center,
                 size,
                 rotation,
             } => self.add_cuboid(center, size, rotation),
             Shape::Sphere { center, radius } => self.add_sphere(center, *radius, segments.max(6)),
-            Shape::Triangles(tris) => {
-                for [a, b, c] in tris {
+            Shape::Mesh {
+                pose,
+                scale,
+                mesh: Some(mesh),
+                ..
+            } => {
+                // A mirroring scale turns the file's winding: keep the triangles outward.
+                let mirrored = mirrors(scale);
+                for [a, b, c] in mesh.placed(pose, scale) {
+                    let (b, c) = if mirrored { (c, b) } else { (b, c) };
                     let n = (b - a).cross(&(c - a));
                     if n.norm() > 0.0 {
-                        self.push_triangle(*a, *b, *c, n.normalize());
+                        self.push_triangle(a, b, c, n.normalize());
                     }
+                }
+            }
+            Shape::Mesh { mesh: None, .. } => {}
+            Shape::Compound(parts) => {
+                for s in parts {
+                    self.add_shape(s, segments);
                 }
             }
         }
@@ -256,63 +240,16 @@ const BODY_COLORS: [[f32; 3]; 8] = [
     [0.75, 0.30, 0.45],
 ];
 
-/// Scene shapes (in a body frame, `body_from_world`) of a part's world geometry.
-pub fn push_shapes(
-    g: &pickarm_core::mbd::Geometry,
-    body_from_world: &pickarm_core::spatial::Pose,
-    out: &mut Vec<Shape>,
-) {
-    use pickarm_core::mbd::Geometry;
+/// Scene shapes (in a body frame, `body_from_world`) of a part's world geometry, a
+/// compound's members one by one.
+pub fn push_shapes(g: &Shape, body_from_world: &Pose, out: &mut Vec<Shape>) {
     match g {
-        Geometry::Cylinder {
-            from, to, radius, ..
-        } => out.push(Shape::Cylinder {
-            from: body_from_world.transform_point(from),
-            to: body_from_world.transform_point(to),
-            radius: *radius,
-        }),
-        Geometry::Cuboid {
-            center,
-            size,
-            rotation,
-        } => out.push(Shape::Cuboid {
-            center: body_from_world.transform_point(center),
-            size: *size,
-            rotation: body_from_world.rotation * rotation,
-        }),
-        Geometry::Sphere { center, radius } => out.push(Shape::Sphere {
-            center: body_from_world.transform_point(center),
-            radius: *radius,
-        }),
-        Geometry::Mesh { pose, scale, mesh } => {
-            let m = body_from_world.compose(pose);
-            let v = |p: &Vector3<f32>| {
-                m.transform_point(&Vector3::new(
-                    p.x as f64 * scale.x,
-                    p.y as f64 * scale.y,
-                    p.z as f64 * scale.z,
-                ))
-            };
-            // A negative scale mirrors the mesh: keep the triangles wound outward.
-            let mirrored = scale.x * scale.y * scale.z < 0.0;
-            out.push(Shape::Triangles(
-                mesh.triangles
-                    .iter()
-                    .map(|t| {
-                        if mirrored {
-                            [v(&t[0]), v(&t[2]), v(&t[1])]
-                        } else {
-                            [v(&t[0]), v(&t[1]), v(&t[2])]
-                        }
-                    })
-                    .collect(),
-            ));
-        }
-        Geometry::Compound(parts) => {
+        Shape::Compound(parts) => {
             for g in parts {
                 push_shapes(g, body_from_world, out);
             }
         }
+        g => out.push(g.transformed(body_from_world)),
     }
 }
 
@@ -381,7 +318,7 @@ fn ground_body(
     results: &pickarm_core::mbd::SimulationResults,
     bodies: &[Body],
 ) -> Option<Body> {
-    use pickarm_core::mbd::{Geometry, PartId};
+    use pickarm_core::mbd::PartId;
     let ground = mech.part(PartId::GROUND);
     let lowest = bodies
         .iter()
@@ -399,7 +336,7 @@ fn ground_body(
             let top = robot.world_from_base().translation;
             let floor = results.floor.unwrap_or(0.0);
             let radius = (robot.reach_bound() / 25.0).clamp(0.01, 0.08);
-            (top.z - floor > 2.0 * radius && lowest > floor + radius).then(|| Geometry::Cylinder {
+            (top.z - floor > 2.0 * radius && lowest > floor + radius).then(|| Shape::Cylinder {
                 from: Vector3::new(top.x, top.y, floor),
                 to: top,
                 radius,
@@ -482,6 +419,7 @@ mod tests {
                 from: Vector3::new(0.1, 0.2, 0.3),
                 to: Vector3::new(0.5, 0.2, 0.3),
                 radius: 0.05,
+                inner_radius: 0.0,
             },
             n,
         );

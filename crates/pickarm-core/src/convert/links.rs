@@ -1,7 +1,8 @@
 //! A model and its mechanism as a tree of rigid links, the form both writers need:
 //! one link per part, each with its frame, mass properties and shapes at q = 0.
-use crate::mbd::{Geometry, JointType, MassOrigin, Mechanism, PartId, mechanism_from_model};
-use crate::model::{Inertial, Model, Shape, Visual, rotation_z_to};
+use crate::mbd::{JointType, MassOrigin, Mechanism, PartId, mechanism_from_model};
+use crate::model::{Inertial, Model, Visual, rotation_z_to};
+use crate::shape::Shape;
 use crate::spatial::Pose;
 
 /// How a link hangs from its parent.
@@ -285,50 +286,56 @@ fn chain_parts(model: &Model, mech: &Mechanism) -> Option<Vec<PartId>> {
 }
 
 /// A mechanism geometry (world coordinates) as URDF shapes in a link frame.
-fn shapes_in(g: &Geometry, link_from_world: &Pose) -> Vec<Visual> {
+fn shapes_in(g: &Shape, link_from_world: &Pose) -> Vec<Visual> {
     let mut out = Vec::new();
     push(g, link_from_world, &mut out);
     out
 }
 
-fn push(g: &Geometry, lw: &Pose, out: &mut Vec<Visual>) {
+/// The visuals of `g` in the link frame `lw` maps world coordinates into: each
+/// primitive centred on its own origin (meshes are left out).
+fn push(g: &Shape, lw: &Pose, out: &mut Vec<Visual>) {
+    let visual = |origin, shape| Visual {
+        origin,
+        shape,
+        color: None,
+    };
     match g {
-        Geometry::Cylinder {
-            from, to, radius, ..
-        } => {
-            let (a, b) = (lw.transform_point(from), lw.transform_point(to));
-            let axis = b - a;
-            if axis.norm() > 0.0 {
-                out.push(Visual {
-                    origin: Pose::new(rotation_z_to(&axis), (a + b) / 2.0),
-                    shape: Shape::Cylinder {
-                        radius: *radius,
-                        length: axis.norm(),
-                    },
-                    color: None,
-                });
-            }
-        }
-        Geometry::Cuboid {
-            center,
-            size,
-            rotation,
-        } => out.push(Visual {
-            origin: Pose::new(lw.rotation * rotation, lw.transform_point(center)),
-            shape: Shape::Box { size: *size },
-            color: None,
-        }),
-        Geometry::Sphere { center, radius } => out.push(Visual {
-            origin: Pose::from_translation(lw.transform_point(center)),
-            shape: Shape::Sphere { radius: *radius },
-            color: None,
-        }),
-        Geometry::Mesh { .. } => {}
-        Geometry::Compound(parts) => {
+        Shape::Compound(parts) => {
             for g in parts {
                 push(g, lw, out);
             }
         }
+        Shape::Mesh { .. } => {}
+        g => match g.transformed(lw) {
+            Shape::Cylinder {
+                from: a,
+                to: b,
+                radius,
+                ..
+            } => {
+                let axis = b - a;
+                if axis.norm() > 0.0 {
+                    out.push(visual(
+                        Pose::new(rotation_z_to(&axis), (a + b) / 2.0),
+                        Shape::centred_cylinder(radius, axis.norm()),
+                    ));
+                }
+            }
+            Shape::Cuboid {
+                center,
+                size,
+                rotation,
+            } => out.push(visual(
+                Pose::new(rotation, center),
+                Shape::centred_box(size),
+            )),
+            Shape::Sphere { center, radius } => out.push(visual(
+                Pose::from_translation(center),
+                Shape::centred_sphere(radius),
+            )),
+            Shape::Mesh { .. } | Shape::Compound(_) => {}
+        },
     }
 }
 

@@ -5,7 +5,8 @@ use std::fmt::Write;
 
 use super::links::{Attachment, ExportLink, export_links};
 use crate::mbd::Mechanism;
-use crate::model::{JointKind, Model, Shape, Visual};
+use crate::model::{JointKind, Model, Visual};
+use crate::shape::Shape;
 use crate::spatial::{Pose, rpy_from_rotation};
 
 /// A prismatic joint without limits gets these (URDF requires limits on prismatic joints).
@@ -67,15 +68,19 @@ fn xml_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-fn geometry(shape: &Shape) -> String {
-    match shape {
-        Shape::Box { size } => format!(r#"<box size="{}"/>"#, v3([size.x, size.y, size.z])),
-        Shape::Cylinder { radius, length } => format!(
+/// The URDF `<geometry>` element of a visual's shape (centred on the visual's origin,
+/// see [`Visual`]); none for a compound, which a visual does not hold.
+fn geometry(shape: &Shape) -> Option<String> {
+    Some(match shape {
+        Shape::Cuboid { size, .. } => format!(r#"<box size="{}"/>"#, v3([size.x, size.y, size.z])),
+        Shape::Cylinder {
+            from, to, radius, ..
+        } => format!(
             r#"<cylinder radius="{}" length="{}"/>"#,
             num(*radius),
-            num(*length)
+            num(to.z - from.z)
         ),
-        Shape::Sphere { radius } => format!(r#"<sphere radius="{}"/>"#, num(*radius)),
+        Shape::Sphere { radius, .. } => format!(r#"<sphere radius="{}"/>"#, num(*radius)),
         Shape::Mesh {
             filename, scale, ..
         } => format!(
@@ -83,14 +88,18 @@ fn geometry(shape: &Shape) -> String {
             xml_escape(filename),
             v3([scale.x, scale.y, scale.z])
         ),
-    }
+        Shape::Compound(_) => return None,
+    })
 }
 
 fn shapes(out: &mut String, tag: &str, list: &[Visual]) {
     for v in list {
+        let Some(geometry) = geometry(&v.shape) else {
+            continue;
+        };
         let _ = writeln!(out, "    <{tag}>");
         let _ = writeln!(out, "      {}", origin(&v.origin));
-        let _ = writeln!(out, "      <geometry>{}</geometry>", geometry(&v.shape));
+        let _ = writeln!(out, "      <geometry>{geometry}</geometry>");
         if let (Some(c), "visual") = (v.color, tag) {
             let _ = writeln!(
                 out,

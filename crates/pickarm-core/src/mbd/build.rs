@@ -4,8 +4,8 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::element::MassOrigin;
 use super::element::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, Motion, MotionId, MotionType,
-    Part, PartId,
+    Freedom, Joint, JointId, JointType, Marker, MarkerId, Motion, MotionId, MotionType, Part,
+    PartId,
 };
 use super::equations::{MarkerGeom, Source, displacement_primitive, joint_equations};
 use super::function::MotionFunction;
@@ -13,8 +13,9 @@ use super::mechanism::DEFAULT_END_TIME;
 use super::mechanism::{LoadedMechanism, Mechanism};
 use crate::kinematics::gripper_pose;
 use crate::model::{
-    Body, DisplayUnits, Joint as RobotJoint, JointKind, Model, Shape, Visual, rotation_z_to,
+    Body, DisplayUnits, Joint as RobotJoint, JointKind, Model, Visual, rotation_z_to,
 };
+use crate::shape::Shape;
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
@@ -223,14 +224,14 @@ pub(crate) fn draft_from_model(model: &Model) -> (Draft, Vec<String>) {
 /// The stand-in shape of a link: a solid cylinder from its joint origin to the next
 /// one, or a short one along the joint axis when the two coincide (a zero-length
 /// cylinder has no mass).
-fn link_cylinder(at: &Pose, next: V3, radius: f64) -> Geometry {
+fn link_cylinder(at: &Pose, next: V3, radius: f64) -> Shape {
     let (from, to) = if (next - at.translation).norm() > 1e-9 {
         (at.translation, next)
     } else {
         let z = at.rotation.column(2).into_owned();
         (at.translation - z * radius, at.translation + z * radius)
     };
-    Geometry::Cylinder {
+    Shape::Cylinder {
         from,
         to,
         radius,
@@ -245,7 +246,7 @@ fn body_part(
     body: &Body,
     joint_name: &str,
     jf: &Pose,
-    cylinder: Geometry,
+    cylinder: Shape,
     stand_ins: &mut usize,
 ) -> Part {
     let (mass, cm, inertia, mass_origin) = match &body.inertial {
@@ -305,38 +306,12 @@ fn push_chain_joint(draft: &mut Draft, joint: &RobotJoint, i: usize, at: Pose) {
 fn visuals_geometry(
     visuals: &[Visual],
     world_from_body: &Pose,
-    stand_in: Option<&Geometry>,
+    stand_in: Option<&Shape>,
     stand_ins: &mut usize,
-) -> Option<Geometry> {
+) -> Option<Shape> {
     let mut shapes = Vec::new();
     for v in visuals {
-        let pose = world_from_body.compose(&v.origin);
-        let z = pose.rotation.column(2).into_owned();
         match &v.shape {
-            Shape::Box { size } => shapes.push(Geometry::Cuboid {
-                center: pose.translation,
-                size: *size,
-                rotation: pose.rotation,
-            }),
-            Shape::Cylinder { radius, length } => shapes.push(Geometry::Cylinder {
-                from: pose.translation - z * (length / 2.0),
-                to: pose.translation + z * (length / 2.0),
-                radius: *radius,
-                inner_radius: 0.0,
-            }),
-            Shape::Sphere { radius } => shapes.push(Geometry::Sphere {
-                center: pose.translation,
-                radius: *radius,
-            }),
-            Shape::Mesh {
-                scale,
-                mesh: Some(mesh),
-                ..
-            } => shapes.push(Geometry::Mesh {
-                pose,
-                scale: *scale,
-                mesh: mesh.clone(),
-            }),
             Shape::Mesh { mesh: None, .. } => {
                 *stand_ins += 1;
                 if let Some(g) = stand_in {
@@ -345,12 +320,13 @@ fn visuals_geometry(
                     }
                 }
             }
+            _ => shapes.push(v.shape_in(world_from_body)),
         }
     }
     match shapes.len() {
         0 => None,
         1 => shapes.pop(),
-        _ => Some(Geometry::Compound(shapes)),
+        _ => Some(Shape::Compound(shapes)),
     }
 }
 

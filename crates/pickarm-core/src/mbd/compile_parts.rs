@@ -4,8 +4,9 @@ use toml::Spanned;
 
 use super::build::Draft;
 use super::compile_values::{Loc, Units, finite3, point, positive, suggest};
-use super::element::{Freedom, Geometry, Joint, JointType, MarkerId, MassOrigin, Part, PartId};
+use super::element::{Freedom, Joint, JointType, MarkerId, MassOrigin, Part, PartId};
 use crate::model::{GeometrySpec, MechanismJointSpec, MechanismSpec, Model, ModelError, PartSpec};
+use crate::shape::Shape;
 use crate::spatial::{Pose, rotation_from_rpy};
 
 type V3 = Vector3<f64>;
@@ -15,7 +16,7 @@ fn compile_geometry(
     g: &Spanned<GeometrySpec>,
     part: &str,
     u: Units,
-) -> Result<Geometry, ModelError> {
+) -> Result<Shape, ModelError> {
     let spec = g.get_ref();
     match (&spec.cylinder, &spec.cuboid) {
         (Some(c), None) => {
@@ -48,7 +49,7 @@ fn compile_geometry(
                     ri
                 }
             };
-            Ok(Geometry::Cylinder {
+            Ok(Shape::Cylinder {
                 from,
                 to,
                 radius,
@@ -69,7 +70,7 @@ fn compile_geometry(
                 None => [0.0; 3],
                 Some(r) => finite3(loc, r, &format!("part `{part}`: box rpy"))?.map(|x| x * u.as_),
             };
-            Ok(Geometry::Cuboid {
+            Ok(Shape::Cuboid {
                 center,
                 size: V3::from(size) * u.ls,
                 rotation: rotation_from_rpy(rpy),
@@ -134,7 +135,7 @@ fn density_mass(
     ps: &Spanned<PartSpec>,
     rho: &Spanned<f64>,
     name: &str,
-    geometry: Option<&Geometry>,
+    geometry: Option<&Shape>,
 ) -> Result<MassProperties, ModelError> {
     let p = ps.get_ref();
     let rho = positive(loc, rho, &format!("part `{name}`: density"), 1.0, false)?;
@@ -165,7 +166,7 @@ fn declared_mass(
     m: &MechanismSpec,
     p: &PartSpec,
     name: &str,
-    geometry: Option<&Geometry>,
+    geometry: Option<&Shape>,
     u: Units,
 ) -> Result<MassProperties, ModelError> {
     let mass = p

@@ -3,6 +3,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::function::MotionFunction;
+use crate::shape::Shape;
 use crate::spatial::Pose;
 
 macro_rules! typed_id {
@@ -41,49 +42,6 @@ impl PartId {
     pub const GROUND: PartId = PartId(0);
 }
 
-/// A part's shape, in world coordinates at the declared (assembly) positions.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Geometry {
-    /// A cylinder, hollow when `inner_radius > 0` (m).
-    Cylinder {
-        /// Centre of one end face.
-        from: Vector3<f64>,
-        /// Centre of the other end face.
-        to: Vector3<f64>,
-        /// Outer radius.
-        radius: f64,
-        /// Inner radius (0 for a solid cylinder).
-        inner_radius: f64,
-    },
-    /// A rectangular box.
-    Cuboid {
-        /// Centre.
-        center: Vector3<f64>,
-        /// Edge lengths along the box axes.
-        size: Vector3<f64>,
-        /// Box axes (columns) in world coordinates.
-        rotation: Matrix3<f64>,
-    },
-    /// A sphere.
-    Sphere {
-        /// Centre.
-        center: Vector3<f64>,
-        /// Radius.
-        radius: f64,
-    },
-    /// A triangle mesh (URDF `<mesh>`), kept in its own frame.
-    Mesh {
-        /// `world_from_mesh`.
-        pose: Pose,
-        /// Scale per mesh axis, applied before `pose`.
-        scale: Vector3<f64>,
-        /// The triangles, in the mesh frame.
-        mesh: std::sync::Arc<crate::model::TriangleMesh>,
-    },
-    /// Several shapes of one part (a URDF link with several visuals).
-    Compound(Vec<Geometry>),
-}
-
 /// Where a part's mass properties came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -105,7 +63,8 @@ pub struct Part {
     pub(crate) mass: Option<f64>,
     pub(crate) cm: Vector3<f64>,
     pub(crate) inertia: Matrix3<f64>,
-    pub(crate) geometry: Option<Geometry>,
+    /// Shape in world coordinates at the declared (assembly) positions.
+    pub(crate) geometry: Option<Shape>,
     pub(crate) mass_origin: MassOrigin,
 }
 
@@ -128,7 +87,7 @@ impl Part {
         &self.inertia
     }
     /// Shape at the declared positions (world, m).
-    pub fn geometry(&self) -> Option<&Geometry> {
+    pub fn geometry(&self) -> Option<&Shape> {
         self.geometry.as_ref()
     }
     /// Where the mass properties came from (declared, density, or made-up default).

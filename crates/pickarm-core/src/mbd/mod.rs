@@ -54,7 +54,6 @@ mod equations;
 mod error;
 mod forward;
 mod function;
-mod geometry;
 mod linalg;
 mod mass;
 mod mechanism;
@@ -84,13 +83,12 @@ pub use data::{
     get_part_velocity,
 };
 pub use element::{
-    Freedom, Geometry, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Motion, MotionId,
-    MotionType, Part, PartId,
+    Freedom, Joint, JointId, JointType, Marker, MarkerId, MassOrigin, Motion, MotionId, MotionType,
+    Part, PartId,
 };
 pub use error::MbdError;
 pub use forward::{Formulation, ForwardOptions, forward};
 pub use function::{ClosureFunction, Constant, MotionFunction, TimeFunction};
-pub use geometry::MassProperties;
 pub use mass::{PartMassProperties, has_default_masses, mass_properties_table};
 pub use mechanism::{
     DEFAULT_END_TIME, DEFAULT_STEPS, LoadedMechanism, Mechanism, SimulationSettings,

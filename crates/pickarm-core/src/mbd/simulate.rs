@@ -6,7 +6,7 @@ use super::data::{
     MechanismData, SolverOptions, get_driver_force, get_joint_reaction, get_marker_acceleration,
     get_marker_pose, get_marker_velocity, get_part_pose,
 };
-use super::element::{Freedom, Geometry, JointId, JointType, MarkerId, MotionId, PartId};
+use super::element::{Freedom, JointId, JointType, MarkerId, MotionId, PartId};
 use super::error::MbdError;
 use super::forward::{Formulation, ForwardOptions, forward, recursive_tree};
 use super::mechanism::{
@@ -17,6 +17,7 @@ use super::stages::get_joint_rates;
 use super::tracker::Tracker;
 use super::violations::Violation;
 use crate::model::DisplayUnits;
+use crate::shape::Shape;
 use crate::spatial::Pose;
 
 type V3 = Vector3<f64>;
@@ -148,7 +149,7 @@ pub struct SimulationResults {
     /// Moving part names.
     pub part_names: Vec<String>,
     /// Moving part shapes at the declared positions.
-    pub part_geometry: Vec<Option<Geometry>>,
+    pub part_geometry: Vec<Option<Shape>>,
     /// `world_from_part` at the declared positions.
     pub part_declared: Vec<Pose>,
     /// `world_from_part` per step per moving part.
@@ -177,7 +178,7 @@ impl SimulationResults {
     }
 
     /// The shape of moving part `p` at step `k`, in world coordinates.
-    pub fn part_shape(&self, k: usize, p: usize) -> Option<Geometry> {
+    pub fn part_shape(&self, k: usize, p: usize) -> Option<Shape> {
         self.part_geometry[p]
             .as_ref()
             .map(|g| g.transformed(&self.part_displacement(k, p)))

@@ -1,9 +1,10 @@
 //! The rigid bodies of a chain: mass properties and shapes, in each body's own frame.
-use std::sync::Arc;
-
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
+use crate::shape::{MassProperties, Shape};
 use crate::spatial::Pose;
+
+type V3 = Vector3<f64>;
 
 /// Mass properties of a body (URDF `<inertial>`), SI.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,23 +22,11 @@ impl Inertial {
     /// add, the centre of mass is the mass-weighted mean, inertias move to it by the
     /// parallel-axis theorem.
     pub fn combine(&self, other: &Inertial) -> Inertial {
-        let m = self.mass + other.mass;
-        if m <= 0.0 {
-            return Inertial {
-                mass: 0.0,
-                cm: (self.cm + other.cm) / 2.0,
-                inertia: self.inertia + other.inertia,
-            };
-        }
-        let cm = (self.cm * self.mass + other.cm * other.mass) / m;
-        let shift = |i: &Inertial| {
-            let d = i.cm - cm;
-            i.inertia + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * i.mass
-        };
+        let both = MassProperties::from(self).combine(&other.into());
         Inertial {
-            mass: m,
-            cm,
-            inertia: shift(self) + shift(other),
+            mass: both.mass,
+            cm: both.cm,
+            inertia: both.inertia,
         }
     }
 
@@ -52,54 +41,80 @@ impl Inertial {
     }
 }
 
-/// A triangle mesh loaded from a file (vertices in the mesh's own frame, scaled).
-#[derive(Debug, Clone, PartialEq)]
-pub struct TriangleMesh {
-    /// Triangles as three corners each (m).
-    pub triangles: Vec<[Vector3<f32>; 3]>,
+impl From<&Inertial> for MassProperties {
+    fn from(i: &Inertial) -> Self {
+        MassProperties {
+            mass: i.mass,
+            cm: i.cm,
+            inertia: i.inertia,
+        }
+    }
 }
 
-/// A shape (URDF `<geometry>`), in the frame of its visual.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Shape {
-    /// A box centred on the origin with these edge lengths (m).
-    Box {
-        /// Edge lengths along x, y, z.
-        size: Vector3<f64>,
-    },
-    /// A cylinder along z, centred on the origin.
-    Cylinder {
-        /// Radius (m).
-        radius: f64,
-        /// Length (m).
-        length: f64,
-    },
-    /// A sphere centred on the origin.
-    Sphere {
-        /// Radius (m).
-        radius: f64,
-    },
-    /// A mesh file; `mesh` is `None` when it could not be loaded (then drawn as the
-    /// body's stand-in primitive).
-    Mesh {
-        /// The file name as written in the URDF.
-        filename: String,
-        /// Scale per axis.
-        scale: Vector3<f64>,
-        /// The loaded triangles.
-        mesh: Option<Arc<TriangleMesh>>,
-    },
-}
-
-/// A shape placed in a body frame, with an optional colour.
+/// A shape placed in a body frame, with an optional colour. The shape is centred on
+/// `origin` as URDF has it ([`Shape::centred_box`], [`Shape::centred_cylinder`],
+/// [`Shape::centred_sphere`], a mesh at the identity), so that `origin` and the shape
+/// are what a URDF `<visual>` or `<collision>` reads and writes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Visual {
     /// Body frame -> shape frame.
     pub origin: Pose,
-    /// The shape.
+    /// The shape, in the shape frame.
     pub shape: Shape,
     /// RGBA colour (0..1), if the file gave one.
     pub color: Option<[f32; 4]>,
+}
+
+impl Visual {
+    /// The shape in the frame `parent_from_body` maps the body frame into. A centred
+    /// shape is placed by the visual's frame `parent_from_body * origin` alone: a box's
+    /// or a sphere's centre at its origin and a box's axes its axes, a cylinder's end
+    /// faces at their offsets along its z, a mesh in it. That skips the products with the
+    /// shape's zero offsets that [`Shape::transformed`] would add, which can turn a
+    /// frame's `-0.0` into `0.0`; other shapes are transformed.
+    pub fn shape_in(&self, parent_from_body: &Pose) -> Shape {
+        let at = parent_from_body.compose(&self.origin);
+        let z = at.rotation.column(2).into_owned();
+        let zero = V3::zeros();
+        match &self.shape {
+            Shape::Cuboid {
+                center,
+                size,
+                rotation,
+            } if *center == zero && *rotation == Matrix3::identity() => Shape::Cuboid {
+                center: at.translation,
+                size: *size,
+                rotation: at.rotation,
+            },
+            Shape::Cylinder {
+                from,
+                to,
+                radius,
+                inner_radius,
+            } if from.xy() == zero.xy() && to.xy() == zero.xy() => Shape::Cylinder {
+                from: at.translation + z * from.z,
+                to: at.translation + z * to.z,
+                radius: *radius,
+                inner_radius: *inner_radius,
+            },
+            Shape::Sphere { center, radius } if *center == zero => Shape::Sphere {
+                center: at.translation,
+                radius: *radius,
+            },
+            Shape::Mesh {
+                filename,
+                pose,
+                scale,
+                mesh,
+            } if *pose == Pose::IDENTITY => Shape::Mesh {
+                filename: filename.clone(),
+                pose: at,
+                scale: *scale,
+                mesh: mesh.clone(),
+            },
+            other => other.transformed(&at),
+        }
+    }
 }
 
 /// One rigid body of the chain: everything rigidly attached behind one joint (URDF links

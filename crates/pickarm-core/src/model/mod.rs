@@ -28,7 +28,7 @@ mod text_file;
 mod units;
 pub mod urdf;
 
-pub use body::{Body, Inertial, Shape, TriangleMesh, Visual};
+pub use body::{Body, Inertial, Visual};
 pub use builtin::{BUILTIN_NAMES, builtin_model, builtin_source};
 pub(crate) use compile::{check_units, compile_units};
 pub use compile::{compile, load_model_str};

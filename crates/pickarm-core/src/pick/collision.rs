@@ -338,8 +338,7 @@ impl World {
             {
                 continue;
             }
-            let top = s.base + V3::new(0.0, 0.0, s.height);
-            let d = segment_distance(&a, &b, &s.base, &top);
+            let d = segment_distance(&a, &b, &s.base, &s.top());
             if d < r + s.radius {
                 return Some((Struck::Stem(k), r + s.radius - d));
             }

@@ -290,7 +290,7 @@ fn results_give_part_shapes_for_animation() {
     // where the gripper marker is.
     assert_eq!(res.part_shape(0, 4), res.part_geometry[4]);
     let k = 7;
-    let Some(Geometry::Cylinder { to, .. }) = res.part_shape(k, 4) else {
+    let Some(pickarm_core::shape::Shape::Cylinder { to, .. }) = res.part_shape(k, 4) else {
         panic!()
     };
     let mut data = MechanismData::new(&mech);

@@ -265,9 +265,10 @@ fn draw_trace_and_joints(canvas: &mut Canvas, camera: &Camera, scene: &Scene, k:
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::scene::{Body, Shape};
+    use crate::scene::Body;
     use pickarm_core::kinematics::{KinematicsData, compute_forward_kinematics, get_frame};
     use pickarm_core::model::builtin_model;
+    use pickarm_core::shape::Shape;
     use pickarm_core::spatial::Pose;
 
     /// The eggplant arm driven through a simple motion, as a scene (one body per link,
@@ -290,6 +291,7 @@ pub(crate) mod tests {
                 from: Vector3::zeros(),
                 to: Vector3::new(0.0, 0.0, 0.34),
                 radius: 0.06,
+                inner_radius: 0.0,
             }],
             color: colors[0],
             moving: false,
@@ -305,6 +307,7 @@ pub(crate) mod tests {
                     from,
                     to,
                     radius: 0.03,
+                    inner_radius: 0.0,
                 }],
                 color: colors[i],
                 moving: true,

@@ -8,10 +8,11 @@ use super::mesh::{read_stl, resolve_mesh};
 use super::options::UrdfOptions;
 use super::parse::{UrdfGeometry, UrdfJoint, UrdfJointType, UrdfLink, UrdfRobot, UrdfShape};
 use crate::model::assemble::{ModelParts, assemble_model};
-use crate::model::body::{Body, Inertial, Shape, Visual};
+use crate::model::body::{Body, Inertial, Visual};
 use crate::model::error::{Locator, ModelError};
 use crate::model::robot::{Joint, JointKind, Model, ModelFormat};
 use crate::model::units::{AngleUnit, DisplayUnits, LengthUnit};
+use crate::shape::Shape;
 use crate::spatial::Pose;
 
 fn is_movable(kind: UrdfJointType) -> bool {
@@ -529,12 +530,9 @@ fn visual(
     missing: &mut Vec<String>,
 ) -> Visual {
     let shape = match &s.geometry {
-        UrdfGeometry::Box(size) => Shape::Box { size: *size },
-        UrdfGeometry::Cylinder { radius, length } => Shape::Cylinder {
-            radius: *radius,
-            length: *length,
-        },
-        UrdfGeometry::Sphere(radius) => Shape::Sphere { radius: *radius },
+        UrdfGeometry::Box(size) => Shape::centred_box(*size),
+        UrdfGeometry::Cylinder { radius, length } => Shape::centred_cylinder(*radius, *length),
+        UrdfGeometry::Sphere(radius) => Shape::centred_sphere(*radius),
         UrdfGeometry::Mesh { filename, scale } => {
             let stl = filename.to_ascii_lowercase().ends_with(".stl");
             let mesh = resolve_mesh(filename, urdf_dir, &options.package_paths)
@@ -546,6 +544,7 @@ fn visual(
             }
             Shape::Mesh {
                 filename: filename.clone(),
+                pose: Pose::IDENTITY,
                 scale: *scale,
                 mesh,
             }

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use nalgebra::Vector3;
 
-use crate::model::TriangleMesh;
+use crate::shape::TriangleMesh;
 
 pub use crate::limits::MAX_MESH_BYTES;
 

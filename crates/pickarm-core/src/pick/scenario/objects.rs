@@ -2,6 +2,8 @@
 //! (SI, world).
 use nalgebra::Vector3;
 
+use crate::shape::Shape;
+
 type V3 = Vector3<f64>;
 
 /// One fruit to pick.
@@ -26,6 +28,24 @@ pub struct Stem {
     pub height: f64,
     /// Radius (m).
     pub radius: f64,
+}
+
+impl Stem {
+    /// The top of the stem, world (m): with the foot, the axis collisions are measured
+    /// from.
+    pub fn top(&self) -> V3 {
+        self.base + V3::new(0.0, 0.0, self.height)
+    }
+
+    /// The stem as a solid: a cylinder from its foot to its top.
+    pub fn shape(&self) -> Shape {
+        Shape::Cylinder {
+            from: self.base,
+            to: self.top(),
+            radius: self.radius,
+            inner_radius: 0.0,
+        }
+    }
 }
 
 /// An axis-aligned box obstacle, world (m).
