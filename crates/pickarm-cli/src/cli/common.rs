@@ -251,31 +251,15 @@ pub fn parse_joints(model: &Model, text: &str, flag: &str) -> Result<Vec<f64>> {
     Ok(q)
 }
 
-/// Warnings for joint values about to be used as given: a revolute value without `d`
-/// beyond 2 pi (the unit lint of `expr`: "30 rad (1719 deg): did you mean 30d?"), and
-/// a value outside the joint's range.
+/// Warnings for joint values about to be used as given
+/// ([`joint_value_warnings`](pickarm_core::kinematics::joint_value_warnings)); `text` tells
+/// which values were written in degrees.
 pub fn joint_warnings(model: &Model, text: &str, q: &[f64], flag: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let items: Vec<&str> = text.split(',').map(str::trim).collect();
-    for (i, (j, &v)) in model.joints().iter().zip(q).enumerate() {
-        let what = format!("{flag} value {} ({})", i + 1, j.name());
-        let bare = items.get(i).is_some_and(|s| !s.ends_with(['d', 'D']));
-        if j.kind() == JointKind::Revolute && bare {
-            if let Some(hint) = pickarm_core::expr::bare_angle_hint(v) {
-                out.push(format!("{what}: {hint}"));
-            }
-        }
-        let [lo, hi] = j.limits();
-        if v < lo || v > hi {
-            let units = model.display_units();
-            out.push(format!(
-                "{what} = {} is outside its range {}",
-                units.joint_fixed(j.kind(), v),
-                units.joint_range(j.kind(), j.limits())
-            ));
-        }
-    }
-    out
+    let in_degrees: Vec<bool> = text
+        .split(',')
+        .map(|s| s.trim().ends_with(['d', 'D']))
+        .collect();
+    pickarm_core::kinematics::joint_value_warnings(model, q, &in_degrees, flag)
 }
 
 /// Parses `x,y,z` lengths in the model's length unit into metres; each coordinate is

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Result, bail};
-use pickarm_core::convert::{fk_agreement, model_to_toml, model_to_urdf};
-use pickarm_core::model::{Convention, Model, UrdfOptions, load_model_str, load_urdf_str};
+use pickarm_core::convert::{ConvertFormat, convert_checked};
+use pickarm_core::model::Convention;
 
 use super::common::ModelArg;
 use crate::post::write_atomic;
@@ -58,12 +58,6 @@ pub struct ConvertArgs {
     out: Option<PathBuf>,
 }
 
-/// Configurations the written model's forward kinematics is compared at.
-const CHECK_SAMPLES: usize = 1000;
-
-/// Largest FK disagreement accepted (m, and rotation-matrix entries).
-const CHECK_TOLERANCE: f64 = 1e-9;
-
 /// Runs `pickarm convert`.
 pub fn run(args: &ConvertArgs) -> Result<ExitCode> {
     let arg = ModelArg {
@@ -75,50 +69,29 @@ pub fn run(args: &ConvertArgs) -> Result<ExitCode> {
     };
     let model = arg.load()?;
     let mech = arg.load_mechanism().ok();
-    let (text, back, warnings) = match args.to {
-        Format::Urdf => {
-            let e = model_to_urdf(&model, mech.as_ref());
-            let options = UrdfOptions {
-                tip: Some(e.tip_link.clone()),
-                ..UrdfOptions::default()
-            };
-            let (back, _) = load_urdf_str(&e.text, "<converted>", None, &options)?;
-            (e.text, back, e.warnings)
-        }
-        Format::Toml => {
-            let convention = match args.convention {
-                ConventionArg::Standard => Convention::Standard,
-                ConventionArg::Modified => Convention::Modified,
-            };
-            let (text, warnings) = model_to_toml(&model, mech.as_ref(), convention)?;
-            let back: Model = load_model_str(&text, "<converted>")?;
-            (text, back, warnings)
-        }
+    let format = match (args.to, args.convention) {
+        (Format::Urdf, _) => ConvertFormat::Urdf,
+        (Format::Toml, ConventionArg::Standard) => ConvertFormat::Toml(Convention::Standard),
+        (Format::Toml, ConventionArg::Modified) => ConvertFormat::Toml(Convention::Modified),
     };
-    for w in &warnings {
+    let converted = convert_checked(&model, mech.as_ref(), format)?;
+    for w in &converted.warnings {
         eprintln!("warning: {}", pickarm_core::text::terminal(w));
     }
-    let fk = fk_agreement(
-        &model,
-        &back,
-        CHECK_SAMPLES,
-        pickarm_core::rng::DEFAULT_SEED,
-    );
+    let fk = &converted.fk;
     eprintln!(
         "FK agreement with the source over {} configurations: position {:.2e} m, rotation {:.2e}",
         fk.samples, fk.max_position_error, fk.max_rotation_error
     );
-    if !(fk.max_position_error <= CHECK_TOLERANCE && fk.max_rotation_error <= CHECK_TOLERANCE) {
-        bail!(
-            "the converted model's forward kinematics differs from the source's by more than {CHECK_TOLERANCE:e}: nothing written"
-        );
+    if let Some(refusal) = converted.disagreement() {
+        bail!(refusal);
     }
     match &args.out {
         Some(path) => {
-            write_atomic(path, text.as_bytes())?;
+            write_atomic(path, converted.text.as_bytes())?;
             eprintln!("wrote {}", path.display());
         }
-        None => print!("{text}"),
+        None => print!("{}", converted.text),
     }
     Ok(ExitCode::SUCCESS)
 }

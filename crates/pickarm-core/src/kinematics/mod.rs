@@ -29,7 +29,7 @@ pub use ik::describe_ik_error;
 pub use jacobian::{
     JacobianFrame, Manipulability, compute_jacobian, get_jacobian, manipulability, singular_values,
 };
-pub use joint_values::joint_value_problem;
+pub use joint_values::{joint_value_problem, joint_value_warnings};
 pub use report::{
     BranchReport, IkReport, IkSolutionReport, IkStatus, LimitViolationReport, ik_report,
 };
