@@ -337,3 +337,41 @@ fn report_of_a_custom_arm_without_zone_or_study_says_how_to_add_them() {
         stderr(&o)
     );
 }
+
+/// `report --json` carries every analysis's numbers, and they are what the commands of
+/// each analysis print for the same arm: pick, verify, workspace, simulate.
+#[test]
+fn report_json_says_what_each_analysis_command_says() {
+    let dir = temp_dir("report-json");
+    let o = run_in(
+        &dir,
+        &["report", "--samples", "20000", "--json", "--out", "rep"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join("rep/report.html").exists());
+    let study: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let alone = |args: &[&str]| -> serde_json::Value {
+        let o = run_in(&dir, args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        serde_json::from_str(&stdout(&o)).unwrap()
+    };
+    assert_eq!(study["pick"], alone(&["pick", "eggplant-row", "--json"]));
+    assert_eq!(study["verify"], alone(&["verify", "--json"]));
+    // `simulate` adds the results file it wrote; the study's is in its folder.
+    let mut simulation = alone(&["simulate", "--json"]);
+    simulation.as_object_mut().unwrap().remove("csv");
+    assert_eq!(study["simulation"], simulation);
+    let ws = alone(&["workspace", "-n", "20000", "--zone", "eggplant", "--json"]);
+    for key in [
+        "samples",
+        "seed",
+        "section_area",
+        "volume",
+        "coverage",
+        "dexterity",
+    ] {
+        assert_eq!(study["workspace"][key], ws[key], "{key}");
+    }
+    assert_eq!(study["model"], alone(&["info", "--json"]));
+    assert_eq!(study["ik_samples"].as_array().unwrap().len(), 3);
+}

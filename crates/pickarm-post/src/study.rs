@@ -36,6 +36,8 @@ pub struct StudyOutput {
     pub report_html: PathBuf,
     /// Short summary lines for the terminal.
     pub summary: Vec<String>,
+    /// Every analysis's numbers, SI (`pickarm report --json`).
+    pub study: pickarm_core::study::StudyReport,
 }
 
 /// Runs the whole study, reporting each stage through `progress` (stage name, stages
@@ -109,6 +111,7 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         files,
         report_html: html_path,
         summary,
+        study: results.report(),
     })
 }
 

@@ -103,6 +103,10 @@ pub struct ReportArgs {
     /// Output folder (created if missing; other files in it are kept).
     #[arg(long, short, default_value = "pickarm-out")]
     out: PathBuf,
+    /// Print every analysis's numbers as JSON (SI units) instead of the summary; the
+    /// report files are written as without it.
+    #[arg(long)]
+    json: bool,
 }
 
 /// Runs `pickarm report`.
@@ -113,6 +117,10 @@ pub fn run(args: &ReportArgs) -> Result<ExitCode> {
         advance(&bar, stage, done, total)
     })?;
     bar.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&out.study)?);
+        return Ok(ExitCode::SUCCESS);
+    }
     for line in &out.summary {
         println!("{line}");
     }
