@@ -1,7 +1,9 @@
 //! [`convert_checked`]: a model written in another format, read back and its forward
 //! kinematics compared with the source's, so a conversion that would change the arm is
 //! refused before anything is written (`pickarm convert`).
-use super::{FkAgreement, fk_agreement, model_to_toml, model_to_urdf};
+use super::agreement::{FkAgreement, fk_agreement};
+use super::toml::model_to_toml;
+use super::urdf::model_to_urdf;
 use crate::mbd::Mechanism;
 use crate::model::{
     Convention, DhConversionError, Model, ModelError, UrdfOptions, load_model_str, load_urdf_str,
