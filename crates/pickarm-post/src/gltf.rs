@@ -503,6 +503,30 @@ mod tests {
     }
 }
 
+/// World bounds of a glb's meshes at the nodes' poses, read back with the `gltf` crate
+/// (an independent glTF 2.0 reader).
+#[cfg(test)]
+pub(crate) fn glb_bounds(glb: &[u8]) -> ([f32; 3], [f32; 3]) {
+    let doc = gltf::Gltf::from_slice(glb).expect("a valid glb");
+    let blob = doc.blob.clone().expect("binary chunk");
+    let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+    for node in doc.nodes() {
+        let Some(mesh) = node.mesh() else { continue };
+        let m = nalgebra::Matrix4::from(node.transform().matrix());
+        for prim in mesh.primitives() {
+            let reader = prim.reader(|_| Some(&blob));
+            for p in reader.read_positions().expect("positions") {
+                let w = m * nalgebra::Vector4::new(p[0], p[1], p[2], 1.0);
+                for k in 0..3 {
+                    lo[k] = lo[k].min(w[k]);
+                    hi[k] = hi[k].max(w[k]);
+                }
+            }
+        }
+    }
+    (lo, hi)
+}
+
 #[cfg(test)]
 mod y_up_tests {
     use super::*;
@@ -520,23 +544,7 @@ mod y_up_tests {
         let results = pickarm_core::mbd::simulate(&mech, &opts).unwrap();
         let scene = crate::scene::scene_from_simulation(&mech, &results);
         let glb = scene_to_glb(&scene);
-        let doc = gltf::Gltf::from_slice(&glb).expect("a valid glb");
-        let blob = doc.blob.clone().expect("binary chunk");
-        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        for node in doc.nodes() {
-            let Some(mesh) = node.mesh() else { continue };
-            let m = nalgebra::Matrix4::from(node.transform().matrix());
-            for prim in mesh.primitives() {
-                let reader = prim.reader(|_| Some(&blob));
-                for p in reader.read_positions().expect("positions") {
-                    let w = m * nalgebra::Vector4::new(p[0], p[1], p[2], 1.0);
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(w[k]);
-                        hi[k] = hi[k].max(w[k]);
-                    }
-                }
-            }
-        }
+        let (lo, hi) = glb_bounds(&glb);
         assert!(
             lo[1].abs() < 1e-4 && (hi[1] - 0.37).abs() < 0.02,
             "y {lo:?} {hi:?}"

@@ -339,27 +339,7 @@ mod tests {
         serde_json::from_str(&html[start..end]).expect("scene JSON parses")
     }
 
-    /// World bounds of a glb's meshes at the nodes' poses (an independent reader).
-    fn glb_bounds(glb: &[u8]) -> ([f32; 3], [f32; 3]) {
-        let doc = gltf::Gltf::from_slice(glb).expect("a valid glb");
-        let blob = doc.blob.clone().expect("binary chunk");
-        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        for node in doc.nodes() {
-            let Some(mesh) = node.mesh() else { continue };
-            let m = nalgebra::Matrix4::from(node.transform().matrix());
-            for prim in mesh.primitives() {
-                let reader = prim.reader(|_| Some(&blob));
-                for p in reader.read_positions().expect("positions") {
-                    let w = m * nalgebra::Vector4::new(p[0], p[1], p[2], 1.0);
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(w[k]);
-                        hi[k] = hi[k].max(w[k]);
-                    }
-                }
-            }
-        }
-        (lo, hi)
-    }
+    use crate::gltf::glb_bounds;
 
     /// The demo's report embeds the viewer with a scene JSON holding every key of the
     /// contract, and its glb is Y-up: the eggplant arm stands on the floor (y = 0) and
