@@ -23,6 +23,7 @@
 //! they compute, after MuJoCo and Pinocchio.
 #![warn(missing_docs)]
 
+pub mod codesign;
 pub mod convert;
 mod csv_header;
 pub mod design;

@@ -145,6 +145,15 @@ pub const MAX_FRAME_PIXELS: u16 = 4096;
 /// number of centiseconds).
 pub const MAX_FPS: f64 = 100.0;
 
+/// Largest population of a design search (designs per generation).
+pub const MAX_POPULATION: usize = 10_000;
+
+/// Most generations of a design search.
+pub const MAX_GENERATIONS: usize = 100_000;
+
+/// Most designs a study evaluates (the search's `max_evaluations`).
+pub const MAX_DESIGN_EVALUATIONS: usize = 10_000_000;
+
 /// One row of [`TABLE`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
@@ -353,6 +362,21 @@ pub const TABLE: &[Limit] = &[
         value: "100 fps",
         applies_to: "animate --fps",
     },
+    Limit {
+        what: "design search population",
+        value: "4 to 10000",
+        applies_to: "study [search] population",
+    },
+    Limit {
+        what: "design search generations",
+        value: "0 to 100000",
+        applies_to: "study [search] generations",
+    },
+    Limit {
+        what: "design evaluations of a study",
+        value: "1 to 10000000",
+        applies_to: "study [search] max_evaluations, [solver] max_evaluations",
+    },
 ];
 
 /// The message for a value beyond a limit: `"{what} is {value}; the limit is {max}"`.
@@ -418,6 +442,18 @@ mod tests {
             format!("{MIN_FRAME_PIXELS} to {MAX_FRAME_PIXELS} px")
         );
         assert_eq!(find("animation frame rate"), format!("{MAX_FPS} fps"));
+        assert_eq!(
+            find("design search population"),
+            format!("4 to {MAX_POPULATION}")
+        );
+        assert_eq!(
+            find("design search generations"),
+            format!("0 to {MAX_GENERATIONS}")
+        );
+        assert_eq!(
+            find("design evaluations"),
+            format!("1 to {MAX_DESIGN_EVALUATIONS}")
+        );
     }
 
     #[test]

@@ -1,4 +1,5 @@
 //! Integration tests of pickarm-core: one binary, one module per concern.
+mod codesign;
 mod common;
 mod fk_jacobian;
 mod hostile;

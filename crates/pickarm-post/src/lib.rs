@@ -9,6 +9,8 @@
 #[cfg(feature = "gif")]
 pub mod animation;
 pub mod csv;
+#[cfg(feature = "plots")]
+pub mod design_plots;
 pub mod error;
 pub mod files;
 #[cfg(feature = "plots")]

@@ -43,7 +43,7 @@ pub use scenario::{
     parse_scenario_str,
 };
 pub use task::{
-    PickError, PickTask, compile_pick_task, default_link_radius, load_pick_task,
-    load_pick_task_named,
+    PickError, PickTask, compile_pick_task, compile_pick_task_with, default_link_radius,
+    load_pick_task, load_pick_task_named,
 };
 pub use timeline::{PickPlan, RunState, SegmentMotion, StopPlacement, TimedSegment};

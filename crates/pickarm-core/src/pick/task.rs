@@ -71,6 +71,16 @@ pub fn default_link_radius(model: &Model) -> f64 {
 /// them against the arm (errors name the scenario's line and column).
 pub fn compile_pick_task(scenario: Scenario) -> Result<PickTask, PickError> {
     let (model, model_warnings) = load_arm(&scenario)?;
+    Ok(compile_pick_task_with(scenario, model, model_warnings)?)
+}
+
+/// [`compile_pick_task`] with the arm given (a design variant's model, compiled from
+/// its edited spec) instead of loaded from the scenario's `model`.
+pub fn compile_pick_task_with(
+    scenario: Scenario,
+    model: Model,
+    model_warnings: Vec<String>,
+) -> Result<PickTask, ModelError> {
     let s = &scenario;
     let home = joints_to_si(s, &model, &s.home_raw, s.positions.home, "home joints")?;
     let drop = joints_to_si(s, &model, &s.drop_raw, s.positions.drop, "drop joints")?;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 mod breakdown;
 mod cycle_histogram;
 mod pick_map;
-mod style;
+pub(crate) mod style;
 
 pub use breakdown::Breakdown;
 pub use cycle_histogram::CycleHistogram;

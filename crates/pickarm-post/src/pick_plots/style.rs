@@ -38,7 +38,7 @@ pub(super) fn outcome_index(reason: Option<&str>) -> usize {
 }
 
 /// The title row of a figure; returns the area below it.
-pub(super) fn titled<DB: DrawingBackend>(
+pub(crate) fn titled<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     note: &str,

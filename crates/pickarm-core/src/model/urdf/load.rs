@@ -3,7 +3,7 @@ use std::path::Path;
 
 use super::chain::urdf_model;
 use super::options::UrdfOptions;
-use super::parse::parse_urdf;
+use super::parse::{UrdfRobot, parse_urdf};
 use crate::model::error::{Locator, ModelError};
 use crate::model::robot::Model;
 use crate::model::text_file::read_model_text;
@@ -17,8 +17,13 @@ pub fn load_urdf_str(
     urdf_dir: Option<&Path>,
     options: &UrdfOptions,
 ) -> Result<(Model, Vec<String>), ModelError> {
-    let loc = Locator { file, text };
-    let robot = parse_urdf(&loc)?;
+    let robot = read_urdf_robot(text, file)?;
+    urdf_robot_model(&robot, text, file, urdf_dir, options)
+}
+
+/// The URDF's links and joints as written, within the element limit.
+pub(crate) fn read_urdf_robot(text: &str, file: &str) -> Result<UrdfRobot, ModelError> {
+    let robot = parse_urdf(&Locator { file, text })?;
     let elements = robot.links.len() + robot.joints.len();
     if elements > crate::limits::MAX_URDF_ELEMENTS {
         return Err(ModelError::Chain {
@@ -30,7 +35,20 @@ pub fn load_urdf_str(
             ),
         });
     }
-    let (model, warnings) = urdf_model(&robot, &loc, urdf_dir, options)?;
+    Ok(robot)
+}
+
+/// The chain `options` selects from a read URDF (design variants edit the joints'
+/// origins and build again here); `text` and `file` place errors.
+pub(crate) fn urdf_robot_model(
+    robot: &UrdfRobot,
+    text: &str,
+    file: &str,
+    urdf_dir: Option<&Path>,
+    options: &UrdfOptions,
+) -> Result<(Model, Vec<String>), ModelError> {
+    let loc = Locator { file, text };
+    let (model, warnings) = urdf_model(robot, &loc, urdf_dir, options)?;
     if model.dof() > crate::limits::MAX_JOINTS {
         return Err(ModelError::Chain {
             file: file.to_string(),

@@ -17,7 +17,7 @@ mod chain;
 pub(crate) mod load;
 mod mesh;
 pub(crate) mod options;
-mod parse;
+pub(crate) mod parse;
 mod reader;
 
 pub use load::{load_urdf_file, load_urdf_str};

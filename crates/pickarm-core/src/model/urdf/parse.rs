@@ -76,6 +76,9 @@ pub(crate) struct UrdfJoint {
     pub child: String,
     /// Parent link frame -> joint frame.
     pub origin: Pose,
+    /// The origin as written: xyz (m), rpy (rad); design variants edit these.
+    pub origin_xyz: [f64; 3],
+    pub origin_rpy: [f64; 3],
     pub axis: V3,
     pub limit: Option<UrdfLimit>,
     pub mimic: bool,
@@ -328,8 +331,11 @@ impl Reader<'_> {
         let child_link = link_of("child")?;
         let axis = self.joint_axis(j, &name, kind)?;
         let limit = self.joint_limit(j, &name, kind)?;
+        let (origin_xyz, origin_rpy) = self.origin_values(j)?;
         Ok(UrdfJoint {
-            origin: self.origin(j)?,
+            origin: Pose::from_xyz_rpy(origin_xyz, origin_rpy),
+            origin_xyz,
+            origin_rpy,
             name,
             offset: j.range().start,
             kind,

@@ -138,8 +138,14 @@ impl Reader<'_> {
 
     /// `<origin xyz rpy>` of `parent`, identity when absent.
     pub(super) fn origin(&self, parent: Node) -> Result<Pose, ModelError> {
+        let (xyz, rpy) = self.origin_values(parent)?;
+        Ok(Pose::from_xyz_rpy(xyz, rpy))
+    }
+
+    /// The `<origin>` of `parent` as written: xyz (m) and rpy (rad), zeros when absent.
+    pub(super) fn origin_values(&self, parent: Node) -> Result<([f64; 3], [f64; 3]), ModelError> {
         let Some(o) = child(parent, "origin") else {
-            return Ok(Pose::IDENTITY);
+            return Ok(([0.0; 3], [0.0; 3]));
         };
         let xyz = self.vec3(o, "xyz", V3::zeros())?;
         if xyz.amax() > crate::limits::MAX_LENGTH {
@@ -157,10 +163,7 @@ impl Reader<'_> {
             ));
         }
         let rpy = self.vec3(o, "rpy", V3::zeros())?;
-        Ok(Pose::from_xyz_rpy(
-            [xyz.x, xyz.y, xyz.z],
-            [rpy.x, rpy.y, rpy.z],
-        ))
+        Ok(([xyz.x, xyz.y, xyz.z], [rpy.x, rpy.y, rpy.z]))
     }
 
     pub(super) fn color(&self, material: Node) -> Result<Option<[f32; 4]>, ModelError> {

@@ -27,8 +27,18 @@ pub fn parse_scenario_str(
     file: &str,
     dir: Option<&Path>,
 ) -> Result<Scenario, ModelError> {
+    scenario_from_spec(&read_spec(text, file)?, text, file, dir)
+}
+
+/// A scenario as written ([`read_spec`]) checked and converted to SI; `text` and `file`
+/// place its errors. Design variants edit the spec's values and build again here.
+pub(crate) fn scenario_from_spec(
+    spec: &ScenarioSpec,
+    text: &str,
+    file: &str,
+    dir: Option<&Path>,
+) -> Result<Scenario, ModelError> {
     let loc = Locator { file, text };
-    let spec = read_spec(text, file)?;
     let DisplayUnits { length, angle } = check_units(&spec.units, &loc)?;
     let (ls, asc) = (length.to_si(), angle.to_si());
     // Every number of a scenario within the length limit in its length unit (1e9 mm,
@@ -57,7 +67,7 @@ pub fn parse_scenario_str(
         parse_platform_section(&c, spec.platform.as_ref().map(|p| p.get_ref()), ls)?;
     let li = spec.limits.as_ref().map(|l| l.get_ref());
     let (limit_scale, limit_overrides_raw) = parse_limits_section(&c, li)?;
-    let positions = source_positions(text, &spec);
+    let positions = source_positions(text, spec);
     Ok(Scenario {
         name,
         model: resolve_model(spec.model.get_ref(), dir),
@@ -102,7 +112,7 @@ pub fn parse_scenario_str(
 }
 
 /// The file as written; a TOML or field error names its line and column.
-fn read_spec(text: &str, file: &str) -> Result<ScenarioSpec, ModelError> {
+pub(crate) fn read_spec(text: &str, file: &str) -> Result<ScenarioSpec, ModelError> {
     toml::from_str(text).map_err(|e| ModelError::Invalid {
         file: file.to_string(),
         pos: SourcePos::from_offset(text, e.span().map_or(0, |s| s.start)),
