@@ -9,8 +9,8 @@ apples on 11 Fuji trees, Gene-Mola et al. 2020, i.e. 132 per tree), half of them
 face toward this aisle. The task is the 30 apples of one 0.6 m section of that face
 (one platform stop).
 
-World frame (mm): x across the aisle, the trunk plane at x = 0 and the aisle at x > 0;
-y along the row; z up from the ground. Each tree's branches sit on 6 tiers between
+World frame (mm), as in the other picking scenarios: x along the row; y across the
+aisle, the trunk plane at y = 0 and this aisle at y > 0; z up from the ground. Each tree's branches sit on 6 tiers between
 0.7 and 2.1 m, run +-0.45 m along the row from the trunk, and carry clusters of 1 to 4
 apples hanging 30 to 80 mm below the branch; a branch sits 0 to the canopy's depth in
 front of the trunk plane (the canopy depth is drawn per tree in 0.3-0.5 m, and a face
@@ -57,11 +57,11 @@ def main():
         raise SystemExit(f"only {len(section)} apples in the section")
     pick = sorted(rng.sample(range(len(section)), FRUIT))
     print("# Apples on a trellised wall, one 0.6 m section of the aisle face (tools/apple_wall.py, seed %d)" % SEED)
-    print("# mm: x across the aisle (trunk plane at 0, aisle at x > 0), y along the row, z up")
+    print("# mm: x along the row, y across the aisle (trunk plane at 0, aisle at y > 0), z up")
     print("id,x,y,z")
     for n, k in enumerate(pick):
-        x, y, z = section[k]
-        print(f"apple{n + 1:02d},{x:.1f},{y:.1f},{z:.1f}")
+        across, along, z = section[k]
+        print(f"apple{n + 1:02d},{along:.1f},{across:.1f},{z:.1f}")
 
 
 if __name__ == "__main__":

@@ -4,11 +4,12 @@
 #   crates/pickarm-py/ci.sh [VENV]        (default VENV: /tmp/pickarm-py-venv)
 #
 # Creates VENV (emptied if it exists), installs maturin, numpy, pytest, dask[distributed],
-# pandas and matplotlib, then `pip install ./crates/pickarm-py` (a release build of the
-# extension, through maturin), and runs the tests. The tests compare with the CLI's
-# --json output: PICKARM_BIN (default target/release/pickarm at the repository root) is
-# built with cargo when it does not exist. PYTHON picks the interpreter (default python3,
-# at least 3.9). CARGO_TARGET_DIR and CARGO_BUILD_JOBS are honoured by both builds.
+# pandas, matplotlib and pymoo (the NSGA-II peer), then `pip install ./crates/pickarm-py`
+# (a release build of the extension, through maturin), and runs the tests. The tests
+# compare with the CLI's --json output: PICKARM_BIN (default target/release/pickarm at the
+# repository root) is built with cargo when it does not exist. PYTHON picks the
+# interpreter (default python3, at least 3.9). CARGO_TARGET_DIR and CARGO_BUILD_JOBS are
+# honoured by both builds.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -19,7 +20,7 @@ python="${PYTHON:-python3}"
 echo "== fresh virtual environment: $venv"
 "$python" -m venv --clear "$venv"
 pip=("$venv/bin/python" -m pip --disable-pip-version-check)
-"${pip[@]}" install --quiet maturin numpy pytest "dask[distributed]" pandas matplotlib
+"${pip[@]}" install --quiet maturin numpy pytest "dask[distributed]" pandas matplotlib pymoo
 
 echo "== pip install ./crates/pickarm-py"
 (cd "$root" && "${pip[@]}" install ./crates/pickarm-py)

@@ -318,3 +318,141 @@ impl FrontFigure {
         Ok(())
     }
 }
+
+/// How each variable relates to the first objective: one panel per variable, every
+/// feasible design evaluated (grey) and the front (blue), the chosen design ringed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VariableEffects {
+    title: String,
+    objective: String,
+    /// `(name with unit, values per design)`, designs in `designs` order.
+    variables: Vec<(String, Vec<f64>)>,
+    /// `(first objective, feasible, on the front)` per design.
+    designs: Vec<(f64, bool, bool)>,
+    chosen: Option<(Vec<f64>, f64)>,
+}
+
+impl VariableEffects {
+    /// From a report (variables SI).
+    pub fn new(r: &CodesignReport) -> Self {
+        let first = r.objectives[0].metric.name();
+        let variables = r
+            .variables
+            .iter()
+            .map(|v| {
+                let label = match v.unit {
+                    "1" => v.name.clone(),
+                    u => format!("{} [{u}]", v.name),
+                };
+                let values = r
+                    .designs
+                    .iter()
+                    .map(|d| d.variables.get(&v.name).unwrap_or(f64::NAN))
+                    .collect();
+                (label, values)
+            })
+            .collect();
+        let designs = r
+            .designs
+            .iter()
+            .map(|d| {
+                (
+                    d.metrics.get(first).unwrap_or(f64::NAN),
+                    d.feasible,
+                    d.pareto && d.feasible,
+                )
+            })
+            .collect();
+        let chosen = r.chosen_design().map(|d| {
+            (
+                r.variables
+                    .iter()
+                    .map(|v| d.variables.get(&v.name).unwrap_or(f64::NAN))
+                    .collect(),
+                d.metrics.get(first).unwrap_or(f64::NAN),
+            )
+        });
+        let o = &r.objectives[0];
+        Self {
+            title: format!("{}: each variable against {}", r.model, first),
+            objective: match o.unit {
+                "1" => first.to_string(),
+                u => format!("{first} [{u}]"),
+            },
+            variables,
+            designs,
+            chosen,
+        }
+    }
+
+    /// Width and height for panels in rows of three.
+    pub fn size(&self) -> (u32, u32) {
+        let rows = self.variables.len().div_ceil(3).max(1) as u32;
+        (1050, 80 + 300 * rows)
+    }
+}
+
+impl Plot for VariableEffects {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
+        let note = "feasible designs grey, the front blue, the chosen design ringed";
+        let body = crate::pick_plots::style::titled(area, &self.title, note)?;
+        let n = self.variables.len();
+        let rows = n.div_ceil(3).max(1);
+        let panels = body.split_evenly((rows, 3));
+        let (y0, y1) = padded_range(
+            self.designs
+                .iter()
+                .filter(|d| d.1 && d.0.is_finite())
+                .map(|d| d.0),
+        );
+        for (k, (label, values)) in self.variables.iter().enumerate() {
+            let panel = &panels[k];
+            let (x0, x1) = padded_range(values.iter().copied().filter(|v| v.is_finite()));
+            let mut chart = ChartBuilder::on(panel)
+                .margin(10)
+                .x_label_area_size(40)
+                .y_label_area_size(60)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(plot_err)?;
+            let (xd, yd) = (tick_decimals(x0, x1, 5), tick_decimals(y0, y1, 5));
+            let xf = move |v: &f64| tick_label(*v, xd);
+            let yf = move |v: &f64| tick_label(*v, yd);
+            chart
+                .configure_mesh()
+                .x_labels(5)
+                .y_labels(5)
+                .x_label_formatter(&xf)
+                .y_label_formatter(&yf)
+                .x_desc(label.as_str())
+                .y_desc(self.objective.as_str())
+                .label_style(("sans-serif", 12))
+                .axis_desc_style(("sans-serif", 13))
+                .light_line_style(WHITE)
+                .draw()
+                .map_err(plot_err)?;
+            let points = |front: bool| {
+                values
+                    .iter()
+                    .zip(&self.designs)
+                    .filter(move |(x, d)| d.1 && d.2 == front && x.is_finite() && d.0.is_finite())
+                    .map(|(x, d)| (*x, d.0))
+            };
+            chart
+                .draw_series(points(false).map(|p| Circle::new(p, 2, FEASIBLE.mix(0.6).filled())))
+                .map_err(plot_err)?;
+            chart
+                .draw_series(points(true).map(|p| Circle::new(p, 4, FRONT.filled())))
+                .map_err(plot_err)?;
+            if let Some((x, y)) = &self.chosen {
+                chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (x[k], *y),
+                        8,
+                        CHOSEN.stroke_width(2),
+                    )))
+                    .map_err(plot_err)?;
+            }
+        }
+        Ok(())
+    }
+}

@@ -44,6 +44,8 @@ mod grid_runs;
 pub mod study;
 mod study_blocks;
 #[cfg(all(feature = "plots", feature = "gif"))]
+mod study_codesign;
+#[cfg(all(feature = "plots", feature = "gif"))]
 mod study_ik;
 #[cfg(all(feature = "plots", feature = "gif"))]
 pub mod study_mass;

@@ -14,6 +14,7 @@ use pickarm_core::study::{STUDY_STAGES, StudyResults};
 use pickarm_core::workspace::WorkspaceMap;
 
 use super::report::{Block, Report};
+use super::study_codesign::codesign_section;
 pub use super::study_mass::AddedMass;
 use super::study_mass::mass_blocks;
 pub use super::study_options::StudyOptions;
@@ -81,14 +82,19 @@ pub fn run_study(options: &StudyOptions, progress: &dyn Fn(&str, u64, u64)) -> R
         &mut summary,
     )?;
     report.sections.push(workspace.section);
-    report.sections.push(design_section(
-        model,
-        options,
-        paper,
-        results.design.as_ref(),
-        &mut files,
-        &mut summary,
-    )?);
+    match &results.codesign {
+        Some(c) => report
+            .sections
+            .push(codesign_section(c, options, &mut files, &mut summary)?),
+        None => report.sections.push(design_section(
+            model,
+            options,
+            paper,
+            results.design.as_ref(),
+            &mut files,
+            &mut summary,
+        )?),
+    }
 
     mass_and_verify_sections(&mut report, &results, &mut summary);
     simulation_part(

@@ -3,7 +3,8 @@
 use std::path::PathBuf;
 
 use numpy::{PyArray1, PyArrayMethods, PyReadwriteArrayDyn, PyUntypedArrayMethods};
-use pickarm_core::design::{OptimizationSummary, load_study, optimize_study};
+use pickarm_core::codesign::{AnyStudy, load_any_study, optimize_codesign};
+use pickarm_core::design::{OptimizationSummary, optimize_study};
 use pickarm_core::expr::{
     DriveFunction, Expr, LintMode, SampleError, SampleStage, SplineTable, SplineTables,
     check_sample_count,
@@ -310,11 +311,14 @@ fn sample_drive<'py>(
 
 /// optimize(study="eggplant") -> dict
 ///
-/// Link-length design against a required zone, as ``pickarm optimize --json``
-/// (``design::OptimizationSummary``, SI: lengths in m, the objective in
-/// ``objective_unit``): optimum, objective, coverage, rounded design, evaluations.
-/// ``study`` is a built-in study name or a study file (TOML); ``None`` is the
-/// built-in eggplant study. Runs with the GIL released.
+/// A study run here, as ``pickarm optimize --json``. A zone study: link-length design
+/// against a required zone (``design::OptimizationSummary``, SI: lengths in m, the
+/// objective in ``objective_unit``): optimum, objective, coverage, rounded design,
+/// evaluations. A scenario study (``scenario = ...``): NSGA-II co-design on the picking
+/// task (``codesign::CodesignReport``): objectives, constraints, pareto, chosen, base,
+/// evaluations, infeasible, hypervolume, reference_point, seed, method. ``study`` is a
+/// built-in study name or a study file (TOML); ``None`` is the built-in eggplant study.
+/// Runs with the GIL released (``pickarm.optimize`` adds ``client=`` for Dask).
 #[pyfunction]
 #[pyo3(signature = (study = None))]
 pub fn optimize<'py>(py: Python<'py>, study: Option<PathBuf>) -> PyResult<Bound<'py, PyDict>> {
@@ -322,17 +326,22 @@ pub fn optimize<'py>(py: Python<'py>, study: Option<PathBuf>) -> PyResult<Bound<
         Some(p) => path_text(&p, "study")?,
         None => "eggplant".to_string(),
     };
-    let summary = py
+    let report = py
         .detach(|| {
-            guarded(|| {
-                let study = load_study(&name)?;
-                let report = optimize_study(&study)?;
-                Ok(OptimizationSummary::new(&study, &report))
+            guarded(|| match load_any_study(&name)? {
+                AnyStudy::Zone(study) => {
+                    let report = optimize_study(&study)?;
+                    Ok(serde_json::to_value(OptimizationSummary::new(&study, &report)))
+                }
+                AnyStudy::Scenario(study) => {
+                    Ok(serde_json::to_value(optimize_codesign(&study)?))
+                }
             })
         })
         .map_err(pickarm_error)?
-        .map_err(|e| design_error(&e))?;
-    report_to_dict(py, &summary)
+        .map_err(|e: pickarm_core::design::DesignError| design_error(&e))?
+        .map_err(|e| pickarm_error(e.to_string()))?;
+    report_to_dict(py, &report)
 }
 
 /// pick(scenario) -> dict

@@ -10,6 +10,7 @@ mod analysis;
 mod args;
 mod arrays;
 mod batch;
+mod codesign;
 mod convert;
 mod errors;
 mod ik;
@@ -22,6 +23,9 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _pickarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyModel>()?;
+    m.add_class::<codesign::PyStudy>()?;
+    m.add_class::<codesign::PySearch>()?;
+    m.add_class::<codesign::PyPickTask>()?;
     m.add_function(wrap_pyfunction!(analysis::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::expr_eval, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::optimize, m)?)?;

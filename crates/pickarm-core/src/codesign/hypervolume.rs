@@ -59,9 +59,10 @@ mod tests {
 
     #[test]
     fn two_points_in_the_plane() {
-        // (1, 3) and (2, 1) against (4, 4): 3*1 + 2*3 = 9 by hand.
+        // (1, 3) and (2, 1) against (4, 4): boxes 3*1 and 2*3 overlapping in 2*1, so
+        // 3 + 6 - 2 = 7 by hand.
         let hv = hypervolume(&[vec![1.0, 3.0], vec![2.0, 1.0]], &[4.0, 4.0]);
-        assert_eq!(hv, 9.0);
+        assert_eq!(hv, 7.0);
     }
 
     #[test]

@@ -18,6 +18,9 @@ mod arm;
 mod evaluate;
 mod hypervolume;
 mod load;
+mod load_goals;
+mod load_source;
+mod load_variables;
 mod metric;
 mod nsga2;
 mod report;
@@ -37,7 +40,10 @@ pub use load::{
 };
 pub use metric::{DesignObjective, METRICS, Metric, MetricConstraint, Sense};
 pub use nsga2::{MUTATION_ETA, Nsga2, Problem, SBX_ETA, SBX_PROBABILITY, pareto_dominates};
-pub use report::{CodesignReport, DesignRecord, NamedValues, VariableRecord, front_indices};
+pub use report::{
+    CodesignReport, DesignRecord, NamedValues, VariableRecord, front_indices, record,
+    variable_records,
+};
 pub use run::{optimize_codesign, run_search};
 pub use study::{CodesignStudy, SearchMethod, SearchSettings};
 pub use variable::{BaseField, DhField, Domain, OriginField, Quantity, Variable, VariableTarget};

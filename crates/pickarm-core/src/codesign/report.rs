@@ -200,7 +200,8 @@ impl CodesignReport {
             .map(|d| d.metrics.0.iter().map(|(k, _)| k.clone()).collect())
             .unwrap_or_default();
         for m in &metric_names {
-            out.push_str(&format!(",{}", csv_text(m)));
+            let unit = super::metric::Metric::parse(m).map_or("1", |m| m.unit());
+            out.push_str(&format!(",{}", csv_text(&format!("{m} [{unit}]"))));
         }
         out.push_str(",feasible,violation,pareto,reason\n");
         for d in &self.designs {
@@ -224,7 +225,7 @@ impl CodesignReport {
 }
 
 /// A score as reported: values in SI, metrics by name.
-fn record(
+pub fn record(
     study: &CodesignStudy,
     design: Option<usize>,
     s: &DesignScore,
@@ -256,7 +257,8 @@ fn record(
     }
 }
 
-fn variable_records(study: &CodesignStudy) -> Vec<VariableRecord> {
+/// The study's variables as reported (SI).
+pub fn variable_records(study: &CodesignStudy) -> Vec<VariableRecord> {
     use super::variable::Domain;
     study
         .variables

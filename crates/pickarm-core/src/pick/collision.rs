@@ -283,11 +283,30 @@ impl World {
         None
     }
 
-    /// The first box the capsule on `a b` touches, and how deep.
+    /// The first box the capsule on `a b` touches, and how deep. The gap between the
+    /// segment's bounding box and the box bounds the distance from below: at least the
+    /// radius, and the capsule cannot touch (most pairs stop there).
     fn box_touched(&self, a: &V3, b: &V3) -> Option<(Struck, f64)> {
         let r = self.radius;
         self.boxes.iter().find_map(|bx| {
-            let d = segment_box(a, b, &bx.center, &(bx.size / 2.0));
+            let half = bx.size / 2.0;
+            // A box turned against the arm's axes: the segment in the box's frame.
+            let (a, b, center) = match &bx.axes {
+                None => (*a, *b, bx.center),
+                Some(axes) => (
+                    axes.transpose() * (a - bx.center),
+                    axes.transpose() * (b - bx.center),
+                    V3::zeros(),
+                ),
+            };
+            let (lo, hi) = (a.inf(&b), a.sup(&b));
+            let gap = (center - half - hi)
+                .sup(&(lo - center - half))
+                .sup(&V3::zeros());
+            if gap.norm_squared() >= r * r {
+                return None;
+            }
+            let d = segment_box(&a, &b, &center, &half);
             (d < r).then(|| (Struck::Box(bx.name.clone()), r - d))
         })
     }
@@ -379,5 +398,46 @@ mod tests {
         assert!(segment_box(&V3::new(-2.0, 0.0, 0.0), &V3::new(2.0, 0.0, 0.0), &c, &h) < 1e-12);
         let d = segment_box(&V3::new(-2.0, 1.5, 0.0), &V3::new(2.0, 1.5, 0.0), &c, &h);
         assert!((d - 1.0).abs() < 1e-9);
+    }
+
+    /// A box given in the scenario's world axes under a base turned 90 deg is, in the
+    /// arm's world, the box with its x and y edges swapped: the same touches and depths.
+    #[test]
+    fn a_box_turned_with_the_base_is_its_rotated_box() {
+        let turn = nalgebra::Rotation3::from_axis_angle(&V3::z_axis(), 0.5 * std::f64::consts::PI);
+        let world = |axes: Option<nalgebra::Matrix3<f64>>, size: V3| World {
+            radius: 0.03,
+            clearance: 0.0,
+            floor: None,
+            stems: Vec::new(),
+            max_stem_radius: 0.0,
+            boxes: vec![Obstacle {
+                name: "b".into(),
+                center: V3::new(0.4, 0.1, 0.5),
+                size,
+                axes,
+            }],
+        };
+        let turned = world(Some(*turn.matrix()), V3::new(1.0, 0.2, 0.6));
+        let swapped = world(None, V3::new(0.2, 1.0, 0.6));
+        let mut rng = crate::rng::SplitMix64::new(5);
+        let mut touches = 0;
+        for _ in 0..2000 {
+            let mut p = || {
+                V3::new(
+                    rng.uniform(-0.5, 1.2),
+                    rng.uniform(-0.8, 1.0),
+                    rng.uniform(0.0, 1.0),
+                )
+            };
+            let (a, b) = (p(), p());
+            let (x, y) = (turned.box_touched(&a, &b), swapped.box_touched(&a, &b));
+            assert_eq!(x.is_some(), y.is_some(), "{a} {b}");
+            if let (Some(x), Some(y)) = (x, y) {
+                assert!((x.1 - y.1).abs() < 1e-9, "{} vs {}", x.1, y.1);
+                touches += 1;
+            }
+        }
+        assert!(touches > 100, "{touches}");
     }
 }

@@ -18,4 +18,4 @@ pub use masses::{AddedMass, AddedMasses, gripper_part, with_added_masses};
 pub use paper::is_paper_model;
 pub use report::{IkSampleReport, StudyReport, StudyWorkspaceReport};
 pub use request::{MissingSource, StudyRequest};
-pub use run::{STUDY_STAGES, StudyDesign, StudyResults, StudyWorkspace, run};
+pub use run::{STUDY_STAGES, StudyCodesign, StudyDesign, StudyResults, StudyWorkspace, run};

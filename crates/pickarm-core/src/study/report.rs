@@ -3,6 +3,7 @@
 use serde::Serialize;
 
 use super::run::StudyResults;
+use crate::codesign::CodesignReport;
 use crate::design::OptimizationSummary;
 use crate::info::{ModelInfo, model_info};
 use crate::kinematics::{IkReport, ik_report};
@@ -48,6 +49,8 @@ pub struct StudyReport {
     pub workspace: StudyWorkspaceReport,
     /// The link-length design study, when there is one (`pickarm optimize --json`).
     pub design: Option<OptimizationSummary>,
+    /// The scenario study, when there is one (`pickarm optimize --json` of it).
+    pub codesign: Option<CodesignReport>,
     /// Model verify of the simulated mechanism (`pickarm verify --json`).
     pub verify: VerifyReport,
     /// The kinematic simulation's summary (`pickarm simulate --json`), when it ran.
@@ -95,6 +98,7 @@ impl StudyResults {
                 .design
                 .as_ref()
                 .map(|d| OptimizationSummary::new(&d.study, &d.report)),
+            codesign: self.codesign.as_ref().map(|c| c.report.clone()),
             verify: self.verify.clone(),
             simulation,
             simulation_error,

@@ -5,7 +5,8 @@ use super::ik_samples::{IkSample, ik_samples};
 use super::masses::{AddedMasses, with_added_masses};
 use super::paper::is_paper_model;
 use super::request::StudyRequest;
-use crate::design::{OptimizationReport, Study, load_study, optimize_study};
+use crate::codesign::{AnyStudy, CodesignReport, CodesignStudy, load_any_study, optimize_codesign};
+use crate::design::{OptimizationReport, Study, optimize_study};
 use crate::mbd::{
     LoadedMechanism, MbdError, SimulationResults, VerifyOptions, VerifyReport, has_default_masses,
     simulate,
@@ -41,6 +42,20 @@ pub struct StudyDesign {
     pub report: OptimizationReport,
 }
 
+/// The scenario study of a study (co-design on the picking task), its front, and the
+/// written and chosen designs planned (their breakdowns and the chosen time lapse).
+#[derive(Debug, Clone)]
+pub struct StudyCodesign {
+    /// The study as loaded.
+    pub study: CodesignStudy,
+    /// The search's report.
+    pub report: CodesignReport,
+    /// The design as written, planned.
+    pub written: PickPlan,
+    /// The chosen design's task and plan, when a design is feasible.
+    pub chosen: Option<(PickTask, PickPlan)>,
+}
+
 /// Everything a study computed, for the report to render.
 #[derive(Debug, Clone)]
 pub struct StudyResults {
@@ -62,8 +77,10 @@ pub struct StudyResults {
     pub ik_samples: Vec<IkSample>,
     /// The workspace and zone coverage.
     pub workspace: StudyWorkspace,
-    /// The design study, when there is one.
+    /// The link-length (zone) design study, when there is one.
     pub design: Option<StudyDesign>,
+    /// The scenario study (co-design on the picking task), when the request names one.
+    pub codesign: Option<StudyCodesign>,
     /// Model verify of the simulated mechanism (load warnings included).
     pub verify: VerifyReport,
     /// The kinematic simulation, or why it could not run (free coordinates, ...).
@@ -121,7 +138,7 @@ pub fn run(
     progress("workspace", 1, STUDY_STAGES);
     let workspace = study_workspace(&model, request, paper)?;
     progress("design optimization", 2, STUDY_STAGES);
-    let design = study_design(request, paper)?;
+    let (design, codesign) = study_design(request, paper)?;
     let default_masses = has_default_masses(&loaded.mechanism);
     let added = if added_masses.is_empty() {
         None
@@ -144,6 +161,7 @@ pub fn run(
         ik_samples,
         workspace,
         design,
+        codesign,
         verify,
         simulation,
         pick,
@@ -209,15 +227,49 @@ fn study_workspace(
     })
 }
 
-/// The link-length design study named by the request, else the paper's for the paper's
-/// arm, optimised; `None` when there is none.
-fn study_design(request: &StudyRequest, paper: bool) -> Result<Option<StudyDesign>, StudyError> {
+/// The study named by the request, else the paper's zone study for the paper's arm,
+/// run: a zone study's optimum, or a scenario study's front with the written and chosen
+/// designs planned. `(None, None)` when there is none.
+fn study_design(
+    request: &StudyRequest,
+    paper: bool,
+) -> Result<(Option<StudyDesign>, Option<StudyCodesign>), StudyError> {
     let name = match (&request.study, paper) {
         (Some(s), _) => s.clone(),
         (None, true) => "eggplant".into(),
-        (None, false) => return Ok(None),
+        (None, false) => return Ok((None, None)),
     };
-    let study = load_study(&name)?;
-    let report = optimize_study(&study)?;
-    Ok(Some(StudyDesign { study, report }))
+    match load_any_study(&name)? {
+        AnyStudy::Zone(study) => {
+            let report = optimize_study(&study)?;
+            Ok((
+                Some(StudyDesign {
+                    study: *study,
+                    report,
+                }),
+                None,
+            ))
+        }
+        AnyStudy::Scenario(study) => {
+            let report = optimize_codesign(&study)?;
+            let written = plan_picks(&study.base_task)?;
+            let chosen = match report.chosen_design() {
+                Some(d) => {
+                    let (_, task) = study.variant(&d.values)?;
+                    let plan = plan_picks(&task)?;
+                    Some((task, plan))
+                }
+                None => None,
+            };
+            Ok((
+                None,
+                Some(StudyCodesign {
+                    study: *study,
+                    report,
+                    written,
+                    chosen,
+                }),
+            ))
+        }
+    }
 }

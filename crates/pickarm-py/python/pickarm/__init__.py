@@ -12,19 +12,57 @@ is the ``--json`` output of the matching ``pickarm`` command.
 from __future__ import annotations
 
 from ._errors import ExprError, ModelError, PickarmError, Unreachable
+from typing import Any, Optional
+
 from ._pickarm import (
     BUILTIN_MODELS,
     BUILTIN_ZONES,
     DEFAULT_SEED,
     Model,
+    PickTask,
+    Search,
+    Study,
     __version__,
     builtin_source,
     expr,
-    optimize,
     pick,
     simulate,
     traj,
 )
+from ._pickarm import optimize as _optimize_here
+
+
+def optimize(study: Any = None, client: Any = None) -> dict[str, Any]:
+    """A study run, as ``pickarm optimize --json``: a zone study (link lengths against a
+    required zone) or a scenario study (NSGA-II co-design on the picking task).
+
+    ``client`` (a ``dask.distributed.Client``) scores each generation of a scenario
+    study's search on the cluster; the result is the dict of the local run for the
+    same seed. A zone study's search is not by generations: ``client`` with one is a
+    ``ValueError``.
+    """
+    if client is None:
+        return _optimize_here(study)
+    if study is None or not _is_scenario_study(study):
+        raise ValueError(
+            "client= scores a scenario study's generations on a cluster; "
+            f"{study!r} is a zone study (run it without client=)"
+        )
+    from ._dask import optimize_on
+
+    return optimize_on(study, client)
+
+
+def _is_scenario_study(study: Any) -> bool:
+    import os
+
+    try:
+        Study(os.fspath(study))
+    except ModelError:
+        raise
+    except ValueError:
+        return False
+    return True
 
 __all__ = [
     "BUILTIN_MODELS",
@@ -33,6 +71,9 @@ __all__ = [
     "ExprError",
     "Model",
     "ModelError",
+    "PickTask",
+    "Search",
+    "Study",
     "PickarmError",
     "Unreachable",
     "__version__",

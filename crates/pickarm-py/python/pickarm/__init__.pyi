@@ -16,6 +16,9 @@ __all__ = [
     "ExprError",
     "Model",
     "ModelError",
+    "PickTask",
+    "Search",
+    "Study",
     "PickarmError",
     "Unreachable",
     "__version__",
@@ -190,8 +193,61 @@ def expr(
 ) -> Tuple[_Array, _Array, _Array]:
     """Value and exact first and second time derivatives at ``times`` (same shape)."""
 
-def optimize(study: Optional[_Path] = None) -> _Json:
-    """``pickarm optimize --json`` (``design::OptimizationSummary``)."""
+def optimize(study: Optional[_Path] = None, client: Any = None) -> _Json:
+    """``pickarm optimize --json``: ``design::OptimizationSummary`` for a zone study,
+    ``codesign::CodesignReport`` for a scenario study. ``client`` (a
+    ``dask.distributed.Client``) scores a scenario study's generations on the cluster:
+    the same dict as the local run for the same seed."""
+
+@final
+class PickTask:
+    """A picking task compiled against its arm (a study's design variant)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def fruits(self) -> int: ...
+    def pick(self) -> _Json:
+        """The task planned, as ``pickarm.pick`` (``pick::PickReport``)."""
+
+@final
+class Search:
+    """A scenario study's NSGA-II run, ask / tell (what ``optimize(study, client)``
+    drives): ``ask`` gives the next designs not scored yet (files' units; ``None`` when
+    over), ``tell`` takes their ``Study._score`` tuples in the same order."""
+
+    def ask(self) -> Optional[list[list[float]]]: ...
+    def tell(self, scores: Sequence[tuple[list[float], list[float], bool, float, Optional[str]]]) -> None: ...
+    def report(self) -> _Json:
+        """``optimize``'s dict for the run so far."""
+
+@final
+class Study:
+    """A scenario study (``scenario = ...``): variables, objectives, constraints; every
+    design value SI (m, rad, factors), one per variable in file order. ``ModelError``
+    for a file that cannot be loaded, ``ValueError`` for a zone study."""
+
+    def __new__(cls, path: _Path) -> Study: ...
+    @property
+    def file(self) -> str: ...
+    @property
+    def variables(self) -> list[_Json]: ...
+    @property
+    def metrics(self) -> list[str]: ...
+    @property
+    def objectives(self) -> list[_Json]: ...
+    @property
+    def constraints(self) -> list[_Json]: ...
+    @property
+    def written(self) -> list[float]:
+        """The variables' values as written in the model and scenario (SI)."""
+    def evaluate(self, values: Sequence[float]) -> _Json:
+        """The design scored on the whole task (snapped onto steps and lists):
+        ``{"design", "variables", "metrics", "feasible", "violation", "reason", "pareto"}``."""
+    def variant(self, values: Sequence[float]) -> Tuple[Model, PickTask]:
+        """The design's arm and picking task, compiled from the edited specs."""
+    def search(self) -> Search: ...
+    def _score(self, values: Sequence[float]) -> tuple[list[float], list[float], bool, float, Optional[str]]: ...
 
 def pick(scenario: _Path) -> _Json:
     """``pickarm pick SCENARIO --json`` (``pick::PickReport``)."""

@@ -1,6 +1,6 @@
 //! What stands around the arm: the fruit to pick, the plants' stems and box obstacles
 //! (SI, world).
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 use crate::shape::Shape;
 
@@ -48,7 +48,7 @@ impl Stem {
     }
 }
 
-/// An axis-aligned box obstacle, world (m).
+/// A box obstacle, its edges along the scenario's world axes, in the arm's world (m).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Obstacle {
     /// Name for the reasons (`box 1` when the file gives none).
@@ -57,4 +57,7 @@ pub struct Obstacle {
     pub center: V3,
     /// Edge lengths.
     pub size: V3,
+    /// The box's axes in the arm's world (`robot_from_world`'s rotation) when the robot's
+    /// base is turned against the scenario's world; `None` when they are the arm's.
+    pub axes: Option<Matrix3<f64>>,
 }

@@ -359,6 +359,8 @@ fn parse_boxes(
                 .map_or(format!("box {}", k + 1), |n| n.get_ref().clone()),
             center: robot_from_world.transform_point(&V3::from(center)),
             size: V3::from(size),
+            axes: (robot_from_world.rotation != nalgebra::Matrix3::identity())
+                .then_some(robot_from_world.rotation),
         });
     }
     Ok(out)
