@@ -154,6 +154,9 @@ pub const MAX_GENERATIONS: usize = 100_000;
 /// Most designs a study evaluates (the search's `max_evaluations`).
 pub const MAX_DESIGN_EVALUATIONS: usize = 10_000_000;
 
+/// Most platform stops a design's `stop_spacing` makes.
+pub const MAX_PLATFORM_STOPS: usize = 10_000;
+
 /// One row of [`TABLE`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
@@ -373,6 +376,11 @@ pub const TABLE: &[Limit] = &[
         applies_to: "study [search] generations",
     },
     Limit {
+        what: "platform stops of a stop_spacing design",
+        value: "10000",
+        applies_to: "study stop_spacing variable (its smallest step)",
+    },
+    Limit {
         what: "design evaluations of a study",
         value: "1 to 10000000",
         applies_to: "study [search] max_evaluations, [solver] max_evaluations",
@@ -450,6 +458,7 @@ mod tests {
             find("design search generations"),
             format!("0 to {MAX_GENERATIONS}")
         );
+        assert_eq!(find("platform stops of"), MAX_PLATFORM_STOPS.to_string());
         assert_eq!(
             find("design evaluations"),
             format!("1 to {MAX_DESIGN_EVALUATIONS}")

@@ -25,6 +25,11 @@ pub(super) fn codesign_section(
 ) -> Result<Section> {
     let r = &c.report;
     let mut blocks = vec![Block::Paragraph(search_paragraph(c))];
+    if let Err(why) = &c.written {
+        blocks.push(Block::Paragraph(format!(
+            "The task as written cannot run: {why}"
+        )));
+    }
     let front = FrontFigure::new(r);
     blocks.push(figure_block(
         &front,
@@ -145,10 +150,14 @@ fn comparison_rows(c: &StudyCodesign) -> Vec<Vec<String>> {
         };
         rows.push(vec![v.name.clone(), cell(Some(&r.base)), cell(chosen)]);
     }
-    let written = &c.written.report;
+    let written = c.written.as_ref().ok().map(|p| &p.report);
     let picked = c.chosen.as_ref().map(|(_, p)| &p.report);
     let line = |name: &str, f: &dyn Fn(&PickReport) -> String| {
-        vec![name.to_string(), f(written), picked.map_or("-".into(), f)]
+        vec![
+            name.to_string(),
+            written.map_or("-".into(), f),
+            picked.map_or("-".into(), f),
+        ]
     };
     rows.push(line("fruit per hour", &|p| {
         format!("{:.1}", p.fruit_per_hour)
@@ -167,9 +176,9 @@ fn comparison_rows(c: &StudyCodesign) -> Vec<Vec<String>> {
     }));
     rows.push(line("total time", &|p| format!("{:.1} s", p.total_time)));
     let kinds = written
-        .breakdown
-        .keys()
-        .chain(picked.iter().flat_map(|p| p.breakdown.keys()));
+        .iter()
+        .chain(picked.iter())
+        .flat_map(|p| p.breakdown.keys());
     let mut kinds: Vec<SegmentKind> = kinds.copied().collect();
     kinds.sort();
     kinds.dedup();

@@ -62,12 +62,22 @@ impl PyStudy {
         if let Some(x) = values.iter().find(|x| !x.is_finite()) {
             return Err(value_error(format!("design values must be finite, got {x}")));
         }
+        // The file-unit value whose SI value (value * to_si, as reports give it) is
+        // `x`, where one within an ulp exists: a reported design comes back exactly.
         let raw: Vec<f64> = self
             .study
             .variables
             .iter()
             .zip(values)
-            .map(|(v, x)| x / v.to_si)
+            .map(|(v, x)| {
+                let y = x / v.to_si;
+                let bits = y.to_bits();
+                let neighbours = [bits.checked_add(1), bits.checked_sub(1)];
+                std::iter::once(y)
+                    .chain(neighbours.into_iter().flatten().map(f64::from_bits))
+                    .find(|c| c * v.to_si == x)
+                    .unwrap_or(y)
+            })
             .collect();
         Ok(self.study.snap(&raw))
     }

@@ -6,7 +6,7 @@ use toml::Spanned;
 
 use super::variable::{DhField, VariableTarget};
 use crate::mbd::{Mechanism, compile_mechanism, mechanism_from_model};
-use crate::model::urdf::load::{read_urdf_robot, urdf_robot_model};
+use crate::model::urdf::load::{read_urdf_robot, urdf_chain_path, urdf_robot_model};
 use crate::model::urdf::parse::UrdfRobot;
 use crate::model::{
     Model, ModelError, ModelSpec, UrdfOptions, compile, parse_spec, resolve_model_source,
@@ -15,6 +15,8 @@ use crate::pick::Scenario;
 use crate::spatial::Pose;
 
 /// The arm as read from its file.
+// One per study, built once and never moved in a loop: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub(crate) enum ArmSource {
     /// A TOML model file (or a built-in).
@@ -38,6 +40,8 @@ pub(crate) enum ArmSource {
         dir: Option<PathBuf>,
         /// The scenario's chain selection and tool.
         options: UrdfOptions,
+        /// The joints on that chain (indices into `robot.joints`).
+        chain: Vec<usize>,
     },
 }
 
@@ -50,17 +54,20 @@ impl ArmSource {
         let source = resolve_model_source(&scenario.model)?;
         if source.urdf {
             let robot = read_urdf_robot(&source.text, &source.file)?;
+            let options = UrdfOptions {
+                tip: scenario.tip.clone(),
+                base: scenario.base_link.clone(),
+                package_paths: Vec::new(),
+                tool: scenario.tool,
+            };
+            let chain = urdf_chain_path(&robot, &source.text, &source.file, &options)?;
             return Ok(Self::Urdf {
                 robot: Box::new(robot),
                 text: source.text,
                 file: source.file,
                 dir: source.dir,
-                options: UrdfOptions {
-                    tip: scenario.tip.clone(),
-                    base: scenario.base_link.clone(),
-                    package_paths: Vec::new(),
-                    tool: scenario.tool,
-                },
+                options,
+                chain,
             });
         }
         let spec = parse_spec(&source.text, &source.file)?;
@@ -76,12 +83,29 @@ impl ArmSource {
         matches!(self, Self::Urdf { .. })
     }
 
-    /// The index of the URDF joint named `name` (None for TOML arms or no such joint).
-    pub(crate) fn urdf_joint(&self, name: &str) -> Option<usize> {
-        match self {
-            Self::Urdf { robot, .. } => robot.joints.iter().position(|j| j.name == name),
-            Self::Toml { .. } => None,
+    /// The index of the URDF joint named `name`, which must lie on the scenario's chain
+    /// (a joint off it shapes nothing); the reason when it cannot be varied.
+    pub(crate) fn urdf_joint(&self, name: &str) -> Result<usize, String> {
+        let Self::Urdf { robot, chain, .. } = self else {
+            return Err("the arm is not a URDF".into());
+        };
+        let excerpt = crate::text::excerpt(name);
+        let k = robot
+            .joints
+            .iter()
+            .position(|j| j.name == name)
+            .ok_or_else(|| format!("the URDF has no joint named `{excerpt}`"))?;
+        if !chain.contains(&k) {
+            let on: Vec<&str> = chain
+                .iter()
+                .map(|&j| robot.joints[j].name.as_str())
+                .collect();
+            return Err(format!(
+                "joint `{excerpt}` is not on the chain the scenario picks ({}): its origin shapes nothing",
+                on.join(", ")
+            ));
         }
+        Ok(k)
     }
 
     /// The value a target has as written (file units), for arm targets.
@@ -123,6 +147,7 @@ impl ArmSource {
                 file,
                 dir,
                 options,
+                ..
             } => {
                 let robot = edited_robot(robot, edits);
                 urdf_robot_model(&robot, text, file, dir.as_deref(), options)
@@ -159,12 +184,14 @@ impl ArmSource {
                 file,
                 dir,
                 options,
+                chain,
             } => Self::Urdf {
                 robot: Box::new(edited_robot(robot, edits)),
                 text: text.clone(),
                 file: file.clone(),
                 dir: dir.clone(),
                 options: options.clone(),
+                chain: chain.clone(),
             },
         }
     }

@@ -54,6 +54,9 @@ pub(super) fn parse_variables(
             ));
         }
         let (bounds, domain) = parse_domain(src, v, &target, to_si)?;
+        if target == VariableTarget::StopSpacing {
+            check_stop_count(src, v, &task.scenario.platform_stops, bounds[0] * to_si)?;
+        }
         variables.push(Variable {
             name,
             target,
@@ -65,6 +68,31 @@ pub(super) fn parse_variables(
         });
     }
     Ok(variables)
+}
+
+/// The platform stops a `stop_spacing` variable makes at its smallest step (SI) stay
+/// within [`MAX_PLATFORM_STOPS`](crate::limits::MAX_PLATFORM_STOPS).
+fn check_stop_count(
+    src: &Src,
+    v: &Spanned<VariableSpec>,
+    stops: &[f64],
+    smallest: f64,
+) -> Result<(), DesignError> {
+    let span = (stops[stops.len() - 1] - stops[0]).abs();
+    let count = (span / smallest).ceil() + 1.0;
+    let max = crate::limits::MAX_PLATFORM_STOPS;
+    if count > max as f64 {
+        let at = v.get_ref().bounds.as_ref().map_or(v.span(), |b| b.span());
+        return Err(src.at(
+            at,
+            crate::limits::exceeded(
+                "the platform stops at the smallest step",
+                format!("{count:.0}"),
+                max,
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// A target with its quantity, its unit's factor to SI and symbol.
@@ -210,15 +238,9 @@ impl<'a> Entry<'a> {
         if !arm.is_urdf() {
             return Err(self.src.at(j.span(), format!("the arm `{}` is a TOML model: vary its D-H rows with `link = N` and `field` (\"a\", \"d\", \"alpha\", \"theta\")", task.model.name())));
         }
-        let Some(joint) = arm.urdf_joint(j.get_ref()) else {
-            return Err(self.src.at(
-                j.span(),
-                format!(
-                    "the URDF has no joint named `{}`",
-                    crate::text::excerpt(j.get_ref())
-                ),
-            ));
-        };
+        let joint = arm
+            .urdf_joint(j.get_ref())
+            .map_err(|why| self.src.at(j.span(), why))?;
         let f = self.field(&["x", "y", "z", "roll", "pitch", "yaw"])?;
         let field = [
             OriginField::X,
@@ -240,6 +262,14 @@ impl<'a> Entry<'a> {
     fn base_target(&self, task: &PickTask) -> Result<Target, DesignError> {
         self.takes_no(true, true)?;
         let f = self.field(&["x", "y", "z", "yaw"])?;
+        if f == 0 && !task.scenario.platform_stops.is_empty() {
+            let span = self
+                .spec()
+                .field
+                .as_ref()
+                .map_or(self.v.span(), |f| f.span());
+            return Err(self.src.at(span, "the scenario's [platform] stops set the base's x at every stop: vary them with `kind = \"stop_spacing\"`, not the base's x".into()));
+        }
         let target =
             VariableTarget::Base([BaseField::X, BaseField::Y, BaseField::Z, BaseField::Yaw][f]);
         let s = &task.scenario;
@@ -293,7 +323,7 @@ impl<'a> Entry<'a> {
         self.takes_no(true, true)?;
         let s = &task.scenario;
         if s.platform_stops.len() < 2 {
-            return Err(self.src.at(self.kind_span.clone(), "a `stop_spacing` variable needs a scenario whose [platform] has at least two stops (the first and the last are kept; the step between is varied)".into()));
+            return Err(self.src.at(self.kind_span.clone(), "a `stop_spacing` variable needs a scenario whose [platform] has at least two stops (the stops then run from the first one every `step` until the last one is reached or passed)".into()));
         }
         let u = s.length_unit;
         Ok((

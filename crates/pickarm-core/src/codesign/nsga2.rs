@@ -176,6 +176,21 @@ impl Nsga2 {
                     self.metric_count
                 ));
             }
+            let objectives_finite = self
+                .objectives
+                .iter()
+                .all(|&(k, _)| s.metrics[k].is_finite());
+            let consistent = if s.feasible {
+                s.violation == 0.0 && objectives_finite
+            } else {
+                s.violation > 0.0
+            };
+            if !consistent {
+                return Err(format!(
+                    "a score of design {x:?} is not consistent: feasible {}, violation {}, objectives finite {objectives_finite}",
+                    s.feasible, s.violation
+                ));
+            }
         }
         for (x, s) in asked.iter().zip(scores) {
             self.index.insert(key(x), self.archive.len());

@@ -119,7 +119,9 @@ pub struct CodesignReport {
     /// The reference point (SI, each objective as reported, not negated).
     pub reference_point: Vec<f64>,
     /// Where each reference value comes from: `given`, `zero` (a maximised metric) or
-    /// `worst feasible` (the largest value over the feasible designs evaluated).
+    /// `worst feasible + 10 %` (a minimised metric: the largest value over the feasible
+    /// designs evaluated plus a tenth of their range, or of the value itself, at least 1,
+    /// when they are all equal).
     pub reference_source: Vec<&'static str>,
     /// Every design evaluated, in evaluation order (`pareto.csv`).
     #[serde(skip)]
@@ -328,15 +330,24 @@ fn reference_point(
             (Some(r), _) => (r, "given"),
             (None, Sense::Max) => (0.0, "zero"),
             (None, Sense::Min) => {
-                let worst = archive
+                let (best, worst) = archive
                     .iter()
                     .filter(|s| s.feasible)
                     .map(|s| s.metric(study, o.metric))
-                    .fold(f64::NEG_INFINITY, f64::max);
-                (
-                    if worst.is_finite() { worst } else { 0.0 },
-                    "worst feasible",
-                )
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(b, w), v| {
+                        (b.min(v), w.max(v))
+                    });
+                if !worst.is_finite() {
+                    return (0.0, "worst feasible + 10 %");
+                }
+                // A margin, so the worst designs add volume too (a constant metric
+                // would otherwise give none).
+                let span = if worst > best {
+                    worst - best
+                } else {
+                    worst.abs().max(1.0)
+                };
+                (worst + 0.1 * span, "worst feasible + 10 %")
             }
         })
         .unzip()

@@ -157,8 +157,11 @@ fn set_stop_spacing(spec: &mut ScenarioSpec, step: f64) {
     let (Some(&first), Some(&last)) = (stops.first(), stops.last()) else {
         return;
     };
-    let count = ((last - first) / step - 1e-9).ceil().max(0.0) as usize + 1;
-    let new: Vec<f64> = (0..count).map(|k| first + k as f64 * step).collect();
+    // Toward the last stop (the stops may run either way along the row); the study
+    // loader holds the count within MAX_PLATFORM_STOPS.
+    let toward = if last < first { -step } else { step };
+    let count = ((last - first).abs() / step - 1e-9).ceil().max(0.0) as usize + 1;
+    let new: Vec<f64> = (0..count).map(|k| first + k as f64 * toward).collect();
     p.stops = Spanned::new(p.stops.span(), new);
 }
 

@@ -134,15 +134,22 @@ fn model_file(
         ArmSource::Urdf {
             robot, text, file, ..
         } => {
-            let edits: Vec<(String, [f64; 3], [f64; 3])> = study
+            // One edit per joint, however many of its fields vary.
+            let mut joints: Vec<usize> = study
                 .variables
                 .iter()
                 .filter_map(|v| match v.target {
-                    VariableTarget::Origin { joint, .. } => {
-                        let j = &robot.joints[joint];
-                        Some((j.name.clone(), j.origin_xyz, j.origin_rpy))
-                    }
+                    VariableTarget::Origin { joint, .. } => Some(joint),
                     _ => None,
+                })
+                .collect();
+            joints.sort_unstable();
+            joints.dedup();
+            let edits: Vec<(String, [f64; 3], [f64; 3])> = joints
+                .iter()
+                .map(|&k| {
+                    let j = &robot.joints[k];
+                    (j.name.clone(), j.origin_xyz, j.origin_rpy)
                 })
                 .collect();
             let urdf = spliced_urdf(text, &edits)
@@ -159,8 +166,10 @@ fn spliced_urdf(text: &str, edits: &[(String, [f64; 3], [f64; 3])]) -> Result<St
     let triple = |v: [f64; 3]| format!("{} {} {}", v[0], v[1], v[2]);
     let mut patches: Vec<(std::ops::Range<usize>, String)> = Vec::new();
     for (name, xyz, rpy) in edits {
+        // The robot's own joints (as the parser reads them), not a <transmission>'s.
         let joint = doc
-            .descendants()
+            .root_element()
+            .children()
             .find(|n| n.has_tag_name("joint") && n.attribute("name") == Some(name.as_str()))
             .ok_or_else(|| format!("no joint `{name}`"))?;
         let origin = joint.children().find(|n| n.has_tag_name("origin"));

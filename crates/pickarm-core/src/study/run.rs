@@ -50,8 +50,9 @@ pub struct StudyCodesign {
     pub study: CodesignStudy,
     /// The search's report.
     pub report: CodesignReport,
-    /// The design as written, planned.
-    pub written: PickPlan,
+    /// The design as written, planned, or why its task cannot run (it is then an
+    /// infeasible design of the search).
+    pub written: Result<PickPlan, String>,
     /// The chosen design's task and plan, when a design is feasible.
     pub chosen: Option<(PickTask, PickPlan)>,
 }
@@ -252,7 +253,7 @@ fn study_design(
         }
         AnyStudy::Scenario(study) => {
             let report = optimize_codesign(&study)?;
-            let written = plan_picks(&study.base_task)?;
+            let written = plan_picks(&study.base_task).map_err(|e| format!("{e:#}"));
             let chosen = match report.chosen_design() {
                 Some(d) => {
                     let (_, task) = study.variant(&d.values)?;

@@ -85,3 +85,19 @@ fn a_missing_scenario_names_the_study_line() {
     let e = error_of(&format!("{HEAD}{VAR}"));
     assert!(e.contains("at least one [[objectives]]"), "{e}");
 }
+
+#[test]
+fn the_platform_sets_the_base_x_and_stop_spacing_is_bounded() {
+    let x = "[[variables]]\nname = \"x\"\nkind = \"base\"\nfield = \"x\"\nbounds = [0, 100]\n";
+    let e = error_of(&format!("{HEAD}{x}{OBJ}"));
+    assert!(
+        e.starts_with("s.toml:5:") && e.contains("stop_spacing"),
+        "{e}"
+    );
+    let tiny = "[[variables]]\nname = \"s\"\nkind = \"stop_spacing\"\nbounds = [0.01, 100]\n";
+    let e = error_of(&format!("{HEAD}{tiny}{OBJ}"));
+    assert!(
+        e.contains("platform stops at the smallest step is 160001"),
+        "{e}"
+    );
+}

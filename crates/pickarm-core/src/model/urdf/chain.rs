@@ -29,30 +29,7 @@ pub(crate) fn urdf_model(
     urdf_dir: Option<&Path>,
     options: &UrdfOptions,
 ) -> Result<(Model, Vec<String>), ModelError> {
-    let tree = Tree::new(robot, loc)?;
-    check_no_cycle(&tree, loc)?;
-    let root = tree.root(loc)?;
-    let base = match &options.base {
-        Some(b) => tree.link(b, "--base", loc)?,
-        None => tree.link_index[root],
-    };
-    let depth = tree.movable_depths(base);
-    let tip = match &options.tip {
-        Some(t) => {
-            let t = tree.link(t, "--tip", loc)?;
-            if depth[t].is_none() {
-                return Err(chain_error(
-                    loc,
-                    format!(
-                        "link `{}` is not below the base link `{}`",
-                        tree.link_names[t], tree.link_names[base]
-                    ),
-                ));
-            }
-            t
-        }
-        None => tree.deepest_end_link(base, &depth, loc)?,
-    };
+    let (tree, base, tip) = chain_ends(robot, loc, options)?;
     let path = tree.path(base, tip);
     let (joints, last_from_gripper) = chain_joints(robot, &path, loc)?;
     if joints.is_empty() {
@@ -89,6 +66,51 @@ pub(crate) fn urdf_model(
         },
     });
     Ok((model, warnings))
+}
+
+/// The joints (indices into `robot.joints`, fixed ones too) from the chain's base link
+/// to its tip link, as `options` choose them: the joints whose origins shape the arm.
+pub(crate) fn chain_path(
+    robot: &UrdfRobot,
+    loc: &Locator,
+    options: &UrdfOptions,
+) -> Result<Vec<usize>, ModelError> {
+    let (tree, base, tip) = chain_ends(robot, loc, options)?;
+    Ok(tree.path(base, tip))
+}
+
+/// The link tree and the chain's base and tip links (`--base`, `--tip`, else the root
+/// and the deepest end link).
+fn chain_ends<'a>(
+    robot: &'a UrdfRobot,
+    loc: &Locator,
+    options: &UrdfOptions,
+) -> Result<(Tree<'a>, usize, usize), ModelError> {
+    let tree = Tree::new(robot, loc)?;
+    check_no_cycle(&tree, loc)?;
+    let root = tree.root(loc)?;
+    let base = match &options.base {
+        Some(b) => tree.link(b, "--base", loc)?,
+        None => tree.link_index[root],
+    };
+    let depth = tree.movable_depths(base);
+    let tip = match &options.tip {
+        Some(t) => {
+            let t = tree.link(t, "--tip", loc)?;
+            if depth[t].is_none() {
+                return Err(chain_error(
+                    loc,
+                    format!(
+                        "link `{}` is not below the base link `{}`",
+                        tree.link_names[t], tree.link_names[base]
+                    ),
+                ));
+            }
+            t
+        }
+        None => tree.deepest_end_link(base, &depth, loc)?,
+    };
+    Ok((tree, base, tip))
 }
 
 fn chain_error(loc: &Locator, message: String) -> ModelError {

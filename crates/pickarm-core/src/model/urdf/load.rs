@@ -38,6 +38,17 @@ pub(crate) fn read_urdf_robot(text: &str, file: &str) -> Result<UrdfRobot, Model
     Ok(robot)
 }
 
+/// The joints (indices into the URDF's joints, fixed ones too) on the chain `options`
+/// select: the joints whose origins shape the arm.
+pub(crate) fn urdf_chain_path(
+    robot: &UrdfRobot,
+    text: &str,
+    file: &str,
+    options: &UrdfOptions,
+) -> Result<Vec<usize>, ModelError> {
+    super::chain::chain_path(robot, &Locator { file, text }, options)
+}
+
 /// The chain `options` selects from a read URDF (design variants edit the joints'
 /// origins and build again here); `text` and `file` place errors.
 pub(crate) fn urdf_robot_model(
