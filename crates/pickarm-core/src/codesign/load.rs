@@ -38,7 +38,6 @@ use toml::Spanned;
 
 use super::arm::ArmSource;
 use super::load_goals::{parse_constraints, parse_objectives, parse_search, parse_workspace};
-use super::load_source::Src;
 use super::load_variables::parse_variables;
 use super::metric::Metric;
 use super::spec::CodesignSpec;
@@ -46,6 +45,7 @@ use super::study::CodesignStudy;
 use super::task::TaskSource;
 use super::variable::{BaseField, Variable, VariableTarget};
 use crate::design::DesignError;
+use crate::design::study_source::StudySource as Src;
 use crate::model::read_model_text;
 use crate::pick::scenario::builtin::builtin_scenario_source;
 use crate::pick::scenario::parse::{read_spec, scenario_from_spec};

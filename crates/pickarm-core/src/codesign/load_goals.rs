@@ -2,12 +2,12 @@
 //! search settings and the `volume` metric's sampling.
 use toml::Spanned;
 
-use super::load_source::Src;
 use super::metric::{DesignObjective, METRICS, Metric, MetricConstraint, Sense};
 use super::spec::{CodesignSpec, ConstraintSpec, ObjectiveSpec, SearchSpec};
 use super::study::{SearchMethod, SearchSettings};
 use super::variable::Variable;
 use crate::design::DesignError;
+use crate::design::study_source::StudySource as Src;
 use crate::workspace::WorkspaceOptions;
 
 /// Default designs per generation.

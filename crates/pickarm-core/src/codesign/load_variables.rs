@@ -5,12 +5,12 @@ use std::ops::Range;
 use toml::Spanned;
 
 use super::arm::ArmSource;
-use super::load_source::Src;
 use super::spec::{CodesignSpec, VariableSpec};
 use super::variable::{
     BaseField, DhField, Domain, OriginField, Quantity, Variable, VariableTarget,
 };
 use crate::design::DesignError;
+use crate::design::study_source::StudySource as Src;
 use crate::pick::PickTask;
 
 /// `[[variables]]`: at least one, names unique, no two setting the same value.
@@ -28,20 +28,8 @@ pub(super) fn parse_variables(
     }
     let mut variables: Vec<Variable> = Vec::new();
     for v in &spec.variables {
-        let vs = v.get_ref();
-        let name = vs.name.get_ref().trim().to_string();
-        if name.is_empty() || variables.iter().any(|d| d.name == name) {
-            return Err(src.at(
-                vs.name.span(),
-                format!(
-                    "variable name `{}` is empty or repeated",
-                    crate::text::excerpt(&name)
-                ),
-            ));
-        }
-        if let Some(p) = crate::text::name_problem(&name) {
-            return Err(src.at(vs.name.span(), format!("the variable name {p}")));
-        }
+        let name =
+            src.variable_name(&v.get_ref().name, |n| variables.iter().any(|d| d.name == n))?;
         let entry = Entry::new(src, v)?;
         let (target, quantity, to_si, unit) = entry.target(arm, task)?;
         if let Some(earlier) = variables.iter().find(|e| e.target == target) {

@@ -19,7 +19,6 @@ mod evaluate;
 mod hypervolume;
 mod load;
 mod load_goals;
-mod load_source;
 mod load_variables;
 mod metric;
 mod nsga2;

@@ -22,6 +22,7 @@ mod optimize_text;
 mod search;
 mod study;
 mod study_file;
+pub(crate) mod study_source;
 mod study_spec;
 
 pub use error::DesignError;

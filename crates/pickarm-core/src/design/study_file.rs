@@ -27,7 +27,6 @@
 //! section_cells = 200
 //! voxel_cells = 64
 //! ```
-use std::ops::Range;
 use std::path::Path;
 
 use toml::Spanned;
@@ -36,12 +35,13 @@ use super::error::DesignError;
 use super::objective::{Objective, ObjectiveTerm};
 use super::search::coarse_grid_points;
 use super::study::{DesignVariable, SolverOptions, Study, VariableField};
+use super::study_source::StudySource;
 use super::study_spec::{
     ConstraintSpec, ObjectiveSpec, RoundingSpec, SolverSpec, StudySpec, VariableSpec, WorkspaceSpec,
 };
 use crate::model::{
-    LengthUnit, Model, ModelError, SourcePos, UrdfOptions, builtin_source, compile, load_urdf_str,
-    parse_spec, resolve_model_source,
+    LengthUnit, Model, UrdfOptions, builtin_source, compile, load_urdf_str, parse_spec,
+    resolve_model_source,
 };
 use crate::workspace::{WorkspaceOptions, compile_zone};
 
@@ -113,41 +113,6 @@ pub fn parse_study_str(
         model_text: model.text,
         model_file: model.file,
     })
-}
-
-/// The study text being read: where its errors point.
-struct StudySource<'a> {
-    text: &'a str,
-    file: &'a str,
-}
-
-impl StudySource<'_> {
-    /// The error `message` located at the start of `span`.
-    fn at(&self, span: Range<usize>, message: String) -> DesignError {
-        DesignError::Model(ModelError::Invalid {
-            file: self.file.to_string(),
-            pos: SourcePos::from_offset(self.text, span.start),
-            message,
-        })
-    }
-
-    /// An optional integer setting, which must lie in `lo..=hi`.
-    fn int_in(
-        &self,
-        v: &Option<Spanned<i64>>,
-        lo: i64,
-        hi: i64,
-        what: &str,
-    ) -> Result<Option<i64>, DesignError> {
-        match v {
-            None => Ok(None),
-            Some(x) if (lo..=hi).contains(x.get_ref()) => Ok(Some(*x.get_ref())),
-            Some(x) => Err(self.at(
-                x.span(),
-                format!("{what} must be in {lo}..={hi}, got {}", x.get_ref()),
-            )),
-        }
-    }
 }
 
 /// The model a study varies, as D-H model-file text.
@@ -292,19 +257,7 @@ fn parse_variable(
     earlier: &[DesignVariable],
 ) -> Result<DesignVariable, DesignError> {
     let vs = v.get_ref();
-    let name = vs.name.get_ref().trim().to_string();
-    if name.is_empty() || earlier.iter().any(|d| d.name == name) {
-        return Err(src.at(
-            vs.name.span(),
-            format!(
-                "variable name `{}` is empty or repeated",
-                crate::text::excerpt(&name)
-            ),
-        ));
-    }
-    if let Some(p) = crate::text::name_problem(&name) {
-        return Err(src.at(vs.name.span(), format!("the variable name {p}")));
-    }
+    let name = src.variable_name(&vs.name, |n| earlier.iter().any(|d| d.name == n))?;
     let field = match vs.field.get_ref().as_str() {
         "a" => VariableField::A,
         "d" => VariableField::D,
@@ -466,7 +419,7 @@ fn parse_solver_options(
     let Some(s) = solver_spec else {
         return Ok(solver);
     };
-    if let Some(g) = src.int_in(&s.grid, 2, 1001, "solver grid")? {
+    if let Some(g) = src.int_in(s.grid.as_ref(), 2, 1001, "solver grid")? {
         solver.grid = g as usize;
     }
     if let Some(m) = &s.min_step {
@@ -482,10 +435,15 @@ fn parse_solver_options(
         }
         solver.min_step = *m.get_ref();
     }
-    if let Some(e) = src.int_in(&s.max_evaluations, 1, 10_000_000, "solver max_evaluations")? {
+    if let Some(e) = src.int_in(
+        s.max_evaluations.as_ref(),
+        1,
+        10_000_000,
+        "solver max_evaluations",
+    )? {
         solver.max_evaluations = e as usize;
     }
-    if let Some(seed) = src.int_in(&s.seed, 0, i64::MAX, "solver seed")? {
+    if let Some(seed) = src.int_in(s.seed.as_ref(), 0, i64::MAX, "solver seed")? {
         solver.seed = seed as u64;
     }
     Ok(solver)
@@ -523,13 +481,13 @@ fn parse_workspace_options(
         seed,
     };
     if let Some(w) = workspace_spec {
-        if let Some(n) = src.int_in(&w.samples, 1, 1_000_000_000, "workspace samples")? {
+        if let Some(n) = src.int_in(w.samples.as_ref(), 1, 1_000_000_000, "workspace samples")? {
             workspace.samples = n as u64;
         }
-        if let Some(n) = src.int_in(&w.section_cells, 4, 8192, "workspace section_cells")? {
+        if let Some(n) = src.int_in(w.section_cells.as_ref(), 4, 8192, "workspace section_cells")? {
             workspace.section_cells = n as usize;
         }
-        if let Some(n) = src.int_in(&w.voxel_cells, 4, 1024, "workspace voxel_cells")? {
+        if let Some(n) = src.int_in(w.voxel_cells.as_ref(), 4, 1024, "workspace voxel_cells")? {
             workspace.voxel_cells = n as usize;
         }
     }
