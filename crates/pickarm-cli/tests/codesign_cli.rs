@@ -79,6 +79,11 @@ fn optimize_json_contract_and_the_chosen_design_reproduces_with_pick() {
         csv.lines().count(),
         1 + r["evaluations"].as_u64().unwrap() as usize
     );
+    // Every front design's files, and the chosen one's run by pick.
+    for p in r["pareto"].as_array().unwrap() {
+        let f = format!("front/design{}_scenario.toml", p["design"]);
+        assert!(out.join(&f).is_file(), "{f} not written");
+    }
     let o = pickarm(&[
         "pick",
         out.join("chosen_scenario.toml").to_str().unwrap(),

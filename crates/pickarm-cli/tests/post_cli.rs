@@ -375,3 +375,59 @@ fn report_json_says_what_each_analysis_command_says() {
     assert_eq!(study["model"], alone(&["info", "--json"]));
     assert_eq!(study["ik_samples"].as_array().unwrap().len(), 3);
 }
+
+/// `report --study` with a scenario study: the co-design section, and `report --json`'s
+/// `codesign` is what `optimize --json` prints for the study.
+#[test]
+fn report_with_a_scenario_study_has_the_codesign_of_optimize() {
+    let dir = temp_dir("report-codesign");
+    let examples = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../pickarm-core/models/examples"
+    );
+    let text = std::fs::read_to_string(format!("{examples}/apple_wall_study.toml"))
+        .unwrap()
+        .replace("population = 40", "population = 6")
+        .replace("generations = 25", "generations = 1")
+        .replace(
+            "scenario = \"apple_wall.toml\"",
+            &format!("scenario = \"{examples}/apple_wall.toml\""),
+        );
+    std::fs::write(dir.join("study.toml"), text).unwrap();
+    let model = format!("{examples}/apple5.toml");
+    let scenario = format!("{examples}/apple_wall.toml");
+    let o = run_in(
+        &dir,
+        &[
+            "report",
+            "--model",
+            &model,
+            "--scenario",
+            &scenario,
+            "--study",
+            "study.toml",
+            "--samples",
+            "20000",
+            "--json",
+            "--out",
+            "rep",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let study: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let o = run_in(&dir, &["optimize", "study.toml", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let optimize: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(study["codesign"], optimize);
+    assert!(study["design"].is_null());
+    let md = std::fs::read_to_string(dir.join("rep/report.md")).unwrap();
+    assert!(md.contains("## Co-design on the picking task"), "{md}");
+    assert!(md.contains("| fruit per hour |"), "{md}");
+    for f in [
+        "rep/figures/codesign_front.svg",
+        "rep/figures/codesign_variables.svg",
+        "rep/codesign/pick.gif",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+}

@@ -113,15 +113,34 @@ fn write_outputs(
         (1000, 800),
     )?);
     if let Some(chosen) = report.chosen_design() {
-        let files = variant_files(study, &chosen.values, "chosen")?;
-        if let Some((name, text)) = &files.model {
-            let p = dir.join(name);
-            write_atomic(&p, text.as_bytes())?;
-            written.push(p);
-        }
-        let p = dir.join("chosen_scenario.toml");
-        write_atomic(&p, files.scenario.as_bytes())?;
+        written.extend(write_design(study, &chosen.values, dir, "chosen")?);
+    }
+    // Every front point's files, so each reported design can be run with `pick`.
+    let front = dir.join("front");
+    std::fs::create_dir_all(&front)?;
+    for point in report.pareto.iter().filter(|p| p.feasible) {
+        let stem = format!("design{}", point.design.unwrap_or_default());
+        written.extend(write_design(study, &point.values, &front, &stem)?);
+    }
+    Ok(written)
+}
+
+/// A design's model file (when its arm changes) and `{stem}_scenario.toml` in `dir`.
+fn write_design(
+    study: &CodesignStudy,
+    values: &[f64],
+    dir: &Path,
+    stem: &str,
+) -> Result<Vec<PathBuf>> {
+    let files = variant_files(study, values, stem)?;
+    let mut written = Vec::new();
+    if let Some((name, text)) = &files.model {
+        let p = dir.join(name);
+        write_atomic(&p, text.as_bytes())?;
         written.push(p);
     }
+    let p = dir.join(format!("{stem}_scenario.toml"));
+    write_atomic(&p, files.scenario.as_bytes())?;
+    written.push(p);
     Ok(written)
 }
