@@ -6,7 +6,7 @@ use plotters::prelude::*;
 
 use crate::data_range::padded_range;
 use crate::error::Result;
-use crate::figure::axes::{tick_decimals, tick_label};
+use crate::figure::axes::{draw_mesh, tick_label};
 use crate::figure::legend::{LegendEntry, LegendKey, draw_legend, legend_height};
 use crate::figure::lines::{LineStyle, draw_styled_line};
 use crate::figure::render::{Plot, plot_err};
@@ -141,22 +141,12 @@ impl FrontFigure {
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(plot_err)?;
-        let (xd, yd) = (tick_decimals(x0, x1, 10), tick_decimals(y0, y1, 8));
-        let xf = move |v: &f64| tick_label(*v, xd);
-        let yf = move |v: &f64| tick_label(*v, yd);
-        chart
-            .configure_mesh()
-            .x_labels(10)
-            .y_labels(8)
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .x_desc(self.axes[0].as_str())
-            .y_desc(self.axes[1].as_str())
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 15))
-            .light_line_style(WHITE)
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            ((x0, x1), (y0, y1)),
+            (10, 8),
+            (Some(self.axes[0].as_str()), self.axes[1].as_str()),
+        )?;
         let at = |d: &Vec<f64>| (d[0], d[1]);
         chart
             .draw_series(
@@ -216,20 +206,12 @@ impl FrontFigure {
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(plot_err)?;
-        let yd = tick_decimals(y0, y1, 8);
-        let yf = move |v: &f64| tick_label(*v, yd);
-        let xf = |v: &f64| tick_label(*v, 0);
-        chart
-            .configure_mesh()
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf)
-            .x_desc("design (evaluation order)")
-            .y_desc(self.axes[0].as_str())
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 15))
-            .light_line_style(WHITE)
-            .draw()
-            .map_err(plot_err)?;
+        draw_mesh(
+            &mut chart,
+            ((x0, x1), (y0, y1)),
+            (10, 8),
+            (Some("design (evaluation order)"), self.axes[0].as_str()),
+        )?;
         chart
             .draw_series(points.iter().map(|&(x, y, ok)| {
                 Circle::new((x, y), 3, if ok { FEASIBLE } else { INFEASIBLE }.filled())
@@ -414,22 +396,12 @@ impl Plot for VariableEffects {
                 .y_label_area_size(60)
                 .build_cartesian_2d(x0..x1, y0..y1)
                 .map_err(plot_err)?;
-            let (xd, yd) = (tick_decimals(x0, x1, 5), tick_decimals(y0, y1, 5));
-            let xf = move |v: &f64| tick_label(*v, xd);
-            let yf = move |v: &f64| tick_label(*v, yd);
-            chart
-                .configure_mesh()
-                .x_labels(5)
-                .y_labels(5)
-                .x_label_formatter(&xf)
-                .y_label_formatter(&yf)
-                .x_desc(label.as_str())
-                .y_desc(self.objective.as_str())
-                .label_style(("sans-serif", 12))
-                .axis_desc_style(("sans-serif", 13))
-                .light_line_style(WHITE)
-                .draw()
-                .map_err(plot_err)?;
+            draw_mesh(
+                &mut chart,
+                ((x0, x1), (y0, y1)),
+                (5, 5),
+                (Some(label.as_str()), self.objective.as_str()),
+            )?;
             let points = |front: bool| {
                 values
                     .iter()

@@ -9,7 +9,7 @@ use crate::mbd::{Mechanism, compile_mechanism, mechanism_from_model};
 use crate::model::urdf::load::{read_urdf_robot, urdf_chain_path, urdf_robot_model};
 use crate::model::urdf::parse::UrdfRobot;
 use crate::model::{
-    Model, ModelError, ModelSpec, UrdfOptions, compile, parse_spec, resolve_model_source,
+    LinkSpec, Model, ModelError, ModelSpec, UrdfOptions, compile, parse_spec, resolve_model_source,
 };
 use crate::pick::Scenario;
 use crate::spatial::Pose;
@@ -113,13 +113,7 @@ impl ArmSource {
         match (self, target) {
             (Self::Toml { spec, .. }, VariableTarget::Dh { link, field }) => {
                 let row = spec.robot.as_ref()?.get_ref().links.get(*link)?.get_ref();
-                let slot = match field {
-                    DhField::A => &row.a,
-                    DhField::D => &row.d,
-                    DhField::Alpha => &row.alpha,
-                    DhField::Theta => &row.theta,
-                };
-                Some(slot.as_ref().map_or(0.0, |v| *v.get_ref()))
+                Some(dh_value(row, *field).unwrap_or(0.0))
             }
             (Self::Urdf { robot, .. }, VariableTarget::Origin { joint, field }) => {
                 let j = robot.joints.get(*joint)?;
@@ -197,6 +191,27 @@ impl ArmSource {
     }
 }
 
+/// A D-H row's value of `field` as written (file units), `None` when not given.
+pub(crate) fn dh_value(row: &LinkSpec, field: DhField) -> Option<f64> {
+    let slot = match field {
+        DhField::A => &row.a,
+        DhField::D => &row.d,
+        DhField::Alpha => &row.alpha,
+        DhField::Theta => &row.theta,
+    };
+    slot.as_ref().map(|v| *v.get_ref())
+}
+
+/// A D-H row's slot of `field`, to set.
+fn dh_slot(row: &mut LinkSpec, field: DhField) -> &mut Option<Spanned<f64>> {
+    match field {
+        DhField::A => &mut row.a,
+        DhField::D => &mut row.d,
+        DhField::Alpha => &mut row.alpha,
+        DhField::Theta => &mut row.theta,
+    }
+}
+
 /// The TOML spec with the D-H edits put in (spans kept: errors point at the field).
 fn edited_spec(spec: &ModelSpec, edits: &[ArmEdit]) -> ModelSpec {
     let mut spec = spec.clone();
@@ -207,13 +222,7 @@ fn edited_spec(spec: &ModelSpec, edits: &[ArmEdit]) -> ModelSpec {
         let VariableTarget::Dh { link, field } = target else {
             continue;
         };
-        let row = robot.links[*link].get_mut();
-        let slot = match field {
-            DhField::A => &mut row.a,
-            DhField::D => &mut row.d,
-            DhField::Alpha => &mut row.alpha,
-            DhField::Theta => &mut row.theta,
-        };
+        let slot = dh_slot(robot.links[*link].get_mut(), *field);
         let span = slot.as_ref().map_or(0..0, |s| s.span());
         *slot = Some(Spanned::new(span, *value));
     }

@@ -15,6 +15,18 @@ pub enum DhField {
     Theta,
 }
 
+impl DhField {
+    /// The key in a model file's `[[robot.links]]` row.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::A => "a",
+            Self::D => "d",
+            Self::Alpha => "alpha",
+            Self::Theta => "theta",
+        }
+    }
+}
+
 /// A field of a URDF joint's `<origin>` (m and rad, as URDF writes them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OriginField {

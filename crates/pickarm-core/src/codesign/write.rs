@@ -5,9 +5,9 @@
 //! compiled from.
 use std::path::{Path, PathBuf};
 
-use super::arm::ArmSource;
+use super::arm::{ArmSource, dh_value};
 use super::study::CodesignStudy;
-use super::variable::{DhField, VariableTarget};
+use super::variable::VariableTarget;
 use crate::design::DesignError;
 
 /// The files of one design.
@@ -112,15 +112,9 @@ fn model_file(
                     let VariableTarget::Dh { link, field } = v.target else {
                         continue;
                     };
-                    let row = robot.links[link].get_ref();
-                    let (key, value) = match field {
-                        DhField::A => ("a", &row.a),
-                        DhField::D => ("d", &row.d),
-                        DhField::Alpha => ("alpha", &row.alpha),
-                        DhField::Theta => ("theta", &row.theta),
-                    };
+                    let value = dh_value(robot.links[link].get_ref(), field);
                     if let (Some(toml::Value::Table(t)), Some(x)) = (links.get_mut(link), value) {
-                        t.insert(key.into(), toml::Value::Float(*x.get_ref()));
+                        t.insert(field.key().into(), toml::Value::Float(x));
                     }
                 }
             }
@@ -132,7 +126,11 @@ fn model_file(
             Ok((format!("{stem}_model.toml"), header + &body))
         }
         ArmSource::Urdf {
-            robot, text, file, ..
+            robot,
+            text,
+            file,
+            dir,
+            ..
         } => {
             // One edit per joint, however many of its fields vary.
             let mut joints: Vec<usize> = study
@@ -152,7 +150,7 @@ fn model_file(
                     (j.name.clone(), j.origin_xyz, j.origin_rpy)
                 })
                 .collect();
-            let urdf = spliced_urdf(text, &edits)
+            let urdf = spliced_urdf(text, &edits, dir.as_deref())
                 .map_err(|e| DesignError::Solver(format!("{file}: {e}")))?;
             Ok((format!("{stem}_model.urdf"), urdf))
         }
@@ -160,8 +158,13 @@ fn model_file(
 }
 
 /// The URDF text with each named joint's `<origin xyz rpy>` replaced (inserted where
-/// absent).
-fn spliced_urdf(text: &str, edits: &[(String, [f64; 3], [f64; 3])]) -> Result<String, String> {
+/// absent), and mesh files named relative to the URDF's folder made absolute (the
+/// written copy lives elsewhere).
+fn spliced_urdf(
+    text: &str,
+    edits: &[(String, [f64; 3], [f64; 3])],
+    dir: Option<&Path>,
+) -> Result<String, String> {
     let doc = roxmltree::Document::parse(text).map_err(|e| e.to_string())?;
     let triple = |v: [f64; 3]| format!("{} {} {}", v[0], v[1], v[2]);
     let mut patches: Vec<(std::ops::Range<usize>, String)> = Vec::new();
@@ -201,12 +204,30 @@ fn spliced_urdf(text: &str, edits: &[(String, [f64; 3], [f64; 3])]) -> Result<St
             }
         }
     }
+    if let Some(dir) = dir {
+        for mesh in doc.descendants().filter(|n| n.has_tag_name("mesh")) {
+            let Some(a) = mesh.attributes().find(|a| a.name() == "filename") else {
+                continue;
+            };
+            let name = a.value();
+            if !name.contains("://") && Path::new(name).is_relative() {
+                patches.push((a.range_value(), xml_text(&absolute_in(dir, name))));
+            }
+        }
+    }
     patches.sort_by_key(|p| std::cmp::Reverse(p.0.start));
     let mut out = text.to_string();
     for (range, with) in patches {
         out.replace_range(range, &with);
     }
     Ok(out)
+}
+
+/// `s` safe inside an XML attribute value.
+fn xml_text(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('"', "&quot;")
+        .replace('<', "&lt;")
 }
 
 /// A table of `table` (made when absent).
@@ -241,4 +262,43 @@ fn absolute_in(dir: &Path, file: &str) -> String {
         PathBuf::from(file)
     };
     std::fs::canonicalize(&p).map_or_else(|_| p.display().to_string(), |p| p.display().to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two fields of one joint give one `<origin>`; an absent origin is inserted; a
+    /// transmission's `<joint>` is left alone; relative mesh names become absolute,
+    /// `package://` ones stay.
+    #[test]
+    fn the_spliced_urdf_edits_the_robots_own_joints_and_keeps_meshes_found() {
+        let text = r#"<robot name="r">
+  <link name="a"><visual><geometry><mesh filename="meshes/a.stl"/></geometry></visual></link>
+  <link name="b"><visual><geometry><mesh filename="package://p/b.stl"/></geometry></visual></link>
+  <transmission name="t"><joint name="j1"><origin xyz="9 9 9"/></joint></transmission>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.1" rpy="0 0 0"/></joint>
+  <joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>
+</robot>"#;
+        let edits = vec![
+            ("j1".to_string(), [0.0, 0.0, 0.25], [0.5, 0.0, 0.0]),
+            ("j2".to_string(), [0.1, 0.0, 0.0], [0.0, 0.0, 0.0]),
+        ];
+        let out = spliced_urdf(text, &edits, Some(Path::new("/arm"))).unwrap();
+        assert!(
+            out.contains(r#"<joint name="j1"><origin xyz="9 9 9"/></joint>"#),
+            "{out}"
+        );
+        assert!(
+            out.contains(r#"<origin xyz="0 0 0.25" rpy="0.5 0 0"/></joint>"#),
+            "{out}"
+        );
+        assert!(
+            out.contains(r#"<origin xyz="0.1 0 0" rpy="0 0 0"/><parent link="b"/>"#),
+            "{out}"
+        );
+        assert!(out.contains(r#"filename="/arm/meshes/a.stl""#), "{out}");
+        assert!(out.contains(r#"filename="package://p/b.stl""#), "{out}");
+        roxmltree::Document::parse(&out).unwrap();
+    }
 }
