@@ -10,7 +10,7 @@ use crate::figure::axes::{draw_mesh, tick_label};
 use crate::figure::legend::{LegendEntry, LegendKey, draw_legend, legend_height};
 use crate::figure::lines::{LineStyle, draw_styled_line};
 use crate::figure::render::{Plot, plot_err};
-use pickarm_core::codesign::{CodesignReport, DesignRecord};
+use pickarm_core::codesign::{CodesignReport, DesignRecord, labelled};
 
 const FRONT: RGBColor = RGBColor(40, 90, 200);
 const FEASIBLE: RGBColor = RGBColor(150, 150, 150);
@@ -50,10 +50,7 @@ impl FrontFigure {
                 } else {
                     "min"
                 };
-                match o.unit {
-                    "1" => format!("{} ({sense})", o.metric.name()),
-                    u => format!("{} [{u}] ({sense})", o.metric.name()),
-                }
+                format!("{} ({sense})", labelled(o.metric.name(), o.unit))
             })
             .collect();
         let designs = r
@@ -322,10 +319,7 @@ impl VariableEffects {
             .variables
             .iter()
             .map(|v| {
-                let label = match v.unit {
-                    "1" => v.name.clone(),
-                    u => format!("{} [{u}]", v.name),
-                };
+                let label = labelled(&v.name, v.unit);
                 let values = r
                     .designs
                     .iter()
@@ -357,10 +351,7 @@ impl VariableEffects {
         let o = &r.objectives[0];
         Self {
             title: format!("{}: each variable against {}", r.model, first),
-            objective: match o.unit {
-                "1" => first.to_string(),
-                u => format!("{first} [{u}]"),
-            },
+            objective: labelled(first, o.unit),
             variables,
             designs,
             chosen,

@@ -95,7 +95,7 @@ impl PyStudy {
         match loaded {
             AnyStudy::Scenario(s) => Ok(Self { study: Arc::new(*s) }),
             AnyStudy::Zone(_) => Err(value_error(format!(
-                "`{name}` is a zone study (no `scenario = ...`): pickarm.optimize runs it"
+                "`{name}` is a zone study (no `scenario = ...`): pickarm.optimize(study) runs it, without client="
             ))),
         }
     }

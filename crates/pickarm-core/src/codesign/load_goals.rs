@@ -199,30 +199,11 @@ pub(super) fn parse_workspace(
     spec: &CodesignSpec,
     seed: u64,
 ) -> Result<WorkspaceOptions, DesignError> {
-    let mut options = WorkspaceOptions {
-        samples: 200_000,
-        section_cells: 200,
-        voxel_cells: 64,
+    let w = spec.workspace.as_ref().map(|w| w.get_ref());
+    src.workspace_options(
+        w.and_then(|w| w.samples.as_ref()),
+        None,
+        w.and_then(|w| w.voxel_cells.as_ref()),
         seed,
-    };
-    if let Some(w) = &spec.workspace {
-        let w = w.get_ref();
-        if let Some(n) = src.int_in(
-            w.samples.as_ref(),
-            1,
-            crate::limits::MAX_SAMPLES as i64,
-            "workspace samples",
-        )? {
-            options.samples = n as u64;
-        }
-        if let Some(n) = src.int_in(
-            w.voxel_cells.as_ref(),
-            4,
-            crate::limits::MAX_VOXEL_CELLS as i64,
-            "workspace voxel_cells",
-        )? {
-            options.voxel_cells = n as usize;
-        }
-    }
-    Ok(options)
+    )
 }

@@ -86,6 +86,15 @@ impl Metric {
     }
 }
 
+/// `name [unit]` for table headings and axes, the bare name for a plain number
+/// (unit `1`).
+pub fn labelled(name: &str, unit: &str) -> String {
+    match unit {
+        "1" => name.to_string(),
+        u => format!("{name} [{u}]"),
+    }
+}
+
 /// Whether an objective is minimised or maximised.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]

@@ -37,7 +37,7 @@ pub use load::{
     AnyStudy, DEFAULT_GENERATIONS, DEFAULT_POPULATION, is_scenario_study, load_any_study,
     load_codesign_study, parse_codesign_str,
 };
-pub use metric::{DesignObjective, METRICS, Metric, MetricConstraint, Sense};
+pub use metric::{DesignObjective, METRICS, Metric, MetricConstraint, Sense, labelled};
 pub use nsga2::{MUTATION_ETA, Nsga2, Problem, SBX_ETA, SBX_PROBABILITY, pareto_dominates};
 pub use report::{
     CodesignReport, DesignRecord, NamedValues, VariableRecord, front_indices, record,

@@ -1,5 +1,6 @@
 //! The report of a scenario study as text (what `pickarm optimize` prints): variables
 //! in the files' units, metrics in SI.
+use super::metric::labelled;
 use super::report::{CodesignReport, DesignRecord};
 use super::study::CodesignStudy;
 
@@ -86,14 +87,8 @@ impl CodesignReport {
     /// The front as a table: design, variables (files' units), metrics (SI).
     fn front_table(&self, study: &CodesignStudy) -> String {
         let mut header = vec!["design".to_string()];
-        header.extend(study.variables.iter().map(|v| match v.unit.as_str() {
-            "1" => v.name.clone(),
-            u => format!("{} [{u}]", v.name),
-        }));
-        header.extend(study.metrics.iter().map(|m| match m.unit() {
-            "1" => m.name().to_string(),
-            u => format!("{} [{u}]", m.name()),
-        }));
+        header.extend(study.variables.iter().map(|v| labelled(&v.name, &v.unit)));
+        header.extend(study.metrics.iter().map(|m| labelled(m.name(), m.unit())));
         let rows: Vec<Vec<String>> = self
             .pareto
             .iter()

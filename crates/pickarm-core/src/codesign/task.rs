@@ -6,11 +6,12 @@ use std::path::PathBuf;
 use toml::Spanned;
 
 use super::variable::{BaseField, VariableTarget};
-use crate::model::{JointKind, ModelError};
+use crate::model::ModelError;
 use crate::pick::PickTask;
 use crate::pick::scenario::checked::Scenario;
 use crate::pick::scenario::parse::scenario_from_spec;
 use crate::pick::scenario::spec::{FrameSpec, LimitsSpec, ScenarioSpec};
+use crate::pick::task::joint_kind_scale;
 
 /// The scenario as written, and what the drive variables scale.
 #[derive(Debug, Clone)]
@@ -42,10 +43,7 @@ impl TaskSource {
         task: &PickTask,
     ) -> Self {
         let s = &task.scenario;
-        let per_unit = |kind: JointKind| match kind {
-            JointKind::Revolute => s.angle_unit.to_si(),
-            JointKind::Prismatic => s.length_unit.to_si(),
-        };
+        let per_unit = |kind| joint_kind_scale(s, kind);
         let velocity = task
             .limits
             .iter()

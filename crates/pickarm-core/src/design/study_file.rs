@@ -474,22 +474,10 @@ fn parse_workspace_options(
     workspace_spec: Option<&WorkspaceSpec>,
     seed: u64,
 ) -> Result<WorkspaceOptions, DesignError> {
-    let mut workspace = WorkspaceOptions {
-        samples: 200_000,
-        section_cells: 200,
-        voxel_cells: 64,
+    src.workspace_options(
+        workspace_spec.and_then(|w| w.samples.as_ref()),
+        workspace_spec.and_then(|w| w.section_cells.as_ref()),
+        workspace_spec.and_then(|w| w.voxel_cells.as_ref()),
         seed,
-    };
-    if let Some(w) = workspace_spec {
-        if let Some(n) = src.int_in(w.samples.as_ref(), 1, 1_000_000_000, "workspace samples")? {
-            workspace.samples = n as u64;
-        }
-        if let Some(n) = src.int_in(w.section_cells.as_ref(), 4, 8192, "workspace section_cells")? {
-            workspace.section_cells = n as usize;
-        }
-        if let Some(n) = src.int_in(w.voxel_cells.as_ref(), 4, 1024, "workspace voxel_cells")? {
-            workspace.voxel_cells = n as usize;
-        }
-    }
-    Ok(workspace)
+    )
 }

@@ -6,6 +6,7 @@ use toml::Spanned;
 
 use super::error::DesignError;
 use crate::model::{ModelError, SourcePos};
+use crate::workspace::WorkspaceOptions;
 
 /// The study text being read: where its errors point.
 pub(crate) struct StudySource<'a> {
@@ -64,5 +65,46 @@ impl StudySource<'_> {
             return Err(self.at(name.span(), format!("the variable name {p}")));
         }
         Ok(trimmed)
+    }
+
+    /// `[workspace]` of a study: the sampling of its area, volume and coverage terms
+    /// (200,000 samples, 200 section cells, 64 voxels a side by default), seeded as the
+    /// search; `section_cells` is `None` where the study has no such key.
+    pub(crate) fn workspace_options(
+        &self,
+        samples: Option<&Spanned<i64>>,
+        section_cells: Option<&Spanned<i64>>,
+        voxel_cells: Option<&Spanned<i64>>,
+        seed: u64,
+    ) -> Result<WorkspaceOptions, DesignError> {
+        use crate::limits::{MAX_SAMPLES, MAX_SECTION_CELLS, MAX_VOXEL_CELLS};
+        let mut options = WorkspaceOptions {
+            samples: 200_000,
+            section_cells: 200,
+            voxel_cells: 64,
+            seed,
+        };
+        if let Some(n) = self.int_in(samples, 1, MAX_SAMPLES as i64, "workspace samples")? {
+            options.samples = n as u64;
+        }
+        let cells = self.int_in(
+            section_cells,
+            4,
+            MAX_SECTION_CELLS as i64,
+            "workspace section_cells",
+        )?;
+        if let Some(n) = cells {
+            options.section_cells = n as usize;
+        }
+        let voxels = self.int_in(
+            voxel_cells,
+            4,
+            MAX_VOXEL_CELLS as i64,
+            "workspace voxel_cells",
+        )?;
+        if let Some(n) = voxels {
+            options.voxel_cells = n as usize;
+        }
+        Ok(options)
     }
 }

@@ -27,7 +27,7 @@ mod run;
 pub mod scenario;
 mod sequence;
 mod stops;
-mod task;
+pub(crate) mod task;
 mod timeline;
 
 pub use collision::{Hit, Struck, World};

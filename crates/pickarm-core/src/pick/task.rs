@@ -130,8 +130,13 @@ fn load_arm(s: &Scenario) -> Result<(Model, Vec<String>), ModelError> {
 
 /// The factor from the scenario's unit of joint `j` (its angle unit for a revolute
 /// joint, its length unit for a prismatic one) to SI.
-fn joint_scale(s: &Scenario, j: &Joint) -> f64 {
-    match j.kind() {
+pub(crate) fn joint_scale(s: &Scenario, j: &Joint) -> f64 {
+    joint_kind_scale(s, j.kind())
+}
+
+/// [`joint_scale`] for a joint of `kind`.
+pub(crate) fn joint_kind_scale(s: &Scenario, kind: JointKind) -> f64 {
+    match kind {
         JointKind::Revolute => s.angle_unit.to_si(),
         JointKind::Prismatic => s.length_unit.to_si(),
     }

@@ -43,26 +43,15 @@ def optimize(study: Any = None, client: Any = None) -> dict[str, Any]:
     """
     if client is None:
         return _optimize_here(study)
-    if study is None or not _is_scenario_study(study):
+    if study is None:
         raise ValueError(
-            "client= scores a scenario study's generations on a cluster; "
-            f"{study!r} is a zone study (run it without client=)"
+            "client= scores a scenario study's generations on a cluster; the default "
+            "study is a zone study (run it without client=)"
         )
     from ._dask import optimize_on
 
+    # Study() raises ValueError for a zone study, naming it.
     return optimize_on(study, client)
-
-
-def _is_scenario_study(study: Any) -> bool:
-    import os
-
-    try:
-        Study(os.fspath(study))
-    except ModelError:
-        raise
-    except ValueError:
-        return False
-    return True
 
 __all__ = [
     "BUILTIN_MODELS",

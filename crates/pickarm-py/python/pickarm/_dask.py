@@ -25,7 +25,9 @@ def _score(path: str, values: list[float]) -> tuple:
 
 def optimize_on(study: Any, client: Any) -> dict[str, Any]:
     """``study``'s search with the designs scored by ``client``'s workers."""
-    path = os.path.abspath(os.fspath(study))
+    path = os.fspath(study)
+    if os.path.exists(path):
+        path = os.path.abspath(path)  # the workers' working folders may differ
     search = Study(path).search()
     while True:
         designs = search.ask()
